@@ -1,0 +1,45 @@
+# Two entry points on a fresh machine: `make demo` and `make test`. Both idempotent.
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+SAMPLE := datasets/sample/sample.h5
+PORT ?= 8080
+ANNOTATOR ?= demo
+
+.PHONY: install demo test bench chromium sample clean
+
+$(STAMP): pyproject.toml Makefile
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --upgrade --quiet pip
+	# The CPU wheel of torch first: an unpinned torch would pull a multi-GB CUDA build.
+	$(BIN)/pip install --quiet torch==2.13.0
+	$(BIN)/pip install --quiet -e '.[dev,onnx]'
+	touch $(STAMP)
+
+install: $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/annotator serve $(SAMPLE) --annotator $(ANNOTATOR) --port $(PORT)
+
+# Debian's chromium for the browser tests; never a downloaded browser.
+chromium:
+	@command -v /usr/bin/chromium >/dev/null 2>&1 || { \
+	  echo "installing Debian chromium for the browser tests"; \
+	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null) \
+	  || echo "WARNING: could not install chromium; browser tests will skip"; }
+
+test: $(STAMP) chromium
+	# pytest exits 5 when it collected no test: that is a failure here.
+	$(BIN)/python -m pytest -q; rc=$$?; \
+	if [ $$rc -eq 5 ]; then echo "no tests were collected"; exit 1; fi; exit $$rc
+
+bench: $(STAMP)
+	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
+
+sample: $(STAMP)
+	$(BIN)/annotator synth --preset sample --out $(SAMPLE)
+
+clean:
+	rm -rf $(VENV) .pytest_cache build *.egg-info

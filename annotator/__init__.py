@@ -1,0 +1,41 @@
+"""annotator: demonstrate, learn and review 5-DoF cutting planes on 3D point clouds.
+
+Follows Philipsen & Moeslund, "Cutting Pose Prediction from Point Clouds", Sensors 20(6):1563, 2020.
+"""
+
+from annotator.clouds import KINECT_V2, CameraIntrinsics, Frame
+from annotator.errors import AnnotatorError, CloudReadError, SchemaError, StoreError, StoreLockedError
+from annotator.geometry import (
+    DEFAULT_ROB,
+    CuttingPlane,
+    ErrorSummary,
+    angle_errors_deg,
+    compare_planes,
+    matrix_to_quaternion,
+    position_errors_m,
+    summarize_errors,
+    tool_pose,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "DEFAULT_ROB",
+    "KINECT_V2",
+    "AnnotatorError",
+    "CameraIntrinsics",
+    "CloudReadError",
+    "CuttingPlane",
+    "ErrorSummary",
+    "Frame",
+    "SchemaError",
+    "StoreError",
+    "StoreLockedError",
+    "angle_errors_deg",
+    "compare_planes",
+    "matrix_to_quaternion",
+    "position_errors_m",
+    "summarize_errors",
+    "tool_pose",
+    "__version__",
+]

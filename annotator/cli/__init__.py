@@ -1,0 +1,58 @@
+"""The ``annotator`` command line: a thin layer over the Python API.
+
+Each topic module in this package exposes ``COMMANDS``, a dict of subcommand name -> function;
+tyro turns each function's signature and docstring into that subcommand's ``--help``. Topic
+modules import heavy dependencies (torch, viser) inside the functions, so ``--help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import sys
+from typing import Callable
+
+from annotator.errors import AnnotatorError
+
+__all__ = ["main", "all_commands"]
+
+
+def all_commands() -> dict[str, Callable]:
+    from annotator.cli import app_cmds, data_cmds, model_cmds, report_cmds, store_cmds
+
+    commands: dict[str, Callable] = {"version": version}
+    for module in (store_cmds, data_cmds, app_cmds, model_cmds, report_cmds):
+        for name, fn in module.COMMANDS.items():
+            if name in commands:
+                raise RuntimeError(f"subcommand {name!r} is defined twice")
+            commands[name] = fn
+    return dict(sorted(commands.items()))
+
+
+def version() -> None:
+    """Print the annotator version."""
+    from annotator import __version__
+
+    print(f"annotator {__version__}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    import tyro
+
+    args = sys.argv[1:] if argv is None else argv
+    try:
+        result = tyro.extras.subcommand_cli_from_dict(
+            all_commands(),
+            prog="annotator",
+            description="Demonstrate, learn and review 5-DoF cutting planes on point clouds.",
+            args=args,
+        )
+    except AnnotatorError as exc:
+        print(f"annotator: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("annotator: interrupted", file=sys.stderr)
+        return 130
+    return int(result) if isinstance(result, int) else 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
