@@ -1,6 +1,31 @@
-"""Clouds in: the Frame type, camera models and the file readers."""
+"""Clouds in: the Frame type, camera models and the file readers.
 
+Conventions: camera frame x right, y down, z forward, metres; organized clouds are row-major
+(H, W) with invalid pixels kept as NaN. Every read failure is a ``CloudReadError(path, problem)``.
+"""
+
+from annotator.clouds.bags import read_bag
 from annotator.clouds.camera import KINECT_V2, TUM_RGBD, CameraIntrinsics, depth_to_points, project_points
 from annotator.clouds.frame import Frame
+from annotator.clouds.paper import LabeledFrame, read_paper_dir, write_paper_sample
+from annotator.clouds.ply import write_ply
+from annotator.clouds.readers import FORMATS, read_cloud, read_path
+from annotator.errors import CloudReadError
 
-__all__ = ["KINECT_V2", "TUM_RGBD", "CameraIntrinsics", "Frame", "depth_to_points", "project_points"]
+__all__ = [
+    "FORMATS",
+    "KINECT_V2",
+    "TUM_RGBD",
+    "CameraIntrinsics",
+    "CloudReadError",
+    "Frame",
+    "LabeledFrame",
+    "depth_to_points",
+    "project_points",
+    "read_bag",
+    "read_cloud",
+    "read_paper_dir",
+    "read_path",
+    "write_paper_sample",
+    "write_ply",
+]

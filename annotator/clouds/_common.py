@@ -1,0 +1,114 @@
+"""What every reader shares: the library-boundary error wrapper, colour unpacking, Frame assembly."""
+
+from __future__ import annotations
+
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Iterator
+
+import numpy as np
+
+from annotator.clouds.camera import CameraIntrinsics
+from annotator.clouds.frame import Frame
+from annotator.errors import CloudReadError
+
+__all__ = ["finish_frame", "library_boundary", "read_bytes", "unpack_rgb"]
+
+_MAX_CAUSE_CHARS = 240
+
+
+def _describe(exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+    if len(text) > _MAX_CAUSE_CHARS:
+        text = text[:_MAX_CAUSE_CHARS] + "..."
+    return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
+
+
+@contextmanager
+def library_boundary(path: object, what: str) -> Iterator[None]:
+    """Turn anything a parser library raises into ``CloudReadError(path, "what: cause")``.
+
+    Broad on purpose: this is the one place where third-party parsers meet our API, and a
+    caller must only ever see our error type (the original is chained as ``__cause__``).
+    """
+    try:
+        yield
+    except CloudReadError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - the library boundary, re-raised with the cause chained
+        raise CloudReadError(path, f"{what}: {_describe(exc)}") from exc
+
+
+def read_bytes(path: Path) -> bytes:
+    """The whole file; CloudReadError if it is missing, unreadable or empty."""
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError as exc:
+        raise CloudReadError(path, "no such file") from exc
+    except IsADirectoryError as exc:
+        raise CloudReadError(path, "is a directory, expected a file") from exc
+    except OSError as exc:
+        raise CloudReadError(path, f"cannot read: {_describe(exc)}") from exc
+    if not data:
+        raise CloudReadError(path, "empty file")
+    return data
+
+
+def unpack_rgb(values: np.ndarray) -> np.ndarray:
+    """PCL-style packed colour -> (N,3) uint8 RGB.
+
+    Works for both conventions: ``rgb`` as a float32 whose bits hold 0x00RRGGBB and ``rgba`` as a
+    uint32 0xAARRGGBB (alpha dropped). Any 4-byte type is reinterpreted bit for bit.
+    """
+    v = np.ascontiguousarray(values).reshape(-1)
+    if v.dtype.itemsize != 4:
+        raise ValueError(f"packed colour must be a 4-byte field, got {v.dtype}")
+    native = v.astype(v.dtype.newbyteorder("="), copy=False)  # big-endian fields: swap, then view bits
+    u = np.ascontiguousarray(native).view(np.uint32)
+    out = np.empty((len(u), 3), dtype=np.uint8)
+    out[:, 0] = (u >> 16) & 0xFF
+    out[:, 1] = (u >> 8) & 0xFF
+    out[:, 2] = u & 0xFF
+    return out
+
+
+def finish_frame(
+    path: object,
+    points: np.ndarray,
+    colors: np.ndarray | None = None,
+    shape: tuple[int, int] | None = None,
+    *,
+    intrinsics: CameraIntrinsics | None = None,
+    source: str | None = None,
+    camera_id: str = "",
+    capture_time: float | None = None,
+    metadata: dict[str, str] | None = None,
+) -> Frame:
+    """Validate and build the Frame: points cast to float32, any row with a non-finite
+    coordinate set entirely to NaN (kept in place, never dropped), and an error for clouds with
+    no points or no finite point."""
+    pts = np.asarray(points)
+    if pts.ndim != 2 or pts.shape[1] != 3:
+        raise CloudReadError(path, f"points must be (N,3), got shape {pts.shape}")
+    if len(pts) == 0:
+        raise CloudReadError(path, "cloud has no points")
+    with np.errstate(over="ignore", invalid="ignore"):
+        pts = np.array(pts, dtype=np.float32)  # float64 beyond float32 range becomes inf -> NaN below
+    bad = ~np.isfinite(pts).all(axis=1)
+    if bad.all():
+        raise CloudReadError(path, f"no finite point: all {len(pts)} points are NaN/inf")
+    if bad.any():
+        pts[bad] = np.nan
+    try:
+        return Frame(
+            points=pts,
+            colors=colors,
+            shape=shape,
+            intrinsics=intrinsics,
+            source=str(path) if source is None else source,
+            camera_id=camera_id,
+            capture_time=capture_time,
+            metadata=dict(metadata or {}),
+        )
+    except ValueError as exc:
+        raise CloudReadError(path, str(exc)) from exc

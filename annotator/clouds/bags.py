@@ -1,0 +1,176 @@
+"""ROS 1 ``.bag`` files and ROS 2 bag directories: every ``sensor_msgs/PointCloud2`` message as a Frame.
+
+Read with rosbags' AnyReader (type definitions from the bag, else the ROS 1 Noetic / ROS 2
+Humble standard types). A PointCloud2 with ``height > 1`` (organized, as the Kinect V2 bridge
+publishes ``.../points``) keeps its (H, W) shape; NaN points stay in place. Colour comes from
+an ``rgb`` (packed float32) or ``rgba`` (uint32) field. ``capture_time`` = header stamp (Unix
+seconds), ``camera_id`` = header ``frame_id``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Iterator
+
+import numpy as np
+
+from annotator.clouds._common import finish_frame, library_boundary, unpack_rgb
+from annotator.clouds.frame import Frame
+from annotator.errors import CloudReadError
+
+__all__ = ["POINTCLOUD2", "bag_root", "decode_pointcloud2", "pointcloud2_topics", "read_bag"]
+
+POINTCLOUD2 = "sensor_msgs/msg/PointCloud2"
+# sensor_msgs/PointField datatypes -> numpy
+_PF_TYPES = {1: "i1", 2: "u1", 3: "i2", 4: "u2", 5: "i4", 6: "u4", 7: "f4", 8: "f8"}
+
+
+def bag_root(path: str | Path) -> Path:
+    """What AnyReader opens: a ``.bag`` file, or the ROS 2 bag directory (also from its .db3/.mcap/metadata.yaml)."""
+    p = Path(path)
+    if p.is_file() and (p.suffix in (".db3", ".mcap") or p.name == "metadata.yaml"):
+        return p.parent
+    return p
+
+
+def decode_pointcloud2(msg: Any, where: object = "<PointCloud2>") -> tuple[np.ndarray, np.ndarray | None, tuple[int, int] | None]:
+    """A PointCloud2 message -> (points (N,3) float64, colours (N,3) uint8 | None, (H,W) | None).
+
+    Honours ``point_step``, ``row_step`` padding and ``is_bigendian``.
+    """
+    height, width = int(msg.height), int(msg.width)
+    step, row_step = int(msg.point_step), int(msg.row_step)
+    fields = {f.name: f for f in msg.fields}
+    for axis in "xyz":
+        if axis not in fields:
+            raise CloudReadError(where, f"PointCloud2 has no {axis!r} field (fields: {sorted(fields)})")
+    endian = ">" if msg.is_bigendian else "<"
+    wanted = [n for n in ("x", "y", "z", "rgb", "rgba") if n in fields]
+    names, formats, offsets = [], [], []
+    for n in wanted:
+        f = fields[n]
+        if int(f.datatype) not in _PF_TYPES:
+            raise CloudReadError(where, f"PointCloud2 field {n!r} has unknown datatype {f.datatype}")
+        dt = np.dtype(endian + _PF_TYPES[int(f.datatype)])
+        if int(f.offset) < 0 or int(f.offset) + dt.itemsize > step:
+            raise CloudReadError(where, f"PointCloud2 field {n!r} at offset {f.offset} overruns point_step {step}")
+        names.append(n)
+        formats.append(dt)
+        offsets.append(int(f.offset))
+    n_points = height * width
+    if n_points == 0:
+        raise CloudReadError(where, "PointCloud2 has no points (width or height 0)")
+    if row_step < width * step:
+        raise CloudReadError(where, f"PointCloud2 row_step {row_step} < width {width} x point_step {step}")
+    data = msg.data
+    buf = data.tobytes() if isinstance(data, np.ndarray) else bytes(data)
+    need = (height - 1) * row_step + width * step
+    if len(buf) < need:
+        raise CloudReadError(where, f"truncated PointCloud2: {height}x{width} points need {need} bytes, data has {len(buf)}")
+    dtype = np.dtype({"names": names, "formats": formats, "offsets": offsets, "itemsize": step})
+    rec = np.ndarray((height, width), dtype=dtype, buffer=buf, strides=(row_step, step)).reshape(-1)
+    pts = np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
+    colors = None
+    for c in ("rgb", "rgba"):
+        if c in names and rec[c].dtype.itemsize == 4:
+            colors = unpack_rgb(rec[c])
+            break
+    return pts, colors, ((height, width) if height > 1 else None)
+
+
+def pointcloud2_topics(path: str | Path) -> list[str]:
+    """The topics of ``path`` that carry sensor_msgs/PointCloud2 (CloudReadError if none)."""
+    root = bag_root(path)
+    reader = _open_reader(root)
+    try:
+        return sorted({c.topic for c in _cloud_connections(root, reader, None)})
+    finally:
+        _close(reader)
+
+
+def _default_typestore(root: Path):
+    from rosbags.typesys import Stores, get_typestore
+
+    return get_typestore(Stores.ROS1_NOETIC if root.suffix == ".bag" else Stores.ROS2_HUMBLE)
+
+
+def _open_reader(root: Path):
+    from rosbags.highlevel import AnyReader
+
+    with library_boundary(root, "cannot read bag"):
+        reader = AnyReader([root], default_typestore=_default_typestore(root))
+        reader.open()
+    return reader
+
+
+def _close(reader) -> None:
+    try:
+        reader.close()
+    except Exception:  # noqa: BLE001 - closing a broken bag must not mask the real error
+        pass
+
+
+def _cloud_connections(root: Path, reader, topic: str | None) -> list:
+    clouds = [c for c in reader.connections if c.msgtype == POINTCLOUD2]
+    if not clouds:
+        all_topics = sorted({c.topic for c in reader.connections})
+        raise CloudReadError(root, f"bag has no sensor_msgs/PointCloud2 messages (topics: {all_topics})")
+    if topic is not None:
+        chosen = [c for c in clouds if c.topic == topic]
+        if not chosen:
+            raise CloudReadError(
+                root, f"no PointCloud2 topic {topic!r} (PointCloud2 topics: {sorted({c.topic for c in clouds})})"
+            )
+        clouds = chosen
+    return clouds
+
+
+def read_bag(path: str | Path, topic: str | None = None) -> Iterator[Frame]:
+    """Yield one Frame per PointCloud2 message of ``topic`` (every PointCloud2 topic if None), in
+    bag time order. ``metadata`` holds ``topic``, ``index`` (per topic, from 0) and ``bag_time_ns``.
+
+    The bag is opened and checked (exists, readable, has the PointCloud2 topic) when this is
+    called; messages are decoded as they are iterated. Any failure, also mid-iteration, is a
+    CloudReadError naming the bag (and topic/index for a bad message).
+    """
+    root = bag_root(path)
+    if not root.exists():
+        raise CloudReadError(root, "no such file or directory")
+    if root.is_file() and root.stat().st_size == 0:
+        raise CloudReadError(root, "empty file")
+    reader = _open_reader(root)
+    try:
+        _cloud_connections(root, reader, topic)
+    finally:
+        _close(reader)
+    return _iter_bag(root, topic)
+
+
+def _iter_bag(root: Path, topic: str | None) -> Iterator[Frame]:
+    reader = _open_reader(root)
+    try:
+        clouds = _cloud_connections(root, reader, topic)
+        counts: dict[str, int] = {}
+        iterator = iter(reader.messages(connections=clouds))
+        while True:
+            with library_boundary(root, "bad bag message"):
+                try:
+                    conn, bag_time, raw = next(iterator)
+                except StopIteration:
+                    break
+                msg = reader.deserialize(raw, conn.msgtype)
+            index = counts.get(conn.topic, 0)
+            counts[conn.topic] = index + 1
+            where = f"{root}:{conn.topic}[{index}]"
+            with library_boundary(where, "bad PointCloud2"):
+                pts, colors, shape = decode_pointcloud2(msg, where)
+                stamp = msg.header.stamp
+                capture_time = float(stamp.sec) + float(stamp.nanosec) * 1e-9
+                frame_id = str(msg.header.frame_id)
+            yield finish_frame(
+                where, pts, colors, shape,
+                source=where, camera_id=frame_id, capture_time=capture_time,
+                metadata={"format": "bag", "topic": conn.topic, "index": str(index), "bag_time_ns": str(bag_time)},
+            )
+    finally:
+        _close(reader)
