@@ -1,0 +1,515 @@
+"""Comparisons of label sets: the one place where labels are selected, paired and compared.
+
+A *selector* names a set of cutting planes in a store:
+
+- ``round=K``: every annotator's latest demonstrations of round K,
+- ``annotator=NAME`` or ``annotator=NAME,round=K`` (shorthand ``NAME/K``),
+- ``model=ID``: the model's predictions (the latest one per frame and ROI),
+- ``reference``: the generator's ground truth (synthetic stores).
+
+Demonstrations count where their latest version has status ``ok`` or ``unsure``; ``skip`` and
+``deleted`` carry no plane. Two sets are paired by (frame_id, roi_id). Where one side has several
+labels of the same (frame, ROI) (several annotators in a round), labels of the same annotator
+are paired (the intra-rater case of ``--rounds 1 2``); if that does not resolve it the
+comparison is ambiguous and raises :class:`SelectorError`, asking to name the annotators.
+
+Errors come from :func:`annotator.geometry.compare_planes` only (position in metres, angle in
+degrees); summaries are :class:`annotator.geometry.ErrorSummary`. The review app, ``annotator
+report`` and ``annotator agreement`` all use :func:`compare`.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Literal
+
+import numpy as np
+
+from annotator.errors import AnnotatorError
+from annotator.geometry import ErrorSummary, compare_planes, summarize_errors
+
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.figure import Figure
+
+__all__ = [
+    "Comparison",
+    "Label",
+    "SORT_KEYS",
+    "Selector",
+    "SelectorError",
+    "compare",
+    "compare_labels",
+    "histogram_figure",
+    "parse_selector",
+    "save_histogram",
+    "select",
+    "split_order",
+]
+
+#: Statuses whose latest demonstration carries a plane that takes part in comparisons.
+PLANE_STATUSES = ("ok", "unsure")
+
+#: Keys to rank pairs by: position error, angle error, or ``score`` (see :attr:`Comparison.score`).
+SORT_KEYS = ("position", "angle", "score")
+SortKey = Literal["position", "angle", "score"]
+
+#: Conventional split order in tables and figures; other splits follow alphabetically.
+_SPLIT_ORDER = ("train", "val", "test")
+
+
+class SelectorError(AnnotatorError, ValueError):
+    """A selector is malformed, names something the store lacks, or pairs ambiguously."""
+
+
+@dataclass(frozen=True)
+class Selector:
+    """A parsed label-set selector (see the module docstring). Build with :func:`parse_selector`."""
+
+    kind: Literal["demonstrations", "model", "reference"]
+    annotator: str | None = None
+    round: int | None = None
+    model_id: str | None = None
+
+    def __str__(self) -> str:
+        if self.kind == "model":
+            return f"model={self.model_id}"
+        if self.kind == "reference":
+            return "reference"
+        parts = []
+        if self.annotator is not None:
+            parts.append(f"annotator={self.annotator}")
+        if self.round is not None:
+            parts.append(f"round={self.round}")
+        return ",".join(parts)
+
+    @property
+    def slug(self) -> str:
+        """File-name friendly form, e.g. ``annotator-alice_round-1``."""
+        return re.sub(r"[^A-Za-z0-9._-]+", "_", str(self).replace("=", "-").replace(",", "_"))
+
+
+def parse_selector(text: "str | Selector") -> Selector:
+    """Parse ``round=K``, ``annotator=NAME[,round=K]``, ``NAME/K``, ``model=ID`` or ``reference``."""
+    if isinstance(text, Selector):
+        return text
+    raw = str(text).strip()
+    if raw in ("reference", "references", "ref"):
+        return Selector("reference")
+    if "=" not in raw and "/" in raw:  # NAME/K shorthand, as in `review --against alice/1`
+        name, _, rnd = raw.rpartition("/")
+        raw = f"annotator={name},round={rnd}"
+    fields: dict[str, str] = {}
+    for part in raw.split(","):
+        key, eq, value = part.partition("=")
+        key, value = key.strip().lower(), value.strip()
+        if not eq or not value:
+            raise SelectorError(
+                f"bad label-set selector {text!r}: use round=K, annotator=NAME[,round=K], "
+                "NAME/K, model=ID or reference"
+            )
+        if key in fields:
+            raise SelectorError(f"bad label-set selector {text!r}: {key} given twice")
+        fields[key] = value
+    unknown = set(fields) - {"round", "annotator", "model"}
+    if unknown:
+        raise SelectorError(
+            f"bad label-set selector {text!r}: unknown field(s) {sorted(unknown)} "
+            "(known: round, annotator, model, reference)"
+        )
+    if "model" in fields:
+        if len(fields) > 1:
+            raise SelectorError(f"bad label-set selector {text!r}: model=ID takes no other field")
+        return Selector("model", model_id=fields["model"])
+    rnd = None
+    if "round" in fields:
+        try:
+            rnd = int(fields["round"])
+        except ValueError:
+            raise SelectorError(f"bad label-set selector {text!r}: round must be an integer") from None
+    return Selector("demonstrations", annotator=fields.get("annotator"), round=rnd)
+
+
+@dataclass(frozen=True)
+class Label:
+    """One cutting plane of a label set: ``p0`` (3,) metres and unit ``nz`` (3,), camera frame."""
+
+    frame_id: str
+    roi_id: str
+    p0: np.ndarray
+    nz: np.ndarray
+    annotator: str = ""
+    round: int = 0
+    source: str = ""  # e.g. "annotator=alice,round=1", "model=m1", "reference"
+    provenance: str = ""
+    status: str = "ok"
+
+    @property
+    def key(self) -> tuple[str, str]:
+        return (self.frame_id, self.roi_id)
+
+    def as_array(self) -> np.ndarray:
+        """(6,) float64 ``[P0, nz]``."""
+        return np.concatenate([np.asarray(self.p0, np.float64), np.asarray(self.nz, np.float64)])
+
+
+def select(store: Any, sel: "str | Selector") -> list[Label]:
+    """The labels a selector names in a :class:`annotator.store.LabelStore`, in store order.
+
+    Raises :class:`SelectorError` for a model the store does not hold or an annotator/round
+    with no demonstrations at all, naming what the store does hold.
+    """
+    sel = parse_selector(sel)
+    if sel.kind == "model":
+        ids = list(store.model_ids())
+        if sel.model_id not in ids:
+            raise SelectorError(
+                f"{getattr(store, 'path', 'store')}: no predictions of model {sel.model_id!r} "
+                f"(models in the store: {', '.join(ids) or 'none'})"
+            )
+        latest: dict[tuple[str, str], Label] = {}
+        for p in store.predictions(sel.model_id):  # later rows replace earlier ones
+            latest[(p.frame_id, p.roi_id)] = Label(
+                p.frame_id, p.roi_id, np.asarray(p.p0, np.float64), np.asarray(p.nz, np.float64),
+                source=str(sel), provenance=f"model:{sel.model_id}",
+            )
+        return list(latest.values())
+    if sel.kind == "reference":
+        return [
+            Label(r.frame_id, r.roi_id, np.asarray(r.p0, np.float64), np.asarray(r.nz, np.float64),
+                  source="reference")
+            for r in store.references()
+        ]
+    demos = store.demonstrations(annotator=sel.annotator, round=sel.round, latest=True)
+    if not demos:
+        everything = store.demonstrations(latest=True)
+        have = sorted({f"annotator={d.annotator},round={d.round}" for d in everything})
+        raise SelectorError(
+            f"{getattr(store, 'path', 'store')}: no demonstrations match {sel} "
+            f"(the store has: {', '.join(have) or 'no demonstrations'})"
+        )
+    return [
+        Label(d.frame_id, d.roi_id, np.asarray(d.p0, np.float64), np.asarray(d.nz, np.float64),
+              annotator=d.annotator, round=int(d.round), source=f"annotator={d.annotator},round={d.round}",
+              provenance=getattr(d, "provenance", ""), status=d.status)
+        for d in demos
+        if d.status in PLANE_STATUSES
+    ]
+
+
+def split_order(splits: Iterable[str]) -> list[str]:
+    """Distinct split names in table order: train, val, test, then the rest alphabetically."""
+    uniq = set(splits)
+    known = [s for s in _SPLIT_ORDER if s in uniq]
+    return known + sorted(uniq - set(known))
+
+
+@dataclass(frozen=True, eq=False)
+class Comparison:
+    """Paired labels of two sets and their per-pair errors.
+
+    Row ``i`` pairs ``a_labels[i]`` with ``b_labels[i]`` on (``frame_ids[i]``, ``roi_ids[i]``);
+    ``position_m[i]`` (m) and ``angle_deg[i]`` (degrees) are their errors, ``splits[i]`` the
+    frame's split ("" where none). ``only_a``/``only_b`` count labels that found no partner.
+    """
+
+    a: Selector
+    b: Selector
+    a_labels: tuple[Label, ...]
+    b_labels: tuple[Label, ...]
+    splits: tuple[str, ...]
+    position_m: np.ndarray
+    angle_deg: np.ndarray
+    split: str | None = None
+    only_a: int = 0
+    only_b: int = 0
+    _summary: list = field(default_factory=list, repr=False)
+
+    def __len__(self) -> int:
+        return len(self.a_labels)
+
+    @property
+    def n(self) -> int:
+        return len(self.a_labels)
+
+    @property
+    def frame_ids(self) -> tuple[str, ...]:
+        return tuple(lab.frame_id for lab in self.a_labels)
+
+    @property
+    def roi_ids(self) -> tuple[str, ...]:
+        return tuple(lab.roi_id for lab in self.a_labels)
+
+    @property
+    def summary(self) -> ErrorSummary:
+        """Mean (population std) of the errors, as the paper's tables print them."""
+        if not self._summary:
+            self._summary.append(summarize_errors(self.position_m, self.angle_deg))
+        return self._summary[0]
+
+    @property
+    def score(self) -> np.ndarray:
+        """Combined error per pair: position / mean position + angle / mean angle (unitless).
+
+        Each error counts relative to this comparison's mean, so neither unit dominates; a pair
+        with score 2 is about average. Used for best/median/worst (paper Fig. 13).
+        """
+        if self.n == 0:
+            return np.zeros(0)
+        pm = max(float(self.position_m.mean()), 1e-12)
+        am = max(float(self.angle_deg.mean()), 1e-12)
+        return self.position_m / pm + self.angle_deg / am
+
+    def errors(self, key: SortKey) -> np.ndarray:
+        if key == "position":
+            return self.position_m
+        if key == "angle":
+            return self.angle_deg
+        if key == "score":
+            return self.score
+        raise SelectorError(f"unknown sort key {key!r} (use one of {', '.join(SORT_KEYS)})")
+
+    def order(self, key: SortKey = "score", descending: bool = False) -> np.ndarray:
+        """Row indices sorted by ``key`` (stable; ties keep store order)."""
+        err = self.errors(key)
+        idx = np.argsort(-err if descending else err, kind="stable")
+        return idx
+
+    def worst(self, k: int = 10, key: SortKey = "score") -> list[int]:
+        """Indices of the ``k`` largest errors, worst first."""
+        return [int(i) for i in self.order(key, descending=True)[:k]]
+
+    def best_median_worst(self, k: int = 4, key: SortKey = "score") -> dict[str, list[int]]:
+        """Paper Fig. 13: ``k`` best (lowest first), ``k`` around the median, ``k`` worst (worst first)."""
+        idx = self.order(key)
+        n = len(idx)
+        k = min(k, n)
+        start = max(0, min(n - k, (n - k) // 2))
+        return {
+            "best": [int(i) for i in idx[:k]],
+            "median": [int(i) for i in idx[start:start + k]],
+            "worst": [int(i) for i in idx[::-1][:k]],
+        }
+
+    def subset(self, rows: "Sequence[int] | np.ndarray", split: str | None = None) -> "Comparison":
+        rows = np.asarray(rows, dtype=np.int64).reshape(-1)
+        return Comparison(
+            self.a, self.b,
+            tuple(self.a_labels[i] for i in rows), tuple(self.b_labels[i] for i in rows),
+            tuple(self.splits[i] for i in rows), self.position_m[rows], self.angle_deg[rows],
+            split=split if split is not None else self.split,
+        )
+
+    def by_split(self) -> dict[str, "Comparison"]:
+        """One comparison per split, in :func:`split_order` ("" = frames without a split)."""
+        out: dict[str, Comparison] = {}
+        arr = np.asarray(self.splits, dtype=object)
+        for s in split_order(self.splits):
+            out[s] = self.subset(np.flatnonzero(arr == s), split=s)
+        return out
+
+    def row(self, i: int) -> dict[str, Any]:
+        """Row ``i`` as plain values: ids, split, annotators, position error (m), angle (deg)."""
+        a, b = self.a_labels[i], self.b_labels[i]
+        return {
+            "frame_id": a.frame_id,
+            "roi_id": a.roi_id,
+            "split": self.splits[i],
+            "a_source": a.source,
+            "b_source": b.source,
+            "position_m": float(self.position_m[i]),
+            "angle_deg": float(self.angle_deg[i]),
+        }
+
+    def rows(self) -> list[dict[str, Any]]:
+        return [self.row(i) for i in range(self.n)]
+
+    def describe(self) -> str:
+        """One line like the paper: ``n=64  0.012 (0.006) m, 3.241 (1.775)°``."""
+        return f"n={self.n}  {self.summary}"
+
+
+def _pair(
+    a_labels: Sequence[Label], b_labels: Sequence[Label], a: Selector, b: Selector
+) -> tuple[list[Label], list[Label], int, int]:
+    groups_a: dict[tuple[str, str], list[Label]] = {}
+    groups_b: dict[tuple[str, str], list[Label]] = {}
+    for lab in a_labels:
+        groups_a.setdefault(lab.key, []).append(lab)
+    for lab in b_labels:
+        groups_b.setdefault(lab.key, []).append(lab)
+    out_a: list[Label] = []
+    out_b: list[Label] = []
+    used_a = used_b = 0
+    for key, la in groups_a.items():
+        lb = groups_b.get(key)
+        if not lb:
+            continue
+        if len(la) == 1 and len(lb) == 1:
+            out_a.append(la[0])
+            out_b.append(lb[0])
+            used_a += 1
+            used_b += 1
+            continue
+        by_b = {lab.annotator: lab for lab in lb}
+        matched = [(x, by_b[x.annotator]) for x in la if x.annotator in by_b]
+        if not matched or len({x.annotator for x in la}) != len(la) or len(by_b) != len(lb):
+            raise SelectorError(
+                f"{a} vs {b}: frame {key[0]} ROI {key[1]} has {len(la)} label(s) on one side "
+                f"({', '.join(x.source for x in la)}) and {len(lb)} on the other "
+                f"({', '.join(x.source for x in lb)}); name the annotators "
+                "(annotator=NAME,round=K or --annotators A B) to pair them"
+            )
+        for x, y in matched:
+            out_a.append(x)
+            out_b.append(y)
+        used_a += len(matched)
+        used_b += len(matched)
+    return out_a, out_b, len(a_labels) - used_a, len(b_labels) - used_b
+
+
+def compare_labels(
+    a_labels: Sequence[Label],
+    b_labels: Sequence[Label],
+    *,
+    a: "str | Selector" = "round=1",
+    b: "str | Selector" = "round=2",
+    split_of: "Mapping[str, str] | None" = None,
+    split: str | None = None,
+) -> Comparison:
+    """Pair two label lists by (frame_id, roi_id) and compute their errors (pure; no store).
+
+    ``split_of`` maps frame_id -> split name; with ``split`` only frames of that split count.
+    """
+    a_sel, b_sel = parse_selector(a), parse_selector(b)
+    split_of = split_of or {}
+    if split is not None:
+        a_labels = [x for x in a_labels if split_of.get(x.frame_id, "") == split]
+        b_labels = [x for x in b_labels if split_of.get(x.frame_id, "") == split]
+    pa, pb, only_a, only_b = _pair(a_labels, b_labels, a_sel, b_sel)
+    if pa:
+        pos, ang = compare_planes(np.stack([x.as_array() for x in pa]), np.stack([x.as_array() for x in pb]))
+    else:
+        pos, ang = np.zeros(0), np.zeros(0)
+    pos.setflags(write=False)
+    ang.setflags(write=False)
+    return Comparison(
+        a_sel, b_sel, tuple(pa), tuple(pb), tuple(split_of.get(x.frame_id, "") for x in pa),
+        pos, ang, split=split, only_a=only_a, only_b=only_b,
+    )
+
+
+def frame_splits(store: Any, frame_ids: Iterable[str] | None = None) -> dict[str, str]:
+    """frame_id -> split ("" where none) from ``store.frame_info``."""
+    ids = store.frame_ids() if frame_ids is None else frame_ids
+    return {fid: (store.frame_info(fid).split or "") for fid in dict.fromkeys(ids)}
+
+
+def compare(store: Any, a: "str | Selector", b: "str | Selector", split: str | None = None) -> Comparison:
+    """Select two label sets from ``store``, pair them by (frame, ROI) and compute the errors.
+
+    ``split`` keeps only frames whose ``frame_info(fid).split`` equals it; a split no frame has
+    raises :class:`SelectorError` naming the splits the store has.
+    """
+    a_sel, b_sel = parse_selector(a), parse_selector(b)
+    la, lb = select(store, a_sel), select(store, b_sel)
+    splits = frame_splits(store, [x.frame_id for x in la] + [x.frame_id for x in lb])
+    if split is not None and split not in set(splits.values()):
+        have = split_order(splits.values())
+        raise SelectorError(
+            f"{getattr(store, 'path', 'store')}: no labelled frame has split {split!r} "
+            f"(splits: {', '.join(repr(s) for s in have) or 'none'})"
+        )
+    return compare_labels(la, lb, a=a_sel, b=b_sel, split_of=splits, split=split)
+
+
+# --- figures -------------------------------------------------------------------------------
+
+
+def _hist_bins(values: np.ndarray, bins: int) -> np.ndarray:
+    hi = float(np.max(values)) if values.size else 1.0
+    hi = hi if hi > 0 and math.isfinite(hi) else 1.0
+    return np.linspace(0.0, hi * 1.0001, bins + 1)
+
+
+def histogram_figure(
+    comparisons: "Comparison | Mapping[str, Comparison]",
+    *,
+    bins: int = 30,
+    title: str | None = None,
+    width_in: float = 9.0,
+    row_height_in: float = 2.4,
+    dpi: int = 100,
+) -> "Figure":
+    """Histograms of position error (mm) and angle error (degrees), one row per comparison.
+
+    Pass one :class:`Comparison` (one row), or a mapping label -> Comparison, e.g.
+    ``comp.by_split()`` for the paper's Fig. 12 (train / val / test). Each panel marks the mean
+    (solid) and prints ``mean (std)``. Returns a matplotlib Figure (no pyplot, thread safe).
+    """
+    from matplotlib.figure import Figure
+
+    if isinstance(comparisons, Comparison):
+        name = comparisons.split if comparisons.split else "all"
+        comparisons = {name: comparisons}
+    items = [(k or "(no split)", c) for k, c in comparisons.items()]
+    if not items:
+        raise ValueError("histogram_figure needs at least one comparison")
+    colors = {"train": "#4c72b0", "val": "#dd8452", "test": "#55a868"}
+    fig = Figure(figsize=(width_in, row_height_in * len(items) + (0.4 if title else 0.0)), dpi=dpi)
+    axes = fig.subplots(len(items), 2, squeeze=False)
+    for r, (name, comp) in enumerate(items):
+        color = colors.get(name, "#8172b3")
+        pos_mm = np.asarray(comp.position_m) * 1000.0
+        ang = np.asarray(comp.angle_deg)
+        s = comp.summary
+        for c, (vals, unit, mean, std) in enumerate(
+            [(pos_mm, "mm", s.position_mae_m * 1000, s.position_std_m * 1000),
+             (ang, "°", s.angle_mae_deg, s.angle_std_deg)]
+        ):
+            ax = axes[r][c]
+            if vals.size:
+                ax.hist(vals, bins=_hist_bins(vals, bins), color=color, alpha=0.8, edgecolor="white", linewidth=0.4)
+                ax.axvline(mean, color="black", linewidth=1.0)
+                ax.text(0.98, 0.92, f"{mean:.2f} ({std:.2f}) {unit}\nn = {comp.n}", transform=ax.transAxes,
+                        ha="right", va="top", fontsize=8,
+                        bbox={"facecolor": "white", "alpha": 0.8, "edgecolor": "none"})
+            else:
+                ax.text(0.5, 0.5, "no pairs", transform=ax.transAxes, ha="center", va="center")
+            kind = "Position error (mm)" if c == 0 else "Angle error (°)"
+            ax.set_title(f"{name}: {kind}", fontsize=9)
+            ax.set_ylabel("count", fontsize=8)
+            ax.tick_params(labelsize=7)
+            ax.set_xlim(left=0.0)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def figure_to_rgb(fig: "Figure") -> np.ndarray:
+    """Render a matplotlib Figure to an (H, W, 3) uint8 image (for ``gui.add_image``)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    return np.asarray(canvas.buffer_rgba())[..., :3].copy()
+
+
+def save_histogram(
+    comparisons: "Comparison | Mapping[str, Comparison]", path: "str | Path", **kwargs: Any
+) -> Path:
+    """Write :func:`histogram_figure` as a PNG; returns the path."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig = histogram_figure(comparisons, **kwargs)
+    FigureCanvasAgg(fig).print_png(str(path))
+    return path
+
+
+__all__ += ["PLANE_STATUSES", "figure_to_rgb", "frame_splits"]

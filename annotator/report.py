@@ -1,0 +1,159 @@
+"""Error reports that can be shared without the app: PNG histograms + Markdown/HTML tables.
+
+``build_report(store, model_id, against, out_dir)`` compares a model's predictions with a label
+set (:mod:`annotator.compare`), per split, and writes into ``out_dir``:
+
+- ``histograms.png``: position (mm) and angle (degrees) error histograms, one row per split
+  (paper Fig. 12),
+- ``report.md`` and ``report.html``: the Table-2 summary per split, mean (std), position in
+  metres and angle in degrees, and the best / median / worst samples (paper Fig. 13).
+"""
+
+from __future__ import annotations
+
+import html
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+from annotator.compare import Comparison, Selector, SelectorError, compare, parse_selector, save_histogram
+from annotator.geometry import ErrorSummary
+
+__all__ = ["Report", "build_report", "default_against", "summary_table_rows"]
+
+
+@dataclass(frozen=True)
+class Report:
+    """What :func:`build_report` wrote and measured."""
+
+    out_dir: Path
+    markdown: Path
+    html: Path
+    histograms: Path
+    comparison: Comparison
+    by_split: dict[str, Comparison]
+
+    @property
+    def summaries(self) -> dict[str, ErrorSummary]:
+        """split -> summary, plus ``"all"``."""
+        out = {s: c.summary for s, c in self.by_split.items()}
+        out["all"] = self.comparison.summary
+        return out
+
+
+def default_against(store: Any) -> Selector:
+    """The label set a model is compared with when none is named.
+
+    The single (annotator, round) of the store's demonstrations if there is only one, else the
+    references if there are any; otherwise :class:`SelectorError` listing the choices.
+    """
+    demos = store.demonstrations(latest=True)
+    sets = sorted({(d.annotator, int(d.round)) for d in demos})
+    if len(sets) == 1:
+        return Selector("demonstrations", annotator=sets[0][0], round=sets[0][1])
+    if store.references():
+        return Selector("reference")
+    choices = ", ".join(f"annotator={a},round={r}" for a, r in sets) or "none"
+    raise SelectorError(f"name the labels to compare with (--against); demonstration sets: {choices}")
+
+
+def summary_table_rows(by_split: dict[str, Comparison], overall: Comparison | None = None) -> list[list[str]]:
+    """Rows ``[split, n, position m "mean (std)", angle deg "mean (std)"]`` (paper Table 2)."""
+    rows = [[s or "(none)", str(c.n), c.summary.position_text(), c.summary.angle_text()] for s, c in by_split.items()]
+    if overall is not None and len(by_split) != 1:
+        rows.append(["all", str(overall.n), overall.summary.position_text(), overall.summary.angle_text()])
+    return rows
+
+
+def _sample_rows(comp: Comparison, k: int) -> list[list[str]]:
+    rows = []
+    for kind, idx in comp.best_median_worst(k).items():
+        for i in idx:
+            rows.append([kind, comp.a_labels[i].frame_id, comp.a_labels[i].roi_id,
+                         f"{comp.position_m[i] * 1000:.1f}", f"{comp.angle_deg[i]:.2f}"])
+    return rows
+
+
+def _md_table(header: list[str], rows: list[list[str]]) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    lines += ["| " + " | ".join(r) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def _html_table(header: list[str], rows: list[list[str]]) -> str:
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>" for r in rows)
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+
+
+SUMMARY_HEADER = ["Split", "n", "Position error (m)", "Angle error (°)"]
+SAMPLE_HEADER = ["", "frame", "ROI", "position error (mm)", "angle error (°)"]
+
+
+def build_report(
+    store: Any,
+    model_id: str,
+    out_dir: "str | Path",
+    against: "str | Selector | None" = None,
+    *,
+    samples: int = 4,
+    title: str | None = None,
+    histogram_path: "str | Path | None" = None,
+) -> Report:
+    """Compare ``model=model_id`` with ``against`` (default :func:`default_against`) and write
+    the report into ``out_dir`` (created). ``histogram_path`` overrides where the PNG goes."""
+    against_sel = parse_selector(against) if against is not None else default_against(store)
+    model_sel = parse_selector(f"model={model_id}")
+    # a = the demonstrations ("truth"), b = the model, as the paper compares them.
+    comp = compare(store, against_sel, model_sel)
+    if comp.n == 0:
+        raise SelectorError(
+            f"{getattr(store, 'path', 'store')}: no (frame, ROI) has both a prediction of "
+            f"{model_id!r} and a label of {against_sel}"
+        )
+    by_split = comp.by_split()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    title = title or f"Model {model_id} against {against_sel}"
+    hist = save_histogram(by_split, histogram_path or out / "histograms.png", title=title)
+
+    store_name = Path(str(getattr(store, "path", "store"))).name
+    stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    summary_rows = summary_table_rows(by_split, comp)
+    unpaired = f"{comp.only_a} label(s) without a prediction, {comp.only_b} prediction(s) without a label"
+    try:
+        rel_hist = hist.resolve().relative_to(out.resolve()).as_posix()
+    except ValueError:
+        rel_hist = hist.resolve().as_posix()
+
+    md = [f"# {title}", "",
+          f"Store `{store_name}`, {comp.n} paired samples ({unpaired}); generated {stamp}.", "",
+          "Mean (standard deviation) of the per-sample errors: position = distance between the P0s, "
+          "angle = angle between the normals nz.", "",
+          _md_table(SUMMARY_HEADER, summary_rows), "",
+          f"![Error histograms per split]({rel_hist})", ""]
+    page = [f"<h1>{html.escape(title)}</h1>",
+            f"<p>Store <code>{html.escape(store_name)}</code>, {comp.n} paired samples "
+            f"({html.escape(unpaired)}); generated {stamp}.</p>",
+            "<p>Mean (standard deviation) of the per-sample errors: position = distance between the "
+            "P0s, angle = angle between the normals nz.</p>",
+            _html_table(SUMMARY_HEADER, summary_rows),
+            f'<p><img src="{html.escape(rel_hist)}" alt="Error histograms per split" style="max-width:100%"></p>']
+    for split, c in by_split.items():
+        rows = _sample_rows(c, samples)
+        name = split or "(no split)"
+        md += [f"## {name}: best, median and worst samples", "", _md_table(SAMPLE_HEADER, rows), ""]
+        page += [f"<h2>{html.escape(name)}: best, median and worst samples</h2>", _html_table(SAMPLE_HEADER, rows)]
+    md_path = out / "report.md"
+    md_path.write_text("\n".join(md), encoding="utf-8")
+    html_path = out / "report.html"
+    style = ("body{font-family:sans-serif;max-width:60em;margin:2em auto}"
+             "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:.25em .6em;"
+             "text-align:right}th{background:#eee}")
+    html_path.write_text(
+        f"<!doctype html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
+        f"<style>{style}</style></head><body>" + "\n".join(page) + "</body></html>",
+        encoding="utf-8",
+    )
+    return Report(out, md_path, html_path, hist, comp, by_split)
