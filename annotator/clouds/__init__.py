@@ -4,7 +4,7 @@ Conventions: camera frame x right, y down, z forward, metres; organized clouds a
 (H, W) with invalid pixels kept as NaN. Every read failure is a ``CloudReadError(path, problem)``.
 """
 
-from annotator.clouds.bags import read_bag
+from annotator.clouds.bags import read_bag, write_bag
 from annotator.clouds.camera import KINECT_V2, TUM_RGBD, CameraIntrinsics, depth_to_points, project_points
 from annotator.clouds.frame import Frame
 from annotator.clouds.paper import LabeledFrame, read_paper_dir, write_paper_sample
@@ -26,6 +26,7 @@ __all__ = [
     "read_cloud",
     "read_paper_dir",
     "read_path",
+    "write_bag",
     "write_paper_sample",
     "write_ply",
 ]

@@ -18,7 +18,7 @@ from annotator.clouds._common import finish_frame, library_boundary, unpack_rgb
 from annotator.clouds.frame import Frame
 from annotator.errors import CloudReadError
 
-__all__ = ["POINTCLOUD2", "bag_root", "decode_pointcloud2", "pointcloud2_topics", "read_bag"]
+__all__ = ["POINTCLOUD2", "bag_root", "decode_pointcloud2", "frame_to_pointcloud2", "pointcloud2_topics", "read_bag", "write_bag"]
 
 POINTCLOUD2 = "sensor_msgs/msg/PointCloud2"
 # sensor_msgs/PointField datatypes -> numpy
@@ -174,3 +174,66 @@ def _iter_bag(root: Path, topic: str | None) -> Iterator[Frame]:
             )
     finally:
         _close(reader)
+
+
+def frame_to_pointcloud2(frame: Frame, typestore) -> Any:
+    """A Frame as a ``sensor_msgs/PointCloud2`` of ``typestore`` (x y z float32 [+ rgb packed float32]).
+
+    Organized frames keep (H, W); NaN points are written as they are (``is_dense`` False).
+    """
+    t = typestore.types
+    field_cls = t["sensor_msgs/msg/PointField"]
+    fields = [field_cls(name=a, offset=4 * i, datatype=7, count=1) for i, a in enumerate("xyz")]
+    step = 12
+    cols = frame.colors
+    if cols is not None:
+        fields.append(field_cls(name="rgb", offset=12, datatype=7, count=1))
+        step = 16
+    rec = np.zeros(frame.n_points, dtype=np.dtype({"names": ["xyz", "rgb"][: 1 + (cols is not None)],
+                                                    "formats": ["<3f4", "<u4"][: 1 + (cols is not None)],
+                                                    "offsets": [0, 12][: 1 + (cols is not None)],
+                                                    "itemsize": step}))
+    rec["xyz"] = frame.points
+    if cols is not None:
+        c = cols.astype(np.uint32)
+        rec["rgb"] = (c[:, 0] << 16) | (c[:, 1] << 8) | c[:, 2]
+    h, w = frame.shape if frame.shape is not None else (1, frame.n_points)
+    sec = int(frame.capture_time or 0.0)
+    nanosec = int(round(((frame.capture_time or 0.0) - sec) * 1e9)) % 1_000_000_000
+    stamp = t["builtin_interfaces/msg/Time"](sec=sec, nanosec=nanosec)
+    header_cls = t["std_msgs/msg/Header"]
+    try:
+        header = header_cls(seq=0, stamp=stamp, frame_id=frame.camera_id)  # ROS 1 Header has seq
+    except TypeError:
+        header = header_cls(stamp=stamp, frame_id=frame.camera_id)
+    return t[POINTCLOUD2](
+        header=header, height=h, width=w, fields=fields, is_bigendian=False, point_step=step,
+        row_step=w * step, data=np.frombuffer(rec.tobytes(), dtype=np.uint8), is_dense=bool(frame.valid.all()),
+    )
+
+
+def write_bag(path: str | Path, frames: list[Frame], topic: str = "/points", *, ros2: bool = False) -> Path:
+    """Write ``frames`` as PointCloud2 messages on ``topic`` with rosbags' writers: a ROS 1
+    ``.bag`` file, or (``ros2=True``) a ROS 2 bag directory (sqlite3). The bag time of message i
+    is its frame's ``capture_time`` (or i seconds). ``path`` must not exist yet."""
+    from rosbags.typesys import Stores, get_typestore
+
+    path = Path(path)
+    if ros2:
+        from rosbags.rosbag2 import Writer
+
+        store = get_typestore(Stores.ROS2_HUMBLE)
+        writer = Writer(path, version=9)
+    else:
+        from rosbags.rosbag1 import Writer
+
+        store = get_typestore(Stores.ROS1_NOETIC)
+        writer = Writer(path)
+    with writer:
+        conn = writer.add_connection(topic, POINTCLOUD2, typestore=store)
+        for i, frame in enumerate(frames):
+            msg = frame_to_pointcloud2(frame, store)
+            raw = store.serialize_cdr(msg, POINTCLOUD2) if ros2 else store.serialize_ros1(msg, POINTCLOUD2)
+            t_ns = int(round((frame.capture_time if frame.capture_time is not None else i) * 1e9))
+            writer.write(conn, t_ns, raw)
+    return path
