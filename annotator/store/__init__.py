@@ -1,0 +1,23 @@
+"""The HDF5 label store: frames, ROIs, demonstrations, references and predictions.
+
+Durable (every add is fsynced before it returns and survives kill -9), safe for several
+processes (an flock per write transaction) and threads, versioned (schema attribute). The
+on-disk layout is documented in docs/store.md.
+"""
+
+from annotator.store.label_store import DEFAULT_CHECKPOINT_EVERY, LabelStore
+from annotator.store.layout import SCHEMA_VERSION
+from annotator.store.records import STATUSES, Demonstration, FrameInfo, Prediction, PredictionIn, Reference, Roi
+
+__all__ = [
+    "DEFAULT_CHECKPOINT_EVERY",
+    "SCHEMA_VERSION",
+    "STATUSES",
+    "Demonstration",
+    "FrameInfo",
+    "LabelStore",
+    "Prediction",
+    "PredictionIn",
+    "Reference",
+    "Roi",
+]

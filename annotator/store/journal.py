@@ -1,0 +1,181 @@
+"""The append-only journal ``S.h5.journal``: one self-checking record per line.
+
+Line format: ``<crc32 of the JSON bytes, 8 lowercase hex> <JSON>\\n`` (UTF-8). The first line is
+a header record ``{"k": "header", "gen": <id>, "schema": <version>}``; the generation id ties
+the journal to the checkpoint that expects it (see :mod:`annotator.store.layout`). A last line
+without its newline (a write cut short by a crash) is ignored, and the next writer truncates it
+away before appending. Writers append with one ``write`` and ``fsync`` before returning.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import warnings
+import zlib
+from dataclasses import dataclass
+from pathlib import Path
+
+from annotator.errors import StoreError
+
+__all__ = ["JournalRead", "encode_line", "decode_line", "read_journal", "append_lines", "create_journal"]
+
+
+def encode_line(record: dict) -> bytes:
+    body = json.dumps(record, separators=(",", ":"), ensure_ascii=False, allow_nan=False).encode("utf-8")
+    return b"%08x " % (zlib.crc32(body) & 0xFFFFFFFF) + body + b"\n"
+
+
+def decode_line(line: bytes) -> dict | None:
+    """The record of one line (without its newline), or None if it fails its checksum or parse."""
+    if len(line) < 10 or line[8:9] != b" ":
+        return None
+    body = line[9:]
+    try:
+        crc = int(line[:8], 16)
+    except ValueError:
+        return None
+    if zlib.crc32(body) & 0xFFFFFFFF != crc:
+        return None
+    try:
+        rec = json.loads(body.decode("utf-8"))
+    except (UnicodeDecodeError, ValueError):
+        return None
+    return rec if isinstance(rec, dict) else None
+
+
+@dataclass
+class JournalRead:
+    """What one read of the journal found."""
+
+    gen: str | None  # header generation; None when the file is missing or has no header yet
+    header_end: int  # byte offset just after the header line
+    records: list[dict]  # complete, checked records at or after the start offset
+    offsets: list[int]  # byte offset of each record's line
+    end: int  # byte offset just after the last complete line read
+    size: int  # file size at the time of reading (> end: a torn tail)
+    ident: tuple[int, int] | None  # (st_dev, st_ino) of the file read
+
+
+def _ident(st: os.stat_result) -> tuple[int, int]:
+    return (st.st_dev, st.st_ino)
+
+
+def read_journal(path: Path, start: int = 0, expect_ident: tuple[int, int] | None = None) -> JournalRead:
+    """Read records from byte offset ``start`` (0 = from the beginning, header included).
+
+    Lines that fail their checksum are skipped with a warning unless they are the torn last line.
+    ``start`` must be 0 or the end of a complete line. With ``expect_ident``, a file of a different
+    identity raises FileNotFoundError (the caller reloads).
+    """
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except FileNotFoundError:
+        if expect_ident is not None:
+            raise
+        return JournalRead(None, 0, [], [], 0, 0, None)
+    try:
+        st = os.fstat(fd)
+        if expect_ident is not None and _ident(st) != expect_ident:
+            raise FileNotFoundError(str(path))
+        size = st.st_size
+        if start > size:
+            raise FileNotFoundError(str(path))  # shrunk: replaced or truncated, reload
+        os.lseek(fd, start, os.SEEK_SET)
+        chunks = []
+        remaining = size - start
+        while remaining > 0:
+            b = os.read(fd, min(remaining, 1 << 24))
+            if not b:
+                break
+            chunks.append(b)
+            remaining -= len(b)
+        data = b"".join(chunks)
+    finally:
+        os.close(fd)
+    gen: str | None = None
+    header_end = 0
+    records: list[dict] = []
+    offsets: list[int] = []
+    pos = 0
+    last_nl = data.rfind(b"\n")
+    complete = data[: last_nl + 1] if last_nl >= 0 else b""
+    for line in complete.split(b"\n")[:-1] if complete else []:
+        line_start = start + pos
+        pos += len(line) + 1
+        rec = decode_line(line)
+        if rec is None:
+            warnings.warn(f"{path}: skipping a corrupt journal line at byte {line_start}", RuntimeWarning, stacklevel=2)
+            continue
+        if rec.get("k") == "header":
+            if line_start != 0:
+                warnings.warn(f"{path}: ignoring a stray header at byte {line_start}", RuntimeWarning, stacklevel=2)
+                continue
+            gen = str(rec.get("gen"))
+            header_end = pos
+            schema = rec.get("schema")
+            _check_schema(path, schema)
+            continue
+        records.append(rec)
+        offsets.append(line_start)
+    if start == 0 and gen is None and complete:
+        raise StoreError(f"{path}: not an annotator journal (no header line); move it aside to open the store")
+    return JournalRead(gen, header_end, records, offsets, start + len(complete), size, _ident(st))
+
+
+def _check_schema(path: Path, schema: object) -> None:
+    from annotator.errors import SchemaError
+    from annotator.store.layout import SCHEMA_VERSION
+
+    if not isinstance(schema, int) or schema < 1:
+        raise SchemaError(f"{path}: unknown journal schema version {schema!r}")
+    if schema > SCHEMA_VERSION:
+        raise SchemaError(
+            f"{path}: journal schema version {schema} is newer than this annotator reads ({SCHEMA_VERSION}); upgrade annotator"
+        )
+
+
+def fsync_dir(path: Path) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def create_journal(path: Path, gen: str, schema: int) -> tuple[int, tuple[int, int]]:
+    """Atomically (re)create the journal with only its header. Returns (header_end, identity)."""
+    tmp = path.with_name(path.name + ".tmp")
+    line = encode_line({"k": "header", "gen": gen, "schema": schema})
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+    try:
+        os.write(fd, line)
+        os.fsync(fd)
+        st = os.fstat(fd)
+    finally:
+        os.close(fd)
+    os.replace(tmp, path)
+    fsync_dir(path.parent)
+    return len(line), _ident(st)
+
+
+def append_lines(path: Path, data: bytes, expect_ident: tuple[int, int], truncate_to: int | None = None) -> int:
+    """Append ``data`` (complete lines) and fsync; returns the new end offset.
+
+    ``truncate_to`` first cuts a torn tail. The caller holds the write lock.
+    """
+    fd = os.open(path, os.O_WRONLY)
+    try:
+        if _ident(os.fstat(fd)) != expect_ident:
+            raise StoreError(f"{path}: the journal was replaced while the write lock was held")
+        if truncate_to is not None:
+            os.ftruncate(fd, truncate_to)
+        end = os.lseek(fd, 0, os.SEEK_END)
+        view = memoryview(data)
+        while view:
+            n = os.write(fd, view)
+            view = view[n:]
+        os.fsync(fd)
+        return end + len(data)
+    finally:
+        os.close(fd)

@@ -1,0 +1,363 @@
+"""On-disk layout of a store ``S.h5``: the label file (checkpoint) and the frame cloud files.
+
+Files of a store at ``S.h5``::
+
+    S.h5            label file (checkpoint): frame index, rois, references, demonstrations,
+                    predictions as column datasets; replaced only atomically
+    S.h5.journal    records added since that checkpoint (see annotator.store.journal)
+    S.h5.lock       write lock (flock), holds the last writer's PID
+    S.frames/       one immutable HDF5 file per frame cloud
+
+Every file is written to a ``.tmp`` sibling, fsynced, renamed into place, and the directory is
+fsynced, so a crash leaves either the old or the new version, never a torn one.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+import uuid
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from annotator.clouds.camera import CameraIntrinsics, depth_to_points
+from annotator.clouds.frame import Frame
+from annotator.errors import SchemaError, StoreError
+from annotator.store.journal import fsync_dir
+from annotator.store.records import demo_to_dict, pred_to_dict
+from annotator.store.state import StoreState
+
+__all__ = [
+    "SCHEMA_VERSION",
+    "FORMAT_NAME",
+    "StorePaths",
+    "write_checkpoint",
+    "read_checkpoint",
+    "write_cloud",
+    "read_cloud",
+]
+
+#: Version of the label-file layout written by this code. History: 0 = prototype layout
+#: (``/labels`` (N,6) + ``/frame_ids``, one annotator; migrated on open), 1 = this layout.
+SCHEMA_VERSION = 1
+FORMAT_NAME = "annotator-label-store"
+
+_STR = h5py.string_dtype("utf-8")
+_GZIP = {"compression": "gzip", "compression_opts": 4, "shuffle": True}
+
+
+class StorePaths:
+    """The paths that make up the store at ``path``."""
+
+    def __init__(self, path: str | os.PathLike) -> None:
+        self.label = Path(path).expanduser().absolute()
+        self.journal = self.label.with_name(self.label.name + ".journal")
+        self.lock = self.label.with_name(self.label.name + ".lock")
+        self.tmp = self.label.with_name(self.label.name + ".tmp")
+        stem = self.label.stem if self.label.suffix.lower() in (".h5", ".hdf5") else self.label.name
+        self.frames = self.label.with_name(stem + ".frames")
+
+    def cloud_name(self, frame_id: str) -> str:
+        safe = re.sub(r"[^A-Za-z0-9._-]+", "_", frame_id)[:80]
+        return f"{safe}-{hashlib.sha1(frame_id.encode('utf-8')).hexdigest()[:10]}.h5"
+
+
+def fsync_file(path: Path) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def _commit(tmp: Path, final: Path) -> None:
+    fsync_file(tmp)
+    os.replace(tmp, final)
+    fsync_dir(final.parent)
+
+
+# ---------------------------------------------------------------- column tables
+
+# kind: str | json | i8 | f8 | bool | vec3 | shape
+FRAME_COLUMNS = [
+    ("frame_id", "str"), ("has_cloud", "bool"), ("cloud_file", "str"), ("encoding", "str"),
+    ("n_points", "i8"), ("n_valid", "i8"), ("shape", "shape"), ("camera_id", "str"), ("source", "str"),
+    ("group", "str"), ("split", "str"), ("metadata", "json"), ("capture_time", "f8"), ("added_at", "f8"),
+    ("digest", "str"),
+]
+ROI_COLUMNS = [("frame_id", "str"), ("roi_id", "str"), ("center", "vec3")]
+REF_COLUMNS = [("frame_id", "str"), ("roi_id", "str"), ("p0", "vec3"), ("nz", "vec3")]
+DEMO_COLUMNS = [
+    ("frame_id", "str"), ("roi_id", "str"), ("annotator", "str"), ("round", "i8"), ("p0", "vec3"),
+    ("nz", "vec3"), ("status", "str"), ("comment", "str"), ("created_at", "f8"), ("tool_version", "str"),
+    ("provenance", "str"), ("uid", "str"),
+]
+PRED_COLUMNS = [
+    ("model_id", "str"), ("frame_id", "str"), ("roi_id", "str"), ("p0", "vec3"), ("nz", "vec3"),
+    ("inference_ms", "f8"), ("crop_center", "vec3"), ("created_at", "f8"),
+]
+
+
+def _write_table(f: h5py.File, name: str, columns: list[tuple[str, str]], rows: list[dict]) -> None:
+    g = f.create_group(name)
+    g.attrs["n_rows"] = len(rows)
+    for col, kind in columns:
+        vals = [r.get(col) for r in rows]
+        if kind == "str":
+            data = np.array([v or "" for v in vals], dtype=object)
+            g.create_dataset(col, data=data, dtype=_STR)
+        elif kind == "json":
+            data = np.array([json.dumps(v or {}, sort_keys=True) for v in vals], dtype=object)
+            g.create_dataset(col, data=data, dtype=_STR)
+        elif kind == "i8":
+            g.create_dataset(col, data=np.array(vals, dtype=np.int64).reshape(-1))
+        elif kind == "bool":
+            g.create_dataset(col, data=np.array(vals, dtype=bool).reshape(-1))
+        elif kind == "f8":
+            g.create_dataset(col, data=np.array([np.nan if v is None else v for v in vals], dtype=np.float64).reshape(-1))
+        elif kind == "vec3":
+            arr = np.array([[np.nan] * 3 if v is None else v for v in vals], dtype=np.float64).reshape(-1, 3)
+            g.create_dataset(col, data=arr)
+        elif kind == "shape":
+            arr = np.array([[0, 0] if not v else v for v in vals], dtype=np.int64).reshape(-1, 2)
+            g.create_dataset(col, data=arr)
+        else:  # pragma: no cover
+            raise AssertionError(kind)
+
+
+def _read_table(f: h5py.File, name: str, columns: list[tuple[str, str]]) -> list[dict]:
+    if name not in f:
+        raise SchemaError(f"{f.filename}: missing group /{name}")
+    g = f[name]
+    n = int(g.attrs.get("n_rows", 0))
+    cols: dict[str, list] = {}
+    for col, kind in columns:
+        if col not in g:
+            raise SchemaError(f"{f.filename}: missing dataset /{name}/{col}")
+        ds = g[col]
+        if kind in ("str", "json"):
+            vals = ds.asstr()[()].tolist() if n else []
+            if kind == "json":
+                vals = [json.loads(v) for v in vals]
+        elif kind == "vec3":
+            arr = ds[()]
+            vals = [None if not np.all(np.isfinite(r)) else r.tolist() for r in arr]
+        elif kind == "shape":
+            vals = [None if r[0] == 0 else [int(r[0]), int(r[1])] for r in ds[()]]
+        elif kind == "f8":
+            vals = [None if np.isnan(v) else float(v) for v in ds[()]]
+        elif kind == "bool":
+            vals = [bool(v) for v in ds[()]]
+        else:
+            vals = [int(v) for v in ds[()]]
+        if len(vals) != n:
+            raise SchemaError(f"{f.filename}: /{name}/{col} has {len(vals)} rows, expected {n}")
+        cols[col] = vals
+    return [{c: cols[c][i] for c, _ in columns} for i in range(n)]
+
+
+def write_checkpoint(paths: StorePaths, state: StoreState, journal_gen: str, journal_offset: int, next_gen: str) -> None:
+    """Write the whole state as the label file, atomically (tmp + fsync + rename + dir fsync).
+
+    ``journal_gen``/``journal_offset``: the journal generation and byte offset this checkpoint
+    already contains; ``next_gen``: the generation of the fresh journal that follows it.
+    """
+    from annotator import __version__
+
+    tmp = paths.tmp
+    with h5py.File(tmp, "w", libver=("earliest", "v110")) as f:
+        f.attrs["format"] = FORMAT_NAME
+        f.attrs["schema_version"] = SCHEMA_VERSION
+        f.attrs["tool_version"] = __version__
+        f.attrs["journal_gen"] = journal_gen
+        f.attrs["journal_offset"] = int(journal_offset)
+        f.attrs["journal_next_gen"] = next_gen
+        f.attrs["frames_dir"] = paths.frames.name
+        _write_table(f, "frames", FRAME_COLUMNS, list(state.frames.values()))
+        _write_table(f, "rois", ROI_COLUMNS, [
+            {"frame_id": r.frame_id, "roi_id": r.roi_id, "center": r.center.tolist()} for r in state.rois.values()
+        ])
+        _write_table(f, "references", REF_COLUMNS, [
+            {"frame_id": r.frame_id, "roi_id": r.roi_id, "p0": r.p0.tolist(), "nz": r.nz.tolist()}
+            for r in state.refs.values()
+        ])
+        _write_table(f, "demonstrations", DEMO_COLUMNS, [demo_to_dict(d) for d in state.demos])
+        _write_table(f, "predictions", PRED_COLUMNS, [
+            pred_to_dict(p) for by_roi in state.preds.values() for p in by_roi.values()
+        ])
+    _commit(tmp, paths.label)
+
+
+def read_checkpoint(path: Path) -> tuple[StoreState, dict]:
+    """Read a label file -> (state, meta). meta: schema_version, journal_gen, journal_offset,
+    journal_next_gen, migrated_from (None or the old version). Raises SchemaError for files
+    this code cannot read."""
+    try:
+        f = h5py.File(path, "r")
+    except OSError as exc:
+        raise SchemaError(f"{path}: not a readable HDF5 file ({exc})") from exc
+    with f:
+        if "schema_version" not in f.attrs:
+            raise SchemaError(f"{path}: not an annotator label store (no schema_version attribute)")
+        raw = f.attrs["schema_version"]
+        try:
+            version = int(raw)
+            if version != raw:
+                raise ValueError
+        except (TypeError, ValueError):
+            raise SchemaError(f"{path}: unknown schema version {raw!r}") from None
+        if version > SCHEMA_VERSION:
+            raise SchemaError(
+                f"{path}: schema version {version} is newer than this annotator reads (up to "
+                f"{SCHEMA_VERSION}); upgrade annotator to open it"
+            )
+        if version == 0:
+            from annotator.store.migrate import read_v0
+
+            state = read_v0(f)
+            return state, {"schema_version": 0, "journal_gen": "", "journal_offset": 0,
+                           "journal_next_gen": "", "migrated_from": 0}
+        if version < 0:
+            raise SchemaError(f"{path}: unknown schema version {version}")
+        if f.attrs.get("format") != FORMAT_NAME:
+            raise SchemaError(f"{path}: format attribute is {f.attrs.get('format')!r}, expected {FORMAT_NAME!r}")
+        state = StoreState()
+        for rec in _read_table(f, "frames", FRAME_COLUMNS):
+            rec["k"] = "frame"
+            state.apply(rec)
+        for rec in _read_table(f, "rois", ROI_COLUMNS):
+            rec["k"] = "roi"
+            state.apply(rec)
+        for rec in _read_table(f, "references", REF_COLUMNS):
+            rec["k"] = "ref"
+            state.apply(rec)
+        for rec in _read_table(f, "demonstrations", DEMO_COLUMNS):
+            rec["k"] = "demo"
+            state.apply(rec)
+        for rec in _read_table(f, "predictions", PRED_COLUMNS):
+            rec["k"] = "pred"
+            state.apply(rec)
+        meta = {
+            "schema_version": version,
+            "journal_gen": str(f.attrs.get("journal_gen", "")),
+            "journal_offset": int(f.attrs.get("journal_offset", 0)),
+            "journal_next_gen": str(f.attrs.get("journal_next_gen", "")),
+            "migrated_from": None,
+        }
+    return state, meta
+
+
+# ---------------------------------------------------------------- frame clouds
+
+
+def frame_digest(frame: Frame) -> str:
+    h = hashlib.sha1(frame.points.tobytes())
+    if frame.colors is not None:
+        h.update(frame.colors.tobytes())
+    return h.hexdigest()
+
+
+def _same_points(a: np.ndarray, b: np.ndarray) -> bool:
+    """Bit-exact on finite values, same NaN positions (NaN payloads are not kept)."""
+    if a.shape != b.shape:
+        return False
+    fa, fb = np.isfinite(a), np.isfinite(b)
+    if not np.array_equal(fa, fb):
+        return False
+    return bool(np.array_equal(a.view(np.uint32)[fa], b.view(np.uint32)[fb]))
+
+
+def choose_encoding(frame: Frame) -> tuple[str, np.ndarray]:
+    """Smallest exact encoding of the points: ``depth_u16`` (integer depth units), ``depth_f32``
+    (z only; x, y rebuilt by depth_to_points) or ``xyz``. Returns (encoding, data)."""
+    pts = frame.points
+    if frame.shape is not None and frame.intrinsics is not None and len(pts):
+        h, w = frame.shape
+        intr = frame.intrinsics
+        z = pts[:, 2].reshape(h, w)
+        zc = np.where(np.isfinite(z) & (z > 0), z, np.float32(np.nan)).astype(np.float32)
+        if _same_points(depth_to_points(zc, intr), pts):
+            scale = np.float32(intr.depth_scale)
+            with np.errstate(invalid="ignore"):
+                units = np.rint(np.nan_to_num(zc, nan=0.0).astype(np.float64) * float(scale))
+            if units.max(initial=0) < 65536:
+                d16 = units.astype(np.uint16)
+                if _same_points(_z_from_u16(d16, scale), zc):
+                    return "depth_u16", d16
+            return "depth_f32", zc
+    return "xyz", pts
+
+
+def _z_from_u16(d16: np.ndarray, scale: np.float32) -> np.ndarray:
+    z = d16.astype(np.float32) / np.float32(scale)
+    return np.where(d16 > 0, z, np.float32(np.nan)).astype(np.float32)
+
+
+def write_cloud(path: Path, frame: Frame, frame_id: str) -> str:
+    """Write one frame's cloud file atomically; returns the encoding used."""
+    encoding, data = choose_encoding(frame)
+    tmp = path.with_name(path.name + ".tmp")
+    n = len(frame.points)
+    with h5py.File(tmp, "w", libver=("earliest", "v110")) as f:
+        f.attrs["format"] = "annotator-frame"
+        f.attrs["schema_version"] = SCHEMA_VERSION
+        f.attrs["frame_id"] = frame_id
+        f.attrs["encoding"] = encoding
+        f.attrs["n_points"] = n
+        f.attrs["shape"] = np.array(frame.shape if frame.shape else (0, 0), dtype=np.int64)
+        f.attrs["source"] = frame.source
+        f.attrs["camera_id"] = frame.camera_id
+        f.attrs["capture_time"] = np.nan if frame.capture_time is None else float(frame.capture_time)
+        f.attrs["metadata"] = json.dumps(frame.metadata, sort_keys=True)
+        f.attrs["intrinsics"] = json.dumps(frame.intrinsics.as_dict() if frame.intrinsics else None)
+        if encoding == "xyz":
+            rows = max(1, min(n, 65536))
+            f.create_dataset("points", data=data, chunks=(rows, 3) if n else None, **(_GZIP if n else {}))
+        else:
+            h, w = data.shape
+            f.create_dataset("depth", data=data, chunks=(max(1, min(h, 65536 // max(w, 1))), w), **_GZIP)
+        if frame.colors is not None:
+            rows = max(1, min(n, 65536))
+            f.create_dataset("colors", data=frame.colors, chunks=(rows, 3) if n else None, **(_GZIP if n else {}))
+        if frame.extrinsics is not None:
+            f.create_dataset("extrinsics", data=frame.extrinsics)
+    _commit(tmp, path)
+    return encoding
+
+
+def read_cloud(path: Path) -> Frame:
+    """Read a frame cloud file back into a Frame (points bit-exact on finite values)."""
+    try:
+        f = h5py.File(path, "r")
+    except (OSError, FileNotFoundError) as exc:
+        raise StoreError(f"{path}: cannot read the frame cloud ({exc})") from exc
+    with f:
+        encoding = str(f.attrs["encoding"])
+        shape_a = [int(v) for v in f.attrs["shape"]]
+        shape = None if shape_a[0] == 0 else (shape_a[0], shape_a[1])
+        intr_d = json.loads(f.attrs["intrinsics"])
+        intr = CameraIntrinsics.from_dict(intr_d) if intr_d else None
+        if encoding == "xyz":
+            points = f["points"][()]
+        elif encoding in ("depth_f32", "depth_u16"):
+            d = f["depth"][()]
+            z = _z_from_u16(d, np.float32(intr.depth_scale)) if encoding == "depth_u16" else d
+            points = depth_to_points(z, intr)
+        else:
+            raise SchemaError(f"{path}: unknown cloud encoding {encoding!r}")
+        colors = f["colors"][()] if "colors" in f else None
+        ext = f["extrinsics"][()] if "extrinsics" in f else None
+        ct = float(f.attrs["capture_time"])
+        return Frame(
+            points=points, colors=colors, shape=shape, intrinsics=intr, extrinsics=ext,
+            source=str(f.attrs["source"]), camera_id=str(f.attrs["camera_id"]),
+            capture_time=None if np.isnan(ct) else ct, metadata=json.loads(f.attrs["metadata"]),
+        )
+
+
+def new_gen() -> str:
+    return uuid.uuid4().hex

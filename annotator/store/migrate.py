@@ -1,0 +1,57 @@
+"""Reading older label-file layouts.
+
+Schema 0 (the prototype layout, before frames and ROIs were stored)::
+
+    /            attrs: schema_version = 0, annotator (str), created_at (float, optional)
+    /frame_ids   (N,) str     one sample id per row
+    /labels      (N,6) float64 [P0x, P0y, P0z, nzx, nzy, nzz], metres
+
+It migrates to cloud-less frames with one ROI ``roi0`` (centre at the origin) and round-1
+``ok`` demonstrations by that annotator. The uids are derived from the row content, so a
+read-only open migrates to the same records every time.
+"""
+
+from __future__ import annotations
+
+import hashlib
+
+import h5py
+import numpy as np
+
+from annotator.errors import SchemaError
+from annotator.store.records import Demonstration, check_plane
+from annotator.store.state import StoreState
+
+__all__ = ["read_v0"]
+
+
+def read_v0(f: h5py.File) -> StoreState:
+    name = f.filename
+    for ds in ("frame_ids", "labels"):
+        if ds not in f:
+            raise SchemaError(f"{name}: schema 0 file without /{ds}; cannot migrate it")
+    ids = f["frame_ids"].asstr()[()].tolist()
+    labels = np.asarray(f["labels"][()], dtype=np.float64)
+    if labels.ndim != 2 or labels.shape[1] != 6 or len(labels) != len(ids):
+        raise SchemaError(f"{name}: schema 0 /labels must be (N,6) with N = len(/frame_ids); got {labels.shape}")
+    annotator = str(f.attrs.get("annotator", "")).strip()
+    if not annotator:
+        raise SchemaError(f"{name}: schema 0 file without an annotator attribute; cannot migrate it")
+    created = float(f.attrs.get("created_at", 0.0))
+    state = StoreState()
+    for i, (fid, row) in enumerate(zip(ids, labels)):
+        try:
+            plane = check_plane(row[:3], row[3:])
+        except Exception as exc:
+            raise SchemaError(f"{name}: schema 0 row {i} ({fid!r}): {exc}") from exc
+        if fid not in state.frames:
+            state.apply({"k": "frame", "frame_id": fid, "has_cloud": False, "cloud_file": "", "encoding": "",
+                         "n_points": 0, "n_valid": 0, "shape": None, "source": f"migrated from schema 0 ({name})",
+                         "camera_id": "", "group": "", "split": "", "metadata": {}, "capture_time": None,
+                         "added_at": created, "digest": ""})
+            state.apply({"k": "roi", "frame_id": fid, "roi_id": "roi0", "center": [0.0, 0.0, 0.0]})
+        uid = hashlib.sha1(f"v0:{i}:{fid}:{annotator}:".encode() + row.tobytes()).hexdigest()[:32]
+        p0, nz = plane.p0, plane.nz
+        state.add_demo(Demonstration(fid, "roi0", annotator, 1, p0, nz, "ok", "", created, "schema-0",
+                                     "migrated from schema 0", uid))
+    return state
