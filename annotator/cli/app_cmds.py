@@ -2,6 +2,59 @@
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
 from typing import Callable
 
-COMMANDS: dict[str, Callable] = {}
+import tyro
+
+__all__ = ["COMMANDS", "serve"]
+
+
+def serve(
+    store: tyro.conf.Positional[Path],
+    annotator: str,
+    round: int = 1,
+    host: str = "127.0.0.1",
+    port: int = 8080,
+    seed: int = 0,
+) -> int:
+    """Label cutting planes in the browser: open the printed URL, click an ear, drag the tool, save.
+
+    Args:
+        store: The label store (HDF5) whose frames to label; labels are appended to it.
+        annotator: Your name; every label is saved under it.
+        round: Annotation round. Round 2 and later are blind: you only ever see your own labels
+            of this round, and the frames come in a shuffled order (seeded by --seed).
+        host: Interface to bind. Anything but loopback exposes the app to the network, and
+            viser has no authentication.
+        port: TCP port (0 picks a free one).
+        seed: Seed of the round >= 2 frame shuffle.
+    """
+    from annotator.app.labeling import LOOPBACK_HOSTS, LabelingApp
+
+    if host not in LOOPBACK_HOSTS:
+        print(
+            f"annotator: warning: binding {host}: viser has no authentication, so anyone who can "
+            "reach this port can read the clouds and write labels under any name. Use a trusted "
+            "network or an SSH tunnel (ssh -L 8080:localhost:8080 ...) instead.",
+            file=sys.stderr,
+        )
+    app = LabelingApp(store, annotator, round, host=host, port=port, seed=seed)
+    done, total = app.progress()
+    print(
+        f"annotator: labeling {store} as {app.annotator!r}, round {app.round}"
+        f"{' (blind, shuffled)' if app.round >= 2 else ''}: {done} of {total} frames labeled",
+        flush=True,
+    )
+    print(f"annotator: open {app.url()} in a browser (Ctrl+C to stop)", flush=True)
+    try:
+        app.server.sleep_forever()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        app.stop()
+    return 0
+
+
+COMMANDS: dict[str, Callable] = {"serve": serve}

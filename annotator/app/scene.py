@@ -1,0 +1,236 @@
+"""Scene drawing shared by the labeling app and the review app.
+
+Every function takes a viser ``SceneApi`` (``client.scene`` for per-browser content, or
+``server.scene``), a scene-node name, and geometry in the cloud's camera frame (metres;
+Kinect convention: x right, y down, z forward). Each returns the handle(s) it created, and
+re-drawing under the same name replaces the old node (viser removes same-name nodes), so
+callers that redraw per frame do not accumulate scene data.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from annotator.errors import AnnotatorError
+
+if TYPE_CHECKING:  # pragma: no cover
+    import viser
+
+__all__ = [
+    "CROP_RADIUS_M",
+    "SCISSOR_GLB",
+    "PlaneNodes",
+    "cloud_colors",
+    "depth_colors",
+    "draw_cloud",
+    "draw_crop_sphere",
+    "draw_plane",
+    "draw_tool",
+    "remove_nodes",
+    "scissor_glb_bytes",
+]
+
+#: Radius (m) of the crop sphere the model sees around an ROI centre (paper section 2.4).
+CROP_RADIUS_M = 0.15
+#: The committed scissor mesh (tool frame: origin = P0, +z = nz, metres).
+SCISSOR_GLB = Path(__file__).resolve().parents[2] / "assets" / "scissor_mesh" / "scissors.glb"
+
+GREEN = (40, 200, 60)
+RED = (230, 40, 40)
+
+
+@functools.lru_cache(maxsize=1)
+def scissor_glb_bytes(path: Path = SCISSOR_GLB) -> bytes:
+    """The scissor mesh as GLB bytes (read once)."""
+    try:
+        return Path(path).read_bytes()
+    except OSError as exc:
+        raise AnnotatorError(
+            f"{path}: cannot read the scissor mesh ({exc.strerror}); rebuild it with "
+            "`python assets/scissor_mesh/make_scissor_mesh.py`"
+        ) from exc
+
+
+def depth_colors(points: np.ndarray, lo: float | None = None, hi: float | None = None) -> np.ndarray:
+    """(N,3) uint8 colours by depth z (m): near = yellow, far = purple (a viridis-like ramp).
+
+    ``lo``/``hi`` default to the 2nd and 98th percentile of z, so flying pixels don't squash
+    the ramp. Non-finite points get grey.
+    """
+    z = np.asarray(points, dtype=np.float32)[:, 2]
+    finite = np.isfinite(z)
+    if lo is None or hi is None:
+        if finite.any():
+            p_lo, p_hi = np.percentile(z[finite], [2.0, 98.0])
+        else:
+            p_lo, p_hi = 0.0, 1.0
+        lo = float(p_lo) if lo is None else lo
+        hi = float(p_hi) if hi is None else hi
+    t = np.clip((np.nan_to_num(z, nan=hi) - lo) / max(hi - lo, 1e-6), 0.0, 1.0)
+    # Piecewise-linear viridis approximation, reversed so near points are bright.
+    stops = np.array([[253, 231, 37], [94, 201, 98], [33, 145, 140], [59, 82, 139], [68, 1, 84]], dtype=np.float32)
+    pos = t * (len(stops) - 1)
+    i = np.minimum(pos.astype(np.int64), len(stops) - 2)
+    f = (pos - i)[:, None]
+    rgb = stops[i] * (1.0 - f) + stops[i + 1] * f
+    rgb[~finite] = 128.0
+    return rgb.astype(np.uint8)
+
+
+def cloud_colors(points: np.ndarray, colors: np.ndarray | None, mode: str = "rgb") -> np.ndarray:
+    """Colours to draw: the cloud's own RGB (``mode="rgb"``, falling back to depth where the
+    cloud has none) or by depth (``mode="depth"``). (N,3) uint8."""
+    if mode not in ("rgb", "depth"):
+        raise ValueError(f"colour mode must be 'rgb' or 'depth', got {mode!r}")
+    if mode == "rgb" and colors is not None:
+        return np.ascontiguousarray(colors, dtype=np.uint8)
+    return depth_colors(points)
+
+
+def draw_cloud(
+    scene: "viser.SceneApi",
+    name: str,
+    points: np.ndarray,
+    colors: np.ndarray | None = None,
+    *,
+    mode: str = "rgb",
+    point_size: float = 0.003,
+) -> Any:
+    """Draw a cloud (only finite points are sent) as float32 points of ``point_size`` metres."""
+    pts = np.asarray(points, dtype=np.float32)
+    valid = np.all(np.isfinite(pts), axis=1)
+    if not valid.all():
+        pts = pts[valid]
+        colors = None if colors is None else np.asarray(colors)[valid]
+    cols = cloud_colors(pts, colors, mode)
+    return scene.add_point_cloud(
+        name,
+        points=np.ascontiguousarray(pts),
+        colors=cols,
+        point_size=float(point_size),
+        point_shape="rounded",
+        precision="float32",
+    )
+
+
+@dataclass
+class PlaneNodes:
+    """The nodes of one drawn plane; ``remove()`` takes them all out of the scene."""
+
+    dot: Any
+    arrow: Any
+    disc: Any
+
+    def remove(self) -> None:
+        remove_nodes([self.dot, self.arrow, self.disc])
+
+
+def _basis(nz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two unit vectors spanning the plane with normal ``nz``."""
+    helper = np.array([1.0, 0.0, 0.0]) if abs(nz[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    u = np.cross(nz, helper)
+    u /= np.linalg.norm(u)
+    return u, np.cross(nz, u)
+
+
+def disc_mesh(p0: np.ndarray, nz: np.ndarray, radius: float, sections: int = 48) -> tuple[np.ndarray, np.ndarray]:
+    """Triangle-fan disc of ``radius`` m in the plane (p0, nz): (vertices (S+1,3), faces (S,3))."""
+    u, v = _basis(nz)
+    ang = np.linspace(0.0, 2.0 * np.pi, sections, endpoint=False)
+    rim = p0 + radius * (np.cos(ang)[:, None] * u + np.sin(ang)[:, None] * v)
+    verts = np.vstack([p0[None], rim]).astype(np.float32)
+    idx = np.arange(sections)
+    faces = np.stack([np.zeros(sections, dtype=np.int64), 1 + idx, 1 + (idx + 1) % sections], axis=1).astype(np.uint32)
+    return verts, faces
+
+
+def draw_plane(
+    scene: "viser.SceneApi",
+    name: str,
+    p0: np.ndarray,
+    nz: np.ndarray,
+    *,
+    color: tuple[int, int, int] = RED,
+    point_color: tuple[int, int, int] = GREEN,
+    radius: float = 0.06,
+    arrow_length: float = 0.08,
+    opacity: float = 0.35,
+) -> PlaneNodes:
+    """Draw a cutting plane: P0 as a dot (``point_color``), nz as an arrow and the plane as a
+    translucent disc of ``radius`` m (both ``color``). Nodes are ``{name}/p0``, ``/nz``, ``/disc``."""
+    p = np.asarray(p0, dtype=np.float64).reshape(3)
+    n = np.asarray(nz, dtype=np.float64).reshape(3)
+    n = n / np.linalg.norm(n)
+    dot = scene.add_icosphere(f"{name}/p0", radius=0.006, color=point_color, subdivisions=2, position=tuple(p))
+    arrow = scene.add_arrows(
+        f"{name}/nz",
+        points=np.array([[p, p + arrow_length * n]], dtype=np.float32),
+        colors=color,
+        shaft_radius=0.003,
+        head_radius=0.008,
+        head_length=0.018,
+    )
+    verts, faces = disc_mesh(p, n, radius)
+    disc = scene.add_mesh_simple(
+        f"{name}/disc", vertices=verts, faces=faces, color=color, opacity=opacity, side="double",
+        cast_shadow=False, receive_shadow=False,
+    )
+    return PlaneNodes(dot, arrow, disc)
+
+
+def draw_tool(
+    scene: "viser.SceneApi",
+    name: str,
+    position: np.ndarray = (0.0, 0.0, 0.0),
+    wxyz: np.ndarray = (1.0, 0.0, 0.0, 0.0),
+) -> Any:
+    """The scissor mesh at a pose (its origin at P0, its z-axis along nz) relative to the parent
+    node of ``name``. Use :func:`annotator.geometry.tool_pose` for a plane's pose."""
+    return scene.add_glb(
+        name, scissor_glb_bytes(), position=tuple(map(float, position)), wxyz=tuple(map(float, wxyz)),
+        cast_shadow=False, receive_shadow=False,
+    )
+
+
+def sphere_wire_points(center: np.ndarray, radius: float, segments: int = 64) -> np.ndarray:
+    """Three great circles (xy, yz, zx) as (3*segments, 2, 3) float32 line segments."""
+    c = np.asarray(center, dtype=np.float64).reshape(3)
+    ang = np.linspace(0.0, 2.0 * np.pi, segments + 1)
+    cos, sin = np.cos(ang), np.sin(ang)
+    circles = []
+    for a, b in ((0, 1), (1, 2), (2, 0)):
+        ring = np.zeros((segments + 1, 3))
+        ring[:, a], ring[:, b] = radius * cos, radius * sin
+        ring += c
+        circles.append(np.stack([ring[:-1], ring[1:]], axis=1))
+    return np.concatenate(circles).astype(np.float32)
+
+
+def draw_crop_sphere(
+    scene: "viser.SceneApi",
+    name: str,
+    center: np.ndarray,
+    *,
+    radius: float = CROP_RADIUS_M,
+    color: tuple[int, int, int] = (120, 170, 255),
+) -> Any:
+    """The crop sphere (default 0.15 m, what the model sees) as a wireframe of three circles."""
+    return scene.add_line_segments(
+        name, points=sphere_wire_points(center, radius), colors=color, thickness=1.5, thickness_units="screen"
+    )
+
+
+def remove_nodes(handles: "list[Any] | None") -> None:
+    """Remove scene handles, ignoring ones that are None or already removed."""
+    for h in handles or []:
+        if h is None:
+            continue
+        try:
+            h.remove()
+        except Exception:  # already removed (e.g. with its parent)
+            pass
