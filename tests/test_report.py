@@ -1,0 +1,99 @@
+"""`annotator report` on the paper's released arrays reproduces its Table 5 (head) and the
+ear task's test row; the report's files are complete."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from annotator.cli import main
+
+store_mod = pytest.importorskip("annotator.store", reason="the label store (annotator.store) has not landed")
+LabelStore = store_mod.LabelStore
+PredictionIn = store_mod.PredictionIn
+
+#: The paper's Table 5 (head removal) and Table 2's ear test row as the arrays give it (see
+#: ../shared/data/README.md): split -> (position "mean (std)" m, angle "mean (std)" deg).
+HEAD_TABLE5 = {"train": ("0.003 (0.002)", "0.362 (0.229)"), "val": ("0.013 (0.007)", "4.566 (2.460)"),
+               "test": ("0.012 (0.006)", "3.241 (1.775)")}
+EAR_TEST = ("0.008 (0.004)", "4.470 (2.702)")
+
+
+def import_paper_task(store_path: Path, data: Path, task: str, splits: tuple[str, ...]) -> int:
+    """Import `TASK_SPLIT_{demonstrated,predicted}.npy` as cloud-less frames: demonstrated as
+    annotator `paper` round 1, predicted as model `paper`, one ROI `cut` per row."""
+    n = 0
+    with LabelStore(store_path) as s:
+        for split in splits:
+            demo = np.load(data / "paper_predictions" / f"{task}_{split}_demonstrated.npy")
+            pred = np.load(data / "paper_predictions" / f"{task}_{split}_predicted.npy")
+            rows = []
+            for i, (d, p) in enumerate(zip(demo, pred)):
+                fid = s.add_cloudless_frame(f"{task}-{split}-{i:04d}", source=f"paper_predictions/{task}", split=split)
+                s.add_roi(fid, "cut", center=tuple(d[:3]))
+                s.add_demonstration(fid, "cut", d[:3], d[3:], annotator="paper", round=1, provenance="import")
+                rows.append(PredictionIn(fid, "cut", p[:3], p[3:], 0.0, d[:3]))
+            s.add_predictions("paper", rows)
+            n += len(demo)
+    return n
+
+
+@pytest.fixture(scope="module")
+def head_store(shared_data: Path, tmp_path_factory) -> Path:
+    path = tmp_path_factory.mktemp("paper") / "head.h5"
+    import_paper_task(path, shared_data, "head", ("train", "val", "test"))
+    return path
+
+
+def _table_rows(md: str) -> dict[str, tuple[str, str, str]]:
+    rows = {}
+    for line in md.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 4 and re.fullmatch(r"\d+", cells[1]):
+            rows[cells[0]] = (cells[1], cells[2], cells[3])
+    return rows
+
+
+def test_report_reproduces_head_table5(head_store: Path, tmp_path: Path, capsys) -> None:
+    out = tmp_path / "report"
+    assert main(["report", str(head_store), "--model", "paper", "--against", "paper/1", "--out", str(out)]) == 0
+    md = (out / "report.md").read_text()
+    rows = _table_rows(md)
+    for split, (pos, ang) in HEAD_TABLE5.items():
+        n = {"train": "188", "val": "64", "test": "64"}[split]
+        assert rows[split] == (n, pos, ang), split
+    assert rows["all"][0] == "316"
+    # best / median / worst: 4 each per split, ranked by the combined error
+    for split in HEAD_TABLE5:
+        section = md.split(f"## {split}: best, median and worst samples")[1].split("##")[0]
+        kinds = [ln.split("|")[1].strip() for ln in section.splitlines() if ln.startswith("| best")
+                 or ln.startswith("| median") or ln.startswith("| worst")]
+        assert kinds == ["best"] * 4 + ["median"] * 4 + ["worst"] * 4
+    page = (out / "report.html").read_text()
+    assert "<td>0.012 (0.006)</td><td>3.241 (1.775)</td>" in page and 'src="histograms.png"' in page
+    img = np.asarray(Image.open(out / "histograms.png").convert("RGB"))
+    assert img.shape[0] > 600 and img.shape[1] > 800  # 3 splits x (position, angle)
+    printed = capsys.readouterr().out
+    assert "0.013 (0.007) m, 4.566 (2.460)°" in printed
+
+
+def test_report_ear_test_row_and_default_against(shared_data: Path, tmp_path: Path) -> None:
+    path = tmp_path / "lay.h5"
+    assert import_paper_task(path, shared_data, "lay", ("test",)) == 440
+    out = tmp_path / "lay_report"
+    # --against omitted: the store has one demonstration set (paper, round 1)
+    assert main(["report", str(path), "--model", "paper", "--out", str(out)]) == 0
+    rows = _table_rows((out / "report.md").read_text())
+    assert rows["test"] == ("440", *EAR_TEST)
+    assert "all" not in rows  # one split: no extra total row
+
+
+def test_report_errors(head_store: Path, tmp_path: Path, capsys) -> None:
+    assert main(["report", str(head_store), "--model", "nope", "--out", str(tmp_path / "r")]) == 2
+    assert "nope" in capsys.readouterr().err
+    assert main(["report", str(tmp_path / "none.h5"), "--model", "paper"]) == 2
+    assert "none.h5" in capsys.readouterr().err
