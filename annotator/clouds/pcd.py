@@ -49,6 +49,16 @@ def _split_header(path: Path, data: bytes) -> tuple[list[str], int]:
     raise CloudReadError(path, "PCD header has no DATA line")
 
 
+def _ascii_packed(col: np.ndarray) -> np.ndarray:
+    """PCL writes an ascii float ``rgb`` as the packed integer (16711680 = red); the float-bits
+    form of 0x00RRGGBB is a denormal < 1. Integral values >= 1 therefore mean the integer form."""
+    v = col.astype(np.float64)
+    fin = v[np.isfinite(v)]
+    if fin.size and fin.max() >= 1.0 and fin.min() >= 0 and fin.max() < 2**32 and np.all(fin == np.round(fin)):
+        return np.nan_to_num(v).astype(np.uint32)
+    return col
+
+
 def read_pcd(path: str | Path) -> Frame:
     """Read a PCD file into a Frame (metres as stored; organized when HEIGHT > 1).
 
@@ -107,6 +117,8 @@ def read_pcd(path: str | Path) -> Frame:
         for cname in ("rgb", "rgba"):
             if cname in meta.fields:
                 col = rec[cname] if cname in names else rec[f"{cname}__0000"]
+                if encoding == "ascii" and col.dtype.kind == "f":
+                    col = _ascii_packed(col)
                 if col.dtype.itemsize == 4:
                     colors = unpack_rgb(col)
                 break
