@@ -1,7 +1,256 @@
-"""Subcommands of the learning side: export, train, evaluate, predict, study-size."""
+"""Subcommands of the learning side: export, train, evaluate, predict, study-size, export-onnx."""
 
 from __future__ import annotations
 
-from typing import Callable
+import json as _json
+from pathlib import Path
+from typing import Callable, Literal, Optional
 
-COMMANDS: dict[str, Callable] = {}
+import tyro
+
+Pos = tyro.conf.Positional
+
+
+def export(
+    store: Pos[Path],
+    out: Path,
+    labels: Literal["demonstrations", "references"] = "demonstrations",
+    annotator: Optional[str] = None,
+    round: Optional[int] = None,
+    mean_rounds: bool = False,
+    split: str = "",
+    val_fraction: float = 0.15,
+    test_fraction: float = 0.15,
+    folds: int = 0,
+    fold: int = 0,
+    radius: float = 0.15,
+    points: int = 1024,
+    jitter: float = 0.03,
+    sampling: Literal["random", "fps"] = "random",
+    seed: int = 0,
+) -> int:
+    """Export labelled ROIs of a store to a training set (HDF5; layout in docs/model.md).
+
+    Args:
+        store: The label store (.h5).
+        out: Training-set file to write.
+        labels: Demonstrations (status ok) or the generator's reference planes.
+        annotator: Only this annotator's demonstrations.
+        round: Only this round's demonstrations.
+        mean_rounds: Average the latest planes of every annotator/round that labelled a ROI.
+        split: Put every sample in this one named split (a held-out set from another source).
+        val_fraction: Fraction of groups (animals) for val, where the store sets no split.
+        test_fraction: Fraction of groups for test, where the store sets no split.
+        folds: K > 1: K-fold cross-validation by group; fold --fold is test, the rest train.
+        fold: The test fold (0-based) with --folds.
+        radius: Crop sphere radius, metres.
+        points: Points sampled per crop.
+        jitter: Margin (m) of points kept around each crop for load-time crop-centre jitter.
+        sampling: random (the paper) or fps (farthest-point).
+        seed: Seed of the split assignment and the sampling.
+    """
+    from annotator.model.export import export_store
+
+    rep = export_store(store, out, labels, annotator, round, mean_rounds, split,
+                       (1.0 - val_fraction - test_fraction, val_fraction, test_fraction), folds, fold,
+                       radius, points, jitter, sampling, seed)
+    print(rep)
+    return 0
+
+
+def train(
+    trainset: Pos[Path],
+    out: Path,
+    arch: Literal["full", "early", "late"] = "full",
+    epochs: int = 120,
+    batch_size: int = 16,
+    lr: float = 1e-3,
+    nz_weight: float = 1.0,
+    jitter: float = 0.02,
+    no_mirror: bool = False,
+    width: Optional[int] = None,
+    seed: int = 0,
+    device: str = "cpu",
+    threads: int = 0,
+    init_from: Optional[Path] = None,
+    resume: bool = False,
+    overwrite: bool = False,
+) -> int:
+    """Train the PointNet plane regressor on the train split; best-on-val checkpoint in OUT.
+
+    Writes OUT/best.pt, last.pt, log.csv, loss.png, config.json. Under torchrun it trains with
+    DistributedDataParallel (gloo on CPU, nccl on CUDA).
+
+    Args:
+        trainset: Training set from `annotator export`.
+        out: Run directory.
+        arch: full (two networks), early (shared point feature) or late (shared FC).
+        epochs: Training epochs (cosine learning-rate schedule after a short warm-up).
+        batch_size: Samples per step (over all processes).
+        lr: Peak learning rate (AdamW).
+        nz_weight: Weight of the normal's MSE against P0's (P0 in units of the crop radius).
+        jitter: Load-time crop-centre jitter radius, metres (at most the export's --jitter).
+        no_mirror: Switch off mirror augmentation (x axis).
+        width: Width of the last point layer (default 1024 as the paper; FC widths follow).
+        seed: Seed of initialisation, order and augmentation.
+        device: cpu, cuda or cuda:N.
+        threads: torch threads (0: min(2, cores)).
+        init_from: Start from this run's weights (fine-tuning, e.g. after synthetic pre-training).
+        resume: Continue the run in OUT from its last epoch.
+        overwrite: Start afresh in an OUT that already holds a run.
+    """
+    from annotator.model.train import TrainConfig
+    from annotator.model.train import train as _train
+
+    cfg = TrainConfig(arch=arch, epochs=epochs, batch_size=batch_size, lr=lr, nz_weight=nz_weight,
+                      jitter_m=jitter, mirror=not no_mirror, seed=seed, device=device, threads=threads,
+                      init_from=str(init_from) if init_from else "")
+    if width is not None:
+        cfg.mlp = cfg.mlp[:-1] + (width,)
+        cfg.fc = (max(width // 2, 16), max(width // 4, 8))
+    res = _train(trainset, out, cfg, resume=resume, overwrite=overwrite)
+    print(f"trained {res['epochs']} epochs on {res['n_train']} samples ({res['n_val']} val), "
+          f"{res['seconds_per_epoch']:.2f} s/epoch -> {res['out']}")
+    return 0
+
+
+def evaluate(
+    run: Pos[Path],
+    trainset: Pos[Path],
+    json: bool = False,
+    split: Optional[list[str]] = None,
+    checkpoint: Literal["best", "last"] = "best",
+    tta: int = 0,
+) -> int:
+    """Errors of a trained run per split: position MAE (std) m and angle MAE (std) degrees.
+
+    Args:
+        run: Run directory from `annotator train`.
+        trainset: Training set to evaluate on (every split, or --split).
+        json: Print JSON: per split n, position_mae_m, position_std_m, angle_mae_deg, angle_std_deg.
+        split: Only these splits.
+        checkpoint: best (on validation) or last.
+        tta: Average over this many extra resampled/mirrored copies of each crop.
+    """
+    from annotator.model.evaluate import evaluate as _evaluate
+    from annotator.model.evaluate import format_table
+
+    res = _evaluate(run, trainset, split, checkpoint, tta=tta)
+    print(_json.dumps(res, indent=2) if json else format_table(res))
+    return 0
+
+
+def predict(
+    run: Pos[Path],
+    store: Pos[Path],
+    model_id: str,
+    roi_from: Literal["demonstrations", "references", "detections"] = "demonstrations",
+    detections: Optional[Path] = None,
+    rob: tuple[float, float, float] = (0.0, -1.0, 0.0),
+    backend: Literal["torch", "onnx"] = "torch",
+    poses: Optional[Path] = None,
+    json: bool = False,
+) -> int:
+    """Predict the cutting plane of every ROI and write the predictions into the store.
+
+    Each prediction carries its per-ear time (crop + sample + forward). The 6-DoF tool pose
+    (P0 + quaternion w x y z from nz and --rob) goes to --poses (JSON) and to --json output.
+
+    Args:
+        run: Run directory from `annotator train`.
+        store: The label store to write predictions into.
+        model_id: Name of this model's predictions in the store.
+        roi_from: Which ROIs: those with demonstrations, with references, or YOLO detections.
+        detections: YOLO boxes: a directory of FRAME_ID.txt or one file of "FRAME_ID class cx cy w h".
+        rob: Robot-cell vector fixing the tool roll (camera frame).
+        backend: torch (fused, preallocated) or onnx (ONNX Runtime).
+        poses: Also write the planes and tool poses to this JSON file.
+        json: Print the results as JSON.
+    """
+    import numpy as np
+
+    from annotator.model.predict import predict_store
+
+    res = predict_store(run, store, model_id, roi_from, detections, rob, backend)
+    rows = [r.as_dict() for r in res]
+    if poses:
+        Path(poses).parent.mkdir(parents=True, exist_ok=True)
+        Path(poses).write_text(_json.dumps(rows, indent=1))
+    if json:
+        print(_json.dumps(rows, indent=1))
+    else:
+        ms = np.array([r.inference_ms for r in res])
+        print(f"wrote {len(res)} predictions as {model_id!r} to {store}; per ear median "
+              f"{np.median(ms):.1f} ms, p90 {np.percentile(ms, 90):.1f} ms")
+    return 0
+
+
+def study_size(
+    trainset: Pos[Path],
+    out: Path,
+    fractions: tuple[float, ...] = (0.125, 0.25, 0.5, 1.0),
+    arch: Literal["full", "early", "late"] = "full",
+    epochs: int = 120,
+    eval_split: str = "test",
+    seed: int = 0,
+    json: bool = False,
+) -> int:
+    """Fig. 14: train on growing fractions of the train split, plot error against size.
+
+    Writes OUT/size_study.csv, OUT/size_study.png and one run per fraction under OUT.
+
+    Args:
+        trainset: Training set from `annotator export`.
+        out: Study directory.
+        fractions: Fractions of the train groups to train on.
+        arch: Network variant.
+        epochs: Epochs per run.
+        eval_split: Split the errors are measured on.
+        seed: Seed of the subsets and the runs.
+        json: Print the rows as JSON.
+    """
+    from annotator.model.study import size_study
+
+    rows = size_study(trainset, out, fractions, arch, epochs, eval_split, seed)
+    if json:
+        print(_json.dumps(rows, indent=2))
+    else:
+        for r in rows:
+            print(f"{r['n_train']:>6} samples: {r['position_mae_m']:.4f} m, {r['angle_mae_deg']:.2f}°")
+    return 0
+
+
+def export_onnx(run: Pos[Path], out: Optional[Path] = None, check: bool = True) -> int:
+    """Export a run's network (batch norm fused) to ONNX for ONNX Runtime.
+
+    Args:
+        run: Run directory from `annotator train`.
+        out: ONNX file (default RUN/model.onnx).
+        check: Compare ONNX Runtime and torch on a random crop and report the difference.
+    """
+    import numpy as np
+
+    from annotator.model.infer import FusedPlaneNet, OrtPlaneNet, export_onnx as _export
+    from annotator.model.train import load_model
+
+    model, ck = load_model(run)
+    n = int(ck.get("n_points", 1024))
+    path = _export(model, out or Path(run) / "model.onnx", n)
+    msg = f"wrote {path}"
+    if check:
+        x = np.random.default_rng(0).normal(scale=0.05, size=(n, 3)).astype(np.float32)
+        a = FusedPlaneNet(model, n).forward_raw(x)
+        b = OrtPlaneNet(path).forward_raw(x)
+        msg += f"; max |onnxruntime - torch| = {float(np.max(np.abs(a - b))):.2e}"
+    print(msg)
+    return 0
+
+
+COMMANDS: dict[str, Callable] = {
+    "export": export,
+    "train": train,
+    "evaluate": evaluate,
+    "predict": predict,
+    "study-size": study_size,
+    "export-onnx": export_onnx,
+}

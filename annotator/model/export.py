@@ -1,0 +1,291 @@
+"""Label store -> training set (HDF5, layout in :mod:`annotator.model.data`).
+
+Each sample is one labelled ROI of one frame. Its **crop centre** is the ROI's centre (the
+detector's or labeller's guess of where the ear is; it carries no knowledge of P0); where the
+ROI has no finite centre it is the bounding-box centre of the frame's valid points (how the
+real-ear crops were made: their P0 sits ~3.5 cm from it). Training adds a random detector-like
+offset to the crop centre at load time, so the network never learns "P0 = crop centre".
+
+Splits never separate a group (``FrameInfo.group``, the animal / scene; a frame without a
+group is its own group), so both ears and both camera views of an animal land in one split.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from annotator.errors import AnnotatorError
+from annotator.model.crop import (
+    DEFAULT_MIN_POINTS,
+    DEFAULT_N_POINTS,
+    DEFAULT_RADIUS_M,
+    CropError,
+    bbox_center,
+    make_crop,
+    sphere_points,
+)
+from annotator.model.data import FORMAT, VERSION
+
+__all__ = [
+    "ExportError",
+    "ExportReport",
+    "SampleSource",
+    "assign_splits",
+    "build_trainset",
+    "collect_sources",
+    "export_store",
+    "write_trainset",
+]
+
+
+class ExportError(AnnotatorError):
+    """The export cannot proceed (no labels, bad split settings, unwritable output)."""
+
+
+@dataclass
+class SampleSource:
+    """One labelled ROI: camera-frame ``points`` (N,3, NaN allowed), crop centre and label."""
+
+    frame_id: str
+    roi_id: str
+    group: str
+    split: str
+    points: np.ndarray
+    crop_center: np.ndarray
+    p0: np.ndarray
+    nz: np.ndarray
+
+
+@dataclass
+class ExportReport:
+    """What an export wrote: sample counts per split, samples refused and why."""
+
+    path: str
+    n_samples: int
+    per_split: dict[str, int]
+    n_resampled: int
+    refused: list[str] = field(default_factory=list)
+
+    def __str__(self) -> str:
+        parts = ", ".join(f"{k} {v}" for k, v in self.per_split.items())
+        s = f"wrote {self.n_samples} samples to {self.path} ({parts}); {self.n_resampled} resampled with replacement"
+        if self.refused:
+            s += f"; refused {len(self.refused)}: " + "; ".join(self.refused[:5])
+        return s
+
+
+def _unit_hash(text: str, seed: int) -> float:
+    h = hashlib.sha256(f"{seed}:{text}".encode()).digest()
+    return int.from_bytes(h[:8], "little") / 2.0**64
+
+
+def assign_splits(groups: list[str], fractions: tuple[float, float, float] = (0.7, 0.15, 0.15),
+                  seed: int = 0, folds: int = 0, fold: int = 0) -> dict[str, str]:
+    """Group -> split name, never separating a group.
+
+    ``fractions`` (train, val, test) of the groups, by a seeded permutation of the sorted
+    unique groups. With ``folds`` K > 1: K-fold cross-validation, fold ``fold`` (0-based) is
+    ``test`` and the rest ``train`` (no val); the folds partition the groups.
+    """
+    uniq = sorted(set(groups))
+    order = sorted(uniq, key=lambda g: _unit_hash(g, seed))
+    out: dict[str, str] = {}
+    if folds and folds > 1:
+        if not 0 <= fold < folds:
+            raise ExportError(f"--fold must be in 0..{folds - 1}, got {fold}")
+        if folds > len(order):
+            raise ExportError(f"cannot make {folds} folds from {len(order)} groups")
+        for k, g in enumerate(order):
+            out[g] = "test" if k % folds == fold else "train"
+        return out
+    f = np.asarray(fractions, dtype=float)
+    if f.shape != (3,) or np.any(f < 0) or f.sum() <= 0:
+        raise ExportError(f"split fractions must be 3 non-negative numbers, got {fractions}")
+    f = f / f.sum()
+    n = len(order)
+    n_val = int(round(f[1] * n))
+    n_test = int(round(f[2] * n))
+    n_train = n - n_val - n_test
+    for k, g in enumerate(order):
+        out[g] = "train" if k < n_train else ("val" if k < n_train + n_val else "test")
+    return out
+
+
+def build_trainset(sources: list[SampleSource], radius_m: float = DEFAULT_RADIUS_M,
+                   n_points: int = DEFAULT_N_POINTS, jitter_m: float = 0.03, sampling: str = "random",
+                   seed: int = 0, min_points: int = DEFAULT_MIN_POINTS) -> tuple[dict, list[str]]:
+    """Crop, centre and sample every source; returns (arrays for write_trainset, refusals)."""
+    rng = np.random.default_rng(seed)
+    cols: dict[str, list] = {k: [] for k in ("points", "p0", "nz", "offset", "crop_center", "frame_id", "roi",
+                                             "group", "split", "n_in_sphere", "resampled", "pool")}
+    refused: list[str] = []
+    for s in sources:
+        what = f"frame {s.frame_id} roi {s.roi_id}"
+        try:
+            crop = make_crop(s.points, s.crop_center, radius_m, n_points, rng, sampling, min_points, what)
+        except CropError as exc:
+            refused.append(str(exc))
+            continue
+        nz = np.asarray(s.nz, dtype=np.float64)
+        nz = nz / np.linalg.norm(nz)
+        c = crop.center
+        pool = sphere_points(s.points, c, radius_m + jitter_m) - c.astype(np.float32)
+        cols["points"].append(crop.points)
+        cols["p0"].append(np.asarray(s.p0, dtype=np.float64) - crop.offset)
+        cols["nz"].append(nz)
+        cols["offset"].append(crop.offset)
+        cols["crop_center"].append(c)
+        cols["frame_id"].append(s.frame_id)
+        cols["roi"].append(s.roi_id)
+        cols["group"].append(s.group)
+        cols["split"].append(s.split)
+        cols["n_in_sphere"].append(crop.n_in_sphere)
+        cols["resampled"].append(crop.resampled)
+        cols["pool"].append(pool.astype(np.float32))
+    attrs = {"radius_m": float(radius_m), "n_points": int(n_points), "jitter_m": float(jitter_m),
+             "sampling": sampling, "seed": int(seed)}
+    return {"cols": cols, "attrs": attrs}, refused
+
+
+def write_trainset(path: str | Path, built: dict, label_source: str = "") -> None:
+    """Write the arrays of :func:`build_trainset` to ``path`` (atomically: temp file + rename)."""
+    import h5py
+
+    cols, attrs = built["cols"], built["attrs"]
+    n = len(cols["p0"])
+    if n == 0:
+        raise ExportError(f"{path}: nothing to write (no usable labelled samples)")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+    counts = np.array([len(p) for p in cols["pool"]], dtype=np.int64)
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.int64)
+    s = h5py.string_dtype()
+    try:
+        with h5py.File(tmp, "w") as f:
+            f.attrs.update(attrs)
+            f.attrs["format"] = FORMAT
+            f.attrs["version"] = VERSION
+            f.attrs["label_source"] = label_source
+            f.attrs["mirror_axis"] = "x"
+            f.create_dataset("points", data=np.stack(cols["points"]).astype(np.float32), compression="gzip")
+            f["p0"] = np.stack(cols["p0"]).astype(np.float32)
+            f["nz"] = np.stack(cols["nz"]).astype(np.float32)
+            f["offset"] = np.stack(cols["offset"]).astype(np.float64)
+            f["crop_center"] = np.stack(cols["crop_center"]).astype(np.float64)
+            for key in ("frame_id", "roi", "group", "split"):
+                f.create_dataset(key, data=np.array(cols[key], dtype=object), dtype=s)
+            f["n_in_sphere"] = np.array(cols["n_in_sphere"], dtype=np.int32)
+            f["resampled"] = np.array(cols["resampled"], dtype=bool)
+            f.create_dataset("pool/points", data=np.concatenate(cols["pool"]).astype(np.float32), compression="gzip")
+            f["pool/start"] = starts
+            f["pool/count"] = counts
+        tmp.replace(path)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise ExportError(f"{path}: cannot write the training set ({exc})") from exc
+
+
+def _mean_plane(p0s: list[np.ndarray], nzs: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    p = np.mean(np.stack(p0s), axis=0)
+    n = np.stack(nzs)
+    n = n / np.linalg.norm(n, axis=1, keepdims=True)
+    m = n.sum(axis=0)
+    return p, m / np.linalg.norm(m)
+
+
+def collect_sources(store, labels: str = "demonstrations", annotator: str | None = None,
+                    round: int | None = None, mean_rounds: bool = False, split: str = "",
+                    fractions: tuple[float, float, float] = (0.7, 0.15, 0.15), folds: int = 0,
+                    fold: int = 0, seed: int = 0, use_store_splits: bool = True) -> list[SampleSource]:
+    """The labelled ROIs of an open LabelStore as SampleSources, with leakage-free splits.
+
+    ``labels``: ``demonstrations`` (status ok; ``annotator``/``round`` filter; where several
+    annotators or rounds labelled the same ROI, their latest versions are averaged if
+    ``mean_rounds`` else the last one is used) or ``references`` (generator ground truth).
+    Splits: ``split`` if given (every sample); else with ``folds`` the CV fold; else the store's
+    frame split where set (``use_store_splits``) and ``fractions`` by group elsewhere.
+    """
+    planes: dict[tuple[str, str], tuple[np.ndarray, np.ndarray]] = {}
+    if labels == "references":
+        for r in store.references():
+            planes[(r.frame_id, r.roi_id)] = (np.asarray(r.p0, float), np.asarray(r.nz, float))
+    elif labels == "demonstrations":
+        grouped: dict[tuple[str, str], list] = {}
+        for d in store.demonstrations(annotator=annotator, round=round, latest=True):
+            if d.status != "ok":
+                continue
+            grouped.setdefault((d.frame_id, d.roi_id), []).append(d)
+        for key, ds in grouped.items():
+            if mean_rounds and len(ds) > 1:
+                planes[key] = _mean_plane([np.asarray(d.p0, float) for d in ds], [np.asarray(d.nz, float) for d in ds])
+            else:
+                d = sorted(ds, key=lambda d: str(d.created_at))[-1]
+                planes[key] = (np.asarray(d.p0, float), np.asarray(d.nz, float))
+    else:
+        raise ExportError(f"unknown label source {labels!r} (demonstrations or references)")
+    if not planes:
+        who = f" by annotator {annotator!r}" if annotator else ""
+        rnd = f" in round {round}" if round is not None else ""
+        raise ExportError(f"{store.path if hasattr(store, 'path') else 'store'}: no {labels}{who}{rnd} to export")
+
+    frames = sorted({f for f, _ in planes}, key=lambda f: f)
+    infos = {f: store.frame_info(f) for f in frames}
+    groups = {f: (infos[f].group or f"frame:{f}") for f in frames}
+    auto = assign_splits(list(groups.values()), fractions, seed, folds, fold)
+    centers: dict[tuple[str, str], np.ndarray] = {}
+    for f in frames:
+        for r in store.rois(f):
+            c = np.asarray(r.center, dtype=float) if r.center is not None else np.full(3, np.nan)
+            centers[(f, r.roi_id)] = c
+    sources: list[SampleSource] = []
+    for f in frames:
+        info = infos[f]
+        if not info.has_cloud:
+            continue
+        frame = store.load_frame(f)
+        pts = np.asarray(frame.points, dtype=np.float32).reshape(-1, 3)
+        valid = np.all(np.isfinite(pts), axis=1)
+        if split:
+            sp = split
+        elif folds and folds > 1:
+            sp = auto[groups[f]]
+        elif use_store_splits and info.split:
+            sp = info.split
+        else:
+            sp = auto[groups[f]]
+        for (ff, roi), (p0, nz) in sorted(planes.items()):
+            if ff != f:
+                continue
+            c = centers.get((f, roi), np.full(3, np.nan))
+            if c.shape != (3,) or not np.all(np.isfinite(c)):
+                c = bbox_center(pts[valid]) if valid.any() else np.full(3, np.nan)
+            sources.append(SampleSource(f, roi, groups[f], sp, pts, c, p0, nz))
+    return sources
+
+
+def export_store(store_path: str | Path, out: str | Path, labels: str = "demonstrations",
+                 annotator: str | None = None, round: int | None = None, mean_rounds: bool = False,
+                 split: str = "", fractions: tuple[float, float, float] = (0.7, 0.15, 0.15),
+                 folds: int = 0, fold: int = 0, radius_m: float = DEFAULT_RADIUS_M,
+                 n_points: int = DEFAULT_N_POINTS, jitter_m: float = 0.03, sampling: str = "random",
+                 seed: int = 0, min_points: int = DEFAULT_MIN_POINTS) -> ExportReport:
+    """Export a store's labelled ROIs to a training set; see :func:`collect_sources`."""
+    from annotator.store import LabelStore
+
+    with LabelStore(str(store_path), readonly=True) as store:
+        sources = collect_sources(store, labels, annotator, round, mean_rounds, split, fractions,
+                                  folds, fold, seed)
+    built, refused = build_trainset(sources, radius_m, n_points, jitter_m, sampling, seed, min_points)
+    src = labels if labels == "references" else f"demonstrations annotator={annotator} round={round} mean={mean_rounds}"
+    write_trainset(out, built, label_source=f"{Path(store_path).name}: {src}")
+    cols = built["cols"]
+    per: dict[str, int] = {}
+    for s in cols["split"]:
+        per[s] = per.get(s, 0) + 1
+    return ExportReport(str(out), len(cols["p0"]), per, int(np.sum(cols["resampled"])), refused)

@@ -1,0 +1,273 @@
+"""Fast single-ear inference: batch norm folded into the layers, preallocated buffers.
+
+:class:`FusedPlaneNet` computes exactly what ``PlaneNet.predict`` computes in eval mode (up to
+float rounding), with each Conv1d/Linear + BatchNorm pair folded into one affine layer, the
+input scale folded into the first layer and the output scale into the P0 output, dropout
+removed, and every intermediate tensor allocated once for a fixed point count. Its
+:meth:`as_module` gives a plain ``nn.Module`` for ONNX export (:func:`export_onnx`);
+:class:`OrtPlaneNet` runs that file with ONNX Runtime.
+
+:class:`EarPredictor` is the whole per-ear path of the robot: sphere crop of an organized frame
+(only the pixel window the sphere can project into is examined), bounding-box centring,
+random sampling, forward, and the plane mapped back to the camera frame.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["FusedPlaneNet", "OrtPlaneNet", "EarPredictor", "export_onnx", "fuse_affine"]
+
+
+def fuse_affine(layer, bn=None) -> tuple[np.ndarray, np.ndarray]:
+    """(W (in, out), b (out,)) float32 of a Conv1d(k=1)/Linear followed by an eval BatchNorm."""
+    w = layer.weight.detach().double().reshape(layer.weight.shape[0], -1)  # (out, in)
+    b = layer.bias.detach().double() if layer.bias is not None else w.new_zeros(w.shape[0])
+    if bn is not None:
+        g = bn.weight.detach().double() / (bn.running_var.detach().double() + bn.eps).sqrt()
+        w = w * g[:, None]
+        b = (b - bn.running_mean.detach().double()) * g + bn.bias.detach().double()
+    return w.T.contiguous().float().numpy(), b.float().numpy()
+
+
+def _seq_pairs(seq) -> list[tuple]:
+    from torch import nn
+
+    mods = list(seq)
+    pairs = []
+    for i, m in enumerate(mods):
+        if isinstance(m, (nn.Conv1d, nn.Linear)):
+            bn = mods[i + 1] if i + 1 < len(mods) and isinstance(mods[i + 1], nn.BatchNorm1d) else None
+            pairs.append((m, bn))
+    return pairs
+
+
+class FusedPlaneNet:
+    """Inference-only PlaneNet for batch 1 and a fixed point count ``n_points``."""
+
+    def __init__(self, model, n_points: int = 1024, threads: int = 0) -> None:
+        import torch
+
+        from annotator.model.train import set_threads
+
+        set_threads(threads)
+        cfg = model.config
+        self.arch, self.n_points, self.scale = cfg.arch, n_points, float(cfg.scale)
+
+        def feat(f):
+            layers = [fuse_affine(c, b) for c, b in _seq_pairs(f.mlp)]
+            w0, b0 = layers[0]
+            layers[0] = (w0 / self.scale, b0)
+            return layers
+
+        def fc(seq):
+            return [fuse_affine(c, b) for c, b in _seq_pairs(seq)]
+
+        def out(p, n, s=self.scale):
+            wp, bp = fuse_affine(p)
+            wn, bn = fuse_affine(n)
+            return wp * s, bp * s, wn, bn
+
+        if cfg.arch == "full":
+            self.branches = [(feat(model.feat_p), fc(model.fc_p)), (feat(model.feat_n), fc(model.fc_n))]
+        elif cfg.arch == "early":
+            f = feat(model.feat)
+            self.branches = [(f, fc(model.fc_p)), (None, fc(model.fc_n))]
+        else:
+            self.branches = [(feat(model.feat), fc(model.fc)), (None, [])]
+        wp, bp, wn, bn = out(model.out_p, model.out_n)
+        self.out = [(wp, bp), (wn, bn)]
+        T = lambda a: torch.from_numpy(np.ascontiguousarray(a))  # noqa: E731
+        self._t = []
+        for f_layers, fc_layers in self.branches:
+            self._t.append((
+                [(T(w), T(b)) for w, b in f_layers] if f_layers is not None else None,
+                [(T(w), T(b)) for w, b in fc_layers],
+            ))
+        self._out_t = [(T(w), T(b)) for w, b in self.out]
+        self._x = torch.zeros(n_points, 3)
+        self._buf = []
+        for f_layers, fc_layers in self._t:
+            self._buf.append((
+                [torch.empty(n_points, w.shape[1]) for w, _ in f_layers] if f_layers is not None else None,
+                [torch.empty(1, w.shape[1]) for w, _ in fc_layers],
+            ))
+        self._res = torch.empty(1, 6)
+
+    def forward_raw(self, points: np.ndarray) -> np.ndarray:
+        """(n_points, 3) float32 metres, crop frame -> (6,) ``[P0 m, nz (unnormalised)]``."""
+        import torch
+
+        with torch.inference_mode():
+            self._x.copy_(torch.from_numpy(np.asarray(points, dtype=np.float32)))
+            g = None
+            for k, ((f_layers, fc_layers), (f_buf, fc_buf)) in enumerate(zip(self._t, self._buf)):
+                if f_layers is not None:
+                    h = self._x
+                    for (w, b), o in zip(f_layers, f_buf):
+                        torch.addmm(b, h, w, out=o)
+                        o.relu_()
+                        h = o
+                    g = h.amax(dim=0, keepdim=True)
+                h = g
+                for (w, b), o in zip(fc_layers, fc_buf):
+                    torch.addmm(b, h, w, out=o)
+                    o.relu_()
+                    h = o
+                if self.arch == "late":
+                    wp, bp = self._out_t[0]
+                    wn, bn = self._out_t[1]
+                    torch.addmm(bp, h, wp, out=self._res[:, :3])
+                    torch.addmm(bn, h, wn, out=self._res[:, 3:])
+                    break
+                w, b = self._out_t[k]
+                torch.addmm(b, h, w, out=self._res[:, 3 * k: 3 * k + 3])
+            return self._res[0].numpy().copy()
+
+    def predict(self, points: np.ndarray) -> np.ndarray:
+        """(n_points, 3) -> (6,) ``[P0 m, unit nz]`` float64 in the crop frame."""
+        r = self.forward_raw(points).astype(np.float64)
+        r[3:] /= max(np.linalg.norm(r[3:]), 1e-12)
+        return r
+
+    def as_module(self):
+        """A plain torch ``nn.Module`` (1, n, 3) -> (1, 6) raw with the fused weights (for ONNX)."""
+        import torch
+        from torch import nn
+
+        fused = self
+
+        class _M(nn.Module):
+            def __init__(self) -> None:
+                super().__init__()
+                self.arch = fused.arch
+                self.f = nn.ModuleList()
+                self.fc = nn.ModuleList()
+                for f_layers, fc_layers in fused.branches:
+                    self.f.append(nn.ModuleList([_lin(w, b) for w, b in (f_layers or [])]))
+                    self.fc.append(nn.ModuleList([_lin(w, b) for w, b in fc_layers]))
+                self.o = nn.ModuleList([_lin(w, b) for w, b in fused.out])
+
+            def forward(self, x):
+                x = x[0]
+                outs, g = [], None
+                for k in range(2):
+                    if len(self.f[k]):
+                        h = x
+                        for lin in self.f[k]:
+                            h = torch.relu(lin(h))
+                        g = h.amax(dim=0, keepdim=True)
+                    h = g
+                    for lin in self.fc[k]:
+                        h = torch.relu(lin(h))
+                    if self.arch == "late":
+                        return torch.cat([self.o[0](h), self.o[1](h)], dim=1)
+                    outs.append(self.o[k](h))
+                return torch.cat(outs, dim=1)
+
+        def _lin(w, b):
+            lin = nn.Linear(w.shape[0], w.shape[1])
+            with torch.no_grad():
+                lin.weight.copy_(torch.from_numpy(w.T.copy()))
+                lin.bias.copy_(torch.from_numpy(b))
+            return lin
+
+        return _M().eval()
+
+
+def export_onnx(model, path: str | Path, n_points: int = 1024) -> Path:
+    """Write the fused network as ONNX: input ``points`` (1, n, 3) f32 metres, output ``plane``
+    (1, 6) ``[P0 m, nz unnormalised]``."""
+    import torch
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    mod = FusedPlaneNet(model, n_points).as_module()
+    x = torch.zeros(1, n_points, 3)
+    torch.onnx.export(mod, (x,), str(path), input_names=["points"], output_names=["plane"],
+                      opset_version=17, dynamo=False)
+    return path
+
+
+class OrtPlaneNet:
+    """ONNX Runtime session of an :func:`export_onnx` file, same interface as FusedPlaneNet."""
+
+    def __init__(self, path: str | Path, threads: int = 0) -> None:
+        import os
+
+        import onnxruntime as ort
+
+        opts = ort.SessionOptions()
+        opts.intra_op_num_threads = threads if threads > 0 else max(1, min(2, os.cpu_count() or 1))
+        opts.inter_op_num_threads = 1
+        opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+        self.session = ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
+        shape = self.session.get_inputs()[0].shape
+        self.n_points = int(shape[1])
+        self._x = np.zeros((1, self.n_points, 3), dtype=np.float32)
+
+    def forward_raw(self, points: np.ndarray) -> np.ndarray:
+        self._x[0] = points
+        return self.session.run(None, {"points": self._x})[0][0]
+
+    def predict(self, points: np.ndarray) -> np.ndarray:
+        r = self.forward_raw(points).astype(np.float64)
+        r[3:] /= max(np.linalg.norm(r[3:]), 1e-12)
+        return r
+
+
+class EarPredictor:
+    """Crop + centre + sample + forward for one ear of a frame; planes in the camera frame.
+
+    ``net``: a FusedPlaneNet or OrtPlaneNet. ``radius_m``/``n_points`` must match training.
+    """
+
+    def __init__(self, net, radius_m: float = 0.15, n_points: int = 1024, seed: int = 0) -> None:
+        self.net, self.radius, self.n = net, float(radius_m), int(n_points)
+        self.rng = np.random.default_rng(seed)
+        self._pts = np.empty((self.n, 3), dtype=np.float32)
+
+    def _window(self, frame, center: np.ndarray) -> np.ndarray:
+        """The frame's points (k,3) whose pixels can hold points of the sphere (all if unknown)."""
+        pts = frame.points
+        intr = getattr(frame, "intrinsics", None)
+        shape = getattr(frame, "shape", None)
+        ext = getattr(frame, "extrinsics", None)
+        if intr is None or shape is None or ext is not None and not np.allclose(np.asarray(ext), np.eye(4)):
+            return pts.reshape(-1, 3)
+        z = center[2]
+        if z - self.radius <= 0.05:
+            return pts.reshape(-1, 3)
+        h, w = shape
+        u = intr.fx * center[0] / z + intr.cx
+        v = intr.fy * center[1] / z + intr.cy
+        ru = intr.fx * self.radius / (z - self.radius) + 2
+        rv = intr.fy * self.radius / (z - self.radius) + 2
+        u0, u1 = max(0, int(u - ru)), min(w, int(np.ceil(u + ru)) + 1)
+        v0, v1 = max(0, int(v - rv)), min(h, int(np.ceil(v + rv)) + 1)
+        if u0 >= u1 or v0 >= v1:
+            return pts[:0].reshape(-1, 3)
+        return pts.reshape(h, w, 3)[v0:v1, u0:u1].reshape(-1, 3)
+
+    def crop(self, frame, center) -> tuple[np.ndarray, np.ndarray, bool]:
+        """(points (n,3) crop frame, offset (3,) camera frame, resampled)."""
+        from annotator.model.crop import DEFAULT_MIN_POINTS, CropError, bbox_center, sample_indices
+
+        c = np.asarray(center, dtype=np.float64)
+        cand = self._window(frame, c)
+        d = cand - c.astype(np.float32)
+        inside = cand[np.einsum("ij,ij->i", d, d) <= np.float32(self.radius ** 2)]
+        if len(inside) < DEFAULT_MIN_POINTS:
+            raise CropError(f"only {len(inside)} valid points within {self.radius:g} m of {np.round(c, 4).tolist()}")
+        off = bbox_center(inside)
+        idx, resampled = sample_indices(len(inside), self.n, self.rng)
+        np.subtract(inside[idx], off.astype(np.float32), out=self._pts)
+        return self._pts, off, resampled
+
+    def predict(self, frame, center) -> tuple[np.ndarray, np.ndarray, bool]:
+        """(P0 (3,) camera frame m, unit nz (3,), resampled) for the ear around ``center``."""
+        pts, off, resampled = self.crop(frame, center)
+        r = self.net.predict(pts)
+        return r[:3] + off, r[3:], resampled

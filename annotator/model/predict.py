@@ -1,0 +1,203 @@
+"""Predict cutting planes for the ROIs of a store and write them back as predictions.
+
+For each ROI: crop a sphere around its crop centre in the full frame, centre, sample, forward
+(one ear, batch 1), map P0 back to the camera frame; the per-ear wall time of those steps is
+stored as ``inference_ms``. The 6-DoF tool pose (P0 + quaternion w, x, y, z from nz and the
+robot-cell vector ``rob``, :func:`annotator.geometry.tool_pose`) comes with every result.
+
+Crop centres: ``demonstrations`` / ``references`` take the ROIs that carry such labels (the
+ROI's centre, or the frame's bounding-box centre where it has none, as in export);
+``detections`` reads YOLO boxes (``class cx cy w h``, normalised to the image) for the organized
+frames and takes the 3D centre as the median of the valid points in the central part of the box
+(NaN pixels ignored; the window grows up to the whole box until it finds valid points).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from annotator.errors import AnnotatorError
+
+__all__ = ["PredictError", "PoseResult", "box_center_3d", "read_yolo", "predict_store", "make_predictor"]
+
+
+class PredictError(AnnotatorError):
+    """Prediction cannot proceed (bad detections file, no ROIs, ...)."""
+
+
+@dataclass(frozen=True)
+class PoseResult:
+    """One predicted ear: plane and 6-DoF tool pose in the camera frame."""
+
+    frame_id: str
+    roi_id: str
+    p0: np.ndarray
+    nz: np.ndarray
+    position: np.ndarray
+    quaternion_wxyz: np.ndarray
+    inference_ms: float
+    crop_center: np.ndarray
+    resampled: bool
+
+    def as_dict(self) -> dict:
+        return {"frame_id": self.frame_id, "roi_id": self.roi_id, "p0": self.p0.tolist(), "nz": self.nz.tolist(),
+                "position": self.position.tolist(), "quaternion_wxyz": self.quaternion_wxyz.tolist(),
+                "inference_ms": self.inference_ms, "crop_center": self.crop_center.tolist(),
+                "resampled": self.resampled}
+
+
+def read_yolo(path: str | Path, frame_ids: list[str]) -> dict[str, list[tuple[int, float, float, float, float]]]:
+    """YOLO boxes per frame: a directory of ``<frame_id>.txt`` files (``class cx cy w h``) or one
+    file of ``<frame_id> class cx cy w h`` lines. Coordinates normalised to [0, 1]."""
+    path = Path(path)
+    out: dict[str, list] = {}
+
+    def parse(line: str, where: str, n: int):
+        parts = line.split()
+        if len(parts) != n:
+            raise PredictError(f"{where}: expected {n} fields, got {len(parts)}: {line.strip()!r}")
+        try:
+            vals = [float(v) for v in parts[n - 5:]]
+        except ValueError as exc:
+            raise PredictError(f"{where}: not numbers: {line.strip()!r}") from exc
+        if not all(0.0 <= v <= 1.0 for v in vals[1:]):
+            raise PredictError(f"{where}: box coordinates must be normalised to [0, 1]: {line.strip()!r}")
+        return parts, (int(vals[0]), *vals[1:])
+
+    if path.is_dir():
+        for fid in frame_ids:
+            f = path / f"{fid}.txt"
+            if f.is_file():
+                rows = [ln for ln in f.read_text().splitlines() if ln.strip()]
+                out[fid] = [parse(ln, f"{f}:{i + 1}", 5)[1] for i, ln in enumerate(rows)]
+    elif path.is_file():
+        for i, ln in enumerate(path.read_text().splitlines()):
+            if ln.strip():
+                parts, box = parse(ln, f"{path}:{i + 1}", 6)
+                out.setdefault(parts[0], []).append(box)
+    else:
+        raise PredictError(f"{path}: no such detections file or directory")
+    return out
+
+
+def box_center_3d(frame, box: tuple[float, float, float, float]) -> np.ndarray | None:
+    """Median 3D point (camera frame, m) of the valid pixels around the centre of a YOLO box
+    ``(cx, cy, w, h)`` normalised; None where the whole box holds no valid pixel."""
+    if frame.shape is None:
+        raise PredictError(f"frame {frame.source or ''}: detections need an organized frame (with a shape)")
+    h, w = frame.shape
+    pts = np.asarray(frame.points).reshape(h, w, 3)
+    cx, cy, bw, bh = box
+    for frac in (0.2, 0.5, 1.0):
+        hw, hh = max(1.0, frac * bw * w / 2), max(1.0, frac * bh * h / 2)
+        u0, u1 = int(max(0, np.floor(cx * w - hw))), int(min(w, np.ceil(cx * w + hw)))
+        v0, v1 = int(max(0, np.floor(cy * h - hh))), int(min(h, np.ceil(cy * h + hh)))
+        win = pts[v0:v1, u0:u1].reshape(-1, 3)
+        win = win[np.all(np.isfinite(win), axis=1)]
+        if len(win):
+            return np.median(win, axis=0).astype(np.float64)
+    return None
+
+
+def make_predictor(run: str | Path, backend: str = "torch", threads: int = 0, seed: int = 0):
+    """An EarPredictor for a run: ``torch`` (fused BN, preallocated) or ``onnx`` (ONNX Runtime;
+    exports ``<run>/model.onnx`` first if missing)."""
+    from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
+    from annotator.model.train import load_model
+
+    model, ck = load_model(run)
+    n, r = int(ck.get("n_points", 1024)), float(ck.get("radius_m", 0.15))
+    if backend == "torch":
+        net = FusedPlaneNet(model, n, threads)
+    elif backend == "onnx":
+        path = Path(run) / "model.onnx" if Path(run).is_dir() else Path(run).with_suffix(".onnx")
+        if not path.is_file():
+            export_onnx(model, path, n)
+        net = OrtPlaneNet(path, threads)
+    else:
+        raise PredictError(f"unknown backend {backend!r} (torch or onnx)")
+    return EarPredictor(net, r, n, seed)
+
+
+def _targets(store, roi_from: str, detections: str | Path | None) -> list[tuple[str, str, np.ndarray | None]]:
+    if roi_from in ("demonstrations", "references"):
+        keys = ({(d.frame_id, d.roi_id) for d in store.demonstrations() if d.status == "ok"}
+                if roi_from == "demonstrations" else {(r.frame_id, r.roi_id) for r in store.references()})
+        if not keys:
+            raise PredictError(f"the store has no {roi_from} to take ROIs from")
+        centers = {}
+        for fid in sorted({f for f, _ in keys}):
+            for r in store.rois(fid):
+                centers[(fid, r.roi_id)] = None if r.center is None else np.asarray(r.center, float)
+        return [(f, r, centers.get((f, r))) for f, r in sorted(keys)]
+    if roi_from == "detections":
+        if detections is None:
+            raise PredictError("--roi-from detections needs --detections FILE")
+        boxes = read_yolo(detections, store.frame_ids())
+        if not boxes:
+            raise PredictError(f"{detections}: no detections for any frame of the store")
+        out = []
+        for fid in store.frame_ids():
+            for k, b in enumerate(boxes.get(fid, [])):
+                out.append((fid, f"det{k}", ("box", b)))
+        return out
+    raise PredictError(f"unknown --roi-from {roi_from!r} (demonstrations, references or detections)")
+
+
+def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_from: str = "demonstrations",
+                  detections: str | Path | None = None, rob=None, backend: str = "torch",
+                  progress: bool = True) -> list[PoseResult]:
+    """Predict every target ROI of the store and write the predictions under ``model_id``."""
+    from tqdm import tqdm
+
+    from annotator.geometry import DEFAULT_ROB, tool_pose
+    from annotator.model.crop import CropError, bbox_center
+    from annotator.store import LabelStore
+
+    try:
+        from annotator.store import PredictionIn
+    except ImportError:  # pragma: no cover - older store layout
+        from annotator.store.records import PredictionIn
+
+    if not model_id:
+        raise PredictError("--model-id must not be empty")
+    rob = DEFAULT_ROB if rob is None else rob
+    pred = make_predictor(run, backend)
+    results: list[PoseResult] = []
+    rows = []
+    with LabelStore(str(store_path)) as store:
+        targets = _targets(store, roi_from, detections)
+        existing = {(r.frame_id, r.roi_id) for r in store.rois()}
+        frame, frame_id = None, None
+        for fid, roi, c in tqdm(targets, desc="predict", unit="ear", disable=not progress):
+            if fid != frame_id:
+                frame, frame_id = store.load_frame(fid), fid
+            if isinstance(c, tuple):
+                c = box_center_3d(frame, c[1])
+                if c is None:
+                    print(f"annotator: warning: frame {fid} {roi}: no valid pixel in the box; skipped")
+                    continue
+                if (fid, roi) not in existing:
+                    store.add_roi(fid, roi, center=tuple(float(v) for v in c))
+            if c is None or not np.all(np.isfinite(c)):
+                pts = frame.points.reshape(-1, 3)
+                c = bbox_center(pts[np.all(np.isfinite(pts), axis=1)])
+            t0 = time.perf_counter()
+            try:
+                p0, nz, resampled = pred.predict(frame, c)
+            except CropError as exc:
+                print(f"annotator: warning: frame {fid} roi {roi}: {exc}; skipped")
+                continue
+            ms = (time.perf_counter() - t0) * 1000.0
+            pos, quat = tool_pose(p0, nz, rob)
+            results.append(PoseResult(fid, roi, p0, nz, pos, quat, ms, np.asarray(c, float), resampled))
+            rows.append(PredictionIn(frame_id=fid, roi_id=roi, p0=p0, nz=nz, inference_ms=ms,
+                                     crop_center=tuple(float(v) for v in c)))
+        if not rows:
+            raise PredictError("no ROI could be predicted")
+        store.add_predictions(model_id, rows)
+    return results

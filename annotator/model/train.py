@@ -1,0 +1,286 @@
+"""Training: seeded, deterministic on CPU, best-on-validation checkpoint, CSV log, loss curve.
+
+A run directory holds ``last.pt`` (model, optimiser, epoch, history: what ``--resume`` needs),
+``best.pt`` (the weights with the lowest validation loss; without a val split, the last
+epoch's), ``log.csv`` (one row per epoch), ``loss.png`` and ``config.json``.
+
+Distributed: started under ``torchrun`` (WORLD_SIZE > 1) the model is wrapped in
+DistributedDataParallel (``gloo`` on CPU, ``nccl`` on CUDA); each rank takes an interleaved
+shard of the same seeded epoch permutation, gradients are averaged, rank 0 writes the files.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from annotator.errors import AnnotatorError
+
+__all__ = ["TrainConfig", "TrainError", "train", "load_model", "plane_loss", "set_threads"]
+
+
+class TrainError(AnnotatorError):
+    """Training cannot start or continue (bad run directory, no training samples, ...)."""
+
+
+@dataclass
+class TrainConfig:
+    """Training settings; the defaults are the recommended recipe (see docs/model.md)."""
+
+    arch: str = "full"
+    mlp: tuple[int, ...] = (64, 64, 64, 128, 1024)
+    fc: tuple[int, ...] = (512, 256)
+    dropout: float = 0.3
+    epochs: int = 120
+    batch_size: int = 16
+    lr: float = 1e-3
+    weight_decay: float = 1e-4
+    warmup_epochs: int = 5
+    nz_weight: float = 1.0
+    jitter_m: float = 0.02
+    mirror: bool = True
+    resample: bool = True
+    seed: int = 0
+    device: str = "cpu"
+    threads: int = 0
+    init_from: str = ""
+
+    def net_dict(self, scale: float) -> dict:
+        return {"arch": self.arch, "mlp": list(self.mlp), "fc": list(self.fc), "dropout": self.dropout, "scale": scale}
+
+
+def set_threads(threads: int = 0) -> int:
+    """torch intra-op threads: ``threads`` or, for 0, min(2, cpu count). Returns the number."""
+    import torch
+
+    n = threads if threads > 0 else max(1, min(2, os.cpu_count() or 1))
+    torch.set_num_threads(n)
+    return n
+
+
+def plane_loss(raw, target, scale: float, nz_weight: float = 1.0):
+    """MSE on P0 / scale plus ``nz_weight`` x MSE on the (raw) normal. ``target`` in metres."""
+    import torch
+
+    lp = torch.mean((raw[:, :3] - target[:, :3] / scale) ** 2)
+    ln = torch.mean((raw[:, 3:] - target[:, 3:]) ** 2)
+    return lp + nz_weight * ln
+
+
+def _lr_factor(epoch: int, cfg: TrainConfig) -> float:
+    if epoch < cfg.warmup_epochs:
+        return (epoch + 1) / (cfg.warmup_epochs + 1)
+    t = (epoch - cfg.warmup_epochs) / max(1, cfg.epochs - cfg.warmup_epochs)
+    return 0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * min(1.0, t)))
+
+
+def load_model(run: str | Path, which: str = "best", device: str = "cpu"):
+    """(PlaneNet in eval mode, checkpoint dict) from a run directory or a ``.pt`` file."""
+    import torch
+
+    from annotator.model.network import build_network
+
+    run = Path(run)
+    path = run if run.suffix == ".pt" else run / f"{which}.pt"
+    if not path.is_file() and which == "best" and run.is_dir():
+        path = run / "last.pt"
+    if not path.is_file():
+        raise TrainError(f"{path}: no checkpoint (train a model with `annotator train` first)")
+    try:
+        ckpt = torch.load(path, map_location=device, weights_only=False)
+    except Exception as exc:  # noqa: BLE001 - corrupt or foreign file
+        raise TrainError(f"{path}: cannot read the checkpoint ({exc})") from exc
+    if not isinstance(ckpt, dict) or "net" not in ckpt or "model" not in ckpt:
+        raise TrainError(f"{path}: not an annotator checkpoint")
+    model = build_network(ckpt["net"])
+    model.load_state_dict(ckpt["model"])
+    model.to(device).eval()
+    return model, ckpt
+
+
+def _evaluate_loss(model, ts, idx, cfg, scale, device) -> tuple[float, float, float]:
+    """(loss, position MAE m, angle MAE deg) on the fixed exported samples ``idx``."""
+    import torch
+
+    from annotator.geometry import compare_planes, summarize_errors
+    from annotator.model.network import decode
+
+    model.eval()
+    losses, preds = [], []
+    with torch.inference_mode():
+        for s in range(0, len(idx), 64):
+            b = idx[s: s + 64]
+            pts, lab = ts.batch(b)
+            raw = model(torch.from_numpy(pts).to(device))
+            t = torch.from_numpy(lab).to(device)
+            losses.append(float(plane_loss(raw, t, scale, cfg.nz_weight)) * len(b))
+            preds.append(decode(raw, scale).cpu().numpy())
+    model.train()
+    pred = np.concatenate(preds)
+    summ = summarize_errors(*compare_planes(pred, ts.labels(idx)))
+    return sum(losses) / len(idx), summ.position_mae_m, summ.angle_mae_deg
+
+
+def _plot(history: list[dict], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ep = [h["epoch"] for h in history]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(ep, [h["train_loss"] for h in history], label="train")
+    if any(not math.isnan(h["val_loss"]) for h in history):
+        ax.plot(ep, [h["val_loss"] for h in history], label="val")
+    ax.set_yscale("log")
+    ax.set_xlabel("epoch")
+    ax.set_ylabel("loss (MSE, P0 / scale + nz)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+LOG_FIELDS = ["epoch", "train_loss", "val_loss", "val_position_mae_m", "val_angle_mae_deg", "lr", "seconds"]
+
+
+def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None, resume: bool = False,
+          overwrite: bool = False, progress: bool = True) -> dict:
+    """Train on the ``train`` split of ``trainset``, validate on ``val``; returns a summary dict."""
+    import torch
+    import torch.distributed as dist
+    from tqdm import tqdm
+
+    from annotator.model.data import Augment, load_trainset
+    from annotator.model.network import build_network
+
+    cfg = cfg or TrainConfig()
+    world = int(os.environ.get("WORLD_SIZE", "1"))
+    rank = int(os.environ.get("RANK", "0"))
+    distributed = world > 1
+    device = cfg.device
+    if device.startswith("cuda"):
+        if not torch.cuda.is_available():
+            raise TrainError("--device cuda asked for, but torch sees no CUDA device")
+        if distributed:
+            local = int(os.environ.get("LOCAL_RANK", "0"))
+            device = f"cuda:{local}"
+            torch.cuda.set_device(local)
+    if distributed and not dist.is_initialized():
+        dist.init_process_group("nccl" if device.startswith("cuda") else "gloo")
+    set_threads(cfg.threads)
+    torch.manual_seed(cfg.seed)
+    if not device.startswith("cuda"):
+        torch.use_deterministic_algorithms(True)
+
+    ts = load_trainset(trainset)
+    tr = ts.indices("train")
+    va = ts.indices("val")
+    if len(tr) < 2:
+        raise TrainError(f"{trainset}: the train split has {len(tr)} samples; need at least 2")
+    out = Path(out)
+    last_path = out / "last.pt"
+    if rank == 0:
+        if last_path.exists() and not (resume or overwrite):
+            raise TrainError(f"{out} already holds a run; pass --resume to continue it or --overwrite")
+        out.mkdir(parents=True, exist_ok=True)
+    scale = float(ts.radius_m)
+    net = cfg.net_dict(scale)
+    model = build_network(net).to(device)
+    if cfg.init_from:
+        init, _ = load_model(cfg.init_from, device=device)
+        model.load_state_dict(init.state_dict())
+    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    start, history, best_val = 0, [], math.inf
+    if resume and last_path.exists():
+        ck = torch.load(last_path, map_location=device, weights_only=False)
+        model.load_state_dict(ck["model"])
+        opt.load_state_dict(ck["optimizer"])
+        start, history, best_val = ck["epoch"] + 1, ck["history"], ck["best_val"]
+    ddp = model
+    if distributed:
+        from torch.nn.parallel import DistributedDataParallel
+
+        ddp = DistributedDataParallel(model, device_ids=[device] if device.startswith("cuda") else None)
+    aug = Augment(jitter_m=min(cfg.jitter_m, ts.jitter_m), mirror=cfg.mirror, resample=cfg.resample)
+    per_rank = max(2, cfg.batch_size // world)
+    meta = {"config": {**asdict(cfg), "mlp": list(cfg.mlp), "fc": list(cfg.fc)}, "trainset": str(trainset),
+            "n_train": int(len(tr)), "n_val": int(len(va)), "world_size": world}
+    if rank == 0:
+        (out / "config.json").write_text(json.dumps(meta, indent=2))
+        if start == 0:
+            with open(out / "log.csv", "w", newline="") as fh:
+                csv.writer(fh).writerow(LOG_FIELDS)
+
+    def save(path: Path, epoch: int, full: bool) -> None:
+        d = {"model": model.state_dict(), "net": net, "epoch": epoch, "meta": meta,
+             "radius_m": ts.radius_m, "n_points": ts.n_points}
+        if full:
+            d.update(optimizer=opt.state_dict(), history=history, best_val=best_val)
+        tmp = path.with_name(path.name + ".tmp")
+        torch.save(d, tmp)
+        tmp.replace(path)
+
+    bar = tqdm(range(start, cfg.epochs), desc="train", unit="epoch", disable=not progress or rank != 0,
+               initial=start, total=cfg.epochs)
+    model.train()
+    for epoch in bar:
+        t0 = time.perf_counter()
+        for g in opt.param_groups:
+            g["lr"] = cfg.lr * _lr_factor(epoch, cfg)
+        perm = np.random.default_rng([cfg.seed, epoch]).permutation(tr)
+        n_batches = len(perm) // (per_rank * world)
+        if n_batches == 0:
+            n_batches = 1
+        rng = np.random.default_rng([cfg.seed, epoch, rank, 7])
+        tot, cnt = 0.0, 0
+        for b in range(n_batches):
+            chunk = perm[b * per_rank * world: (b + 1) * per_rank * world]
+            mine = chunk[rank::world]
+            if len(mine) < 2:
+                mine = perm[rank: rank + 2] if len(perm) >= rank + 2 else perm[:2]
+            pts, lab = ts.batch(mine, rng, aug)
+            raw = ddp(torch.from_numpy(pts).to(device))
+            loss = plane_loss(raw, torch.from_numpy(lab).to(device), scale, cfg.nz_weight)
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            opt.step()
+            tot += float(loss.detach()) * len(mine)
+            cnt += len(mine)
+        train_loss = tot / max(cnt, 1)
+        if rank == 0:
+            if len(va):
+                vl, vp, vang = _evaluate_loss(model, ts, va, cfg, scale, device)
+            else:
+                vl, vp, vang = math.nan, math.nan, math.nan
+            row = {"epoch": epoch, "train_loss": train_loss, "val_loss": vl, "val_position_mae_m": vp,
+                   "val_angle_mae_deg": vang, "lr": opt.param_groups[0]["lr"], "seconds": time.perf_counter() - t0}
+            history.append(row)
+            with open(out / "log.csv", "a", newline="") as fh:
+                csv.writer(fh).writerow([row[k] for k in LOG_FIELDS])
+            if len(va) and vl < best_val:
+                best_val = vl
+                save(out / "best.pt", epoch, full=False)
+            save(last_path, epoch, full=True)
+            post = {"loss": f"{train_loss:.4f}"}
+            if len(va):
+                post.update(val=f"{vl:.4f}", pos=f"{vp * 1000:.1f}mm", ang=f"{vang:.1f}°")
+            bar.set_postfix(post)
+    if rank == 0:
+        if not len(va):
+            save(out / "best.pt", cfg.epochs - 1, full=False)
+        if history:
+            _plot(history, out / "loss.png")
+    if distributed:
+        dist.barrier()
+    secs = [h["seconds"] for h in history]
+    return {"out": str(out), "epochs": cfg.epochs, "n_train": int(len(tr)), "n_val": int(len(va)),
+            "best_val_loss": best_val, "seconds_per_epoch": float(np.mean(secs)) if secs else math.nan,
+            "seconds_total": float(np.sum(secs)) if secs else 0.0}
