@@ -118,8 +118,11 @@ class LabelStore:
             if not self.path.parent.is_dir():
                 raise StoreError(f"{self.path}: directory {self.path.parent} does not exist")
             try:
-                with self._write():
-                    pass
+                if self.path.exists() and self.paths.journal.exists():
+                    self._load_full()  # no lock needed to read: a long writer elsewhere does not block opening
+                if self._journal_id is None or self._meta.get("migrated_from") is not None:
+                    with self._write():  # create, migrate or start the journal
+                        pass
             except BaseException:
                 self._lock.close()
                 raise
