@@ -10,6 +10,7 @@ Accepted layouts, metres in the camera frame:
 
 from __future__ import annotations
 
+import warnings
 import zipfile
 from pathlib import Path
 
@@ -80,7 +81,9 @@ def read_npy(path: str | Path) -> Frame:
     read_bytes(path)
     with library_boundary(path, "bad .npy file"):
         # mmap first: a header that claims more data than the file holds fails cleanly here
-        arr = np.array(np.load(path, mmap_mode="r", allow_pickle=False))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # e.g. numpy's "created on Python 2" note on odd headers
+            arr = np.array(np.load(path, mmap_mode="r", allow_pickle=False))
     with library_boundary(path, "bad .npy array"):
         pts, cols, shape = _split_array(path, arr, "array")
         colors = _colors_uint8(path, cols, len(pts))

@@ -34,15 +34,13 @@ def _check_counts(path: Path, data: bytes) -> None:
     if end < 0:
         raise CloudReadError(path, "PLY header has no end_header line")
     for m in _ELEMENT_RE.finditer(data[:end]):
+        name, text = (g.decode("utf-8", errors="replace") for g in m.groups())
         try:
-            count = int(m.group(2))
+            count = int(text)
         except ValueError:
-            raise CloudReadError(path, f"PLY element {m.group(1)!r} has a bad count {m.group(2)!r}") from None
+            raise CloudReadError(path, f"PLY element {name!r} has a bad count {text!r}") from None
         if count < 0 or count > len(data):
-            raise CloudReadError(
-                path, f"truncated: PLY element {m.group(1).decode(errors='replace')!r} claims {count} rows "
-                f"in a {len(data)}-byte file"
-            )
+            raise CloudReadError(path, f"truncated: PLY element {name!r} claims {count} rows in a {len(data)}-byte file")
 
 
 def read_ply(path: str | Path) -> Frame:
