@@ -1,0 +1,189 @@
+"""The review app driven headless: the real viser server on a free port, a websocket client
+that speaks viser's protocol (tests/viser_client.py), and the real HDF5 store."""
+
+from __future__ import annotations
+
+import re
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from test_review import build_review_store  # noqa: E402
+from viser_client import ViserTestClient  # noqa: E402
+
+from annotator.app.review import ReviewApp, ReviewData  # noqa: E402
+from annotator.clouds.frame import Frame  # noqa: E402
+from annotator.geometry import compare_planes, quaternion_to_matrix  # noqa: E402
+from annotator.store import LabelStore, PredictionIn  # noqa: E402
+
+pytestmark = pytest.mark.timeout(60)
+
+
+def eventually(pred, timeout: float = 8.0, what: str = "condition"):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        value = pred()
+        if value:
+            return value
+        time.sleep(0.02)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+def add_cloud_sample(path: Path) -> str:
+    """One frame with a real organized cloud (64x48 plane with a bump), demo + prediction."""
+    v, u = np.mgrid[0:48, 0:64]
+    x, y = (u - 32) * 0.01, (v - 24) * 0.01
+    pts = np.stack([x, y, 1.0 - 0.1 * np.exp(-(x**2 + y**2) / 0.01)], -1).reshape(-1, 3).astype(np.float32)
+    pts[::50] = np.nan
+    with LabelStore(path) as s:
+        fid = s.add_frame(Frame(pts, None, shape=(48, 64)), frame_id="cloud01", split="train")
+        s.add_roi(fid, "ear", center=(0.0, 0.0, 0.9))
+        s.add_demonstration(fid, "ear", np.array([0.0, 0.0, 0.9]), np.array([0.0, 0.0, 1.0]), annotator="alice", round=1)
+        s.add_predictions("m1", [PredictionIn(fid, "ear", np.array([0.0, 0.0005, 0.9]), np.array([0.0, 0.01, 1.0]), 2.0,
+                                              np.array([0.0, 0.0, 0.9]))])
+    return fid
+
+
+@pytest.fixture()
+def app(tmp_path: Path):
+    path = tmp_path / "review.h5"
+    err = build_review_store(path)
+    cloud_fid = add_cloud_sample(path)
+    store = LabelStore(path)
+    data = ReviewData(store, "m1", ["alice/1"], reviewer="rita", round=2)
+    app = ReviewApp(data, port=0, verbose=False)
+    client = ViserTestClient(app.port)
+    client.wait_for(lambda: client.gui_by_label("Accept prediction"), what="the review GUI")
+    ui = eventually(lambda: next(iter(app.clients.values()), None), what="the client's UI")
+    try:
+        yield app, client, ui, path, err, cloud_fid
+    finally:
+        client.close()
+        app.stop()
+        store.close()
+
+
+def info(client: ViserTestClient) -> str:
+    return next(m for m in client.markdown() if "position error" in m or "No sample" in m)
+
+
+def shown(client: ViserTestClient) -> tuple[str, float, float]:
+    """(frame id, position error mm, angle error deg) as the info panel shows them."""
+    text = info(client)
+    fid = re.search(r"\*\*(\S+)\*\* ROI", text).group(1)
+    m = re.search(r"position error ([\d.]+) mm · angle error ([\d.]+)°", text)
+    return fid, float(m.group(1)), float(m.group(2))
+
+
+def wait_shown(client: ViserTestClient, fid: str) -> tuple[str, float, float]:
+    return client.wait_for(lambda: shown(client) if shown(client)[0] == fid else None, what=f"sample {fid} shown")
+
+
+def store_errors(path: Path, fid: str) -> tuple[float, float]:
+    with LabelStore(path, readonly=True) as s:
+        d = next(x for x in s.demonstrations(annotator="alice", round=1) if x.frame_id == fid)
+        p = next(x for x in s.predictions("m1") if x.frame_id == fid)
+    pos, ang = compare_planes(np.r_[d.p0, d.nz][None], np.r_[p.p0, p.nz][None])
+    return float(pos[0]), float(ang[0])
+
+
+def test_selected_sample_errors_and_planes(app) -> None:
+    app_, client, ui, path, err, _ = app
+    fid, pos_mm, ang = shown(client)
+    assert fid == max(err, key=err.get)  # starts on the worst (combined score)
+    pos, angle = store_errors(path, fid)
+    assert ui.view.sample.position_m == pos and ui.view.sample.angle_deg == angle
+    assert pos_mm == pytest.approx(pos * 1000, abs=0.05) and ang == pytest.approx(angle, abs=0.005)
+    # the drawn planes: demonstrated blue dot at demo P0, predicted red at the prediction
+    with LabelStore(path, readonly=True) as s:
+        d = next(x for x in s.demonstrations(annotator="alice", round=1) if x.frame_id == fid)
+        p = next(x for x in s.predictions("m1") if x.frame_id == fid)
+    demo_dot = client.wait_for(lambda: client.node("/sample/demo/p0"), what="demo P0")
+    pred_dot = client.wait_for(lambda: client.node("/sample/pred/p0"), what="pred P0")
+    np.testing.assert_allclose(demo_dot["position"], d.p0, atol=1e-6)
+    np.testing.assert_allclose(pred_dot["position"], p.p0, atol=1e-6)
+    assert client.node("/sample/demo/disc") and client.node("/sample/pred/nz")
+    assert client.node("/sample/cloud") is None  # cloud-less sample: planes and numbers only
+    assert "No cloud for this frame" in info(client)
+
+
+def test_jump_sort_filter_and_table(app) -> None:
+    _, client, ui, path, err, cloud_fid = app
+    by_err = sorted(err, key=err.get)
+    client.set_value("Jump (Fig. 13)", "best")
+    f, pos_mm, ang = wait_shown(client, cloud_fid)  # the cloud sample's error is the smallest
+    assert ui.view.jump_label() == "best 1"
+    client.set_value("Jump (Fig. 13)", "best")
+    wait_shown(client, by_err[0])
+    client.set_value("Jump (Fig. 13)", "worst")
+    wait_shown(client, by_err[-1])
+    client.set_value("Step", "next ▶")
+    wait_shown(client, by_err[-2])
+    # sort by angle, smallest first: row 1 = the best, table's first row too
+    client.set_value("Largest error first", False)
+    client.set_value("Sort by", "angle")
+    client.set_value("Row", 2)
+    wait_shown(client, by_err[0])
+    table = next(p["content"] for p in client.gui.values() if p["_type"] == "GuiHtmlMessage")
+    first_rows = re.findall(r"<tr[^>]*><td[^>]*>\d+</td><td[^>]*>([^<]+)</td>", table)
+    assert first_rows[:3] == [cloud_fid, by_err[0], by_err[1]]
+    # filter: test split only, min position 5 mm
+    client.set_value("Split", "test")
+    client.set_value("Min position (mm)", 5.0)
+    expect = sorted((f for f, e in err.items() if int(f[1:]) % 2 == 1 and e >= 5.0), key=err.get)
+    client.wait_for(lambda: [ui.view.data.samples[i].frame_id for i in ui.view.rows] == expect, what="filtered rows")
+    client.click_button("Step through worst first")
+    wait_shown(client, expect[-1])
+
+
+def test_accept_and_correct_from_the_browser(app) -> None:
+    _, client, ui, path, err, _ = app
+    worst = max(err, key=err.get)
+    wait_shown(client, worst)
+    client.click_button("Accept prediction")
+
+    def saved(fid):
+        with LabelStore(path, readonly=True) as s:
+            return next((d for d in s.demonstrations(annotator="rita", round=2) if d.frame_id == fid), None)
+
+    a = eventually(lambda: saved(worst), what="accepted label")
+    with LabelStore(path, readonly=True) as s:
+        p = next(x for x in s.predictions("m1") if x.frame_id == worst)
+    assert a.provenance == "model:m1" and a.status == "ok"
+    np.testing.assert_allclose(a.p0, p.p0)
+    np.testing.assert_allclose(a.nz, p.nz / np.linalg.norm(p.nz))
+
+    client.set_value("Step", "next ▶")
+    second = sorted(err, key=err.get)[-2]
+    wait_shown(client, second)
+    client.click_button("Correct: drag the tool")
+    client.wait_for(lambda: client.node("/sample/gizmo"), what="the correction gizmo")
+    pos = (0.123, -0.01, 0.81)
+    wxyz = (np.cos(0.2), np.sin(0.2), 0.0, 0.0)  # 0.4 rad about x
+    client.drag("/sample/gizmo", position=pos, wxyz=wxyz)
+    eventually(lambda: ui.gizmo_pose is not None and np.allclose(ui.gizmo_pose[0], pos), what="gizmo pose")
+    client.click_button("Save correction")
+    c = eventually(lambda: saved(second), what="corrected label")
+    assert c.provenance == "model:m1 corrected"
+    np.testing.assert_allclose(c.p0, pos, atol=1e-9)
+    np.testing.assert_allclose(c.nz, quaternion_to_matrix(np.array(wxyz))[:, 2], atol=1e-9)
+    client.wait_for(lambda: "corrected" in info(client), what="reviewed marker")
+
+
+def test_cloud_frame_is_drawn_and_removed(app) -> None:
+    _, client, ui, path, err, cloud_fid = app
+    client.set_value("Frame contains", "cloud")
+    wait_shown(client, cloud_fid)
+    cloud = client.wait_for(lambda: client.node("/sample/cloud"), what="the cloud node")
+    n_valid = 48 * 64 - len(range(0, 48 * 64, 50))
+    assert cloud["props"]["points"].size // 3 == n_valid
+    assert "No cloud" not in info(client)
+    client.set_value("Frame contains", "")
+    client.set_value("Jump (Fig. 13)", "worst")
+    wait_shown(client, max(err, key=err.get))
+    client.wait_for(lambda: client.node("/sample/cloud") is None, what="the cloud removed")
