@@ -39,7 +39,7 @@ bench: $(STAMP)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
 
 sample: $(STAMP)
-	$(BIN)/annotator synth --preset sample --out $(SAMPLE)
+	$(BIN)/annotator synth --preset sample --out $(SAMPLE) --overwrite
 
 clean:
 	rm -rf $(VENV) .pytest_cache build *.egg-info
