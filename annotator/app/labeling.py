@@ -55,7 +55,7 @@ HOTKEYS: list[tuple[str, str, str | None, str]] = [
     ("Skip ROI", "K", None, "mark the selected ROI skip, with the comment"),
     ("Unsure", "I", None, "save the selected ROI as unsure, with the comment"),
     ("Undo", "Z", None, "undo the last change on this frame"),
-    ("Add ROI", "R", None, "add an ROI at the last clicked point"),
+    ("Add ROI", "R", None, "the next click on the cloud adds an ROI (an ear) there"),
     ("Next ROI", "T", None, "select the next ROI of the frame"),
     ("Delete label", "delete", None, "delete the selected ROI's label (or the empty ROI)"),
     ("Colour by depth", "C", None, "toggle RGB / depth colouring"),
@@ -304,7 +304,8 @@ class ClientSession:
         self._cloud: Any = None
         self._others: list[Any] = []
         self._sphere: Any = None
-        self._gui_busy = False
+        self._placed: dict[str, GizmoPose] = {}
+        self.adding_roi = False
         self._lock = threading.RLock()
 
     # ---- plumbing --------------------------------------------------------------------------
@@ -317,6 +318,8 @@ class ClientSession:
         return self.executor.submit(self._guarded, fn, *args)
 
     def _guarded(self, fn: Callable[..., Any], *args: Any) -> Any:
+        if self.closed:
+            return None
         try:
             with self._lock:
                 return fn(*args)
@@ -400,7 +403,7 @@ class ClientSession:
                     self.submit(self.select_roi, str(event.target.value))
 
             self.roi_dropdown.on_update(on_roi)
-            self._button(gui, "Add ROI at click (R)", self.add_roi)
+            self._button(gui, "Add ROI (R), then click", self.add_roi)
             self._button(gui, "Delete label (Del)", self.delete_label, color="red")
         with gui.add_folder("Label"):
             self.comment = gui.add_text("Comment", initial_value="")
@@ -496,13 +499,20 @@ class ClientSession:
         return plane_from_gizmos(self.poses.get("tool"), self.poses.get("rx"), self.poses.get("ry"))
 
     def gizmo_update(self, seq: int, gizmo: str, pose: GizmoPose) -> None:
-        """A gizmo pose from the browser; stale (lower ``seq``) updates are dropped."""
-        if not self.poses.apply(seq, gizmo, pose):
-            return
-        self.submit(self._tool_moved)
+        """A gizmo pose from the browser, queued behind earlier actions of this session; if it
+        is applied after a newer one (higher ``seq``), it is dropped."""
+        self.submit(self._apply_pose, seq, gizmo, pose)
+
+    def _apply_pose(self, seq: int, gizmo: str, pose: GizmoPose) -> None:
+        if self.poses.apply(seq, gizmo, pose):
+            self._tool_moved()
 
     def _tool_moved(self) -> None:
+        """Fold the latest gizmo poses into the selected ROI's working plane (if they changed
+        since the server last placed the tool: a pose round trip is not bit-exact)."""
         if self.selected is None or self.selected not in self.working:
+            return
+        if all(self.poses.get(g) == self._placed.get(g) for g in ("tool", "rx", "ry")):
             return
         p0, nz = self.tool_plane()
         w = self.working[self.selected]
@@ -524,9 +534,13 @@ class ClientSession:
             self.g_rx.wxyz = tuple(map(float, q_rx))
             self.g_ry.position = (0.0, 0.0, 0.0)
             self.g_ry.wxyz = tuple(map(float, q_ry))
-        self.poses.set("tool", GizmoPose(p, (1.0, 0.0, 0.0, 0.0)))
-        self.poses.set("rx", GizmoPose((0.0, 0.0, 0.0), tuple(map(float, q_rx))))
-        self.poses.set("ry", GizmoPose((0.0, 0.0, 0.0), tuple(map(float, q_ry))))
+        self._placed = {
+            "tool": GizmoPose(p, (1.0, 0.0, 0.0, 0.0)),
+            "rx": GizmoPose((0.0, 0.0, 0.0), tuple(map(float, q_rx))),
+            "ry": GizmoPose((0.0, 0.0, 0.0), tuple(map(float, q_ry))),
+        }
+        for g, pose in self._placed.items():
+            self.poses.set(g, pose)
 
     def _default_nz(self, center: np.ndarray) -> np.ndarray:
         """A starting normal for an unlabelled ROI: from the cloud centroid out through the ROI
@@ -558,6 +572,7 @@ class ClientSession:
         del self.undo_stack[:-200]
         first = next((r for r, w in self.working.items() if w.status not in DECIDED), next(iter(self.working), None))
         self.last_click = None
+        self.adding_roi = False
         self._select(first)
         self._gui_set(self.goto, index + 1)
         self.switch_ms.append((time.perf_counter() - t0) * 1000.0)
@@ -607,7 +622,9 @@ class ClientSession:
         roi_txt = ", ".join(
             f"{'**' if r == self.selected else ''}{r}: {w.status or 'unlabeled'}{'*' if w.dirty else ''}{'**' if r == self.selected else ''}"
             for r, w in self.working.items()
-        ) or "no ROI: click the ear, then Add ROI (R)"
+        ) or "none yet: click an ear to add one"
+        if self.adding_roi:
+            roi_txt += "\n\n**Click the cloud to place the new ROI**"
         labeled = "labeled" if self.app.is_labeled(self.frame_id) else "not labeled"
         self.md_status.content = (
             f"### Frame {self.index + 1} / {total}\n`{self.frame_id}` · {labeled} · {marker}\n\nROIs: {roi_txt}"
@@ -657,7 +674,7 @@ class ClientSession:
         """Save every changed ROI of the frame, and the selected one even if unchanged."""
         self._tool_moved()
         if not self.working:
-            self.notify("Nothing to save", "this frame has no ROI: click the ear, then Add ROI (R)")
+            self.notify("Nothing to save", "this frame has no ROI yet: click an ear to add one")
             return
         comment = str(self.comment.value)
         for roi_id, w in list(self.working.items()):
@@ -710,7 +727,8 @@ class ClientSession:
         self._select(roi_id if roi_id in self.working else self.selected)
 
     def click(self, origin: np.ndarray, direction: np.ndarray) -> None:
-        """A click on the scene: move the selected ROI's tool to the nearest cloud point."""
+        """A click on the scene at the nearest cloud point to the ray: adds an ROI there if
+        "Add ROI" is armed or the frame has none; otherwise moves the selected ROI's P0 there."""
         if self.frame is None:
             return
         i = nearest_point_on_ray(self.frame.points, origin, direction)
@@ -718,13 +736,16 @@ class ClientSession:
             return
         point = self.frame.points[i].astype(np.float64)
         self.last_click = point
-        if self.selected is None:
-            self.notify("Point picked", "Add ROI (R) to start a label here")
+        if self.adding_roi or not self.working:
+            self.adding_roi = False
+            self._new_roi(point)
             return
+        if self.selected is None:
+            return
+        self._tool_moved()
         w = self.working[self.selected]
-        _, nz = self.tool_plane()
-        w.p0, w.nz, w.dirty = point, nz, True
-        self._set_tool(point, nz)
+        w.p0, w.dirty = point, True
+        self._set_tool(point, w.nz)
         self._refresh_status()
 
     def orbit_about_ray(self, origin: np.ndarray, direction: np.ndarray) -> None:
@@ -739,9 +760,15 @@ class ClientSession:
         self.client.camera.look_at = tuple(float(v) for v in p0)
 
     def add_roi(self) -> None:
-        if self.frame is None or self.frame_id is None:
+        """Arm "Add ROI": the next click on the cloud creates an ROI (an ear) there."""
+        if self.frame is None:
             return
-        center = self.last_click if self.last_click is not None else self.frame.centroid
+        self.adding_roi = True
+        self._refresh_status()
+
+    def _new_roi(self, center: np.ndarray) -> None:
+        assert self.frame_id is not None
+        self._tool_moved()
         roi_id = self.app.add_roi(self.frame_id, center)
         self.working[roi_id] = Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center), True)
         self._select(roi_id)

@@ -98,11 +98,13 @@ class PoseSequencer:
             self._latest[gizmo] = (seq, pose)
             return True
 
-    def set(self, gizmo: str, pose: GizmoPose) -> int:
-        """Record a pose set by the server (newer than everything so far); returns its number."""
-        seq = self.ticket()
-        self.apply(seq, gizmo, pose)
-        return seq
+    def set(self, gizmo: str, pose: GizmoPose) -> None:
+        """Record a pose the server placed. It keeps the sequence number of the last browser
+        update, so any browser update stamped later (it was sent after the user saw this
+        placement, or after the action that caused it) still replaces it."""
+        with self._lock:
+            current = self._latest.get(gizmo)
+            self._latest[gizmo] = (current[0] if current is not None else 0, pose)
 
     def get(self, gizmo: str) -> GizmoPose | None:
         with self._lock:

@@ -1,0 +1,493 @@
+"""The labeling app driven headless over viser's websocket protocol, as a browser would.
+
+Each test starts the real server on a free port over a real HDF5 store, connects
+:class:`ViserTestClient` (tests/viser_client.py) and asserts what lands in the store and what
+reaches the "browser".
+"""
+
+from __future__ import annotations
+
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from viser_client import ViserTestClient  # noqa: E402
+
+from annotator.app.labeling import LabelingApp, frame_order  # noqa: E402
+from annotator.app.tool import GizmoPose, gimbal_quaternions, nearest_point_on_ray, plane_from_gizmos  # noqa: E402
+from annotator.clouds.frame import Frame  # noqa: E402
+from annotator.store import LabelStore  # noqa: E402
+
+pytestmark = pytest.mark.timeout(60)
+
+
+def bump_frame(seed: int, h: int = 48, w: int = 64) -> Frame:
+    """An organized 64x48 cloud: a plane at z = 1 m with a 0.1 m bump (the "ear") in the middle."""
+    rng = np.random.default_rng(seed)
+    v, u = np.mgrid[0:h, 0:w]
+    x = (u - w / 2) * 0.01
+    y = (v - h / 2) * 0.01
+    z = 1.0 - 0.1 * np.exp(-(x**2 + y**2) / 0.01) + 0.001 * seed
+    pts = np.stack([x, y, z], -1).reshape(-1, 3).astype(np.float32)
+    pts[::97] = np.nan  # invalid pixels stay in place
+    cols = rng.integers(0, 255, size=pts.shape, dtype=np.uint8)
+    return Frame(pts, cols, shape=(h, w))
+
+
+def make_store(path: Path, n_frames: int = 4, rois: bool = True) -> list[str]:
+    with LabelStore(path) as s:
+        ids = []
+        for i in range(n_frames):
+            fid = s.add_frame(bump_frame(i), group=f"pig{i // 2}")
+            if rois:
+                s.add_roi(fid, "ear_left", center=(-0.05, 0.0, 0.92))
+                s.add_roi(fid, "ear_right", center=(0.05, 0.0, 0.92))
+            ids.append(fid)
+    return ids
+
+
+def eventually(pred, timeout: float = 8.0, what: str = "condition"):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        value = pred()
+        if value:
+            return value
+        time.sleep(0.02)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+def labels(path: Path, **kw) -> list:
+    with LabelStore(path, readonly=True) as s:
+        return s.demonstrations(**kw)
+
+
+def history(path: Path, fid: str, roi: str, annotator: str, round: int) -> list:
+    with LabelStore(path, readonly=True) as s:
+        return s.history(fid, roi, annotator, round)
+
+
+@pytest.fixture
+def store(tmp_path: Path) -> tuple[Path, list[str]]:
+    path = tmp_path / "labels.h5"
+    return path, make_store(path)
+
+
+@pytest.fixture
+def app_factory():
+    apps: list[LabelingApp] = []
+    clients: list[ViserTestClient] = []
+
+    def start(path: Path, annotator: str = "alice", round: int = 1, **kw) -> LabelingApp:
+        app = LabelingApp(path, annotator, round, port=0, **kw)
+        apps.append(app)
+        return app
+
+    def connect(app: LabelingApp) -> ViserTestClient:
+        n = len(app.sessions)
+        c = ViserTestClient(app.port)
+        clients.append(c)
+        c.wait_for(lambda: c.node("/cloud") and c.command_by_label("Save"), what="first frame drawn")
+        eventually(lambda: len(app.sessions) > n, what="session")
+        c.wait_for(lambda: "### Frame" in status_text(c) and "labeled" in status_text(c), what="status panel")
+        for sess in list(app.sessions.values()):
+            sess.wait_idle()
+        return c
+
+    yield start, connect
+    for c in clients:
+        c.close()
+    for a in apps:
+        a.stop()
+
+
+def session_of(app: LabelingApp, k: int = 0):
+    return app.sessions[sorted(app.sessions)[k]]
+
+
+def status_text(c: ViserTestClient) -> str:
+    return "\n".join(c.markdown())
+
+
+def quat_wxyz_about(axis: str, deg: float) -> tuple[float, float, float, float]:
+    x, y, z, w = Rotation.from_euler(axis, deg, degrees=True).as_quat()
+    return (float(w), float(x), float(y), float(z))
+
+
+# ---- pure parts ----------------------------------------------------------------------------
+
+
+def test_gimbal_reaches_every_normal_without_roll():
+    rng = np.random.default_rng(3)
+    for nz in rng.normal(size=(200, 3)):
+        nz /= np.linalg.norm(nz)
+        q_rx, q_ry = gimbal_quaternions(nz)
+        # rx turns about x only, ry about y only: the z ring (roll) is never needed.
+        assert abs(q_rx[2]) < 1e-15 and abs(q_rx[3]) < 1e-15
+        assert abs(q_ry[1]) < 1e-15 and abs(q_ry[3]) < 1e-15
+        p0, n = plane_from_gizmos(GizmoPose((0.1, 0.2, 0.3), (1, 0, 0, 0)), GizmoPose((0, 0, 0), tuple(q_rx)), GizmoPose((0, 0, 0), tuple(q_ry)))
+        np.testing.assert_allclose(n, nz, atol=1e-12)
+        np.testing.assert_array_equal(p0, [0.1, 0.2, 0.3])
+
+
+def test_click_ray_picks_front_most_point_near_the_ray():
+    pts = np.array([[0.0, 0.0, 2.0], [0.001, 0.0, 1.0], [0.3, 0.0, 1.0], [0.0, 0.0, -1.0]], dtype=np.float32)
+    # A ray straight down +z passes 1 mm from the near point and through the far one: the
+    # near surface wins; the point behind the camera never does.
+    assert nearest_point_on_ray(pts, (0, 0, 0), (0, 0, 1)) == 1
+    assert nearest_point_on_ray(pts, (0, 0, 0), (0.3, 0.0, 1.0)) == 2
+    assert nearest_point_on_ray(pts, (0, 0, 0), (0, 0, -1)) == 3
+    assert nearest_point_on_ray(pts[:3], (0, 0, 0), (0, 0, -1)) is None
+
+
+def test_round_two_order_is_a_seeded_shuffle():
+    ids = [f"f{i:06d}" for i in range(1, 41)]
+    assert frame_order(ids, 1, 0) == ids
+    r2 = frame_order(ids, 2, 0)
+    assert sorted(r2) == ids and r2 != ids
+    assert frame_order(ids, 2, 0) == r2
+    assert frame_order(ids, 2, 1) != r2
+
+
+# ---- through the websocket -------------------------------------------------------------------
+
+
+def test_dragged_pose_is_saved_exactly_with_annotator_and_round(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    pos = (0.0123456789, -0.0456789123, 0.9345678912)
+    q_rx = quat_wxyz_about("x", 23.5)
+    q_ry = quat_wxyz_about("y", -41.25)
+    c.drag("/tool", position=pos)
+    c.drag("/tool/rx", wxyz=q_rx)
+    c.drag("/tool/rx/ry", wxyz=q_ry)
+    c.wait_for(lambda: "unsaved changes" in status_text(c), what="unsaved marker")
+    c.hotkey("Save")
+    saved = eventually(lambda: labels(path, frame_id=ids[0]), what="saved label")
+    by_roi = {d.roi_id: d for d in saved}
+    d = by_roi["ear_left"]  # the first ROI is selected first
+    expected_nz = (Rotation.from_euler("x", 23.5, degrees=True) * Rotation.from_euler("y", -41.25, degrees=True)).apply([0, 0, 1])
+    np.testing.assert_array_equal(d.p0, np.array(pos))
+    np.testing.assert_allclose(d.nz, expected_nz, atol=1e-12)
+    assert (d.annotator, d.round, d.status, d.provenance) == ("alice", 1, "ok", "annotator serve")
+    assert "ear_right" not in by_roi  # untouched ROI: nothing written
+    c.wait_for(lambda: "✓ saved" in status_text(c) and "1 of 4 labeled" not in status_text(c), what="saved marker")
+
+
+def test_last_of_many_rapid_updates_wins(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    positions = [(0.001 * i, -0.002 * i, 0.9 + 0.0005 * i) for i in range(60)]
+    for p in positions:
+        c.drag("/tool", position=p, start_end=False)
+    c.hotkey("Save")
+    d = eventually(lambda: [x for x in labels(path, frame_id=ids[0]) if x.roi_id == "ear_left"], what="label")[0]
+    np.testing.assert_array_equal(d.p0, np.array(positions[-1]))
+
+
+def test_reordered_gizmo_updates_keep_the_newest_pose(store, app_factory):
+    """Updates stamped in arrival order but applied out of order (as viser's thread pool may)."""
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    sess = session_of(app)
+    sess.wait_idle()
+    tickets = [sess.poses.ticket() for _ in range(40)]
+    poses = [GizmoPose((0.01 * i, 0.0, 0.95), (1.0, 0.0, 0.0, 0.0)) for i in range(40)]
+    newest = poses[-1]
+    order = list(range(40))[::-1]  # newest first, oldest last
+    threads = [threading.Thread(target=sess.gizmo_update, args=(tickets[i], "tool", poses[i])) for i in order]
+    for t in threads:
+        t.start()
+        t.join()
+    sess.wait_idle()
+    assert sess.poses.get("tool") == newest
+    c.hotkey("Save")
+    d = eventually(lambda: [x for x in labels(path, frame_id=ids[0]) if x.roi_id == "ear_left"], what="label")[0]
+    np.testing.assert_array_equal(d.p0, np.array(newest.position))
+
+
+def test_click_puts_tool_on_nearest_cloud_point(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    frame = bump_frame(0)
+    target = frame.points[frame.pixel_index(24, 40)].astype(np.float64)  # on the bump's flank
+    origin = np.array([0.0, 0.0, 0.0])
+    c.click_scene(tuple(origin), tuple(target - origin + np.array([0.0004, 0.0, 0.0])))
+    c.wait_for(lambda: np.allclose(c.node("/tool").get("position", (9, 9, 9)), target, atol=1e-7), what="tool moved")
+    c.hotkey("Save")
+    d = eventually(lambda: [x for x in labels(path, frame_id=ids[0]) if x.roi_id == "ear_left"], what="label")[0]
+    np.testing.assert_allclose(d.p0, target, atol=1e-7)
+
+
+def test_skip_unsure_undo_delete_through_history(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    fid = ids[0]
+    hist = lambda: history(path, fid, "ear_left", "alice", 1)  # noqa: E731
+
+    c.set_value("Comment", "ear folded over")
+    c.hotkey("Skip ROI")
+    eventually(lambda: len(hist()) == 1, what="skip")
+    assert hist()[-1].status == "skip" and hist()[-1].comment == "ear folded over"
+
+    c.hotkey("Undo")  # nothing before the skip: undo deletes it
+    eventually(lambda: len(hist()) == 2, what="undo of skip")
+    assert hist()[-1].status == "deleted"
+    assert labels(path, frame_id=fid) == []
+
+    c.drag("/tool", position=(0.01, 0.02, 0.9))
+    c.hotkey("Save")
+    eventually(lambda: len(hist()) == 3, what="first save")
+    c.drag("/tool", position=(0.03, 0.04, 0.91))
+    c.hotkey("Unsure")
+    eventually(lambda: len(hist()) == 4, what="unsure")
+    assert hist()[-1].status == "unsure"
+    np.testing.assert_array_equal(hist()[-1].p0, [0.03, 0.04, 0.91])
+
+    c.hotkey("Undo")  # back to the first save, appended as a new version
+    eventually(lambda: len(hist()) == 5, what="undo of unsure")
+    assert hist()[-1].status == "ok"
+    np.testing.assert_array_equal(hist()[-1].p0, [0.01, 0.02, 0.9])
+    c.wait_for(lambda: np.allclose(c.node("/tool")["position"], (0.01, 0.02, 0.9)), what="tool back at the undone pose")
+
+    c.hotkey("Delete label")
+    eventually(lambda: len(hist()) == 6, what="delete")
+    assert hist()[-1].status == "deleted"
+    assert [d.roi_id for d in labels(path, frame_id=fid)] == []
+    assert [d.status for d in labels(path, frame_id=fid, include_deleted=True)] == ["deleted"]
+
+    # Unsaved edits are undone first, without touching the store.
+    c.drag("/tool", position=(0.2, 0.2, 0.2))
+    c.wait_for(lambda: "unsaved changes" in status_text(c), what="dirty")
+    c.hotkey("Undo")
+    c.wait_for(lambda: "✓ saved" in status_text(c), what="clean again")
+    time.sleep(0.2)
+    assert len(hist()) == 6
+
+
+def test_next_autosaves_and_progress_counts_frames(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    assert "0 of 4 labeled" in status_text(c)
+    for roi_pos in ((0.01, 0.0, 0.9), (0.02, 0.0, 0.9)):
+        c.drag("/tool", position=roi_pos)
+        c.hotkey("Next ROI")
+    c.wait_for(lambda: "unsaved changes" in status_text(c), what="dirty")
+    c.hotkey("Next frame")  # autosave both ROIs
+    c.wait_for(lambda: "Frame 2 / 4" in status_text(c), what="frame 2")
+    got = {d.roi_id: d for d in labels(path, frame_id=ids[0])}
+    np.testing.assert_array_equal(got["ear_left"].p0, [0.01, 0.0, 0.9])
+    np.testing.assert_array_equal(got["ear_right"].p0, [0.02, 0.0, 0.9])
+    c.wait_for(lambda: "1 of 4 labeled" in status_text(c), what="progress 1 of 4")
+    c.hotkey("Previous frame")
+    c.wait_for(lambda: "Frame 1 / 4" in status_text(c), what="back on frame 1")
+    # The saved label comes back onto the tool.
+    c.wait_for(lambda: np.allclose(c.node("/tool")["position"], (0.01, 0.0, 0.9)), what="saved pose shown")
+    c.hotkey("Next unlabeled")
+    c.wait_for(lambda: "Frame 2 / 4" in status_text(c), what="next unlabeled")
+
+
+def test_two_clients_do_not_interfere(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    a = connect(app)
+    b = connect(app)
+    b.hotkey("Next frame")
+    b.wait_for(lambda: "Frame 2 / 4" in status_text(b), what="b on frame 2")
+    assert "Frame 1 / 4" in status_text(a)
+    n_a = a.message_count()
+    b.drag("/tool", position=(0.3, 0.3, 0.3))
+    a.drag("/tool", position=(0.1, 0.1, 0.1))
+    a.hotkey("Save")
+    b.hotkey("Save")
+    eventually(lambda: labels(path, frame_id=ids[0]) and labels(path, frame_id=ids[1]), what="both saved")
+    np.testing.assert_array_equal(labels(path, frame_id=ids[0])[0].p0, [0.1, 0.1, 0.1])
+    np.testing.assert_array_equal(labels(path, frame_id=ids[1])[0].p0, [0.3, 0.3, 0.3])
+    time.sleep(0.2)
+    # Nothing of b's drag reached a: no pose message carrying b's position.
+    for m in a.messages_since(n_a):
+        assert tuple(m.get("position", ())) != (0.3, 0.3, 0.3)
+    assert "Frame 1 / 4" in status_text(a)
+
+
+def _numbers(obj, out: list[float]) -> None:
+    if isinstance(obj, dict):
+        for v in obj.values():
+            _numbers(v, out)
+    elif isinstance(obj, (list, tuple)):
+        for v in obj:
+            _numbers(v, out)
+    elif isinstance(obj, np.ndarray) and obj.dtype.kind == "f":
+        out.extend(obj.ravel().astype(np.float64).tolist())
+    elif isinstance(obj, float):
+        out.append(obj)
+
+
+def test_round_two_never_receives_round_one_or_other_annotators_labels(store, app_factory):
+    path, ids = store
+    secret = {}
+    with LabelStore(path) as s:
+        for i, fid in enumerate(ids):
+            for roi in ("ear_left", "ear_right"):
+                p0 = np.array([0.0111 + 0.001 * i, -0.0222 - (roi == "ear_right") * 0.003, 0.9333])
+                nz = np.array([0.3141, -0.2718, 0.9101]) / np.linalg.norm([0.3141, -0.2718, 0.9101])
+                s.add_demonstration(fid, roi, p0, nz, annotator="alice", round=1, comment="round one secret")
+                s.add_demonstration(fid, roi, p0 + 0.0017, nz, annotator="bob", round=2, comment="bob secret")
+                secret[(fid, roi)] = (p0, nz)
+    start, connect = app_factory
+    app = start(path, "alice", 2, seed=7)
+    assert app.order == frame_order(ids, 2, 7) and app.order != ids
+    c = connect(app)
+    assert "0 of 4 labeled" in status_text(c)  # nobody's labels count but alice's in round 2
+    for _ in range(len(ids) - 1):
+        before = status_text(c)
+        c.hotkey("Next frame")
+        c.wait_for(lambda: status_text(c) != before, what="next frame")
+    for roi_round in range(2):
+        c.hotkey("Next ROI")
+    c.wait_for(lambda: "Frame 4 / 4" in status_text(c), what="last frame")
+    time.sleep(0.3)
+    numbers = np.array([], dtype=np.float64)
+    found: list[float] = []
+    for m in c.messages_since(0):
+        _numbers(m, found)
+    numbers = np.asarray(found)
+    forbidden = []
+    for p0, nz in secret.values():
+        forbidden += list(p0) + list(p0 + 0.0017) + list(nz)
+    for value in forbidden:
+        assert not np.any(np.abs(numbers - value) < 1e-6), f"a round-1/other-annotator value {value} reached the browser"
+    text = repr(c.messages_since(0))
+    assert "secret" not in text and "bob" not in text
+
+
+def test_add_select_and_delete_rois(tmp_path, app_factory):
+    path = tmp_path / "norois.h5"
+    ids = make_store(path, n_frames=2, rois=False)
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    assert "none yet: click an ear" in status_text(c)
+    frame = bump_frame(0)
+    p_left = frame.points[frame.pixel_index(24, 20)].astype(np.float64)
+    p_right = frame.points[frame.pixel_index(24, 44)].astype(np.float64)
+    c.click_scene((0, 0, 0), tuple(p_left))  # no ROI yet: the first click adds one
+    c.wait_for(lambda: "roi1" in status_text(c), what="roi1")
+    c.hotkey("Add ROI")
+    c.wait_for(lambda: "place the new ROI" in status_text(c), what="add armed")
+    c.click_scene((0, 0, 0), tuple(p_right))
+    c.wait_for(lambda: "roi2" in status_text(c), what="roi2")
+    with LabelStore(path, readonly=True) as s:
+        centers = {r.roi_id: np.asarray(r.center) for r in s.rois(ids[0])}
+    np.testing.assert_allclose(centers["roi1"], p_left, atol=1e-7)
+    np.testing.assert_allclose(centers["roi2"], p_right, atol=1e-7)
+    c.hotkey("Save")  # saves both new ROIs (each a tool at its click)
+    eventually(lambda: len(labels(path, frame_id=ids[0])) == 2, what="two labels")
+    got = {d.roi_id: d for d in labels(path, frame_id=ids[0])}
+    np.testing.assert_allclose(got["roi1"].p0, p_left, atol=1e-7)
+    # Select roi1 from the dropdown and delete its label; then delete the empty ROI itself.
+    c.set_value("Selected ROI", "roi1")
+    c.wait_for(lambda: "**roi1" in status_text(c), what="roi1 selected")
+    c.hotkey("Delete label")
+    eventually(lambda: [d.roi_id for d in labels(path, frame_id=ids[0])] == ["roi2"], what="label deleted")
+    c.hotkey("Delete label")
+    eventually(lambda: "roi1" not in {r.roi_id for r in _rois(path, ids[0])}, what="empty roi removed")
+
+
+def _rois(path: Path, fid: str) -> list:
+    with LabelStore(path, readonly=True) as s:
+        return s.rois(fid)
+
+
+def test_frame_switches_do_not_accumulate_scene_nodes(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    sess = session_of(app)
+    sess.wait_idle()
+    c.hotkey("Next frame")
+    c.wait_for(lambda: "Frame 2 / 4" in status_text(c), what="frame 2")
+    sess.wait_idle()
+    n_nodes = len(sess.client.scene._handle_from_node_name)
+    for k in range(12):
+        c.hotkey("Next frame" if k % 2 else "Previous frame")
+    sess.wait_idle()
+    time.sleep(0.2)
+    sess.wait_idle()
+    assert len(sess.client.scene._handle_from_node_name) == n_nodes
+    # The client saw the clouds replaced (viser coalesces some create/remove pairs still in its
+    # buffer), and ends on the last frame's cloud.
+    clouds = [m for m in c.messages_since(0) if m["type"] == "PointCloudMessage"]
+    assert len(clouds) >= 2
+    frame = bump_frame(1)  # 12 alternating switches from frame 2 end on frame 2
+    np.testing.assert_array_equal(np.asarray(c.node("/cloud")["props"]["points"]).reshape(-1, 3), frame.points[frame.valid])
+
+
+def test_colour_mode_and_point_size_reach_the_browser(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    rgb = np.asarray(c.node("/cloud")["props"]["colors"]).reshape(-1, 3)
+    frame = bump_frame(0)
+    np.testing.assert_array_equal(rgb, frame.colors[frame.valid])
+    assert np.asarray(c.node("/cloud")["props"]["points"]).dtype == np.float32
+    c.hotkey("Colour by depth")
+    c.wait_for(lambda: not np.array_equal(np.asarray(c.node("/cloud")["props"]["colors"]).reshape(-1, 3), rgb), what="depth colours")
+    c.set_value("Point size (mm)", 6.0)
+    c.wait_for(lambda: abs(c.node("/cloud")["props"]["point_size"] - 0.006) < 1e-9, what="point size")
+
+
+def test_binds_loopback_by_default_and_warns_otherwise(store):
+    import subprocess
+
+    path, _ = store
+    app = LabelingApp(path, "alice", 1, port=0)
+    try:
+        assert app.server.get_host() == "127.0.0.1"
+    finally:
+        app.stop()
+    exe = Path(sys.executable).parent / "annotator"
+    proc = subprocess.Popen(
+        [str(exe), "serve", str(path), "--annotator", "alice", "--host", "0.0.0.0", "--port", "0"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )
+    try:
+        line = proc.stderr.readline()
+        assert "viser has no authentication" in line
+    finally:
+        proc.terminate()
+        proc.wait(timeout=10)
+
+
+def test_bad_arguments_are_clear_errors(tmp_path):
+    from annotator.errors import AnnotatorError
+
+    with pytest.raises(AnnotatorError, match="no such store"):
+        LabelingApp(tmp_path / "missing.h5", "alice", 1, port=0)
+    path = tmp_path / "s.h5"
+    make_store(path, 1)
+    with pytest.raises(AnnotatorError, match="--round"):
+        LabelingApp(path, "alice", 0, port=0)
+    with pytest.raises(AnnotatorError, match="--annotator"):
+        LabelingApp(path, " ", 1, port=0)
