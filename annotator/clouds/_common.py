@@ -19,6 +19,13 @@ _MAX_CAUSE_CHARS = 240
 
 def _describe(exc: BaseException) -> str:
     text = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+    errors = getattr(exc, "errors", None)
+    if callable(errors):  # pydantic (pypcd4's header model): name the offending header entries
+        try:
+            items = errors()[:3]
+            text = "; ".join(f"{'.'.join(str(x) for x in e.get('loc', ()))}: {e.get('msg', '')}" for e in items)
+        except Exception:  # noqa: BLE001 - best effort; keep the first line
+            pass
     if len(text) > _MAX_CAUSE_CHARS:
         text = text[:_MAX_CAUSE_CHARS] + "..."
     return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
