@@ -4,9 +4,14 @@ pillow, rosbags), round trips of our writers, and the errors for bad input."""
 from __future__ import annotations
 
 import json
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
 from PIL import Image
 
 from annotator.clouds import (
@@ -333,11 +338,12 @@ def test_depth_png_kinect_v2_defaults_and_errors(tmp_path):
 
 
 # ---------------------------------------------------------------------------------- ROS bags
-@pytest.mark.parametrize("ros2", [False, True], ids=["ros1", "ros2"])
-def test_bag_round_trip_organized_and_not(tmp_path, ros2):
+@pytest.mark.parametrize("ros2, storage", [(False, ""), (True, "sqlite3"), (True, "mcap")], ids=["ros1", "ros2-sqlite3", "ros2-mcap"])
+def test_bag_round_trip_organized_and_not(tmp_path, ros2, storage):
     a = _cloud(12, organized=(3, 4))
     b = Frame(_cloud(7, colors=False, nan_rows=()).points, capture_time=1_700_000_200.0, camera_id="cam")
-    path = write_bag(tmp_path / ("rec.bag" if not ros2 else "rec"), [a, b], topic="/kinect2/sd/points", ros2=ros2)
+    kw = {"ros2": True, "storage": storage} if ros2 else {}
+    path = write_bag(tmp_path / ("rec.bag" if not ros2 else "rec"), [a, b], topic="/kinect2/sd/points", **kw)
     frames = list(read_bag(path))
     assert len(frames) == 2
     assert frames[0].shape == (3, 4) and frames[1].shape is None
@@ -347,8 +353,16 @@ def test_bag_round_trip_organized_and_not(tmp_path, ros2):
     assert frames[0].capture_time == pytest.approx(a.capture_time, abs=1e-6)
     named = read_path(path)
     assert [n.name for n in named] == ["rec/kinect2/sd/points/0", "rec/kinect2/sd/points/1"]
-    if ros2:  # the .db3 inside the directory reads as the bag too
-        assert len(read_path(next(path.glob("*.db3")))) == 2
+    if ros2:  # the storage file inside the directory reads as the bag too
+        assert len(read_path(next(path.glob(f"*.{'db3' if storage == 'sqlite3' else 'mcap'}")))) == 2
+
+
+def test_real_kinect_frame_through_a_bag_stays_organized(shared_data, tmp_path):
+    src = read_cloud(shared_data / "kinect_frames" / "office1.pcd")
+    (back,) = read_bag(write_bag(tmp_path / "k.bag", [src], topic="/kinect/points"))
+    assert back.shape == (480, 640)
+    np.testing.assert_array_equal(back.points, src.points)  # NaN pixels in place
+    np.testing.assert_array_equal(back.colors, src.colors)
 
 
 def _ros1_store():
@@ -434,3 +448,50 @@ def test_dispatch_errors_and_formats(tmp_path):
     (tmp_path / "plain.ply").write_bytes((tmp_path / "cloud.bin").read_bytes())
     (lf,) = read_path(tmp_path / "plain.ply")
     assert lf.planes == ()
+
+
+# ------------------------------------------------------------------ round-trip properties
+
+_finite32 = st.floats(-1e6, 1e6, width=32, allow_nan=False)
+_xyz32 = st.one_of(_finite32, st.just(float("nan")))
+
+
+@st.composite
+def frames(draw):
+    h = draw(st.integers(1, 6))
+    w = draw(st.integers(1, 6))
+    pts = draw(arrays(np.float32, (h * w, 3), elements=_xyz32))
+    pts[np.isnan(pts).any(axis=1)] = np.nan
+    if not np.isfinite(pts).all(axis=1).any():
+        pts[0] = (0.0, 0.0, 1.0)
+    cols = draw(st.none() | arrays(np.uint8, (h * w, 3)))
+    shape = (h, w) if draw(st.booleans()) else None
+    return Frame(pts, cols, shape=shape)
+
+
+@st.composite
+def plane_rows(draw):
+    n = draw(st.integers(0, 3))
+    rows = []
+    for _ in range(n):
+        p0 = draw(arrays(np.float64, 3, elements=st.floats(-10, 10, allow_nan=False)))
+        nz = draw(arrays(np.float64, 3, elements=st.floats(-1, 1, allow_nan=False)).filter(lambda v: np.linalg.norm(v) > 1e-3))
+        rows.append(CuttingPlane(p0, nz))
+    return rows
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow], database=None)
+@given(frame=frames(), planes=plane_rows(), text=st.booleans())
+def test_round_trip_property(frame, planes, text):
+    with tempfile.TemporaryDirectory() as d:
+        back = read_cloud(write_ply(Path(d) / "p.ply", frame, text=text))
+        assert np.array_equal(back.points, frame.points, equal_nan=True)
+        assert back.shape == frame.shape
+        assert (back.colors is None) == (frame.colors is None)
+        if frame.colors is not None:
+            assert np.array_equal(back.colors, frame.colors)
+        (s,) = read_paper_dir(write_paper_sample(Path(d) / "set", "s", frame, planes))
+        assert np.array_equal(s.frame.points.view(np.uint32), frame.points.view(np.uint32))
+        assert len(s.planes) == len(planes)
+        for a, b in zip(s.planes, planes):
+            assert np.array_equal(a.p0, b.p0) and np.allclose(a.nz, b.nz, rtol=0, atol=1e-15)

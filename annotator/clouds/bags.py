@@ -212,18 +212,22 @@ def frame_to_pointcloud2(frame: Frame, typestore) -> Any:
     )
 
 
-def write_bag(path: str | Path, frames: list[Frame], topic: str = "/points", *, ros2: bool = False) -> Path:
+def write_bag(
+    path: str | Path, frames: list[Frame], topic: str = "/points", *, ros2: bool = False, storage: str = "sqlite3"
+) -> Path:
     """Write ``frames`` as PointCloud2 messages on ``topic`` with rosbags' writers: a ROS 1
-    ``.bag`` file, or (``ros2=True``) a ROS 2 bag directory (sqlite3). The bag time of message i
-    is its frame's ``capture_time`` (or i seconds). ``path`` must not exist yet."""
+    ``.bag`` file, or (``ros2=True``) a ROS 2 bag directory (``storage`` "sqlite3" or "mcap").
+    The bag time of message i is its frame's ``capture_time`` (or i seconds). ``path`` must not
+    exist yet."""
     from rosbags.typesys import Stores, get_typestore
 
     path = Path(path)
     if ros2:
-        from rosbags.rosbag2 import Writer
+        from rosbags.rosbag2 import StoragePlugin, Writer
 
         store = get_typestore(Stores.ROS2_HUMBLE)
-        writer = Writer(path, version=9)
+        plugin = {"sqlite3": StoragePlugin.SQLITE3, "mcap": StoragePlugin.MCAP}[storage]
+        writer = Writer(path, version=9, storage_plugin=plugin)
     else:
         from rosbags.rosbag1 import Writer
 

@@ -85,9 +85,10 @@ def _open_image(path: Path):
     from PIL import Image
 
     read_bytes(path)  # missing / empty -> a clear error first
-    Image.MAX_IMAGE_PIXELS = _MAX_PIXELS
     with library_boundary(path, "bad image"):
-        img = Image.open(path)
+        img = Image.open(path)  # lazy: reads the header only
+        if img.width * img.height > _MAX_PIXELS:
+            raise CloudReadError(path, f"image of {img.width}x{img.height} pixels is too large")
         img.load()
     return img
 
