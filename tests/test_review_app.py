@@ -69,7 +69,10 @@ def app(tmp_path: Path):
 
 
 def info(client: ViserTestClient) -> str:
-    return next(m for m in client.markdown() if "position error" in m or "No sample" in m)
+    """The current-sample panel's text (waits until it has arrived)."""
+    return client.wait_for(
+        lambda: next((m for m in client.markdown() if "position error" in m or "No sample" in m), None),
+        what="the sample panel")
 
 
 def shown(client: ViserTestClient) -> tuple[str, float, float]:
@@ -126,7 +129,9 @@ def test_jump_sort_filter_and_table(app) -> None:
     wait_shown(client, by_err[-2])
     # sort by angle, smallest first: row 1 = the best, table's first row too
     client.set_value("Largest error first", False)
+    client.wait_for(lambda: not ui.view.descending, what="ascending order")
     client.set_value("Sort by", "angle")
+    client.wait_for(lambda: ui.view.sort == "angle", what="sorted by angle")
     client.set_value("Row", 2)
     wait_shown(client, by_err[0])
     table = next(p["content"] for p in client.gui.values() if p["_type"] == "GuiHtmlMessage")
@@ -134,6 +139,7 @@ def test_jump_sort_filter_and_table(app) -> None:
     assert first_rows[:3] == [cloud_fid, by_err[0], by_err[1]]
     # filter: test split only, min position 5 mm
     client.set_value("Split", "test")
+    client.wait_for(lambda: ui.view.split == "test", what="split filter")
     client.set_value("Min position (mm)", 5.0)
     expect = sorted((f for f, e in err.items() if int(f[1:]) % 2 == 1 and e >= 5.0), key=err.get)
     client.wait_for(lambda: [ui.view.data.samples[i].frame_id for i in ui.view.rows] == expect, what="filtered rows")
@@ -184,6 +190,7 @@ def test_cloud_frame_is_drawn_and_removed(app) -> None:
     assert cloud["props"]["points"].size // 3 == n_valid
     assert "No cloud" not in info(client)
     client.set_value("Frame contains", "")
+    client.wait_for(lambda: len(ui.view.rows) == len(err) + 1, what="filter cleared")
     client.set_value("Jump (Fig. 13)", "worst")
     wait_shown(client, max(err, key=err.get))
     client.wait_for(lambda: client.node("/sample/cloud") is None, what="the cloud removed")

@@ -648,6 +648,11 @@ class ReviewApp:
         self.clients: dict[int, _ClientUI] = {}
         self._frames_lock = threading.Lock()
         self.server = viser.ViserServer(host=host, port=port, label="annotator review", verbose=verbose)
+        # Look at the sample (drawn around the origin) from the sensor's side, slightly above.
+        self.server.initial_camera.up = (0.0, 0.0, 1.0)
+        self.server.initial_camera.position = (0.06, -0.32, 0.12)
+        self.server.initial_camera.look_at = (0.0, 0.0, 0.0)
+        self.server.initial_camera.near = 0.005
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(lambda c: self.clients.pop(c.client_id, None))
 
