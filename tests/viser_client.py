@@ -17,6 +17,7 @@ name, and sends what a user's clicks and drags would: ``GuiUpdateMessage`` (butt
 
 from __future__ import annotations
 
+import collections
 import threading
 import time
 from typing import Any, Callable
@@ -62,15 +63,19 @@ def decode_frame(raw: bytes) -> list[dict[str, Any]]:
 class ViserTestClient:
     """A websocket client of a running viser server at ``ws://host:port``."""
 
-    def __init__(self, port: int, host: str = "127.0.0.1", *, keep_binary: bool = True) -> None:
+    def __init__(self, port: int, host: str = "127.0.0.1", *, keep_binary: bool = True, record: bool = True) -> None:
+        """``keep_binary=False`` drops node props from ``received``; ``record=False`` keeps no
+        message history at all (only the tracked GUI/scene state), for long benchmarks."""
         self.url = f"ws://{host}:{port}"
         self.keep_binary = keep_binary
+        self.record = record
         self.received: list[dict[str, Any]] = []
         self.gui: dict[str, dict[str, Any]] = {}  # uuid -> latest props/value
         self.commands: dict[str, dict[str, Any]] = {}  # uuid -> props
         self.nodes: dict[str, dict[str, Any]] = {}  # scene name -> creation message (+ updates)
         self.notifications: list[dict[str, Any]] = []
         self.bytes_received = 0
+        self.type_counts: collections.Counter[str] = collections.Counter()
         self._cond = threading.Condition()
         self._ws = connect(self.url, subprotocols=[f"viser-v{viser.__version__}"], max_size=None, open_timeout=10)
         self._closed = False
@@ -94,7 +99,10 @@ class ViserTestClient:
                 msgs = decode_frame(raw)
                 with self._cond:
                     for m in msgs:
+                        self.type_counts[m.get("type", "")] += 1
                         self._track(m)
+                        if not self.record:
+                            continue
                         if not self.keep_binary:
                             m = {k: v for k, v in m.items() if k != "props"} | {"props": "<dropped>"}
                         self.received.append(m)
@@ -144,6 +152,11 @@ class ViserTestClient:
                 if left <= 0 or self._closed:
                     raise TimeoutError(f"timed out waiting for {what}")
                 self._cond.wait(min(left, 0.1))
+
+    def count(self, message_type: str) -> int:
+        """How many messages of ``message_type`` (e.g. "PointCloudMessage") arrived so far."""
+        with self._cond:
+            return self.type_counts[message_type]
 
     def message_count(self) -> int:
         with self._cond:

@@ -122,6 +122,7 @@ class LabelingApp:
         port: int = 8080,
         seed: int = 0,
         cache_frames: int = 8,
+        prefetch: bool = True,
         verbose: bool = False,
     ) -> None:
         import viser
@@ -156,6 +157,7 @@ class LabelingApp:
             self._cache: collections.OrderedDict[str, PreparedFrame] = collections.OrderedDict()
             self._cache_size = max(1, int(cache_frames))
             self._cache_lock = threading.Lock()
+            self._prefetcher = ThreadPoolExecutor(max_workers=1, thread_name_prefix="annotator-prefetch") if prefetch else None
             self.sessions: dict[int, ClientSession] = {}
             self.server = viser.ViserServer(host=host, port=port, label="annotator", verbose=verbose)
         except BaseException:
@@ -250,6 +252,24 @@ class LabelingApp:
                 self._cache.popitem(last=False)
         return prep
 
+    def prefetch(self, fid: str) -> None:
+        """Read ``fid`` into the cache in the background (the frame a user will likely open next)."""
+        if self._prefetcher is None:
+            return
+        with self._cache_lock:
+            if fid in self._cache:
+                return
+        try:
+            self._prefetcher.submit(self._prefetch_quietly, fid)
+        except RuntimeError:  # shut down
+            pass
+
+    def _prefetch_quietly(self, fid: str) -> None:
+        try:
+            self.prepared(fid)
+        except Exception:  # a real read error surfaces when the frame is opened
+            pass
+
     # ---- lifecycle -------------------------------------------------------------------------
     def _on_connect(self, client: Any) -> None:
         session = ClientSession(self, client)
@@ -269,6 +289,8 @@ class LabelingApp:
         for session in list(self.sessions.values()):
             session.close()
         self.sessions.clear()
+        if self._prefetcher is not None:
+            self._prefetcher.shutdown(wait=True, cancel_futures=True)
         try:
             self.server.stop()
         finally:
@@ -326,6 +348,8 @@ class ClientSession:
         except AnnotatorError as exc:
             self.notify("Error", str(exc), color="red")
         except Exception as exc:  # keep the session alive; report it to the user and the console
+            if self.closed:
+                return None
             import traceback
 
             traceback.print_exc()
@@ -565,7 +589,7 @@ class ClientSession:
         old = self._cloud
         if old is not None:
             old.remove()
-        self._cloud = scene_draw.draw_cloud(scene, "/cloud", frame.points, frame.colors(self.color_mode), mode="rgb", point_size=self.point_size)
+        self._cloud = scene_draw.draw_cloud(scene, "/cloud", frame.points, frame.colors(self.color_mode), mode="rgb", point_size=self.point_size, assume_finite=True)
         self.working = {}
         for roi_id, center in self.app.rois(fid).items():
             self.working[roi_id] = self._working_from_store(fid, roi_id, center)
@@ -576,6 +600,8 @@ class ClientSession:
         self._select(first)
         self._gui_set(self.goto, index + 1)
         self.switch_ms.append((time.perf_counter() - t0) * 1000.0)
+        if index + 1 < n:
+            self.app.prefetch(self.app.order[index + 1])
 
     def _working_from_store(self, fid: str, roi_id: str, center: np.ndarray) -> Working:
         d = self.app.my_label(fid, roi_id)

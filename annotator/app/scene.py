@@ -100,11 +100,13 @@ def draw_cloud(
     *,
     mode: str = "rgb",
     point_size: float = 0.003,
+    assume_finite: bool = False,
 ) -> Any:
-    """Draw a cloud (only finite points are sent) as float32 points of ``point_size`` metres."""
+    """Draw a cloud (only finite points are sent) as float32 points of ``point_size`` metres.
+    ``assume_finite=True`` skips the finiteness pass for points already filtered."""
     pts = np.asarray(points, dtype=np.float32)
-    valid = np.all(np.isfinite(pts), axis=1)
-    if not valid.all():
+    valid = None if assume_finite else np.all(np.isfinite(pts), axis=1)
+    if valid is not None and not valid.all():
         pts = pts[valid]
         colors = None if colors is None else np.asarray(colors)[valid]
     cols = cloud_colors(pts, colors, mode)

@@ -1,0 +1,138 @@
+"""Frame-switch speed and memory of the labeling app (targets: < 150 ms server-side per switch
+of a 512x424 frame; RSS does not grow across 300 switches).
+
+Builds a temporary store of full 512x424 frames (every pixel valid, with colours: the worst
+case), starts the real app on a free port, connects a websocket client that speaks viser's
+protocol, and presses "Next frame" 300 times, cycling through more frames than the app caches
+so every switch reads its frame from the store. Per switch it records the server-side time
+(read frame + prepare + queue every scene/GUI message, measured inside the app) and the time
+until the client has received the new cloud. RSS (of this process: server and client) is
+taken after a warm-up and after the 300 switches.
+
+    .venv/bin/python benchmarks/bench_frame_switch.py [--switches 300] [--json]
+
+Exits 1 if the median or p90 server-side switch exceeds 150 ms or RSS grows by more than
+max(32 MiB, 10 %).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "tests"))
+
+TARGET_MS = 150.0
+
+
+def rss_mib() -> float:
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024.0
+    return float("nan")
+
+
+def kinect_frame(seed: int):
+    from annotator.clouds.camera import KINECT_V2, depth_to_points
+    from annotator.clouds.frame import Frame
+
+    rng = np.random.default_rng(seed)
+    h, w = KINECT_V2.height, KINECT_V2.width
+    v, u = np.mgrid[0:h, 0:w]
+    depth = 1.2 + 0.15 * np.sin(u / 40.0 + seed) * np.cos(v / 30.0) + 0.002 * rng.standard_normal((h, w))
+    pts = depth_to_points(depth.astype(np.float32), KINECT_V2)
+    cols = rng.integers(0, 255, size=(h * w, 3), dtype=np.uint8)
+    return Frame(np.asarray(pts, dtype=np.float32).reshape(-1, 3), cols, shape=(h, w), intrinsics=KINECT_V2)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--switches", type=int, default=300)
+    ap.add_argument("--frames", type=int, default=6, help="distinct frames cycled through (more than the app caches)")
+    ap.add_argument("--json", action="store_true", help="print the figures as JSON")
+    ap.add_argument("--prefetch", action="store_true", help="let the app prefetch the next frame (as `serve` does); off by default so every switch reads from the store")
+    args = ap.parse_args()
+
+    from viser_client import ViserTestClient
+
+    from annotator.app.labeling import LabelingApp
+    from annotator.store import LabelStore
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "bench.h5"
+        with LabelStore(path) as s:
+            for i in range(args.frames):
+                fid = s.add_frame(kinect_frame(i))
+                s.add_roi(fid, "ear_left", center=(-0.1, -0.05, 1.2))
+                s.add_roi(fid, "ear_right", center=(0.1, -0.05, 1.2))
+        app = LabelingApp(path, "bench", 1, port=0, cache_frames=2, prefetch=args.prefetch)
+        client = ViserTestClient(app.port, record=False)
+        try:
+            client.wait_for(lambda: client.node("/cloud") and client.command_by_label("Next frame"), timeout=30, what="first frame")
+            t_end = time.monotonic() + 10
+            while not app.sessions and time.monotonic() < t_end:
+                time.sleep(0.01)
+            session = next(iter(app.sessions.values()))
+            session.wait_idle()
+            n_points = len(session.frame.points)
+
+            def step() -> float:
+                before = client.count("PointCloudMessage")
+                t0 = time.perf_counter()
+                if session.index + 1 < len(app.order):
+                    client.hotkey("Next frame")
+                else:
+                    client.set_value("Go to #", 1)  # back to the first frame
+                client.wait_for(lambda: client.count("PointCloudMessage") > before, timeout=30, what="new cloud")
+                session.wait_idle()
+                return (time.perf_counter() - t0) * 1000.0
+
+            for _ in range(20):  # warm-up: allocator, caches, JIT-free but first-touch costs
+                step()
+            rss_before = rss_mib()
+            session.switch_ms.clear()
+            e2e = [step() for _ in range(args.switches)]
+            rss_after = rss_mib()
+            server = np.asarray(session.switch_ms[-args.switches:])
+        finally:
+            client.close()
+            app.stop()
+
+    e2e_a = np.asarray(e2e)
+    res = {
+        "frame": "512x424 (217088 valid points, RGB)",
+        "prefetch": bool(args.prefetch),
+        "points_per_frame": n_points,
+        "switches": int(len(server)),
+        "server_median_ms": float(np.median(server)),
+        "server_p90_ms": float(np.percentile(server, 90)),
+        "server_max_ms": float(server.max()),
+        "client_received_median_ms": float(np.median(e2e_a)),
+        "client_received_p90_ms": float(np.percentile(e2e_a, 90)),
+        "rss_before_mib": round(rss_before, 1),
+        "rss_after_mib": round(rss_after, 1),
+        "rss_growth_mib": round(rss_after - rss_before, 1),
+        "target_ms": TARGET_MS,
+    }
+    growth_limit = max(32.0, 0.10 * rss_before)
+    res["ok"] = bool(res["server_median_ms"] < TARGET_MS and res["server_p90_ms"] < TARGET_MS and res["rss_growth_mib"] < growth_limit)
+    if args.json:
+        print(json.dumps(res, indent=2))
+    else:
+        print(f"frame switch, {res['frame']}, {res['switches']} switches, prefetch {'on' if args.prefetch else 'off (every switch reads the store)'}")
+        print(f"  server-side (read + prepare + queue): median {res['server_median_ms']:.1f} ms, p90 {res['server_p90_ms']:.1f} ms, max {res['server_max_ms']:.1f} ms (target < {TARGET_MS:.0f} ms)")
+        print(f"  until the client has the new cloud:   median {res['client_received_median_ms']:.1f} ms, p90 {res['client_received_p90_ms']:.1f} ms")
+        print(f"  RSS before {res['rss_before_mib']} MiB, after {res['rss_after_mib']} MiB, growth {res['rss_growth_mib']} MiB (limit {growth_limit:.0f} MiB)")
+        print("  OK" if res["ok"] else "  FAILED")
+    return 0 if res["ok"] else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
