@@ -234,7 +234,7 @@ PCD_HEADER = (
         (PCD_HEADER.encode() + b"\0" * 20, "truncated"),
         (PCD_HEADER.replace("FIELDS x y z", "FIELDS x y q").encode() + b"\0" * 48, "no 'z' field"),
         (PCD_HEADER.replace("TYPE F F F", "TYPE F F X").encode() + b"\0" * 48, "bad PCD header"),
-        (PCD_HEADER.replace("SIZE 4 4 4", "SIZE 4 4 2").encode() + b"\0" * 48, "bad PCD header"),
+        (PCD_HEADER.replace("SIZE 4 4 4", "SIZE 4 4 2").encode() + b"\0" * 48, "field 'z' has an unknown type: TYPE F SIZE 2"),
         (PCD_HEADER.replace("POINTS 4", "POINTS 5").encode() + b"\0" * 60, "WIDTH 4 x HEIGHT 1 != POINTS 5"),
         (PCD_HEADER.replace("DATA binary\n", "").encode(), "no DATA line"),
         (b"hello world\n" * 3, "not a PCD header"),

@@ -29,9 +29,13 @@ __all__ = ["LabeledFrame", "read_paper_dir", "read_paper_json", "write_paper_jso
 _NAME_RE = re.compile(r"^[^/\\\x00]+$")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class LabeledFrame:
-    """A named cloud with its demonstrated cutting planes (empty for plain clouds)."""
+    """A named cloud with its demonstrated cutting planes (empty for plain clouds).
+
+    ``name``: the file stem, ``bagstem/topic/index`` for bag messages. Compared by identity, like
+    Frame (compare ``frame.points`` and ``plane.as_array()`` to compare contents).
+    """
 
     name: str
     frame: Frame

@@ -66,16 +66,20 @@ def read_pcd(path: str | Path) -> Frame:
     ``rgba`` (uint32) for colour. Other fields are ignored and listed in ``metadata["fields"]``.
     """
     from pypcd4 import PointCloud
-    from pypcd4.pypcd4 import MetaData
+    from pypcd4.pypcd4 import PCD_TYPE_TO_NUMPY_TYPE, MetaData
 
     path = Path(path)
     data = read_bytes(path)
     lines, offset = _split_header(path, data)
     with library_boundary(path, "bad PCD header"):
         meta = MetaData.parse_header(lines)
-        dtype = meta.build_dtype()
     if not (len(meta.fields) == len(meta.size) == len(meta.type) == len(meta.count)):
         raise CloudReadError(path, "PCD header: FIELDS, SIZE, TYPE and COUNT differ in length")
+    for name, typ, size in zip(meta.fields, meta.type, meta.size):
+        if (typ, size) not in PCD_TYPE_TO_NUMPY_TYPE:
+            raise CloudReadError(path, f"PCD field {name!r} has an unknown type: TYPE {typ} SIZE {size}")
+    with library_boundary(path, "bad PCD header"):
+        dtype = meta.build_dtype()
     for axis in "xyz":
         if axis not in meta.fields:
             raise CloudReadError(path, f"PCD has no {axis!r} field (fields: {' '.join(meta.fields)})")
