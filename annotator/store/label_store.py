@@ -30,6 +30,7 @@ from annotator.store.layout import (
     SCHEMA_VERSION,
     StorePaths,
     frame_digest,
+    fsync_file,
     new_gen,
     read_checkpoint,
     read_cloud,
@@ -395,6 +396,28 @@ class LabelStore:
             })
             return fid
 
+    def _copy_frame(self, src: "LabelStore", frame_id: str) -> None:
+        """Copy a frame (its cloud file byte for byte) from another store (merge)."""
+        rec = dict(src._frame(frame_id))
+        with self._write():
+            if frame_id in self._state.frames:
+                raise StoreError(f"frame_id {frame_id!r} is already in the store")
+            if rec["has_cloud"]:
+                p = self.paths
+                if not p.frames.is_dir():
+                    p.frames.mkdir(exist_ok=True)
+                    fsync_dir(p.frames.parent)
+                name = p.cloud_name(frame_id)
+                tmp = p.frames / (name + ".tmp")
+                shutil.copyfile(src.paths.frames / rec["cloud_file"], tmp)
+                fsync_file(tmp)
+                os.replace(tmp, p.frames / name)
+                fsync_dir(p.frames)
+                if self._batch is not None:
+                    self._batch_files.append(p.frames / name)
+                rec["cloud_file"] = name
+            self._emit(rec)
+
     def add_cloudless_frame(self, frame_id: str, source: str = "", group: str = "", split: str = "") -> str:
         """A frame without a cloud (planes-only samples, e.g. imported label arrays)."""
         check_id(frame_id, "frame_id")
@@ -543,6 +566,12 @@ class LabelStore:
             self._roi(d.frame_id, d.roi_id)
             self._emit(demo_to_dict(d))
             return True
+
+    def _import_prediction(self, p: Prediction) -> None:
+        """Add an existing prediction as is (merge), keeping its created_at."""
+        with self._write():
+            self._roi(p.frame_id, p.roi_id)
+            self._emit(pred_to_dict(p))
 
     def _latest_iter(self) -> Iterable[Demonstration]:
         s = self._state

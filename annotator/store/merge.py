@@ -1,0 +1,215 @@
+"""Merging stores that annotators filled on different machines.
+
+Deterministic: frames, ROIs and references in the order the inputs first give them;
+demonstration versions deduplicated by uid and ordered by (created_at, uid), so the latest
+version of each label is the most recently made one whatever the input order. Nothing is
+dropped silently: every version of every input is kept in the merged history, and each
+disagreement is listed in the report:
+
+- ``demonstration``: two inputs' latest versions of one (frame, roi, annotator, round) differ and
+  neither input has seen the other's (independent edits). Both stay in history; the newer is latest.
+- ``roi`` / ``reference`` / ``frame``: the same id with different content; the first input's is kept
+  (a frame whose cloud differs refuses the merge: labels on it would point at the wrong cloud).
+- ``prediction``: the same model, frame and ROI predicted differently; the newer is kept.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from annotator.errors import StoreError
+from annotator.store.label_store import LabelStore
+from annotator.store.records import Demonstration
+
+__all__ = ["Conflict", "MergeReport", "merge_stores"]
+
+
+@dataclass(frozen=True)
+class Conflict:
+    """One disagreement between inputs: what, which key, who, and what the merge kept."""
+
+    kind: str
+    key: tuple
+    detail: str
+    inputs: tuple[str, ...]
+    kept: str
+
+
+@dataclass
+class MergeReport:
+    inputs: list[str]
+    out: str
+    frames: int = 0
+    rois: int = 0
+    references: int = 0
+    demonstration_versions: int = 0
+    duplicate_versions: int = 0
+    labels: int = 0
+    predictions: int = 0
+    conflicts: list[Conflict] = field(default_factory=list)
+
+    def as_dict(self) -> dict:
+        d = asdict(self)
+        d["conflicts"] = [{**asdict(c), "key": list(c.key)} for c in self.conflicts]
+        return d
+
+    def __str__(self) -> str:
+        lines = [
+            f"merged {len(self.inputs)} stores into {self.out}: {self.frames} frames, {self.rois} ROIs, "
+            f"{self.labels} labels ({self.demonstration_versions} versions, {self.duplicate_versions} duplicates "
+            f"merged), {self.references} references, {self.predictions} predictions",
+            f"{len(self.conflicts)} conflicts" + (" (every version is kept in the history):" if self.conflicts else ""),
+        ]
+        for c in self.conflicts:
+            lines.append(f"  {c.kind} {'/'.join(str(k) for k in c.key)}: {c.detail}; kept {c.kept}")
+        return "\n".join(lines)
+
+
+def _vec_text(v: np.ndarray) -> str:
+    return "[" + ", ".join(f"{x:.4f}" for x in v) + "]"
+
+
+def _demo_text(d: Demonstration) -> str:
+    plane = f"p0 {_vec_text(d.p0)} nz {_vec_text(d.nz)}" if d.has_plane else "no plane"
+    return f"{d.status} {plane} at {d.created_at:.3f} (uid {d.uid[:8]})"
+
+
+def merge_stores(inputs: list[str | os.PathLike], out: str | os.PathLike) -> MergeReport:
+    """Merge ``inputs`` (read-only) into a new store ``out`` (must not exist)."""
+    if len(inputs) < 1:
+        raise StoreError("merge needs at least one input store")
+    out_path = Path(out)
+    if out_path.exists():
+        raise StoreError(f"{out_path}: already exists; merge writes a new store")
+    names = [str(p) for p in inputs]
+    if len({Path(p).resolve() for p in inputs}) != len(inputs):
+        raise StoreError("the same input store is given twice")
+    stores = [LabelStore(p, readonly=True) for p in inputs]
+    report = MergeReport(inputs=names, out=str(out_path))
+    try:
+        # ---- plan everything first (refusals happen before anything is written)
+        frames: dict[str, tuple[int, dict]] = {}
+        for i, s in enumerate(stores):
+            for fid in s.frame_ids():
+                rec = s._state.frames[fid]
+                if fid not in frames:
+                    frames[fid] = (i, rec)
+                    continue
+                j, first = frames[fid]
+                if (first["has_cloud"], first["digest"]) != (rec["has_cloud"], rec["digest"]):
+                    raise StoreError(
+                        f"frame {fid!r} has a different cloud in {names[j]} and {names[i]}; cannot merge "
+                        "(rename the frame in one of them)"
+                    )
+                diff = [k for k in ("source", "group", "split", "camera_id", "metadata") if first.get(k) != rec.get(k)]
+                if diff:
+                    report.conflicts.append(Conflict("frame", (fid,), f"{', '.join(diff)} differ",
+                                                     (names[j], names[i]), names[j]))
+        rois: dict[tuple[str, str], tuple[int, object]] = {}
+        refs: dict[tuple[str, str], tuple[int, object]] = {}
+        for table, getter, kind in ((rois, lambda s: s.rois(), "roi"), (refs, lambda s: s.references(), "reference")):
+            for i, s in enumerate(stores):
+                for r in getter(s):
+                    key = (r.frame_id, r.roi_id)
+                    if key not in table:
+                        table[key] = (i, r)
+                    elif table[key][1] != r:
+                        j = table[key][0]
+                        report.conflicts.append(Conflict(kind, key, f"differs between {names[j]} and {names[i]}",
+                                                         (names[j], names[i]), names[j]))
+        versions: dict[str, tuple[int, Demonstration]] = {}
+        for i, s in enumerate(stores):
+            for d in s.demonstrations(latest=False, include_deleted=True):
+                if d.uid in versions:
+                    report.duplicate_versions += 1
+                    if not versions[d.uid][1] == d:
+                        report.conflicts.append(Conflict("demonstration", d.key, f"uid {d.uid} has different content",
+                                                         (names[versions[d.uid][0]], names[i]), names[versions[d.uid][0]]))
+                    continue
+                versions[d.uid] = (i, d)
+        # labels whose ROI was deleted (after its labels were) get the ROI back for the import,
+        # then it is deleted again
+        orphan_rois = sorted({d.key[:2] for _, d in versions.values()} - set(rois))
+        ordered = sorted((d for _, d in versions.values()), key=lambda d: (d.created_at, d.uid))
+        # independent latest versions per label
+        latest_of: dict[tuple, dict[int, Demonstration]] = {}
+        uids_of: dict[tuple, dict[int, set[str]]] = {}
+        for i, s in enumerate(stores):
+            for d in s.demonstrations(latest=True, include_deleted=True):
+                latest_of.setdefault(d.key, {})[i] = d
+                uids_of.setdefault(d.key, {})[i] = {h.uid for h in s.history(*d.key)}
+        final_latest: dict[tuple, Demonstration] = {}
+        for d in ordered:
+            final_latest[d.key] = d
+        for key, per in latest_of.items():
+            heads = sorted(per.items())
+            for a in range(len(heads)):
+                for b in range(a + 1, len(heads)):
+                    (ia, da), (ib, db) = heads[a], heads[b]
+                    if da.uid == db.uid or da.same_content(db):
+                        continue
+                    if da.uid in uids_of[key][ib] or db.uid in uids_of[key][ia]:
+                        continue  # one input already saw the other's version: a later edit, not a conflict
+                    won = final_latest[key]
+                    report.conflicts.append(Conflict(
+                        "demonstration", key,
+                        f"{names[ia]}: {_demo_text(da)} vs {names[ib]}: {_demo_text(db)}",
+                        (names[ia], names[ib]), f"both in history; latest = {_demo_text(won)}",
+                    ))
+        preds: dict[str, dict[tuple[str, str], tuple[int, object]]] = {}
+        for i, s in enumerate(stores):
+            for m in s.model_ids():
+                table = preds.setdefault(m, {})
+                for p in s.predictions(m):
+                    key = (p.frame_id, p.roi_id)
+                    if key in table and table[key][1] != p:
+                        j, q = table[key]
+                        newer = (i, p) if p.created_at >= q.created_at else (j, q)
+                        report.conflicts.append(Conflict("prediction", (m, *key), f"differs between {names[j]} and {names[i]}",
+                                                         (names[j], names[i]), names[newer[0]]))
+                        table[key] = newer
+                    elif key not in table:
+                        table[key] = (i, p)
+
+        # ---- write
+        with LabelStore(out_path) as dst:
+            with dst.batch():
+                for fid, (i, _) in frames.items():
+                    dst._copy_frame(stores[i], fid)
+                for (fid, rid), (_, r) in rois.items():
+                    dst.add_roi(fid, rid, r.center)
+                for (fid, rid), (_, r) in refs.items():
+                    dst.add_reference(fid, rid, r.plane)
+                for fid, rid in orphan_rois:
+                    dst.add_roi(fid, rid)
+                for d in ordered:
+                    dst._import_demonstration(d)
+                for fid, rid in orphan_rois:
+                    try:
+                        dst.delete_roi(fid, rid)
+                    except StoreError as exc:
+                        report.conflicts.append(Conflict("roi", (fid, rid), f"deleted in its input but labelled: {exc}",
+                                                         tuple(names), "the ROI (centre unknown: origin)"))
+                for m, table in preds.items():
+                    for (_, p) in table.values():
+                        dst._import_prediction(p)
+            dst.checkpoint()
+            report.frames = len(dst.frame_ids())
+            report.rois = len(dst.rois())
+            report.references = len(dst.references())
+            report.demonstration_versions = len(dst.demonstrations(latest=False, include_deleted=True))
+            report.labels = len(dst.demonstrations())
+            report.predictions = sum(len(dst.predictions(m)) for m in dst.model_ids())
+    finally:
+        for s in stores:
+            s.close()
+    return report
+
+
+def write_report(report: MergeReport, path: str | os.PathLike) -> None:
+    Path(path).write_text(json.dumps(report.as_dict(), indent=2))

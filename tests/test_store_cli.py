@@ -1,0 +1,212 @@
+"""The store's CLI (import, import-planes, label, info, merge, export-labels) through
+annotator.cli.main, on the shared reference data and on real files made here."""
+
+from __future__ import annotations
+
+import csv
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from annotator.cli import main
+from annotator.clouds import Frame, read_paper_dir, write_paper_sample
+from annotator.geometry import compare_planes, summarize_errors, tool_pose
+from annotator.store import LabelStore
+
+
+def run(args: list[str], capsys) -> tuple[int, str, str]:
+    code = main([str(a) for a in args])
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_real_ears_round_trip_is_lossless(shared_data: Path, tmp_path: Path, capsys) -> None:
+    src = shared_data / "real_ears"
+    store = tmp_path / "ears.h5"
+    code, out, _ = run(["import", src, "--store", store, "--annotator", "expert"], capsys)
+    assert code == 0, out
+    n = len(list(src.glob("*.ply")))
+    assert f"{n} frames, {n} demonstrations" in out
+    code, out, _ = run(["export-labels", store, "--format", "paper", "--out", tmp_path / "rt"], capsys)
+    assert code == 0 and f"wrote {n} samples" in out
+    a, b = read_paper_dir(src), read_paper_dir(tmp_path / "rt")
+    assert [x.name for x in a] == [y.name for y in b] and len(a) == n
+    for x, y in zip(a, b):
+        assert x.frame.points.dtype == y.frame.points.dtype == np.float32
+        assert np.array_equal(x.frame.points.view(np.uint32), y.frame.points.view(np.uint32)), x.name
+        assert len(x.planes) == len(y.planes) == 1
+        assert np.abs(x.planes[0].as_array() - y.planes[0].as_array()).max() <= 4e-16, x.name
+    # the JSON files themselves: P0 written exactly as read
+    src_doc = json.loads((src / "ear_000.json").read_text())
+    rt_doc = json.loads((tmp_path / "rt" / "ear_000.json").read_text())
+    assert src_doc[0]["pos"] == rt_doc[0]["pos"]
+    # importing again changes nothing (same clouds are skipped)
+    code, out, _ = run(["import", src, "--store", store, "--annotator", "expert"], capsys)
+    assert code == 0 and f"skipped {n} frames" in out
+    with LabelStore(store, readonly=True) as s:
+        assert len(s.frame_ids()) == n and len(s.demonstrations(latest=False)) == n
+
+
+def test_import_is_all_or_nothing_per_file_with_reasons(tmp_path: Path, capsys) -> None:
+    d = tmp_path / "paper"
+    rng = np.random.default_rng(0)
+    good = Frame(points=rng.normal(size=(50, 3)).astype(np.float32))
+    write_paper_sample(d, "good", good, np.array([[0, 0, 0.1, 0, 0, 1], [0, 0, 0.2, 0, 1, 0]]))
+    write_paper_sample(d, "badplane", good, np.array([[0, 0, 0, 0, 0, 1]]))
+    doc = json.loads((d / "badplane.json").read_text())
+    doc[0]["orn"] = {"x": 0, "y": 0, "z": 0, "w": 0}  # a zero normal
+    (d / "badplane.json").write_text(json.dumps(doc))
+    (d / "torn.ply").write_bytes((d / "good.ply").read_bytes()[:300])
+    shutil.copy(d / "good.json", d / "torn.json")
+    store = tmp_path / "S.h5"
+    code, out, _ = run(["import", d, "--store", store], capsys)  # planes present: --annotator required
+    assert code == 1 and "--annotator" in out and "refused 3 files" in out
+    code, out, _ = run(["import", d, "--store", store, "--annotator", "ann", "--split", "train", "--group", "pig1"], capsys)
+    assert code == 1
+    assert "imported 1 files: 1 frames, 2 demonstrations" in out
+    assert "badplane.json" in out and "nz" in out and "torn.ply" in out
+    code, _, err = run(["import", tmp_path / "missing.pcd", "--store", store], capsys)
+    assert code == 1
+    with LabelStore(store, readonly=True) as s:
+        assert s.frame_ids() == ["good"]
+        info = s.frame_info("good")
+        assert (info.split, info.group, info.n_points) == ("train", "pig1", 50)
+        assert [r.roi_id for r in s.rois("good")] == ["roi0", "roi1"]
+        assert [d.plane.p0[2] for d in s.demonstrations(annotator="ann")] == [0.1, 0.2]
+        assert np.array_equal(s.load_frame("good").points, good.points)
+
+
+def test_import_planes_pairs_demonstrated_and_predicted_rows(shared_data: Path, tmp_path: Path, capsys) -> None:
+    pp = shared_data / "paper_predictions"
+    store = tmp_path / "S.h5"
+    code, out, _ = run(["import-planes", pp / "head_test_demonstrated.npy", "--store", store, "--annotator", "paper", "--split", "test"], capsys)
+    assert code == 0, out
+    code, out, _ = run(["import-planes", pp / "head_test_predicted.npy", "--store", store, "--model-id", "pointnet"], capsys)
+    assert code == 0, out
+    demo = np.load(pp / "head_test_demonstrated.npy")
+    with LabelStore(store, readonly=True) as s:
+        assert s.frame_ids()[:2] == ["head_test/0000", "head_test/0001"] and len(s.frame_ids()) == len(demo)
+        assert s.frame_info("head_test/0007").split == "test" and not s.frame_info("head_test/0007").has_cloud
+        demos = {d.frame_id: d for d in s.demonstrations(annotator="paper", round=1)}
+        preds = {p.frame_id: p for p in s.predictions("pointnet")}
+    assert set(demos) == set(preds)
+    keys = sorted(demos)
+    a = np.stack([np.concatenate([demos[k].p0, demos[k].nz]) for k in keys])
+    b = np.stack([np.concatenate([preds[k].p0, preds[k].nz]) for k in keys])
+    assert np.array_equal(a[:, :3], demo[:, :3])
+    summ = summarize_errors(*compare_planes(a, b))
+    assert (summ.position_text(), summ.angle_text()) == ("0.012 (0.006)", "3.241 (1.775)")  # the paper's Table 5
+
+
+def test_import_planes_refuses_bad_rows_and_takes_csv(tmp_path: Path, capsys) -> None:
+    rows = np.array([[0, 0, 0.1, 0, 0, 1], [0, 0, 0.2, 0, 0, 0]])
+    np.save(tmp_path / "x_demonstrated.npy", rows)
+    store = tmp_path / "S.h5"
+    code, out, _ = run(["import-planes", tmp_path / "x_demonstrated.npy", "--store", store, "--annotator", "a"], capsys)
+    assert code == 1 and "row 1" in out and "nz" in out
+    with LabelStore(store, readonly=True) as s:
+        assert s.frame_ids() == []
+    (tmp_path / "planes.csv").write_text("p0x,p0y,p0z,nzx,nzy,nzz\n0,0,0.1,0,0,1\n0.5,0,0.2,1,0,0\n")
+    code, out, _ = run(["import-planes", tmp_path / "planes.csv", "--store", store, "--annotator", "a", "--round", "2", "--key", "set1"], capsys)
+    assert code == 0, out
+    code, _, err = run(["import-planes", tmp_path / "planes.csv", "--store", store], capsys)
+    assert code == 2 and "--annotator" in err
+    with LabelStore(store, readonly=True) as s:
+        assert s.frame_ids() == ["set1/0000", "set1/0001"]
+        assert s.demonstrations(round=2)[1].p0.tolist() == [0.5, 0, 0.2]
+
+
+def test_label_info_and_export_with_tool_pose(tmp_path: Path, capsys) -> None:
+    store = tmp_path / "S.h5"
+    with LabelStore(store) as s:
+        s.add_cloudless_frame("f1", split="val")
+        s.add_roi("f1", "ear")
+    code, out, _ = run(["label", store, "--frame", "f1", "--roi", "ear", "--p0", "0.1", "0.2", "0.3", "--nz", "0", "0", "2",
+                        "--annotator", "bob", "--round", "2", "--comment", "fix"], capsys)
+    assert code == 0 and "labelled f1/ear by bob round 2" in out
+    code, _, err = run(["label", store, "--frame", "f1", "--roi", "ear", "--p0", "0", "0", "0", "--nz", "0", "0", "0",
+                        "--annotator", "bob"], capsys)
+    assert code == 2 and "annotator: error:" in err and "nz" in err
+    code, _, err = run(["label", store, "--frame", "f2", "--roi", "ear", "--p0", "0", "0", "0", "--nz", "0", "0", "1",
+                        "--annotator", "bob"], capsys)
+    assert code == 2 and "f2" in err
+    code, out, _ = run(["label", store, "--frame", "f1", "--roi", "new", "--p0", "0", "0", "1", "--nz", "0", "1", "0",
+                        "--annotator", "bob", "--create-roi"], capsys)
+    assert code == 0
+    code, out, _ = run(["info", store], capsys)
+    assert code == 0 and "frames: 1" in out and "ROIs: 2" in out and "bob round 2: 1 labelled" in out
+    code, out, _ = run(["info", store, "--json"], capsys)
+    summ = json.loads(out)
+    assert summ["labels"]["bob round 1"]["labelled"] == 1 and summ["splits"] == {"val": 1}
+    code, out, _ = run(["export-labels", store, "--format", "json", "--round", "2"], capsys)
+    rows = json.loads(out)
+    assert len(rows) == 1 and rows[0]["comment"] == "fix" and rows[0]["nz"] == [0, 0, 1]
+    pos, quat = tool_pose((0.1, 0.2, 0.3), (0, 0, 1), (0, -1, 0))
+    assert rows[0]["position"] == pos.tolist() and rows[0]["quaternion_wxyz"] == quat.tolist()
+    code, out, _ = run(["export-labels", store, "--format", "csv", "--rob", "1", "0", "0", "--out", tmp_path / "l.csv"], capsys)
+    recs = list(csv.DictReader((tmp_path / "l.csv").open()))
+    assert len(recs) == 2
+    r2 = next(r for r in recs if r["round"] == "2")
+    _, quat_x = tool_pose((0.1, 0.2, 0.3), (0, 0, 1), (1, 0, 0))
+    assert [float(r2[k]) for k in ("qw", "qx", "qy", "qz")] == quat_x.tolist()
+    assert float(r2["p0_x"]) == 0.1
+    code, _, err = run(["info", tmp_path / "none.h5"], capsys)
+    assert code == 2 and "no such store" in err
+
+
+def copy_store(src: Path, dst: Path) -> None:
+    with LabelStore(src) as s:
+        s.checkpoint()
+    shutil.copy(src, dst)
+    frames = src.with_suffix(".frames")
+    if frames.exists():
+        shutil.copytree(frames, dst.with_suffix(".frames"))
+
+
+def test_merge_keeps_every_version_and_reports_conflicts(tmp_path: Path, capsys) -> None:
+    base = tmp_path / "base.h5"
+    with LabelStore(base) as s:
+        s.add_frame(Frame(points=np.random.default_rng(1).normal(size=(20, 3)).astype(np.float32)), "cloud")
+        for f in ("cloud", "f2"):
+            if f == "f2":
+                s.add_cloudless_frame(f)
+            s.add_roi(f, "r")
+        s.add_demonstration("cloud", "r", (0, 0, 0), (0, 0, 1), "ann", 1)
+    a, b = tmp_path / "a.h5", tmp_path / "b.h5"
+    copy_store(base, a)
+    copy_store(base, b)
+    with LabelStore(a) as s:
+        s.add_demonstration("cloud", "r", (0, 0, 0.1), (0, 0, 1), "ann", 1, comment="A's edit")  # independent edits
+        s.add_demonstration("f2", "r", (0, 0, 0), (0, 1, 0), "ann", 1)
+        s.add_demonstration("f2", "r", (0, 0, 0), (0, 1, 0), "ann", 2)
+    with LabelStore(b) as s:
+        s.add_demonstration("cloud", "r", (0, 0, 0.2), (0, 0, 1), "ann", 1, comment="B's edit")
+        s.add_demonstration("f2", "r", (0, 0, 0), (0, 1, 0), "ann", 2)  # same content: no conflict
+        s.add_demonstration("f2", "r", (0, 0, 0), (1, 0, 0), "bob", 1)
+    code, out, _ = run(["merge", a, b, "--out", tmp_path / "c.h5", "--report", tmp_path / "rep.json"], capsys)
+    assert code == 0, out
+    rep = json.loads((tmp_path / "rep.json").read_text())
+    conflicts = [c for c in rep["conflicts"]]
+    assert [(c["kind"], c["key"]) for c in conflicts] == [("demonstration", ["cloud", "r", "ann", 1])]
+    assert "1 conflicts" in out and "demonstration cloud/r/ann/1" in out
+    assert rep["duplicate_versions"] == 1  # the base version, present in both
+    code, out2, _ = run(["merge", b, a, "--out", tmp_path / "d.h5"], capsys)
+    with LabelStore(tmp_path / "c.h5", readonly=True) as c, LabelStore(tmp_path / "d.h5", readonly=True) as d:
+        hist = c.history("cloud", "r", "ann", 1)
+        assert [h.comment for h in hist] == ["", "A's edit", "B's edit"]  # both kept, newest latest
+        assert c.latest("cloud", "r", "ann", 1).comment == "B's edit"
+        for x, y in ((c, d), (d, c)):  # deterministic whatever the order
+            assert [v.uid for v in x.demonstrations(latest=False)] == [v.uid for v in y.demonstrations(latest=False)]
+        # 1 base + 3 from A + 3 from B (the two same-content f2 round-2 versions are both kept)
+        assert len(c.demonstrations(latest=False)) == 7 and len(c.demonstrations()) == 4
+        assert np.array_equal(c.load_frame("cloud").points, LabelStore(base, readonly=True).load_frame("cloud").points)
+    code, _, err = run(["merge", a, b, "--out", tmp_path / "c.h5"], capsys)
+    assert code == 2 and "already exists" in err
+    other = tmp_path / "other.h5"
+    with LabelStore(other) as s:
+        s.add_frame(Frame(points=np.zeros((5, 3), np.float32)), "cloud")
+    code, _, err = run(["merge", a, other, "--out", tmp_path / "e.h5"], capsys)
+    assert code == 2 and "different cloud" in err and not (tmp_path / "e.h5").exists()
