@@ -617,7 +617,7 @@ class _ClientUI:
         if want is None:
             return
         frame = self.app.load_frame(want)
-        self.cloud = draw_cloud(self.client.scene, "/sample/cloud", frame.points, frame.colors, point_size=0.003)
+        self.cloud = draw_cloud(self.client.scene, "/sample/cloud", frame.points, frame.colors, point_size=0.002)
 
 
 def _rob_ok(nz: np.ndarray) -> bool:
@@ -650,7 +650,7 @@ class ReviewApp:
         self.server = viser.ViserServer(host=host, port=port, label="annotator review", verbose=verbose)
         # Look at the sample (drawn around the origin) from the sensor's side, slightly above.
         self.server.initial_camera.up = (0.0, 0.0, 1.0)
-        self.server.initial_camera.position = (0.06, -0.32, 0.12)
+        self.server.initial_camera.position = (0.16, -0.24, 0.2)
         self.server.initial_camera.look_at = (0.0, 0.0, 0.0)
         self.server.initial_camera.near = 0.005
         self.server.on_client_connect(self._on_connect)
