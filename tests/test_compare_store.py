@@ -14,9 +14,7 @@ from annotator.cli import main
 from annotator.compare import SelectorError, compare, select
 from annotator.geometry import CuttingPlane
 
-store_mod = pytest.importorskip("annotator.store", reason="the label store (annotator.store) has not landed")
-LabelStore = store_mod.LabelStore
-PredictionIn = store_mod.PredictionIn
+from annotator.store import LabelStore, PredictionIn
 
 
 def _rot(axis: np.ndarray, deg: float) -> np.ndarray:

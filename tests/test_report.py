@@ -12,9 +12,6 @@ from PIL import Image
 
 from annotator.cli import main
 
-store_mod = pytest.importorskip("annotator.store", reason="the label store (annotator.store) has not landed")
-LabelStore = store_mod.LabelStore
-PredictionIn = store_mod.PredictionIn
 
 #: The paper's Table 5 (head removal) and Table 2's ear test row as the arrays give it (see
 #: ../shared/data/README.md): split -> (position "mean (std)" m, angle "mean (std)" deg).
@@ -24,21 +21,16 @@ EAR_TEST = ("0.008 (0.004)", "4.470 (2.702)")
 
 
 def import_paper_task(store_path: Path, data: Path, task: str, splits: tuple[str, ...]) -> int:
-    """Import `TASK_SPLIT_{demonstrated,predicted}.npy` as cloud-less frames: demonstrated as
-    annotator `paper` round 1, predicted as model `paper`, one ROI `cut` per row."""
+    """Import the released arrays with `annotator import-planes`, as a user would: demonstrated
+    as annotator `paper` round 1, predicted as model `paper`; rows pair by frame key."""
     n = 0
-    with LabelStore(store_path) as s:
-        for split in splits:
-            demo = np.load(data / "paper_predictions" / f"{task}_{split}_demonstrated.npy")
-            pred = np.load(data / "paper_predictions" / f"{task}_{split}_predicted.npy")
-            rows = []
-            for i, (d, p) in enumerate(zip(demo, pred)):
-                fid = s.add_cloudless_frame(f"{task}-{split}-{i:04d}", source=f"paper_predictions/{task}", split=split)
-                s.add_roi(fid, "cut", center=tuple(d[:3]))
-                s.add_demonstration(fid, "cut", d[:3], d[3:], annotator="paper", round=1, provenance="import")
-                rows.append(PredictionIn(fid, "cut", p[:3], p[3:], 0.0, d[:3]))
-            s.add_predictions("paper", rows)
-            n += len(demo)
+    for split in splits:
+        base = data / "paper_predictions" / f"{task}_{split}"
+        assert main(["import-planes", f"{base}_demonstrated.npy", "--store", str(store_path),
+                     "--annotator", "paper", "--round", "1", "--split", split]) in (0, None)
+        assert main(["import-planes", f"{base}_predicted.npy", "--store", str(store_path),
+                     "--model-id", "paper", "--split", split]) in (0, None)
+        n += len(np.load(f"{base}_demonstrated.npy"))
     return n
 
 
