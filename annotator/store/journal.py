@@ -166,16 +166,19 @@ def append_lines(path: Path, data: bytes, expect_ident: tuple[int, int], truncat
     """
     fd = os.open(path, os.O_WRONLY)
     try:
-        if _ident(os.fstat(fd)) != expect_ident:
+        st = os.fstat(fd)
+        if _ident(st) != expect_ident:
             raise StoreError(f"{path}: the journal was replaced while the write lock was held")
-        if truncate_to is not None:
-            os.ftruncate(fd, truncate_to)
-        end = os.lseek(fd, 0, os.SEEK_END)
+        end = st.st_size
+        if truncate_to is not None and truncate_to != end:
+            os.ftruncate(fd, truncate_to)  # cut a torn tail left by a crashed writer
+            end = truncate_to
+        os.lseek(fd, end, os.SEEK_SET)
         view = memoryview(data)
         while view:
             n = os.write(fd, view)
             view = view[n:]
-        os.fsync(fd)
+        os.fdatasync(fd)  # data + the size change; the line is durable from here
         return end + len(data)
     finally:
         os.close(fd)

@@ -28,7 +28,7 @@ from annotator.clouds.camera import CameraIntrinsics, depth_to_points
 from annotator.clouds.frame import Frame
 from annotator.errors import SchemaError, StoreError
 from annotator.store.journal import fsync_dir
-from annotator.store.records import demo_to_dict, pred_to_dict
+from annotator.store.records import Demonstration, pred_to_dict
 from annotator.store.state import StoreState
 
 __all__ = [
@@ -102,11 +102,16 @@ PRED_COLUMNS = [
 ]
 
 
-def _write_table(f: h5py.File, name: str, columns: list[tuple[str, str]], rows: list[dict]) -> None:
+def _write_table(f: h5py.File, name: str, columns: list[tuple[str, str]], rows: list[dict] | None,
+                 cols: dict | None = None, n: int | None = None) -> None:
+    """Write a column table from row dicts, or from ready columns (``cols``, ``n`` rows)."""
     g = f.create_group(name)
-    g.attrs["n_rows"] = len(rows)
+    g.attrs["n_rows"] = len(rows) if rows is not None else int(n)
     for col, kind in columns:
-        vals = [r.get(col) for r in rows]
+        vals = cols[col] if cols is not None else [r.get(col) for r in rows]
+        if kind == "vec3" and isinstance(vals, np.ndarray):
+            g.create_dataset(col, data=vals.reshape(-1, 3).astype(np.float64))
+            continue
         if kind == "str":
             data = np.array([v or "" for v in vals], dtype=object)
             g.create_dataset(col, data=data, dtype=_STR)
@@ -160,6 +165,34 @@ def _read_table(f: h5py.File, name: str, columns: list[tuple[str, str]]) -> list
     return [{c: cols[c][i] for c, _ in columns} for i in range(n)]
 
 
+def _read_demos(f: h5py.File) -> list[Demonstration]:
+    """The demonstrations table, column-wise (fast path of _read_table for the biggest table)."""
+    if "demonstrations" not in f:
+        raise SchemaError(f"{f.filename}: missing group /demonstrations")
+    g = f["demonstrations"]
+    n = int(g.attrs.get("n_rows", 0))
+    cols = {}
+    for col, kind in DEMO_COLUMNS:
+        if col not in g:
+            raise SchemaError(f"{f.filename}: missing dataset /demonstrations/{col}")
+        ds = g[col]
+        cols[col] = (ds.asstr()[()].tolist() if n else []) if kind == "str" else ds[()]
+        if len(cols[col]) != n:
+            raise SchemaError(f"{f.filename}: /demonstrations/{col} has {len(cols[col])} rows, expected {n}")
+    p0 = np.ascontiguousarray(cols["p0"], dtype=np.float64).reshape(-1, 3)
+    nz = np.ascontiguousarray(cols["nz"], dtype=np.float64).reshape(-1, 3)
+    p0.setflags(write=False)
+    nz.setflags(write=False)
+    rounds = cols["round"].tolist()
+    created = cols["created_at"].tolist()
+    return [
+        Demonstration(cols["frame_id"][i], cols["roi_id"][i], cols["annotator"][i], int(rounds[i]), p0[i], nz[i],
+                      cols["status"][i], cols["comment"][i], float(created[i]), cols["tool_version"][i],
+                      cols["provenance"][i], cols["uid"][i])
+        for i in range(n)
+    ]
+
+
 def write_checkpoint(paths: StorePaths, state: StoreState, journal_gen: str, journal_offset: int, next_gen: str) -> None:
     """Write the whole state as the label file, atomically (tmp + fsync + rename + dir fsync).
 
@@ -185,7 +218,16 @@ def write_checkpoint(paths: StorePaths, state: StoreState, journal_gen: str, jou
             {"frame_id": r.frame_id, "roi_id": r.roi_id, "p0": r.p0.tolist(), "nz": r.nz.tolist()}
             for r in state.refs.values()
         ])
-        _write_table(f, "demonstrations", DEMO_COLUMNS, [demo_to_dict(d) for d in state.demos])
+        ds = state.demos
+        _write_table(f, "demonstrations", DEMO_COLUMNS, None, n=len(ds), cols={
+            "frame_id": [d.frame_id for d in ds], "roi_id": [d.roi_id for d in ds],
+            "annotator": [d.annotator for d in ds], "round": [d.round for d in ds],
+            "p0": np.array([d.p0 for d in ds], dtype=np.float64).reshape(-1, 3),
+            "nz": np.array([d.nz for d in ds], dtype=np.float64).reshape(-1, 3),
+            "status": [d.status for d in ds], "comment": [d.comment for d in ds],
+            "created_at": [d.created_at for d in ds], "tool_version": [d.tool_version for d in ds],
+            "provenance": [d.provenance for d in ds], "uid": [d.uid for d in ds],
+        })
         _write_table(f, "predictions", PRED_COLUMNS, [
             pred_to_dict(p) for by_roi in state.preds.values() for p in by_roi.values()
         ])
@@ -235,9 +277,8 @@ def read_checkpoint(path: Path) -> tuple[StoreState, dict]:
         for rec in _read_table(f, "references", REF_COLUMNS):
             rec["k"] = "ref"
             state.apply(rec)
-        for rec in _read_table(f, "demonstrations", DEMO_COLUMNS):
-            rec["k"] = "demo"
-            state.apply(rec)
+        for d in _read_demos(f):
+            state.add_demo(d)
         for rec in _read_table(f, "predictions", PRED_COLUMNS):
             rec["k"] = "pred"
             state.apply(rec)

@@ -66,8 +66,10 @@ class WriteLock:
                     ) from None
                 time.sleep(delay)
                 delay = min(delay * 2, 0.02)
-        os.ftruncate(fd, 0)
-        os.pwrite(fd, str(os.getpid()).encode("ascii"), 0)
+        me = str(os.getpid()).encode("ascii")
+        if os.pread(fd, 64, 0) != me:  # rewrite only when another PID wrote last (no needless metadata churn)
+            os.ftruncate(fd, 0)
+            os.pwrite(fd, me, 0)
         self.held = True
 
     def release(self) -> None:
