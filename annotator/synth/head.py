@@ -24,7 +24,7 @@ from annotator.synth.shapes import Superquadric, Surface, concat_surfaces, sampl
 
 __all__ = [
     "LABEL_NONE", "LABEL_BELT", "LABEL_HEAD", "LABEL_SNOUT", "LABEL_CUT", "LABEL_EAR",
-    "EarParams", "HeadParams", "EarAnatomy", "PigHead", "sample_head_params", "build_head",
+    "PART_NAMES", "EarParams", "HeadParams", "EarAnatomy", "PigHead", "sample_head_params", "build_head",
     "POSTURES",
 ]
 
@@ -35,6 +35,10 @@ LABEL_SNOUT = 3
 LABEL_CUT = 4
 #: ear labels: LABEL_EAR[roi_id]
 LABEL_EAR = {"ear_left": 10, "ear_right": 11}
+
+#: label -> part name
+PART_NAMES = {LABEL_BELT: "belt", LABEL_HEAD: "head", LABEL_SNOUT: "snout", LABEL_CUT: "cut",
+              **{v: k for k, v in LABEL_EAR.items()}}
 
 POSTURES = ("erect", "intermediate", "flopped")
 _POSTURE_RANGE = {"erect": (0.0, 0.25), "intermediate": (0.35, 0.65), "flopped": (0.75, 1.0)}
@@ -217,7 +221,7 @@ def _ear(ep: EarParams, cranium: Superquadric, spacing: float, skin: tuple[float
     return surf, anatomy
 
 
-def build_head(params: HeadParams, spacing: float = 0.0015) -> PigHead:
+def build_head(params: HeadParams, spacing: float = 0.002) -> PigHead:
     """Sample the head's surface every ~``spacing`` metres (head frame) and place the ears."""
     k = params.scale
     cranium = Superquadric(0.13 * k, 0.095 * k, 0.09 * k, e1=0.85, e2=0.9)
@@ -245,14 +249,14 @@ def build_head(params: HeadParams, spacing: float = 0.0015) -> PigHead:
         keep = np.ones(len(part), bool)
         for j, other in enumerate(closed):
             if j != i:
-                keep &= other.inside_value(part.points) >= 0.999
+                keep &= ~other.inside_mask(part.points, 0.999)
         kept.append(part.select(keep))
     body = concat_surfaces(kept)
     x_cut = -0.095 * k
     body = body.select(body.points[:, 0] >= x_cut)
     cut = sample_plane_patch(np.array([x_cut, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]), np.array([0.0, 1.0, 0.0]),
                              0.16 * k, 0.16 * k, spacing, (0.62, 0.16, 0.15), LABEL_CUT)
-    cut = cut.select((cranium.inside_value(cut.points) < 1.0) | (jowl.inside_value(cut.points) < 1.0))
+    cut = cut.select(cranium.inside_mask(cut.points) | jowl.inside_mask(cut.points))
     # the cut is meat: mottled
     cut.colors *= 1.0 + 0.15 * np.sin(cut.points[:, 1:2] * 180.0) * np.sin(cut.points[:, 2:3] * 150.0)
 
@@ -262,7 +266,7 @@ def build_head(params: HeadParams, spacing: float = 0.0015) -> PigHead:
         surf, anat = _ear(ep, cranium, spacing, skin, roi_id)
         keep = np.ones(len(surf), bool)
         for prim in closed:
-            keep &= prim.inside_value(surf.points) >= 1.0
+            keep &= ~prim.inside_mask(surf.points)
         keep &= surf.points[:, 0] >= x_cut - 0.2  # ears are never cut
         surfaces.append(surf.select(keep))
         ears.append(anat)

@@ -158,7 +158,8 @@ def rasterize(surface: Surface, intr: CameraIntrinsics, light_dir: np.ndarray,
     keep = facing | surface.two_sided
     idx_keep = np.flatnonzero(keep)
     zbuf, winner_local = zbuffer(pts[idx_keep], intr)
-    winner = np.where(winner_local >= 0, idx_keep[np.maximum(winner_local, 0)], -1)
+    winner = np.full_like(winner_local, -1)
+    winner[winner_local >= 0] = idx_keep[winner_local[winner_local >= 0]]
     _fill_bleed_through(zbuf, winner, w, h)
 
     labels = np.zeros(w * h, np.int16)
@@ -178,25 +179,26 @@ def rasterize(surface: Surface, intr: CameraIntrinsics, light_dir: np.ndarray,
     depth = zbuf
 
     if planes:
-        uu, vv = np.meshgrid(np.arange(w, dtype=np.float64), np.arange(h, dtype=np.float64))
-        rays = np.stack([(uu.ravel() - intr.cx) / intr.fx, (vv.ravel() - intr.cy) / intr.fy, np.ones(w * h)], axis=1)
-        rnorm = np.linalg.norm(rays, axis=1)
+        # ray of pixel (u, v): r = (rx, ry, 1), so the hit's depth z is the ray parameter t
+        rx = ((np.arange(w, dtype=np.float64) - intr.cx) / intr.fx)[None, :]
+        ry = ((np.arange(h, dtype=np.float64) - intr.cy) / intr.fy)[:, None]
+        rnorm = np.sqrt(rx * rx + ry * ry + 1.0)
+        depth2 = depth.reshape(h, w)
         for pl in planes:
             pn = np.cross(pl.u, pl.v)
             pn /= np.linalg.norm(pn)
-            denom = rays @ pn
+            denom = rx * pn[0] + ry * pn[1] + pn[2]
             with np.errstate(divide="ignore", invalid="ignore"):
-                t = (pl.origin @ pn) / denom  # = depth z, since rays have z = 1
-            x = rays * t[:, None] - pl.origin
-            su, tv = x @ pl.u, x @ pl.v
-            on = (t > 0) & (np.abs(su) <= pl.half_u) & (np.abs(tv) <= pl.half_v) & (t < depth)
-            depth = np.where(on, t, depth)
+                t = float(pl.origin @ pn) / denom
+            su = t * (rx * pl.u[0] + ry * pl.u[1] + pl.u[2]) - float(pl.origin @ pl.u)
+            tv = t * (rx * pl.v[0] + ry * pl.v[1] + pl.v[2]) - float(pl.origin @ pl.v)
+            on = ((t > 0) & (np.abs(su) <= pl.half_u) & (np.abs(tv) <= pl.half_v) & (t < depth2)).reshape(-1)
+            depth[on] = t.reshape(-1)[on]
             labels[on] = pl.label
             winner[on] = -1
-            c = np.abs(denom[on]) / rnorm[on]
-            cosi[on] = c
-            stripe = 0.85 + 0.15 * (np.floor(su[on] / pl.stripe_m) % 2)
-            lam = ambient + (1 - ambient) * np.clip((pn if pn @ light_dir > 0 else -pn) @ light_dir, 0, None)
+            cosi[on] = (np.abs(denom) / rnorm).reshape(-1)[on]
+            stripe = 0.85 + 0.15 * (np.floor(su.reshape(-1)[on] / pl.stripe_m) % 2)
+            lam = ambient + (1 - ambient) * max(0.0, float((pn if pn @ light_dir > 0 else -pn) @ light_dir))
             colors[on] = np.asarray(pl.albedo)[None, :] * (stripe * lam)[:, None]
     depth = np.where(np.isfinite(depth), depth, np.nan)
     return Raster(depth=depth.reshape(h, w), cos_incidence=cosi.reshape(h, w), labels=labels.reshape(h, w),
@@ -225,36 +227,44 @@ def apply_tof_noise(raster: Raster, noise: KinectNoise, rng: np.random.Generator
     """Noisy Kinect V2 measurement of an ideal render.
 
     Returns ((H,W) float32 depth in metres, NaN = no return; (H,W,3) uint8 colour, black where
-    no return; (H,W) bool, True where the pixel became a flying pixel).
+    no return; (H,W) bool, True where the pixel became a flying pixel). Random draws are made
+    for the pixels with a return only (deterministic for a given render and generator state).
     """
     depth = raster.depth.astype(np.float64).copy()
     h, w = depth.shape
-    valid = np.isfinite(depth)
+    flat = depth.reshape(-1)
+    idx = np.flatnonzero(np.isfinite(flat))
     # missing returns at grazing incidence
-    ang = np.degrees(np.arccos(np.clip(raster.cos_incidence, 0.0, 1.0)))
+    cosi = raster.cos_incidence.reshape(-1)[idx]
+    ang = np.degrees(np.arccos(np.clip(cosi, 0.0, 1.0)))
     span = max(noise.grazing_end_deg - noise.grazing_start_deg, 1e-6)
     p_miss = np.clip((ang - noise.grazing_start_deg) / span, 0.0, 1.0)
-    u_miss = rng.random((h, w))
-    depth[valid & (u_miss < p_miss)] = np.nan
+    flat[idx[rng.random(idx.size) < p_miss]] = np.nan
     # flying pixels along depth edges
     lo, hi, missing = _neighbour_range(depth)
-    valid = np.isfinite(depth)
-    edge = valid & (hi - lo > noise.edge_threshold_m)
-    u_fly = rng.random((h, w))
-    alpha = rng.random((h, w))
-    flying = edge & (u_fly < noise.flying_prob)
-    depth = np.where(flying, lo + alpha * (hi - lo), depth)
-    u_drop = rng.random((h, w))
-    depth[valid & missing & (u_drop < noise.edge_dropout)] = np.nan
+    lo, hi, missing = lo.reshape(-1)[idx], hi.reshape(-1)[idx], missing.reshape(-1)[idx]
+    z = flat[idx]
+    ok = np.isfinite(z)
+    u_fly, alpha, u_drop = rng.random((3, idx.size))
+    fly = ok & (hi - lo > noise.edge_threshold_m) & (u_fly < noise.flying_prob)
+    z = np.where(fly, lo + alpha * (hi - lo), z)
+    z[ok & missing & (u_drop < noise.edge_dropout)] = np.nan
     # depth noise, range limits, quantisation
-    gauss = rng.standard_normal((h, w))
-    depth = depth + gauss * noise.sigma(np.nan_to_num(depth))
-    depth[(depth < noise.min_range) | (depth > noise.max_range)] = np.nan
+    z = z + rng.standard_normal(idx.size) * noise.sigma(np.nan_to_num(z))
+    z[~((z >= noise.min_range) & (z <= noise.max_range))] = np.nan
     if noise.quantization_m > 0:
-        depth = np.round(depth / noise.quantization_m) * noise.quantization_m
-    depth32 = depth.astype(np.float32)
-    ok = np.isfinite(depth32)
-    col = raster.colors * 255.0 + noise.color_sigma * rng.standard_normal((h, w, 3))
-    col = np.clip(np.rint(col), 0, 255).astype(np.uint8)
-    col[~ok] = 0
-    return depth32, col, flying & ok
+        # whole sensor units, converted as the store and depth PNG readers do: float32(units) / float32(units per m)
+        per_m = np.float32(1.0 / noise.quantization_m)
+        with np.errstate(invalid="ignore"):
+            z32 = (np.round(z * float(per_m)).astype(np.float32) / per_m).astype(np.float32)
+    else:
+        z32 = z.astype(np.float32)
+    depth32 = np.full(h * w, np.nan, np.float32)
+    depth32[idx] = z32
+    good = np.isfinite(z32)
+    col = np.zeros((h * w, 3), np.uint8)
+    c = raster.colors.reshape(-1, 3)[idx[good]] * 255.0 + noise.color_sigma * rng.standard_normal((int(good.sum()), 3))
+    col[idx[good]] = np.clip(np.rint(c), 0, 255).astype(np.uint8)
+    flying = np.zeros(h * w, bool)
+    flying[idx[good & fly]] = True
+    return depth32.reshape(h, w), col.reshape(h, w, 3), flying.reshape(h, w)

@@ -4,7 +4,7 @@ World frame of the robot cell (metres): X along the line (the direction the head
 across it (+Y = the "left" camera's side), Z up; the belt's top surface is Z = 0. A lying head
 rests on the belt on its jaw, snout roughly along +X; a hanging head hangs snout-down above the
 belt position. Two cameras, one on each side of the line (paper Fig. 5a), look at the ears from
-above at a working range of about 1.3-1.6 m, each giving its own frame in its own camera frame.
+above at a working range of about 1.35-1.7 m, each giving its own frame in its own camera frame.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import numpy as np
 from annotator.clouds.camera import KINECT_V2, depth_to_points
 from annotator.clouds.frame import Frame
 from annotator.geometry import CuttingPlane
-from annotator.synth.head import LABEL_BELT, PigHead, build_head, sample_head_params
+from annotator.synth.head import LABEL_BELT, PART_NAMES, PigHead, build_head, sample_head_params
 from annotator.synth.shapes import rigid
 from annotator.synth.kinect import BeltPlane, KinectNoise, apply_tof_noise, rasterize, zbuffer
 
@@ -37,12 +37,13 @@ class SceneConfig:
     (std) about the optical axis; ``aim_jitter_m`` (std per axis) of the aim point.
     Head: ``head_yaw_deg`` (uniform +-) about the vertical, ``head_tilt_deg`` (std) roll and
     pitch, ``head_shift_m`` (uniform +-) on the belt; ``hang_fraction`` of heads hang instead of
-    lying. ``spacing_m``: surface sampling step (keep under half a pixel at the nearest range).
+    lying. ``spacing_m``: surface sampling step (about half a pixel, 3.2-4.7 mm, at 1.15-1.7 m; finer
+    sampling only costs time, the renderer fills the pin-holes coarser sampling leaves).
     An ear is reported (gets an ROI and a reference) when at least ``min_visible_fraction`` of
     its unoccluded pixels and ``min_visible_pixels`` pixels are seen.
     """
 
-    camera_distance_m: tuple[float, float] = (1.3, 1.6)
+    camera_distance_m: tuple[float, float] = (1.35, 1.7)
     camera_elevation_deg: tuple[float, float] = (40.0, 62.0)
     camera_azimuth_deg: tuple[float, float] = (-15.0, 35.0)
     camera_roll_deg: float = 3.0
@@ -52,7 +53,7 @@ class SceneConfig:
     head_shift_m: float = 0.05
     hang_fraction: float = 0.0
     belt: bool = True
-    spacing_m: float = 0.0015
+    spacing_m: float = 0.002
     min_visible_fraction: float = 0.25
     min_visible_pixels: int = 150
     noise: KinectNoise = field(default_factory=KinectNoise)
@@ -74,7 +75,10 @@ class SynthEar:
     ``reference``: the anatomical cutting plane; ``center``: (3,) centroid of the ear's visible
     points, like a detector's ROI output (not P0); ``visible_fraction``: seen / unoccluded ear
     pixels; ``base_visible_fraction``: the same for the ear's base (up to just past the cut);
-    ``n_points``: visible ear points; ``posture``: erect / intermediate / flopped.
+    ``n_points``: visible ear points; ``posture``: erect / intermediate / flopped;
+    ``base_hidden_by``: the part in front of most of the base's hidden pixels where it hides at
+    least 5% of the base ("head", "snout", "cut", the other ear), else "noise" where at least 5%
+    of the base has no return, else "".
     """
 
     roi_id: str
@@ -84,6 +88,7 @@ class SynthEar:
     base_visible_fraction: float
     n_points: int
     posture: str
+    base_hidden_by: str = ""
 
 
 @dataclass(frozen=True)
@@ -198,7 +203,18 @@ def generate_scene(seed: int, config: SceneConfig = SceneConfig()) -> list[Synth
             n_base_alone = int(((alone >= 0) & (surf_c.param[mine][np.maximum(alone, 0)] <= anat.base_s)).sum())
             seen = labels == anat.label
             n_seen = int(seen.sum())
-            n_base_seen = int((seen & (sample_s <= anat.base_s)).sum())
+            base_seen = seen & (sample_s <= anat.base_s)
+            n_base_seen = int(base_seen.sum())
+            base_alone = ((alone >= 0) & (surf_c.param[mine][np.maximum(alone, 0)] <= anat.base_s)).reshape(labels.shape)
+            hidden = base_alone & ~base_seen
+            hidden_by = ""
+            occ = raster.labels[hidden]
+            lost = occ == anat.label  # the ear's own pixels, lost to noise (no return), not occluded
+            vals, cnt = np.unique(occ[~lost], return_counts=True)
+            if cnt.size and cnt.max() >= 0.05 * n_base_alone:
+                hidden_by = PART_NAMES.get(int(vals[np.argmax(cnt)]), "")
+            elif lost.sum() >= 0.05 * n_base_alone:
+                hidden_by = "noise"
             frac = n_seen / n_alone if n_alone else 0.0
             if n_seen < config.min_visible_pixels or frac < config.min_visible_fraction:
                 continue
@@ -209,7 +225,7 @@ def generate_scene(seed: int, config: SceneConfig = SceneConfig()) -> list[Synth
                 center=points[seen.ravel()].astype(np.float64).mean(axis=0),
                 visible_fraction=float(min(frac, 1.0)),
                 base_visible_fraction=float(min(n_base_seen / n_base_alone, 1.0)) if n_base_alone else 0.0,
-                n_points=n_seen, posture=anat.posture,
+                n_points=n_seen, posture=anat.posture, base_hidden_by=hidden_by,
             ))
         frame = Frame(
             points=points, colors=colors.reshape(-1, 3), shape=(KINECT_V2.height, KINECT_V2.width),

@@ -96,6 +96,17 @@ class Superquadric:
     def _scale(self, zl: np.ndarray) -> np.ndarray:
         return 1.0 - self.taper * (np.clip(zl / self.c, -1.0, 1.0) + 1.0) / 2.0
 
+    def inside_mask(self, pts: np.ndarray, level: float = 1.0) -> np.ndarray:
+        """(N,) bool: F < ``level`` (<= 1: inside), evaluated only within the bounding sphere."""
+        pts = np.asarray(pts)
+        r = float(np.sqrt(self.a ** 2 + self.b ** 2 + self.c ** 2))  # encloses even a boxy superquadric
+        d = pts - self.center.astype(pts.dtype)
+        near = np.flatnonzero(np.einsum("ij,ij->i", d, d) < r * r)
+        out = np.zeros(len(pts), bool)
+        if near.size:
+            out[near] = self.inside_value(pts[near]) < level
+        return out
+
     def inside_value(self, pts: np.ndarray) -> np.ndarray:
         """Implicit value F (< 1 inside, 1 on the surface) of (N,3) parent-frame points."""
         loc = rigid(np.asarray(pts, dtype=np.float64) - self.center, self.rot.T)
