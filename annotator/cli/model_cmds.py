@@ -62,13 +62,14 @@ def train(
     trainset: Pos[Path],
     out: Path,
     arch: Literal["full", "early", "late"] = "full",
-    epochs: int = 120,
+    epochs: int = 150,
     batch_size: int = 16,
     lr: float = 1e-3,
     nz_weight: float = 1.0,
     jitter: float = 0.02,
     no_mirror: bool = False,
-    width: Optional[int] = None,
+    width: int = 256,
+    fc: tuple[int, ...] = (256, 128),
     seed: int = 0,
     device: str = "cpu",
     threads: int = 0,
@@ -91,10 +92,11 @@ def train(
         nz_weight: Weight of the normal's MSE against P0's (P0 in units of the crop radius).
         jitter: Load-time crop-centre jitter radius, metres (at most the export's --jitter).
         no_mirror: Switch off mirror augmentation (x axis).
-        width: Width of the last point layer (default 1024 as the paper; FC widths follow).
+        width: Width of the last point layer (the paper: 1024; 256 is as accurate here and 4x faster).
+        fc: Widths of the fully connected layers (the paper: 512 256).
         seed: Seed of initialisation, order and augmentation.
         device: cpu, cuda or cuda:N.
-        threads: torch threads (0: min(2, cores)).
+        threads: torch threads (0: one, best on a shared 2-core machine).
         init_from: Start from this run's weights (fine-tuning, e.g. after synthetic pre-training).
         resume: Continue the run in OUT from its last epoch.
         overwrite: Start afresh in an OUT that already holds a run.
@@ -105,9 +107,8 @@ def train(
     cfg = TrainConfig(arch=arch, epochs=epochs, batch_size=batch_size, lr=lr, nz_weight=nz_weight,
                       jitter_m=jitter, mirror=not no_mirror, seed=seed, device=device, threads=threads,
                       init_from=str(init_from) if init_from else "")
-    if width is not None:
-        cfg.mlp = cfg.mlp[:-1] + (width,)
-        cfg.fc = (max(width // 2, 16), max(width // 4, 8))
+    cfg.mlp = cfg.mlp[:-1] + (width,)
+    cfg.fc = tuple(fc)
     res = _train(trainset, out, cfg, resume=resume, overwrite=overwrite)
     print(f"trained {res['epochs']} epochs on {res['n_train']} samples ({res['n_val']} val), "
           f"{res['seconds_per_epoch']:.2f} s/epoch -> {res['out']}")
@@ -190,7 +191,7 @@ def study_size(
     out: Path,
     fractions: tuple[float, ...] = (0.125, 0.25, 0.5, 1.0),
     arch: Literal["full", "early", "late"] = "full",
-    epochs: int = 120,
+    epochs: int = 150,
     eval_split: str = "test",
     seed: int = 0,
     json: bool = False,

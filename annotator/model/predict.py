@@ -177,7 +177,7 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
             if fid != frame_id:
                 frame, frame_id = store.load_frame(fid), fid
             if isinstance(c, tuple):
-                c = box_center_3d(frame, c[1])
+                c = box_center_3d(frame, c[1][1:])
                 if c is None:
                     print(f"annotator: warning: frame {fid} {roi}: no valid pixel in the box; skipped")
                     continue

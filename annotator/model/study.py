@@ -42,7 +42,7 @@ def subset_trainset(src: str | Path, dst: str | Path, fraction: float, seed: int
 
 
 def size_study(trainset: str | Path, out: str | Path, fractions=(0.125, 0.25, 0.5, 1.0), arch: str = "full",
-               epochs: int = 120, eval_split: str = "test", seed: int = 0) -> list[dict]:
+               epochs: int = 150, eval_split: str = "test", seed: int = 0) -> list[dict]:
     """Train one run per fraction, evaluate on ``eval_split``; write CSV + PNG; return rows."""
     import matplotlib
 

@@ -35,10 +35,10 @@ class TrainConfig:
     """Training settings; the defaults are the recommended recipe (see docs/model.md)."""
 
     arch: str = "full"
-    mlp: tuple[int, ...] = (64, 64, 64, 128, 1024)
-    fc: tuple[int, ...] = (512, 256)
+    mlp: tuple[int, ...] = (64, 64, 64, 128, 256)
+    fc: tuple[int, ...] = (256, 128)
     dropout: float = 0.3
-    epochs: int = 120
+    epochs: int = 150
     batch_size: int = 16
     lr: float = 1e-3
     weight_decay: float = 1e-4
@@ -56,11 +56,14 @@ class TrainConfig:
         return {"arch": self.arch, "mlp": list(self.mlp), "fc": list(self.fc), "dropout": self.dropout, "scale": scale}
 
 
-def set_threads(threads: int = 0) -> int:
-    """torch intra-op threads: ``threads`` or, for 0, min(2, cpu count). Returns the number."""
+def set_threads(threads: int = 0, default: int = 2) -> int:
+    """torch intra-op threads: ``threads`` or, for 0, min(default, cpu count). Returns the number.
+
+    Training defaults to 1 thread: on a shared 2-core machine a second thread mostly spins
+    (batch norm measured 5x slower with 2 threads under load)."""
     import torch
 
-    n = threads if threads > 0 else max(1, min(2, os.cpu_count() or 1))
+    n = threads if threads > 0 else max(1, min(default, os.cpu_count() or 1))
     torch.set_num_threads(n)
     return n
 
@@ -175,7 +178,7 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
             torch.cuda.set_device(local)
     if distributed and not dist.is_initialized():
         dist.init_process_group("nccl" if device.startswith("cuda") else "gloo")
-    set_threads(cfg.threads)
+    set_threads(cfg.threads, default=1)
     torch.manual_seed(cfg.seed)
     if not device.startswith("cuda"):
         torch.use_deterministic_algorithms(True)
@@ -210,6 +213,8 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
 
         ddp = DistributedDataParallel(model, device_ids=[device] if device.startswith("cuda") else None)
     aug = Augment(jitter_m=min(cfg.jitter_m, ts.jitter_m), mirror=cfg.mirror, resample=cfg.resample)
+    if not (aug.jitter_m > 0 or aug.mirror or aug.resample):
+        aug = None  # no augmentation: train on the exported fixed samples
     per_rank = max(2, cfg.batch_size // world)
     meta = {"config": {**asdict(cfg), "mlp": list(cfg.mlp), "fc": list(cfg.fc)}, "trainset": str(trainset),
             "n_train": int(len(tr)), "n_val": int(len(va)), "world_size": world}
@@ -281,6 +286,8 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     if distributed:
         dist.barrier()
     secs = [h["seconds"] for h in history]
-    return {"out": str(out), "epochs": cfg.epochs, "n_train": int(len(tr)), "n_val": int(len(va)),
+    with torch.no_grad():
+        checksum = float(sum(p.double().sum() for p in model.parameters()))
+    return {"param_checksum": checksum, "out": str(out), "epochs": cfg.epochs, "n_train": int(len(tr)), "n_val": int(len(va)),
             "best_val_loss": best_val, "seconds_per_epoch": float(np.mean(secs)) if secs else math.nan,
             "seconds_total": float(np.sum(secs)) if secs else 0.0}

@@ -1,0 +1,50 @@
+"""Toy organized frames with ear-like patches and known cutting planes, for tests and benchmarks.
+
+Not a substitute for the synthetic generator (``annotator synth``): each "ear" is a tilted,
+curved elliptical patch in front of a background wall, and its cutting plane is tied to the
+patch's pose (P0 a few cm from the patch centre along its long axis, nz along that axis,
+tilted with the patch), so a network can learn it from the shape alone.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from annotator.clouds.camera import KINECT_V2, CameraIntrinsics, depth_to_points
+from annotator.clouds.frame import Frame
+from annotator.geometry import CuttingPlane
+
+__all__ = ["toy_frame"]
+
+
+def toy_frame(rng: np.random.Generator, n_ears: int = 2, intrinsics: CameraIntrinsics = KINECT_V2,
+              wall_m: float = 1.4) -> tuple[Frame, list[tuple[np.ndarray, CuttingPlane]]]:
+    """(organized Frame, [(ear centre (3,) m, cutting plane)] ) in the camera frame."""
+    w, h = intrinsics.width, intrinsics.height
+    depth = np.full((h, w), wall_m, dtype=np.float64)
+    v, u = np.mgrid[0:h, 0:w].astype(np.float64)
+    ears = []
+    for k in range(n_ears):
+        x0 = (k - (n_ears - 1) / 2) * 0.3 + rng.uniform(-0.03, 0.03)
+        c = np.array([x0, rng.uniform(-0.05, 0.05), rng.uniform(0.95, 1.05)])
+        ang = rng.uniform(-0.6, 0.6)  # in-image rotation of the long axis
+        tilt = rng.uniform(-0.4, 0.4)  # depth slope along the long axis
+        a, b = 0.09, 0.05  # half axes, m
+        # pixel -> metric coordinates on the plane z = c_z
+        X = (u - intrinsics.cx) * c[2] / intrinsics.fx - c[0]
+        Y = (v - intrinsics.cy) * c[2] / intrinsics.fy - c[1]
+        s = np.cos(ang) * X + np.sin(ang) * Y
+        t = -np.sin(ang) * X + np.cos(ang) * Y
+        r2 = (s / a) ** 2 + (t / b) ** 2
+        m = r2 <= 1.0
+        z = c[2] + tilt * s - 0.02 * (1 - r2)
+        depth[m] = np.minimum(depth[m], z[m])
+        axis = np.array([np.cos(ang), np.sin(ang), tilt])
+        axis /= np.linalg.norm(axis)
+        p0 = c + 0.6 * a * axis + np.array([0.0, 0.0, -0.02])
+        ears.append((c, CuttingPlane(p0, axis)))
+    depth += rng.normal(scale=0.002, size=depth.shape)
+    drop = rng.random(depth.shape) < 0.02
+    depth[drop] = np.nan
+    pts = depth_to_points(depth, intrinsics).reshape(-1, 3).astype(np.float32)
+    return Frame(points=pts, shape=(h, w), intrinsics=intrinsics, source="toy"), ears

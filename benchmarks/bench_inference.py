@@ -1,0 +1,90 @@
+"""Per-ear inference time on a full 512x424 frame: crop + centre + sample + forward, batch 1, CPU.
+
+    python benchmarks/bench_inference.py [--run runs/cv_real_ears/fold0] [--backend torch|onnx] [--json]
+
+The network is the trained default architecture of ``--run`` (default: the fold-0 run of
+benchmarks/cv_real_ears.py when present; otherwise the default architecture with its initial
+weights, which costs the same arithmetic). The frame is a toy Kinect V2 frame (512x424, two
+ear patches). Prints the median and p90 over ``--repeats`` calls after a warm-up; exits 1 when
+the median exceeds ``--target-ms`` (10 ms).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--run", type=Path, default=REPO / "runs" / "cv_real_ears" / "fold0")
+    ap.add_argument("--backend", choices=["torch", "onnx", "eager"], default="torch")
+    ap.add_argument("--repeats", type=int, default=300)
+    ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--target-ms", type=float, default=10.0)
+    ap.add_argument("--json", action="store_true")
+    a = ap.parse_args()
+
+    import tempfile
+
+    import torch
+
+    from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
+    from annotator.model.network import NetConfig, build_network
+    from annotator.model.toy import toy_frame
+    from annotator.model.train import TrainConfig, load_model, set_threads
+
+    set_threads(a.threads)
+    if (a.run / "best.pt").is_file():
+        model, ck = load_model(a.run)
+        source = str(a.run)
+    else:
+        torch.manual_seed(0)
+        d = TrainConfig()
+        model = build_network(NetConfig(arch=d.arch, mlp=d.mlp, fc=d.fc, dropout=d.dropout)).eval()
+        ck = {"n_points": 1024, "radius_m": 0.15}
+        source = "default architecture, initial weights (no trained run found)"
+    n = int(ck.get("n_points", 1024))
+    if a.backend == "torch":
+        net = FusedPlaneNet(model, n, a.threads)
+    elif a.backend == "onnx":
+        path = Path(tempfile.mkdtemp()) / "model.onnx"
+        export_onnx(model, path, n)
+        net = OrtPlaneNet(path, a.threads)
+    else:
+        class Eager:
+            def predict(self, pts):
+                with torch.inference_mode():
+                    return model.predict(torch.from_numpy(pts)[None])[0].numpy()
+        net = Eager()
+    pred = EarPredictor(net, float(ck.get("radius_m", 0.15)), n)
+    frame, ears = toy_frame(np.random.default_rng(0))
+    center = ears[0][0]
+    for _ in range(20):
+        pred.predict(frame, center)
+    times = []
+    for _ in range(a.repeats):
+        t0 = time.perf_counter()
+        pred.predict(frame, center)
+        times.append((time.perf_counter() - t0) * 1000.0)
+    cfg = model.config
+    res = {"median_ms": float(np.median(times)), "p90_ms": float(np.percentile(times, 90)), "points": n,
+           "arch": f"{cfg.arch} mlp={list(cfg.mlp)} fc={list(cfg.fc)}", "backend": a.backend,
+           "threads": torch.get_num_threads(), "frame": "512x424", "model": source}
+    if a.json:
+        print(json.dumps(res))
+    else:
+        print(f"crop + sample + forward, one ear, batch 1 ({a.backend}, {res['threads']} threads, {res['arch']}):"
+              f" median {res['median_ms']:.2f} ms, p90 {res['p90_ms']:.2f} ms  [{source}]")
+    return 0 if res["median_ms"] <= a.target_ms else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,153 @@
+"""The network, crops, load-time augmentation and fast inference (tiny configurations)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from annotator.geometry import compare_planes
+from annotator.model.crop import CropError, bbox_center, make_crop, sphere_points
+from annotator.model.data import Augment, load_trainset, mirror
+from annotator.model.export import SampleSource, build_trainset, write_trainset
+from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
+from annotator.model.network import ARCHS, NetConfig, build_network
+from annotator.model.toy import toy_frame
+
+TINY = dict(mlp=(16, 16, 32), fc=(32, 16), dropout=0.0)
+
+
+def _trained_like(arch: str, seed: int = 0):
+    """A tiny net with non-trivial batch-norm statistics (a few train-mode passes)."""
+    torch.manual_seed(seed)
+    net = build_network(NetConfig(arch=arch, **TINY))
+    net.train()
+    with torch.no_grad():
+        for _ in range(3):
+            net(torch.randn(8, 64, 3) * 0.05 + 0.01)
+    return net.eval()
+
+
+@pytest.mark.parametrize("arch", ARCHS)
+def test_network_shapes_and_permutation_invariance(arch):
+    net = _trained_like(arch)
+    x = torch.randn(3, 200, 3) * 0.05
+    out = net(x)
+    assert out.shape == (3, 6)
+    perm = torch.randperm(200)
+    out_p = net(x[:, perm])
+    assert torch.allclose(out, out_p, atol=1e-5)
+    pred = net.predict(x)
+    assert torch.allclose(pred[:, 3:].norm(dim=1), torch.ones(3), atol=1e-6)
+    assert torch.allclose(pred[:, :3], out[:, :3] * net.config.scale, atol=1e-6)
+
+
+def test_variants_differ_in_sharing():
+    full = build_network(NetConfig(arch="full", **TINY))
+    early = build_network(NetConfig(arch="early", **TINY))
+    late = build_network(NetConfig(arch="late", **TINY))
+    count = lambda m: sum(p.numel() for p in m.parameters())  # noqa: E731
+    assert count(full) > count(early) > count(late)
+    with pytest.raises(ValueError, match="unknown arch"):
+        NetConfig(arch="middle")
+
+
+def test_mirror_maps_the_plane_onto_the_mirrored_points():
+    rng = np.random.default_rng(1)
+    pts = rng.normal(scale=0.05, size=(500, 3)).astype(np.float32)
+    p0, nz = np.array([0.02, -0.01, 0.03]), np.array([0.6, 0.0, 0.8])
+    d = (pts - p0) @ nz
+    mp, mp0, mnz = mirror(pts, p0, nz)
+    np.testing.assert_allclose((mp - mp0) @ mnz, d, atol=1e-6)  # same signed distances
+    np.testing.assert_allclose(mp[:, 0], -pts[:, 0])
+    np.testing.assert_allclose(mp[:, 1:], pts[:, 1:])
+
+
+def _sources(n: int = 6, seed: int = 0, n_ears: int = 2):
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(n):
+        frame, ears = toy_frame(rng, n_ears=n_ears)
+        for k, (c, plane) in enumerate(ears):
+            out.append(SampleSource(f"f{i}", f"ear{k}", f"g{i // 2}", "train", frame.points,
+                                    c + rng.normal(scale=0.01, size=3), plane.p0, plane.nz))
+    return out
+
+
+def test_augmented_batches_keep_labels_consistent(tmp_path):
+    built, refused = build_trainset(_sources(3), n_points=256, jitter_m=0.02)
+    assert not refused
+    path = tmp_path / "t.h5"
+    write_trainset(path, built)
+    ts = load_trainset(path)
+    idx = np.arange(len(ts))
+    base_pts, base_lab = ts.batch(idx)
+    # no jitter, no resampling: every augmented sample is the fixed crop or its mirror image
+    aug_pts, aug_lab = ts.batch(idx, np.random.default_rng(0), Augment(jitter_m=0.0, mirror=True, resample=False))
+    flipped = 0
+    for i in idx:
+        d_aug = np.sort((aug_pts[i] - aug_lab[i, :3]) @ aug_lab[i, 3:])
+        d_inside = (ts.pool_points[ts.pool_start[i]: ts.pool_start[i] + ts.pool_count[i]])
+        inside = sphere_points(d_inside, np.zeros(3), ts.radius_m)
+        off = bbox_center(inside)
+        p0c = ts.p0[i] + ts.offset[i] - ts.crop_center[i] - off
+        d_ref = np.sort((inside[: ts.n_points] - off - p0c) @ ts.nz[i])
+        np.testing.assert_allclose(d_aug, d_ref, atol=1e-5)
+        if aug_lab[i, 3] * base_lab[i, 3] < 0:
+            flipped += 1
+    assert 0 < flipped < len(idx)
+    # with jitter and resampling: points move, labels follow (P0 stays near the same surface)
+    j_pts, j_lab = ts.batch(idx, np.random.default_rng(1), Augment(jitter_m=0.02))
+    assert j_pts.shape == base_pts.shape
+    assert not np.allclose(j_pts, base_pts)
+    _, ang = compare_planes(np.abs(j_lab), np.abs(base_lab))
+    assert np.all(ang < 1e-3)  # nz only ever mirrored in x
+
+
+def test_crop_is_centred_and_flags_resampling():
+    rng = np.random.default_rng(0)
+    pts = rng.normal(scale=0.04, size=(300, 3)).astype(np.float32) * 0.03 / 0.04 + np.float32([0.1, 0.2, 1.0])
+    pts[::10] = np.nan
+    c = make_crop(pts, [0.1, 0.2, 1.0], 0.15, 512, rng)
+    assert c.resampled and c.n_in_sphere == 270 and c.points.shape == (512, 3)
+    np.testing.assert_allclose(c.points.min(0) + c.points.max(0), 0, atol=1e-6)
+    assert np.all(np.isfinite(c.points))
+    c2 = make_crop(pts, [0.1, 0.2, 1.0], 0.15, 128, rng)
+    assert not c2.resampled and len(np.unique(c2.points, axis=0)) == 128
+    with pytest.raises(CropError, match="only 0 valid points"):
+        make_crop(pts, [5.0, 5.0, 5.0], 0.15, 128, rng, what="frame x")
+
+
+@pytest.mark.parametrize("arch", ARCHS)
+def test_fused_inference_equals_the_network(arch):
+    net = _trained_like(arch, seed=3)
+    x = (torch.randn(128, 3) * 0.05).numpy()
+    fused = FusedPlaneNet(net, 128)
+    ref = net.predict(torch.from_numpy(x)[None])[0].numpy()
+    np.testing.assert_allclose(fused.predict(x), ref, atol=2e-5)
+    np.testing.assert_allclose(fused.predict(x), ref, atol=2e-5)  # buffers reused: same answer
+
+
+@pytest.mark.parametrize("arch", ["full", "late"])
+def test_onnx_runtime_gives_the_same_numbers(tmp_path, arch):
+    net = _trained_like(arch, seed=4)
+    path = export_onnx(net, tmp_path / "m.onnx", 128)
+    ort = OrtPlaneNet(path)
+    fused = FusedPlaneNet(net, 128)
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        x = rng.normal(scale=0.05, size=(128, 3)).astype(np.float32)
+        np.testing.assert_allclose(ort.predict(x), fused.predict(x), atol=2e-5)
+
+
+def test_window_crop_equals_a_full_scan():
+    frame, ears = toy_frame(np.random.default_rng(2))
+    net = FusedPlaneNet(_trained_like("full"), 64)
+    pred = EarPredictor(net, 0.15, 64)
+    for c, _ in ears:
+        win = pred._window(frame, np.asarray(c))
+        a = sphere_points(win, c, 0.15)
+        b = sphere_points(frame.points, c, 0.15)
+        assert len(a) == len(b) > 1000
+        p0, nz, _ = pred.predict(frame, c)
+        assert np.all(np.isfinite(p0)) and abs(np.linalg.norm(nz) - 1) < 1e-9

@@ -1,0 +1,198 @@
+"""Training, evaluation, prediction and distributed training (tiny configurations)."""
+
+from __future__ import annotations
+
+import json
+import os
+import socket
+
+import numpy as np
+import pytest
+import torch
+
+from annotator.cli import main
+from annotator.geometry import compare_planes, summarize_errors, tool_pose
+from annotator.model.data import load_trainset
+from annotator.model.evaluate import evaluate
+from annotator.model.export import SampleSource, build_trainset, export_store, write_trainset
+from annotator.model.toy import toy_frame
+from annotator.model.train import TrainConfig, TrainError, load_model, train
+from annotator.store import LabelStore
+
+from tests.test_export import make_store
+
+TINY = dict(mlp=(32, 64, 128), fc=(64, 32), dropout=0.0)
+
+
+def _toy_trainset(path, n_frames: int, n_points: int = 128, seed: int = 0):
+    rng = np.random.default_rng(seed)
+    src = []
+    for i in range(n_frames):
+        frame, ears = toy_frame(rng)
+        for k, (c, plane) in enumerate(ears):
+            src.append(SampleSource(f"f{i}", f"ear{k}", f"g{i}", "train", frame.points, c, plane.p0, plane.nz))
+    built, _ = build_trainset(src, n_points=n_points)
+    write_trainset(path, built)
+    return path
+
+
+def test_tiny_overfit_16_samples(tmp_path):
+    ts_path = _toy_trainset(tmp_path / "t.h5", 8, n_points=64)
+    cfg = TrainConfig(**TINY, epochs=200, threads=1, batch_size=16, lr=3e-3, weight_decay=0.0, warmup_epochs=0,
+                      jitter_m=0.0, mirror=False, resample=False)
+    res = train(ts_path, tmp_path / "run", cfg, progress=False)
+    assert res["n_train"] == 16
+    r = evaluate(tmp_path / "run", ts_path)["train"]
+    assert r["n"] == 16
+    assert r["position_mae_m"] < 0.003 and r["angle_mae_deg"] < 2.0, r
+    # the mean plane (what an untrained regressor converges to first) is far worse
+    ts = load_trainset(ts_path)
+    lab = ts.labels(np.arange(16))
+    mean = np.tile(np.r_[lab[:, :3].mean(0), lab[:, 3:].mean(0)], (16, 1))
+    base = summarize_errors(*compare_planes(mean, lab))
+    assert base.position_mae_m > 5 * r["position_mae_m"] and base.angle_mae_deg > 5 * r["angle_mae_deg"]
+
+
+def test_seeded_runs_are_identical_and_resumable(tmp_path):
+    ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
+    cfg = TrainConfig(**TINY, epochs=3, batch_size=4)
+    a = train(ts_path, tmp_path / "a", cfg, progress=False)
+    b = train(ts_path, tmp_path / "b", cfg, progress=False)
+    assert a["param_checksum"] == b["param_checksum"]
+    c = train(ts_path, tmp_path / "c", TrainConfig(**TINY, epochs=3, batch_size=4, seed=1), progress=False)
+    assert c["param_checksum"] != a["param_checksum"]
+    # resume: 2 epochs, then continue to 3 -> same weights as 3 straight epochs
+    cfg2 = TrainConfig(**TINY, epochs=2, batch_size=4)
+    train(ts_path, tmp_path / "r", cfg2, progress=False)
+    with pytest.raises(TrainError, match="already holds a run"):
+        train(ts_path, tmp_path / "r", cfg2, progress=False)
+    r = train(ts_path, tmp_path / "r", cfg, resume=True, progress=False)
+    assert r["param_checksum"] == a["param_checksum"]
+    rows = (tmp_path / "r" / "log.csv").read_text().strip().splitlines()
+    assert rows[0].startswith("epoch,train_loss") and len(rows) == 4
+    assert (tmp_path / "r" / "loss.png").stat().st_size > 1000
+
+
+def test_cli_export_train_evaluate_predict_round_trip(tmp_path, capsys):
+    store = tmp_path / "S.h5"
+    make_store(store, n_groups=5, views=1)
+    ts = tmp_path / "train.h5"
+    assert main(["export", str(store), "--out", str(ts), "--points", "128", "--val-fraction", "0.2",
+                 "--test-fraction", "0.2"]) == 0
+    run = tmp_path / "run"
+    assert main(["train", str(ts), "--out", str(run), "--epochs", "3", "--batch-size", "4", "--width", "32",
+                 "--fc", "32", "16"]) == 0
+    for f in ("best.pt", "last.pt", "log.csv", "loss.png", "config.json"):
+        assert (run / f).is_file(), f
+    capsys.readouterr()
+    assert main(["evaluate", str(run), str(ts), "--json"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    assert set(res) == {"train", "val", "test"}
+    for sp, r in res.items():
+        assert set(r) == {"n", "position_mae_m", "position_std_m", "angle_mae_deg", "angle_std_deg"}
+        assert r["n"] == {"train": 6, "val": 2, "test": 2}[sp] and 0 < r["position_mae_m"] < 1 and 0 < r["angle_mae_deg"] <= 180
+    # the same numbers from the API, computed against the exported labels
+    model, _ = load_model(run)
+    t = load_trainset(ts)
+    idx = t.indices("test")
+    pred = model.predict(torch.from_numpy(t.points[idx])).numpy()
+    s = summarize_errors(*compare_planes(pred, t.labels(idx)))
+    assert abs(s.position_mae_m - res["test"]["position_mae_m"]) < 1e-6
+    # predict writes the store, with per-ear timing and the 6-DoF tool pose
+    poses = tmp_path / "poses.json"
+    assert main(["predict", str(run), str(store), "--model-id", "tiny", "--poses", str(poses)]) == 0
+    rows = json.loads(poses.read_text())
+    with LabelStore(store, readonly=True) as s2:
+        preds = {(p.frame_id, p.roi_id): p for p in s2.predictions("tiny")}
+    assert len(preds) == len(rows) == 10
+    for row in rows:
+        p = preds[(row["frame_id"], row["roi_id"])]
+        np.testing.assert_allclose(p.p0, row["p0"], atol=1e-9)
+        assert p.inference_ms > 0 and np.all(np.isfinite(p.crop_center))
+        pos, q = tool_pose(row["p0"], row["nz"], (0.0, -1.0, 0.0))
+        np.testing.assert_allclose(row["quaternion_wxyz"], q, atol=1e-9)
+    # the onnx backend predicts the same planes
+    assert main(["predict", str(run), str(store), "--model-id", "tiny-onnx", "--backend", "onnx"]) == 0
+    with LabelStore(store, readonly=True) as s2:
+        onnx = {(p.frame_id, p.roi_id): p for p in s2.predictions("tiny-onnx")}
+    for k, p in preds.items():
+        assert np.linalg.norm(onnx[k].p0 - p.p0) < 0.02  # different random samples, same model
+
+
+def test_predict_from_yolo_detections(tmp_path):
+    store = tmp_path / "S.h5"
+    make_store(store, n_groups=2, views=1)
+    ts = tmp_path / "t.h5"
+    export_store(store, ts, n_points=64)
+    run = tmp_path / "run"
+    train(ts, run, TrainConfig(**TINY, epochs=1, batch_size=4), progress=False)
+    with LabelStore(store, readonly=True) as s:
+        fids = s.frame_ids()
+        frame = s.load_frame(fids[0])
+    # a box over the left ear of the first frame: its centre pixel region holds the ear
+    from annotator.model.predict import box_center_3d
+
+    pts = frame.points.reshape(frame.shape + (3,))
+    h, w = frame.shape
+    d = tmp_path / "det"
+    d.mkdir()
+    (d / f"{fids[0]}.txt").write_text("0 0.30 0.50 0.20 0.30\n")
+    c = box_center_3d(frame, (0.30, 0.50, 0.20, 0.30))
+    v, u = int(0.5 * h), int(0.3 * w)
+    win = pts[v - 10: v + 10, u - 10: u + 10].reshape(-1, 3)
+    assert np.linalg.norm(c - np.nanmedian(win, axis=0)) < 0.03
+    # NaN pixels around the centre do not matter
+    fr2 = frame.points.copy().reshape(h, w, 3)
+    fr2[v - 3: v + 3, u - 3: u + 3] = np.nan
+    from annotator.clouds.frame import Frame
+
+    c2 = box_center_3d(Frame(points=fr2.reshape(-1, 3), shape=frame.shape), (0.30, 0.50, 0.20, 0.30))
+    assert np.all(np.isfinite(c2))
+    assert main(["predict", str(run), str(store), "--model-id", "det", "--roi-from", "detections",
+                 "--detections", str(d)]) == 0
+    with LabelStore(store, readonly=True) as s:
+        preds = s.predictions("det")
+        assert [(p.frame_id, p.roi_id) for p in preds] == [(fids[0], "det0")]
+        np.testing.assert_allclose(preds[0].crop_center, c, atol=1e-9)
+    (d / f"{fids[0]}.txt").write_text("0 1.30 0.50 0.20\n")
+    assert main(["predict", str(run), str(store), "--model-id", "det", "--roi-from", "detections",
+                 "--detections", str(d)]) == 2
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _ddp_worker(rank: int, world: int, port: int, ts_path: str, out: str, q) -> None:
+    os.environ.update(MASTER_ADDR="127.0.0.1", MASTER_PORT=str(port), WORLD_SIZE=str(world), RANK=str(rank),
+                      LOCAL_RANK=str(rank))
+    import torch.distributed as dist
+
+    res = train(ts_path, out, TrainConfig(**TINY, epochs=2, batch_size=8, threads=1), progress=False)
+    q.put((rank, res["param_checksum"]))
+    dist.destroy_process_group()
+
+
+def test_ddp_two_gloo_processes_keep_identical_parameters(tmp_path):
+    ts_path = str(_toy_trainset(tmp_path / "t.h5", 8, n_points=64))
+    out = str(tmp_path / "ddp")
+    ctx = torch.multiprocessing.get_context("spawn")
+    q = ctx.Queue()
+    port = _free_port()
+    procs = [ctx.Process(target=_ddp_worker, args=(r, 2, port, ts_path, out, q)) for r in range(2)]
+    for p in procs:
+        p.start()
+    for p in procs:
+        p.join(120)
+    assert all(p.exitcode == 0 for p in procs), [p.exitcode for p in procs]
+    sums = dict(q.get(timeout=5) for _ in range(2))
+    # each rank saw a different half of every batch; averaged gradients keep the weights equal
+    assert sums[0] == sums[1]
+    single = train(ts_path, str(tmp_path / "single"), TrainConfig(**TINY, epochs=2, batch_size=4, threads=1),
+                   progress=False)
+    assert single["param_checksum"] != sums[0]  # a lone rank-sized run does not give that
+    assert (tmp_path / "ddp" / "best.pt").is_file()
+    rows = (tmp_path / "ddp" / "log.csv").read_text().strip().splitlines()
+    assert len(rows) == 3  # one writer (rank 0), one row per epoch
