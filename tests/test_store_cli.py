@@ -210,3 +210,27 @@ def test_merge_keeps_every_version_and_reports_conflicts(tmp_path: Path, capsys)
         s.add_frame(Frame(points=np.zeros((5, 3), np.float32)), "cloud")
     code, _, err = run(["merge", a, other, "--out", tmp_path / "e.h5"], capsys)
     assert code == 2 and "different cloud" in err and not (tmp_path / "e.h5").exists()
+
+
+def test_import_real_kinect_frames_compactly(shared_data: Path, tmp_path: Path, capsys) -> None:
+    from annotator.clouds import read_cloud
+
+    kf = shared_data / "kinect_frames"
+    intr = tmp_path / "tum.json"
+    intr.write_text(json.dumps({"fx": 525.0, "fy": 525.0, "cx": 319.5, "cy": 239.5, "depth_scale": 5000.0}))
+    store = tmp_path / "K.h5"
+    code, out, _ = run(["import", kf / "office1.pcd", kf / "tum_depth.png", kf / "tum_color.png", "--store", store,
+                        "--intrinsics", intr], capsys)
+    assert code == 1 and "imported 2 files: 2 frames" in out and "tum_color.png" in out and "16-bit" in out
+    with LabelStore(store, readonly=True) as s:
+        assert s.frame_ids() == ["office1", "tum_depth"]
+        assert s._state.frames["tum_depth"]["encoding"] == "depth_u16"  # a depth image stores as one
+        assert s._state.frames["office1"]["encoding"] == "xyz"
+        png = read_cloud(kf / "tum_depth.png", intrinsics=intr, color=kf / "tum_color.png")
+        for fid, ref in (("office1", read_cloud(kf / "office1.pcd")), ("tum_depth", png)):
+            back = s.load_frame(fid)
+            fa, fb = np.isfinite(ref.points), np.isfinite(back.points)
+            assert np.array_equal(fa, fb) and np.array_equal(ref.points[fa], back.points[fb])
+            assert np.array_equal(ref.colors, back.colors) and back.shape == (480, 640)
+    sizes = {p.name.split("-")[0]: p.stat().st_size for p in (tmp_path / "K.frames").iterdir()}
+    assert sizes["tum_depth"] < 480 * 640 * 12 / 4  # depth + colour: under a quarter of raw float32 xyz

@@ -60,6 +60,7 @@ def import_clouds(
     group: str = "",
     split: str = "",
     format: Optional[str] = None,
+    intrinsics: Optional[Path] = None,
 ) -> int:
     """Import clouds into a label store (created if missing), all or nothing per file.
 
@@ -78,8 +79,11 @@ def import_clouds(
         group: Animal/scene id for every imported frame (leakage-free splits); default none.
         split: Split for every imported frame (train, val, test, ...); default none.
         format: Force a reader (pcd, ply, png, npy, npz, bag, paper) instead of the suffix.
+        intrinsics: Camera intrinsics JSON (fx, fy, cx, cy[, width, height, depth_scale]) for depth
+            PNGs that have no NAME.intrinsics.json beside them.
     """
-    from annotator.clouds import read_path
+    from annotator.clouds import LabeledFrame, read_cloud, read_path
+    from annotator.clouds.depth import find_color_image
     from annotator.store import LabelStore
     from annotator.store.layout import frame_digest
 
@@ -89,7 +93,10 @@ def import_clouds(
     with LabelStore(store) as s:
         for path in [q for p in paths for q in _expand(Path(p))]:
             try:
-                items = read_path(path, format)
+                if intrinsics is not None and (format == "png" or (format is None and path.suffix.lower() == ".png")):
+                    items = [LabeledFrame(path.stem, read_cloud(path, "png", intrinsics=intrinsics, color=find_color_image(path)), ())]
+                else:
+                    items = read_path(path, format)
                 if not items:
                     raise AnnotatorError("no clouds in it")
                 n_planes = sum(len(it.planes) for it in items)
