@@ -62,7 +62,7 @@ HOTKEYS: list[tuple[str, str, str | None, str]] = [
     ("Sensor view", "1", None, "camera at the sensor, looking +z, y down"),
     ("Left view", "2", None, "look at the cloud from its left (-x) side"),
     ("Right view", "3", None, "look at the cloud from its right (+x) side"),
-    ("Orbit tool", "F", None, "orbit about the tool's P0"),
+    ("Orbit tool", "F", None, "close-up: orbit about the tool's P0"),
 ]
 
 
@@ -159,12 +159,14 @@ class LabelingApp:
             self._cache_lock = threading.Lock()
             self._prefetcher = ThreadPoolExecutor(max_workers=1, thread_name_prefix="annotator-prefetch") if prefetch else None
             self.sessions: dict[int, ClientSession] = {}
-            self.server = viser.ViserServer(host=host, port=port, label="annotator", verbose=verbose)
+            self.server = viser.ViserServer(host=host, port=port, verbose=verbose)
         except BaseException:
             self.store.close()
             raise
         self.host = host
         self.port = self.server.get_port()
+        #: Vertical field of view (rad) of the camera presets: the Kinect V2 depth camera's.
+        self.fov_rad = float(2.0 * np.arctan(212.0 / 365.5))
         self.server.scene.set_up_direction((0.0, -1.0, 0.0))
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(self._on_disconnect)
@@ -454,6 +456,8 @@ class ClientSession:
             self._button(gui, "Left view (2)", lambda: self.camera_preset("left"))
             self._button(gui, "Right view (3)", lambda: self.camera_preset("right"))
             self._button(gui, "Orbit about tool (F)", self.orbit_about_tool)
+        if app.round == 1:
+            self._build_agreement(gui)
         with gui.add_folder("Hotkeys", expand_by_default=False):
             rows = "\n".join(
                 f"| {('Ctrl+' if m else '') + k.capitalize() if len(k) > 1 else k} | {label}: {desc} |" for label, k, m, desc in HOTKEYS
@@ -484,6 +488,43 @@ class ClientSession:
 
             cmd.on_trigger(make(actions[label]))
             self.commands[label] = cmd
+
+    def _build_agreement(self, gui: Any) -> None:
+        """Inter-rater agreement of two label sets, by ``annotator.compare`` (the implementation
+        behind ``annotator agreement``). Only in round 1: a blind round must not see it."""
+        with gui.add_folder("Agreement", expand_by_default=False):
+            self.agree_a = gui.add_text("Set A", initial_value="round=1", hint="round=K, annotator=NAME[,round=K], model=ID or reference")
+            self.agree_b = gui.add_text("Set B", initial_value="round=2")
+            self._button(gui, "Compare A and B", self.show_agreement)
+            self.agree_md = gui.add_markdown("")
+            self.agree_img: Any = None
+
+    def show_agreement(self) -> None:
+        from annotator.compare import compare, figure_to_rgb, histogram_figure
+
+        a, b = str(self.agree_a.value).strip(), str(self.agree_b.value).strip()
+        with self.app.lock:
+            comp = compare(self.app.store, a, b)
+        s = comp.summary
+        lines = [
+            f"**{a}** vs **{b}**: {comp.n} pairs" + (f" ({comp.only_a} only in A, {comp.only_b} only in B)" if comp.only_a or comp.only_b else ""),
+            "",
+            "| n | position MAE (std) m | angle MAE (std) ° |",
+            "|---|---|---|",
+            f"| {s.n} | {s.position_text()} | {s.angle_text()} |" if comp.n else "| 0 | - | - |",
+        ]
+        if comp.n:
+            lines += ["", "Worst pairs:", "", "| frame | ROI | position mm | angle ° |", "|---|---|---|---|"]
+            for i in comp.worst(5):
+                r = comp.row(i)
+                lines.append(f"| {r['frame_id']} | {r['roi_id']} | {r['position_m'] * 1000:.1f} | {r['angle_deg']:.2f} |")
+        self.agree_md.content = "\n".join(lines)
+        if comp.n:
+            image = figure_to_rgb(histogram_figure(comp, width_in=5.0, row_height_in=2.0))
+            if self.agree_img is None:
+                self.agree_img = self.client.gui.add_image(image, label="errors", format="png", order=self.agree_md.order + 0.1)
+            else:
+                self.agree_img.image = image
 
     def _build_tool(self) -> None:
         scene = self.client.scene
@@ -782,8 +823,14 @@ class ClientSession:
             self.client.camera.look_at = tuple(float(v) for v in self.frame.points[i])
 
     def orbit_about_tool(self) -> None:
+        """Close-up: orbit about the tool's P0, seen from 0.5 m along the sensor's ray to it."""
         p0, _ = self.tool_plane()
-        self.client.camera.look_at = tuple(float(v) for v in p0)
+        d = float(np.linalg.norm(p0))
+        back = p0 * (1.0 - 0.5 / d) if d > 0.6 else p0 - np.array([0.0, 0.0, 0.5])
+        with self.client.atomic():
+            # viser's position setter drags look_at along: set position first.
+            self.client.camera.position = tuple(float(v) for v in back)
+            self.client.camera.look_at = tuple(float(v) for v in p0)
 
     def add_roi(self) -> None:
         """Arm "Add ROI": the next click on the cloud creates an ROI (an ear) there."""
@@ -853,7 +900,8 @@ class ClientSession:
         cam = self.client.camera
         with self.client.atomic():
             cam.up_direction = (0.0, -1.0, 0.0)
-            if which == "sensor":
+            cam.fov = self.app.fov_rad
+            if which == "sensor":  # position before look_at: its setter moves look_at along
                 cam.position = (0.0, 0.0, 0.0)
                 cam.look_at = (0.0, 0.0, float(max(c[2], 0.3)))
             else:

@@ -1,0 +1,170 @@
+"""Label in a real browser: Debian chromium driven by Playwright against the real server.
+
+Load the page, wait for "Connected", click on the cloud, drag a gizmo handle, press the save
+hotkey (Enter), go to the next frame (N), and check the store. Leaves screenshots in the
+``artifacts_dir`` folder (test-artifacts/); docs/img/annotator.png is a copy of one of them.
+"""
+
+from __future__ import annotations
+
+import shutil
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from annotator.app.labeling import LabelingApp  # noqa: E402
+from annotator.geometry import quaternion_to_matrix  # noqa: E402
+from annotator.store import LabelStore  # noqa: E402
+
+CHROMIUM = Path("/usr/bin/chromium")
+SAMPLE = Path(__file__).resolve().parent.parent / "datasets" / "sample" / "sample.h5"
+ARGS = ["--headless", "--no-sandbox", "--enable-unsafe-swiftshader", "--disable-gpu", "--disable-background-networking", "--no-first-run"]
+
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(120)]
+
+
+def _store(path: Path) -> list[str]:
+    """Two frames: the first two of the sample dataset when it is there, else synthetic ones."""
+    with LabelStore(path) as out:
+        if SAMPLE.exists():
+            with LabelStore(SAMPLE, readonly=True) as src:
+                ids = src.frame_ids()[:2]
+                for fid in ids:
+                    out.add_frame(src.load_frame(fid), frame_id=fid)
+                    for roi in src.rois(fid):
+                        out.add_roi(fid, roi.roi_id, center=tuple(roi.center))
+            return ids
+        from test_app_labeling import bump_frame
+
+        ids = []
+        for i in range(2):
+            fid = out.add_frame(bump_frame(i, 212, 256))
+            out.add_roi(fid, "ear_left", center=(0.0, 0.0, 0.95))
+            ids.append(fid)
+        return ids
+
+
+def project(cam, point: np.ndarray, width: float, height: float) -> tuple[float, float]:
+    """World point -> CSS pixel in the viewer canvas, from the camera the browser reported
+    (T_world_camera, OpenCV convention: +z forward, +y down; vertical fov in radians)."""
+    rot = quaternion_to_matrix(np.asarray(cam.wxyz, dtype=np.float64))
+    pc = rot.T @ (np.asarray(point, dtype=np.float64) - np.asarray(cam.position, dtype=np.float64))
+    f = (height / 2.0) / np.tan(cam.fov / 2.0)
+    return float(width / 2.0 + f * pc[0] / pc[2]), float(height / 2.0 + f * pc[1] / pc[2])
+
+
+def wait(pred, timeout: float = 20.0, what: str = "condition"):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        value = pred()
+        if value:
+            return value
+        time.sleep(0.05)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
+    if not CHROMIUM.exists():
+        pytest.skip("/usr/bin/chromium is missing: install Debian's chromium (make test does, with apt)")
+    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright (python) is not installed")
+
+    path = tmp_path / "browser.h5"
+    ids = _store(path)
+    app = LabelingApp(path, "browser-user", 1, port=0)
+    try:
+        with sync_api.sync_playwright() as pw:
+            browser = pw.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=ARGS)
+            page = browser.new_page(viewport={"width": 1280, "height": 800})
+            page.goto(app.url().replace("localhost", "127.0.0.1"))
+            page.get_by_text("Connected").first.wait_for(timeout=30_000)
+            page.get_by_text("Frame 1 / 2").first.wait_for(timeout=30_000)
+            sess = wait(lambda: next(iter(app.sessions.values()), None), what="session")
+            sess.wait_idle()
+            canvas = page.locator("canvas").first
+            box = wait(lambda: canvas.bounding_box(), what="canvas")
+            time.sleep(1.0)  # the camera preset reaches the browser and comes back
+            close = page.locator(".mantine-Notification-closeButton")
+            for i in range(close.count()):  # "software WebGL" notice: not part of the app
+                close.nth(i).click()
+
+            # Click on the cloud: aim at a real cloud point ~80 px below the tool (off its gizmo,
+            # which keeps clicks for itself).
+            frame = sess.frame
+            cam = sess.client.camera
+            tool_u, tool_v = project(cam, sess.tool_plane()[0], box["width"], box["height"])
+            uv = np.array([project(cam, p, box["width"], box["height"]) for p in frame.points[::7]])
+            aim = np.array([tool_u, tool_v + 80.0])
+            target = frame.points[::7][int(np.argmin(np.linalg.norm(uv - aim, axis=1)))].astype(np.float64)
+            u, v = project(cam, target, box["width"], box["height"])
+            assert 0 < u < box["width"] and 0 < v < box["height"], "the cloud is not in view"
+            page.mouse.click(box["x"] + u, box["y"] + v)
+            wait(lambda: sess.last_click is not None, what="the click to reach the server")
+            sess.wait_idle()
+            assert sess.working[sess.selected].dirty
+            clicked = sess.working[sess.selected].p0.copy()
+            assert np.linalg.norm(clicked - target) < 0.02, f"click landed at {clicked}, aimed at {target}"
+            assert np.any(np.all(frame.points == clicked.astype(np.float32), axis=1)), "P0 is not a cloud point"
+            time.sleep(0.5)
+            page.screenshot(path=str(artifacts_dir / "browser_label_1_clicked.png"))
+
+            # Drag a handle of the translation gizmo (its x arrow) to the right.
+            p_before, n_before = sess.tool_plane()
+            start = project(cam, p_before + np.array([0.07 * 0.12 / 0.1, 0.0, 0.0]) * 1.0, box["width"], box["height"])
+            origin = project(cam, p_before, box["width"], box["height"])
+            grabbed = False
+            for frac in (0.85, 0.7, 1.0, 0.55):
+                sx = box["x"] + origin[0] + (start[0] - origin[0]) * frac
+                sy = box["y"] + origin[1] + (start[1] - origin[1]) * frac
+                page.mouse.move(sx, sy)
+                page.mouse.down()
+                for k in range(1, 11):
+                    page.mouse.move(sx + 6 * k, sy + 1 * k)
+                    time.sleep(0.03)
+                page.mouse.up()
+                time.sleep(0.4)
+                sess.wait_idle()
+                p_now, n_now = sess.tool_plane()
+                if not (np.array_equal(p_now, p_before) and np.array_equal(n_now, n_before)):
+                    grabbed = True
+                    break
+            assert grabbed, "no gizmo handle was dragged"
+            dragged_p0, dragged_nz = sess.tool_plane()
+            page.screenshot(path=str(artifacts_dir / "browser_label_2_dragged.png"))
+
+            # Save with the hotkey (focus on the 3D view, not a text box).
+            page.keyboard.press("Enter")
+            saved = wait(lambda: [d for d in _labels(path, ids[0]) if d.roi_id == sess.selected], what="saved label")
+            d = saved[0]
+            np.testing.assert_array_equal(d.p0, dragged_p0)
+            np.testing.assert_allclose(d.nz, dragged_nz, atol=1e-12)
+            assert (d.annotator, d.round, d.status) == ("browser-user", 1, "ok")
+            page.get_by_text("✓ saved").first.wait_for(timeout=10_000)
+            page.keyboard.press("f")  # close-up of the tool
+            wait(lambda: np.linalg.norm(np.asarray(sess.client.camera.look_at) - dragged_p0) < 1e-3, what="close-up camera")
+            time.sleep(1.0)
+            shot = artifacts_dir / "annotator.png"
+            page.screenshot(path=str(shot))
+
+            # Next frame with its hotkey.
+            page.keyboard.press("n")
+            page.get_by_text("Frame 2 / 2").first.wait_for(timeout=20_000)
+            wait(lambda: sess.frame_id == ids[1], what="server on frame 2")
+            page.screenshot(path=str(artifacts_dir / "browser_label_3_next.png"))
+            browser.close()
+    finally:
+        app.stop()
+    # Frame 1 keeps exactly the one saved version; nothing was written to frame 2.
+    assert len(_labels(path, ids[0])) == 1
+    assert _labels(path, ids[1]) == []
+    assert shot.stat().st_size > 10_000
+    shutil.copyfile(shot, artifacts_dir / "annotator_latest.png")
+
+
+def _labels(path: Path, fid: str) -> list:
+    with LabelStore(path, readonly=True) as s:
+        return s.demonstrations(frame_id=fid)
