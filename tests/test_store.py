@@ -312,3 +312,68 @@ def test_readonly_needs_an_existing_store_and_writes_nothing(tmp_path: Path) -> 
     with LabelStore(path, readonly=True) as s:
         s.refresh()
     assert sorted(p.name for p in tmp_path.iterdir()) == [n for n in before if n != "S.h5.lock"]
+
+
+def test_torn_and_corrupt_journal_lines(store_path: Path) -> None:
+    fid = small_store(store_path)
+    with LabelStore(store_path) as s:
+        s.checkpoint()
+        s.add_demonstration(fid, "roi0", (0, 0, 1), (0, 0, 1), "ann", 1, comment="a")
+        s.add_demonstration(fid, "roi0", (0, 0, 2), (0, 0, 1), "ann", 1, comment="b")
+        s._journal_records = 0  # leave the journal as a crash would
+    journal = store_path.with_name("S.h5.journal")
+    lines = journal.read_bytes().split(b"\n")
+    # corrupt the first record's payload (CRC no longer matches) and add a torn last line
+    bad = lines[1].replace(b'"comment":"a"', b'"comment":"X"')
+    journal.write_bytes(b"\n".join([lines[0], bad, lines[2], b""]) + lines[2][:40])
+    with pytest.warns(RuntimeWarning, match="corrupt journal line"):
+        ro = LabelStore(store_path, readonly=True)
+    assert [d.comment for d in ro.history(fid, "roi0", "ann", 1)] == ["b"]
+    size = journal.stat().st_size
+    with pytest.warns(RuntimeWarning):
+        s = LabelStore(store_path)
+    s.add_demonstration(fid, "roi0", (0, 0, 3), (0, 0, 1), "ann", 1, comment="c")  # truncates the torn tail first
+    assert journal.stat().st_size < size + 300
+    assert ro.refresh() is True  # reads on from where it stopped (past the corrupt line)
+    assert [d.comment for d in ro.history(fid, "roi0", "ann", 1)] == ["b", "c"]
+    s.close()
+    ro.close()
+    with LabelStore(store_path, readonly=True) as again:  # after the checkpoint on close: clean
+        assert [d.comment for d in again.history(fid, "roi0", "ann", 1)] == ["b", "c"]
+
+
+def test_crash_between_checkpoint_rename_and_new_journal(store_path: Path) -> None:
+    """The label file already holds the journal's records, the old journal is still there."""
+    from annotator.store.layout import new_gen, write_checkpoint
+
+    fid = small_store(store_path)
+    s = LabelStore(store_path)
+    for i in range(3):
+        s.add_demonstration(fid, "roi0", (0, 0, i), (0, 0, 1), "ann", 1, comment=str(i))
+    write_checkpoint(s.paths, s._state, s._journal_gen, s._journal_end, new_gen())  # ... then "crash"
+    s._closed = True
+    s._lock.close()
+    with LabelStore(store_path) as t:
+        assert [d.comment for d in t.history(fid, "roi0", "ann", 1)] == ["0", "1", "2"]  # not replayed twice
+        t.add_demonstration(fid, "roi0", (0, 0, 9), (0, 0, 1), "ann", 1, comment="9")  # onto the old journal
+        t._journal_records = 0
+    with LabelStore(store_path, readonly=True) as r:
+        assert [d.comment for d in r.history(fid, "roi0", "ann", 1)] == ["0", "1", "2", "9"]
+    with LabelStore(store_path) as w:
+        w.checkpoint()
+    with LabelStore(store_path, readonly=True) as r:
+        assert [d.comment for d in r.history(fid, "roi0", "ann", 1)] == ["0", "1", "2", "9"]
+
+
+def test_reader_loads_a_frame_another_instance_added(store_path: Path) -> None:
+    small_store(store_path)
+    reader = LabelStore(store_path, readonly=True)
+    with LabelStore(store_path) as w:
+        w.add_frame(organized_frame(4, h=16, w=16), "new")
+    assert not reader.has_frame("new")
+    reader.refresh()
+    assert reader.frame_info("new").n_points == 256
+    assert same_bits(reader.load_frame("new").points, organized_frame(4, h=16, w=16).points)
+    reader.close()
+    with pytest.raises(StoreError, match="closed"):
+        reader.refresh()
