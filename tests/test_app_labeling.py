@@ -491,3 +491,38 @@ def test_bad_arguments_are_clear_errors(tmp_path):
         LabelingApp(path, "alice", 0, port=0)
     with pytest.raises(AnnotatorError, match="--annotator"):
         LabelingApp(path, " ", 1, port=0)
+
+
+def test_agreement_panel_shows_the_compare_table_and_histogram(store, app_factory):
+    path, ids = store
+    offsets = [0.002, 0.004, 0.006, 0.008, 0.010, 0.012, 0.014, 0.016]  # m, along x; same normals
+    k = 0
+    with LabelStore(path) as s:
+        for fid in ids:
+            for roi in ("ear_left", "ear_right"):
+                p0 = np.array([0.01, 0.02, 0.9])
+                nz = np.array([0.0, 0.0, -1.0])
+                tilted = np.array([np.sin(np.radians(2.0 * (k % 3))), 0.0, -np.cos(np.radians(2.0 * (k % 3)))])
+                s.add_demonstration(fid, roi, p0, nz, annotator="alice", round=1)
+                s.add_demonstration(fid, roi, p0 + [offsets[k], 0, 0], tilted, annotator="alice", round=2)
+                k += 1
+    pos = np.array(offsets)
+    ang = np.array([2.0 * (i % 3) for i in range(8)])
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    c.set_value("Set A", "annotator=alice,round=1")
+    c.set_value("Set B", "annotator=alice,round=2")
+    c.click_button("Compare A and B")
+    text = c.wait_for(lambda: next((m for m in c.markdown() if "position MAE" in m), None), what="agreement table")
+    assert f"| 8 | {pos.mean():.3f} ({pos.std():.3f}) | {ang.mean():.3f} ({ang.std():.3f}) |" in text
+    # Worst first by compare's score (position / mean + angle / mean): pair 5, 12 mm and 4 degrees
+    # (12/9 + 4/1.75 = 3.62 beats pair 7's 16/9 + 2/1.75 = 2.92).
+    assert "| 12.0 | 4.00 |" in text.split("Worst pairs")[1].splitlines()[4]
+    c.wait_for(lambda: any(p["_type"] == "GuiImageMessage" for p in c.gui.values()), what="histogram image")
+
+    # A blind round has no agreement panel.
+    app2 = start(path, "alice", 2)
+    c2 = connect(app2)
+    time.sleep(0.2)
+    assert c2.gui_by_label("Compare A and B") is None
