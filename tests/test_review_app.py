@@ -18,7 +18,7 @@ from viser_client import ViserTestClient  # noqa: E402
 
 from annotator.app.review import ReviewApp, ReviewData  # noqa: E402
 from annotator.clouds.frame import Frame  # noqa: E402
-from annotator.geometry import compare_planes, quaternion_to_matrix  # noqa: E402
+from annotator.geometry import compare_planes, quaternion_to_matrix, tool_pose  # noqa: E402
 from annotator.store import LabelStore, PredictionIn  # noqa: E402
 
 pytestmark = pytest.mark.timeout(60)
@@ -113,6 +113,13 @@ def test_selected_sample_errors_and_planes(app) -> None:
     assert client.node("/sample/demo/disc") and client.node("/sample/pred/nz")
     assert client.node("/sample/cloud") is None  # cloud-less sample: planes and numbers only
     assert "No cloud for this frame" in info(client)
+    # the scissor mesh at either pose (origin = P0, z = nz, roll from the robot-cell vector)
+    for at, lab in (("predicted", p), ("demonstrated", d)):
+        client.set_value("Scissor mesh at", at)
+        pos, quat = tool_pose(lab.p0, lab.nz)
+        tool = client.wait_for(lambda: (n := client.node("/sample/tool")) and np.allclose(n.get("position", (9, 9, 9)), pos)
+                               and n, what=f"tool at the {at} pose")
+        np.testing.assert_allclose(tool["wxyz"], quat, atol=1e-9)
 
 
 def test_jump_sort_filter_and_table(app) -> None:
@@ -194,3 +201,39 @@ def test_cloud_frame_is_drawn_and_removed(app) -> None:
     client.set_value("Jump (Fig. 13)", "worst")
     wait_shown(client, max(err, key=err.get))
     client.wait_for(lambda: client.node("/sample/cloud") is None, what="the cloud removed")
+
+
+def test_review_command_serves_the_store(tmp_path: Path) -> None:
+    """`annotator review S.h5 --model m1 --against alice/1 alice/2` in a subprocess."""
+    import os
+    import signal
+    import socket
+    import subprocess
+
+    path = tmp_path / "cli.h5"
+    err = build_review_store(path)
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port = sock.getsockname()[1]
+    exe = Path(sys.executable).with_name("annotator")
+    proc = subprocess.Popen([str(exe), "review", str(path), "--model", "m1", "--against", "alice/1", "alice/2",
+                             "--annotator", "rita", "--port", str(port)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        line = ""
+        deadline = time.monotonic() + 30
+        while "open http://" not in line and time.monotonic() < deadline:
+            line = proc.stdout.readline()
+            assert line or proc.poll() is None, "annotator review exited early"
+        assert f"open http://127.0.0.1:{port}" in line and "13 samples" in line
+        with ViserTestClient(port) as client:
+            fid, pos_mm, ang = shown(client)
+            assert fid == max(err, key=err.get)
+            # the second round is shown beside the model: round 2 vs model and round 1 vs round 2
+            assert "annotator=alice,round=1 vs annotator=alice,round=2: 2.0 mm, 0.00°" in info(client)
+    finally:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            os.kill(proc.pid, signal.SIGKILL)

@@ -424,6 +424,7 @@ class _ClientUI:
         self.gizmo_pose: tuple[np.ndarray, np.ndarray] | None = None  # (position, wxyz) in camera frame
         self._cloud_frame: str | None = None
         self.last_switch_ms = 0.0
+        self.closed = False
         data = app.data
         gui, scene = client.gui, client.scene
 
@@ -485,11 +486,15 @@ class _ClientUI:
 
     def _do(self, fn: Any) -> None:
         with self.lock:
+            if self.closed:  # a callback that raced the browser closing
+                return
             fn()
             self.render()
 
     def _action(self, fn: Any) -> None:
         with self.lock:
+            if self.closed:
+                return
             try:
                 fn()
             except AnnotatorError as exc:
@@ -675,7 +680,7 @@ class ReviewApp:
         self.server.initial_camera.look_at = (0.0, 0.0, 0.0)
         self.server.initial_camera.near = 0.005
         self.server.on_client_connect(self._on_connect)
-        self.server.on_client_disconnect(lambda c: self.clients.pop(c.client_id, None))
+        self.server.on_client_disconnect(self._on_disconnect)
 
     @property
     def port(self) -> int:
@@ -683,6 +688,12 @@ class ReviewApp:
 
     def _on_connect(self, client: Any) -> None:
         self.clients[client.client_id] = _ClientUI(self, client)
+
+    def _on_disconnect(self, client: Any) -> None:
+        ui = self.clients.pop(client.client_id, None)
+        if ui is not None:
+            with ui.lock:
+                ui.closed = True
 
     def prepared_cloud(self, frame_id: str) -> tuple[np.ndarray, np.ndarray]:
         """(finite points (N,3) float32 m, colours (N,3) uint8) of a frame, from a small LRU cache."""
@@ -746,12 +757,12 @@ def serve_review(
         raise AnnotatorError(f"{store_path}: no such store file")
     if host not in ("127.0.0.1", "localhost", "::1"):
         print(f"WARNING: serving on {host}: viser has no authentication; anyone who reaches this "
-              "port can read and write labels.")
+              "port can read and write labels.", flush=True)
     with LabelStore(store_path) as store:
         data = ReviewData(store, model_id, against or None, compare_models, reviewer=reviewer, round=round)
         app = ReviewApp(data, host=host, port=port)
         print(f"review: {data.primary.n} samples of model {model_id} against {data.against[0]}; "
-              f"open http://{host}:{app.port}")
+              f"open http://{host}:{app.port}", flush=True)
         try:
             while True:
                 time.sleep(1.0)
