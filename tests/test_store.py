@@ -377,3 +377,45 @@ def test_reader_loads_a_frame_another_instance_added(store_path: Path) -> None:
     reader.close()
     with pytest.raises(StoreError, match="closed"):
         reader.refresh()
+
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+OPS = st.lists(
+    st.one_of(
+        st.tuples(st.just("add"), st.sampled_from(["roi0", "roi1"]), st.sampled_from(["ann", "bob"]), st.integers(1, 2),
+                  st.sampled_from(["ok", "skip", "unsure", "deleted"]), st.floats(-1, 1, allow_nan=False)),
+        st.tuples(st.just("checkpoint")),
+        st.tuples(st.just("reopen")),
+    ),
+    max_size=25,
+)
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(ops=OPS)
+def test_history_and_latest_match_a_simple_model(tmp_path_factory, ops) -> None:
+    path = tmp_path_factory.mktemp("prop") / "S.h5"
+    fid = small_store(path)
+    model: dict[tuple, list[tuple[str, float]]] = {}
+    s = LabelStore(path, checkpoint_every=7)
+    try:
+        for op in ops:
+            if op[0] == "add":
+                _, roi, who, rnd, status, x = op
+                s.add_demonstration(fid, roi, (x, 0, 0), (0, x + 2, 1), who, rnd, status=status)
+                model.setdefault((fid, roi, who, rnd), []).append((status, x))
+            elif op[0] == "checkpoint":
+                s.checkpoint()
+            else:
+                s.close()
+                s = LabelStore(path, checkpoint_every=7)
+        for key, versions in model.items():
+            assert [(d.status, d.p0[0]) for d in s.history(*key)] == versions
+        live = {k: v[-1] for k, v in model.items() if v[-1][0] != "deleted"}
+        got = {d.key: (d.status, d.p0[0]) for d in s.demonstrations()}
+        assert got == live
+        assert len(s.demonstrations(latest=False, include_deleted=True)) == sum(map(len, model.values()))
+    finally:
+        s.close()
