@@ -9,7 +9,6 @@ import shutil
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 from annotator.cli import main
 from annotator.clouds import Frame, read_paper_dir, write_paper_sample

@@ -20,7 +20,6 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Iterable, Iterator
 
-import numpy as np
 
 from annotator.clouds.frame import Frame
 from annotator.errors import AnnotatorError, StoreError
