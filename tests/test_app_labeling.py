@@ -526,3 +526,55 @@ def test_agreement_panel_shows_the_compare_table_and_histogram(store, app_factor
     c2 = connect(app2)
     time.sleep(0.2)
     assert c2.gui_by_label("Compare A and B") is None
+
+
+def test_each_browser_labels_under_its_own_name_and_sees_only_its_labels(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    a = connect(app)
+    a.drag("/tool", position=(0.0131, 0.0242, 0.9353))
+    a.hotkey("Save")
+    eventually(lambda: labels(path, annotator="alice"), what="alice's label")
+    b = connect(app)
+    b.set_value("Annotator", "bob")
+    b.wait_for(lambda: "annotator `bob`" in status_text(b), what="b is bob")
+    start_b = b.message_count()
+    b.drag("/tool", position=(0.0464, 0.0575, 0.9686))
+    b.hotkey("Save")
+    eventually(lambda: labels(path, annotator="bob"), what="bob's label")
+    (da,), (db,) = labels(path, annotator="alice"), labels(path, annotator="bob")
+    np.testing.assert_array_equal(da.p0, [0.0131, 0.0242, 0.9353])
+    np.testing.assert_array_equal(db.p0, [0.0464, 0.0575, 0.9686])
+    assert (da.frame_id, da.roi_id, db.frame_id, db.roi_id) == (ids[0], "ear_left", ids[0], "ear_left")
+    # bob's browser, from the moment it is bob's, never gets alice's plane.
+    found: list[float] = []
+    for m in b.messages_since(start_b):
+        _numbers(m, found)
+    assert not any(abs(v - 0.0131) < 1e-9 or abs(v - 0.0242) < 1e-9 for v in found)
+    b.hotkey("Previous frame")  # stays on frame 1: its tool shows bob's label, not alice's
+    b.wait_for(lambda: np.allclose(b.node("/tool")["position"], (0.0464, 0.0575, 0.9686)), what="bob's pose")
+
+
+def test_a_second_server_on_the_same_store_sees_new_rois(tmp_path, app_factory):
+    path = tmp_path / "two.h5"
+    ids = make_store(path, n_frames=2, rois=False)
+    start, connect = app_factory
+    app1 = start(path, "alice", 1)
+    app2 = start(path, "bob", 1)
+    c1 = connect(app1)
+    c2 = connect(app2)
+    frame = bump_frame(0)
+    p = frame.points[frame.pixel_index(24, 20)].astype(np.float64)
+    c1.click_scene((0, 0, 0), tuple(p))  # alice adds roi1 through server 1
+    c1.wait_for(lambda: "roi1" in status_text(c1), what="roi1 on server 1")
+    c1.hotkey("Save")
+    eventually(lambda: labels(path, annotator="alice"), what="alice saved")
+    c2.hotkey("Next frame")
+    c2.wait_for(lambda: "Frame 2 / 2" in status_text(c2), what="server 2 frame 2")
+    c2.hotkey("Previous frame")  # re-reading frame 1 picks up the ROI server 1 added
+    c2.wait_for(lambda: "Frame 1 / 2" in status_text(c2) and "roi1: unlabeled" in status_text(c2), what="roi1 on server 2")
+    c2.drag("/tool", position=(0.01, 0.01, 0.95))
+    c2.hotkey("Save")
+    eventually(lambda: labels(path, annotator="bob"), what="bob saved")
+    assert labels(path, annotator="bob")[0].roi_id == "roi1"

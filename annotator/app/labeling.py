@@ -144,12 +144,9 @@ class LabelingApp:
         try:
             with self.lock:
                 ids = [fid for fid in self.store.frame_ids() if self.store.frame_info(fid).has_cloud]
-                self._rois: dict[str, dict[str, np.ndarray]] = collections.defaultdict(dict)
-                for roi in self.store.rois():
-                    self._rois[roi.frame_id][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
-                self._labels: dict[str, dict[str, Any]] = collections.defaultdict(dict)
-                for d in self.store.demonstrations(annotator=self.annotator, round=self.round, latest=True, include_deleted=True):
-                    self._labels[d.frame_id][d.roi_id] = d
+                self._rois: dict[str, dict[str, np.ndarray]] = {}
+                self._labels: dict[str, dict[str, dict[str, Any]]] = {}  # annotator -> frame -> roi -> latest
+                self._reindex()
             if not ids:
                 raise AnnotatorError(f"{self.store_path}: no frame with a point cloud to label")
             self.order = frame_order(ids, self.round, self.seed)
@@ -172,35 +169,65 @@ class LabelingApp:
         self.server.on_client_disconnect(self._on_disconnect)
 
     # ---- store-side state (shared by all sessions) ---------------------------------------
+    def _reindex(self) -> None:
+        """(Re)build the ROI index and drop the per-annotator label indices (rebuilt lazily)."""
+        rois: dict[str, dict[str, np.ndarray]] = collections.defaultdict(dict)
+        for roi in self.store.rois():
+            rois[roi.frame_id][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
+        self._rois = rois
+        self._labels = {}
+
+    def refresh(self) -> None:
+        """Pick up what other processes (another ``serve`` on this store) wrote."""
+        with self.lock:
+            if self.store.refresh():
+                self._reindex()
+
+    def _labels_of(self, annotator: str) -> dict[str, dict[str, Any]]:
+        """frame -> roi -> latest demonstration (any status) of ``annotator`` in this round only:
+        nothing of another annotator or round is ever read into a session."""
+        index = self._labels.get(annotator)
+        if index is None:
+            index = collections.defaultdict(dict)
+            for d in self.store.demonstrations(annotator=annotator, round=self.round, latest=True, include_deleted=True):
+                index[d.frame_id][d.roi_id] = d
+            self._labels[annotator] = index
+        return index
+
     def rois(self, fid: str) -> dict[str, np.ndarray]:
         with self.lock:
             return dict(self._rois.get(fid, {}))
 
-    def my_label(self, fid: str, roi_id: str) -> Any | None:
-        """The latest label of this annotator and round (a Demonstration; maybe status deleted)."""
+    def my_label(self, fid: str, roi_id: str, annotator: str | None = None) -> Any | None:
+        """The latest label of ``annotator`` (default: the server's) in this round, or None
+        (a Demonstration, maybe with status deleted)."""
         with self.lock:
-            return self._labels.get(fid, {}).get(roi_id)
+            return self._labels_of(annotator or self.annotator).get(fid, {}).get(roi_id)
 
-    def is_labeled(self, fid: str) -> bool:
-        """Every ROI of the frame has a decision (ok / unsure / skip) by this annotator and round."""
+    def is_labeled(self, fid: str, annotator: str | None = None) -> bool:
+        """Every ROI of the frame has a decision (ok / unsure / skip) by ``annotator`` this round."""
         with self.lock:
             rois = self._rois.get(fid, {})
-            labels = self._labels.get(fid, {})
+            labels = self._labels_of(annotator or self.annotator).get(fid, {})
             return bool(rois) and all(r in labels and labels[r].status in DECIDED for r in rois)
 
-    def progress(self) -> tuple[int, int]:
-        """(frames labeled, frames) for this annotator and round."""
+    def progress(self, annotator: str | None = None) -> tuple[int, int]:
+        """(frames labeled, frames) for ``annotator`` (default: the server's) and this round."""
         with self.lock:
-            return sum(self.is_labeled(f) for f in self.order), len(self.order)
+            return sum(self.is_labeled(f, annotator) for f in self.order), len(self.order)
 
-    def write(self, fid: str, roi_id: str, p0: np.ndarray, nz: np.ndarray, status: str, comment: str = "", provenance: str = PROVENANCE) -> Any:
-        """Append a demonstration (durable on return) and index it."""
+    def write(
+        self, fid: str, roi_id: str, p0: np.ndarray, nz: np.ndarray, status: str, comment: str = "",
+        provenance: str = PROVENANCE, annotator: str | None = None,
+    ) -> Any:
+        """Append a demonstration by ``annotator`` in this round (durable on return); index it."""
+        who = annotator or self.annotator
         with self.lock:
             demo = self.store.add_demonstration(
                 fid, roi_id, np.asarray(p0, dtype=np.float64), np.asarray(nz, dtype=np.float64),
-                annotator=self.annotator, round=self.round, status=status, comment=comment, provenance=provenance,
+                annotator=who, round=self.round, status=status, comment=comment, provenance=provenance,
             )
-            self._labels[fid][roi_id] = demo
+            self._labels_of(who)[fid][roi_id] = demo
             return demo
 
     def add_roi(self, fid: str, center: np.ndarray) -> str:
@@ -226,12 +253,13 @@ class LabelingApp:
             except StoreError:
                 return False
             self._rois[fid].pop(roi_id, None)
-            self._labels[fid].pop(roi_id, None)
+            for index in self._labels.values():
+                index.get(fid, {}).pop(roi_id, None)
             return True
 
-    def history(self, fid: str, roi_id: str) -> list[Any]:
+    def history(self, fid: str, roi_id: str, annotator: str | None = None) -> list[Any]:
         with self.lock:
-            return list(self.store.history(fid, roi_id, self.annotator, self.round))
+            return list(self.store.history(fid, roi_id, annotator or self.annotator, self.round))
 
     def prepared(self, fid: str) -> PreparedFrame:
         """The frame's finite points and colours, from a small LRU cache."""
@@ -312,6 +340,7 @@ class ClientSession:
     def __init__(self, app: LabelingApp, client: Any) -> None:
         self.app = app
         self.client = client
+        self.annotator = app.annotator
         self.executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix=f"annotator-client{client.client_id}")
         self.poses = PoseSequencer()
         self.index = 0
@@ -400,7 +429,7 @@ class ClientSession:
             if origin is not None and direction is not None:
                 self.submit(self.orbit_about_ray, np.asarray(origin), np.asarray(direction))
 
-        first = next((i for i, f in enumerate(self.app.order) if not self.app.is_labeled(f)), 0)
+        first = next((i for i, f in enumerate(self.app.order) if not self.app.is_labeled(f, self.annotator)), 0)
         self.submit(self.show, first)
         self.submit(self.camera_preset, "sensor")
 
@@ -410,6 +439,13 @@ class ClientSession:
         gui.configure_theme(control_width="large", dark_mode=False, show_share_button=False)
         self.md_status = gui.add_markdown("")
         self.md_progress = gui.add_markdown("")
+        self.name_box = gui.add_text("Annotator", initial_value=self.annotator, hint="your name: labels are saved under it, and you see only yours")
+
+        async def on_name(event: Any) -> None:
+            if event.client_id is not None:
+                self.submit(self.set_annotator, str(event.target.value))
+
+        self.name_box.on_update(on_name)
         with gui.add_folder("Frame"):
             self._button(gui, "Previous (B)", self.prev_frame)
             self._button(gui, "Next (N)", self.next_frame)
@@ -623,6 +659,7 @@ class ClientSession:
         index = max(0, min(int(index), n - 1))
         if self.frame_id is not None:
             self._autosave()
+        self.app.refresh()
         fid = self.app.order[index]
         frame = self.app.prepared(fid)
         self.index, self.frame_id, self.frame = index, fid, frame
@@ -645,7 +682,7 @@ class ClientSession:
             self.app.prefetch(self.app.order[index + 1])
 
     def _working_from_store(self, fid: str, roi_id: str, center: np.ndarray) -> Working:
-        d = self.app.my_label(fid, roi_id)
+        d = self.app.my_label(fid, roi_id, self.annotator)
         if d is not None and d.status != "deleted":
             return Working(np.array(d.p0, dtype=np.float64), np.array(d.nz, dtype=np.float64), False, d.status, d.comment)
         return Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center), False, None, "")
@@ -683,7 +720,7 @@ class ClientSession:
     def _refresh_status(self) -> None:
         if self.frame_id is None:
             return
-        done, total = self.app.progress()
+        done, total = self.app.progress(self.annotator)
         dirty = any(w.dirty for w in self.working.values())
         marker = "**● unsaved changes**" if dirty else "✓ saved"
         roi_txt = ", ".join(
@@ -692,11 +729,11 @@ class ClientSession:
         ) or "none yet: click an ear to add one"
         if self.adding_roi:
             roi_txt += "\n\n**Click the cloud to place the new ROI**"
-        labeled = "labeled" if self.app.is_labeled(self.frame_id) else "not labeled"
+        labeled = "labeled" if self.app.is_labeled(self.frame_id, self.annotator) else "not labeled"
         self.md_status.content = (
             f"### Frame {self.index + 1} / {total}\n`{self.frame_id}` · {labeled} · {marker}\n\nROIs: {roi_txt}"
         )
-        self.md_progress.content = f"**{done} of {total} labeled** · annotator `{self.app.annotator}`, round {self.app.round}"
+        self.md_progress.content = f"**{done} of {total} labeled** · annotator `{self.annotator}`, round {self.app.round}"
 
     def next_frame(self) -> None:
         self.show(min(self.index + 1, len(self.app.order) - 1))
@@ -712,16 +749,16 @@ class ClientSession:
         n = len(self.app.order)
         for step in range(1, n + 1):
             i = (self.index + step) % n
-            if not self.app.is_labeled(self.app.order[i]):
+            if not self.app.is_labeled(self.app.order[i], self.annotator):
                 self.show(i)
                 return
-        self.notify("All labeled", f"every frame has a label by {self.app.annotator} in round {self.app.round}", color="green")
+        self.notify("All labeled", f"every frame has a label by {self.annotator} in round {self.app.round}", color="green")
 
     # ---- editing ------------------------------------------------------------------------------
     def _write(self, roi_id: str, p0: np.ndarray, nz: np.ndarray, status: str, comment: str, provenance: str = PROVENANCE) -> None:
         assert self.frame_id is not None
-        previous = self.app.my_label(self.frame_id, roi_id)
-        self.app.write(self.frame_id, roi_id, p0, nz, status, comment, provenance)
+        previous = self.app.my_label(self.frame_id, roi_id, self.annotator)
+        self.app.write(self.frame_id, roi_id, p0, nz, status, comment, provenance, self.annotator)
         self.undo_stack.append((self.frame_id, roi_id, previous))
         w = self.working.get(roi_id)
         if w is not None:
@@ -776,19 +813,21 @@ class ClientSession:
                 break
         if entry is None and self.selected is not None:
             # Nothing done in this session here: fall back to the stored history.
-            hist = self.app.history(self.frame_id, self.selected)
+            hist = self.app.history(self.frame_id, self.selected, self.annotator)
             if hist:
                 entry = (self.frame_id, self.selected, hist[-2] if len(hist) >= 2 else None)
         if entry is None:
             self.notify("Nothing to undo", "no change on this frame")
             return
         _, roi_id, previous = entry
-        current = self.app.my_label(self.frame_id, roi_id)
+        current = self.app.my_label(self.frame_id, roi_id, self.annotator)
         if previous is None:
             if current is not None and current.status != "deleted":
-                self.app.write(self.frame_id, roi_id, current.p0, current.nz, "deleted", "", f"{PROVENANCE}: undo")
+                self.app.write(self.frame_id, roi_id, current.p0, current.nz, "deleted", "", f"{PROVENANCE}: undo", self.annotator)
         else:
-            self.app.write(self.frame_id, roi_id, previous.p0, previous.nz, previous.status, previous.comment, f"{PROVENANCE}: undo")
+            self.app.write(
+                self.frame_id, roi_id, previous.p0, previous.nz, previous.status, previous.comment, f"{PROVENANCE}: undo", self.annotator
+            )
         if roi_id in self.working:
             self.working[roi_id] = self._working_from_store(self.frame_id, roi_id, self.app.rois(self.frame_id)[roi_id])
         self._select(roi_id if roi_id in self.working else self.selected)
@@ -864,7 +903,7 @@ class ClientSession:
         if self.selected is None or self.frame_id is None:
             return
         roi_id = self.selected
-        current = self.app.my_label(self.frame_id, roi_id)
+        current = self.app.my_label(self.frame_id, roi_id, self.annotator)
         if current is not None and current.status != "deleted":
             w = self.working[roi_id]
             self._write(roi_id, w.p0, w.nz, "deleted", "")
@@ -874,6 +913,20 @@ class ClientSession:
             self._select(next(iter(self.working), None))
         else:
             self.notify("Not deleted", f"{roi_id} has labels (by you in another state or by others); nothing changed")
+
+    def set_annotator(self, name: str) -> None:
+        """Label as ``name`` from now on in this browser (autosaving under the previous name);
+        only ``name``'s labels of this round are shown from then on."""
+        name = name.strip()
+        if not name or name == self.annotator:
+            self._gui_set(self.name_box, self.annotator)
+            return
+        self._autosave()
+        self.annotator = name
+        self.undo_stack.clear()
+        self.frame_id = None  # nothing left to autosave: reload this frame as the new annotator
+        self.show(self.index)
+        self.notify("Annotator", f"labeling as {name!r}, round {self.app.round}")
 
     # ---- view --------------------------------------------------------------------------------
     def set_color_mode(self, mode: str) -> None:
