@@ -2,7 +2,9 @@
 
 Generates ``--scenes`` animals (two frames each, every stage included: head sampling, z-buffer
 rendering, ToF noise, ground truth) after one warm-up scene and reports frames per second.
-Also times writing them into a label store (``--store``, default on). Exits 1 below target.
+Also times writing them into a label store (skip with ``--no-store``). The target is on wall
+time (frames per second of elapsed time); frames per CPU-second and the load average are
+printed too, since the machine may be shared. Exits 1 below target.
 
     python benchmarks/bench_synth.py [--scenes 8] [--json] [--no-store]
 """
@@ -11,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import tempfile
 import time
@@ -31,6 +34,7 @@ def main(argv: list[str] | None = None) -> int:
 
     generate_scene(args.seed - 1)  # warm-up (imports, caches)
     per_scene = []
+    cpu0 = time.process_time()
     t_all = time.perf_counter()
     n_frames = 0
     for i in range(args.scenes):
@@ -39,6 +43,7 @@ def main(argv: list[str] | None = None) -> int:
         per_scene.append(time.perf_counter() - t0)
         n_frames += len(views)
     total = time.perf_counter() - t_all
+    cpu = time.process_time() - cpu0
     fps = n_frames / total
     per_scene.sort()
     result = {
@@ -46,6 +51,9 @@ def main(argv: list[str] | None = None) -> int:
         "seconds": round(total, 3),
         "frames_per_s": round(fps, 3),
         "ms_per_frame_median": round(1000 * per_scene[len(per_scene) // 2] / 2, 1),
+        "frames_per_cpu_s": round(n_frames / cpu, 3),
+        "load_average_1min": round(os.getloadavg()[0], 2),
+        "cpu_count": os.cpu_count(),
         "target_frames_per_s": TARGET_FPS,
         "pass": fps >= TARGET_FPS,
     }
@@ -62,6 +70,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"synth: {n_frames} frames in {total:.2f} s = {fps:.2f} frames/s "
               f"(median {result['ms_per_frame_median']:.0f} ms/frame; target >= {TARGET_FPS:g}) "
               f"{'PASS' if result['pass'] else 'FAIL'}")
+        print(f"  {result['frames_per_cpu_s']:.2f} frames per CPU-second; load average {result['load_average_1min']} "
+              f"on {result['cpu_count']} cores")
         if "store_frames_per_s" in result:
             print(f"synth into a store: {result['store_frames_per_s']:.2f} frames/s, "
                   f"{result['store_bytes_per_frame'] / 1e3:.0f} kB per frame on disk")

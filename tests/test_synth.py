@@ -235,3 +235,15 @@ def test_sim_annotator_rejects_bad_settings():
         SimAnnotator("x", 1, position_sigma_m=-1.0)
     with pytest.raises(ValueError, match="name"):
         SimAnnotator(" ", 1)
+
+
+def test_hanging_heads_render_with_ground_truth():
+    cfg = SceneConfig(hang_fraction=1.0)
+    views = generate_scene(11, cfg)
+    assert all(v.frame.metadata["pose"] == "hanging" for v in views)
+    assert not np.any(np.isin(views[0].labels, (1,)))  # no belt under a hanging head
+    ears = [(v, e) for v in views for e in v.ears]
+    assert ears
+    for v, e in ears:
+        pts = v.frame.points[(v.labels == LABEL_EAR[e.roi_id]).ravel()]
+        assert np.linalg.norm(pts - e.reference.p0, axis=1).min() < 0.05

@@ -90,8 +90,8 @@ def sample_head_params(rng: np.random.Generator) -> HeadParams:
     tone = rng.uniform(-1, 1)
     skin = (float(np.clip(0.93 + 0.04 * tone, 0, 1)), float(np.clip(0.70 + 0.06 * tone, 0, 1)),
             float(np.clip(0.63 + 0.05 * tone, 0, 1)))
-    length = rng.uniform(0.13, 0.19) * scale
-    hw_max = rng.uniform(0.050, 0.070) * scale
+    length = rng.uniform(0.15, 0.21) * scale
+    hw_max = rng.uniform(0.055, 0.075) * scale
     hw_base = rng.uniform(0.030, 0.038) * scale
     radius = rng.uniform(0.016, 0.022) * scale
     ears = []
@@ -224,23 +224,25 @@ def _ear(ep: EarParams, cranium: Superquadric, spacing: float, skin: tuple[float
 def build_head(params: HeadParams, spacing: float = 0.002) -> PigHead:
     """Sample the head's surface every ~``spacing`` metres (head frame) and place the ears."""
     k = params.scale
-    cranium = Superquadric(0.13 * k, 0.095 * k, 0.09 * k, e1=0.85, e2=0.9)
-    jowl = Superquadric(0.12 * k * params.jowl, 0.10 * k * params.jowl, 0.075 * k, e1=0.9, e2=0.9,
-                        center=np.array([0.03 * k, 0.0, -0.055 * k]))
+    cranium = Superquadric(0.11 * k, 0.085 * k, 0.08 * k, e1=0.8, e2=0.85)
+    jowl = Superquadric(0.10 * k * params.jowl, 0.095 * k * params.jowl, 0.07 * k, e1=0.85, e2=0.85,
+                        center=np.array([0.015 * k, 0.0, -0.05 * k]))
     droop = np.radians(params.snout_droop_deg)
-    # snout: local z along the head's forward axis, drooping down by `droop`
+    # face and snout: local z along the head's forward axis, drooping down by `droop`
     fwd = np.array([np.cos(droop), 0.0, -np.sin(droop)])
     up = np.array([np.sin(droop), 0.0, np.cos(droop)])
-    half_len = 0.11 * k * params.snout_length
-    snout = Superquadric(0.06 * k, 0.055 * k, half_len, e1=0.35, e2=1.0, taper=0.35,
-                         rot=np.stack([np.array([0.0, 1.0, 0.0]), up, fwd], axis=1),
-                         center=np.array([0.10 * k, 0.0, -0.03 * k]) + fwd * half_len * 0.85)
-    closed = [cranium, jowl, snout]
+    along = np.stack([np.array([0.0, 1.0, 0.0]), up, fwd], axis=1)
+    face = Superquadric(0.075 * k, 0.065 * k, 0.11 * k, e1=0.7, e2=0.9, taper=0.3, rot=along,
+                        center=np.array([0.07 * k, 0.0, -0.01 * k]))
+    half_len = 0.09 * k * params.snout_length
+    snout = Superquadric(0.055 * k, 0.05 * k, half_len, e1=0.3, e2=1.0, taper=0.3, rot=along,
+                         center=np.array([0.10 * k, 0.0, -0.03 * k]) + fwd * half_len)
+    closed = [cranium, jowl, face, snout]
     skin = params.skin
     parts = [cranium.sample(spacing, skin, LABEL_HEAD), jowl.sample(spacing, skin, LABEL_HEAD),
-             snout.sample(spacing, skin, LABEL_SNOUT)]
+             face.sample(spacing, skin, LABEL_HEAD), snout.sample(spacing, skin, LABEL_SNOUT)]
     # the snout disc (flat front) is darker
-    sn = parts[2]
+    sn = parts[3]
     loc_z = (sn.points - snout.center) @ fwd
     disc = loc_z > 0.93 * half_len
     sn.colors[disc] = np.asarray(skin) * np.array([0.82, 0.68, 0.70])
@@ -252,7 +254,7 @@ def build_head(params: HeadParams, spacing: float = 0.002) -> PigHead:
                 keep &= ~other.inside_mask(part.points, 0.999)
         kept.append(part.select(keep))
     body = concat_surfaces(kept)
-    x_cut = -0.095 * k
+    x_cut = -0.075 * k
     body = body.select(body.points[:, 0] >= x_cut)
     cut = sample_plane_patch(np.array([x_cut, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]), np.array([0.0, 1.0, 0.0]),
                              0.16 * k, 0.16 * k, spacing, (0.62, 0.16, 0.15), LABEL_CUT)
