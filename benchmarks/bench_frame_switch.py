@@ -18,6 +18,7 @@ max(32 MiB, 10 %).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 import tempfile
@@ -72,7 +73,8 @@ def main() -> int:
                 fid = s.add_frame(kinect_frame(i))
                 s.add_roi(fid, "ear_left", center=(-0.1, -0.05, 1.2))
                 s.add_roi(fid, "ear_right", center=(0.1, -0.05, 1.2))
-        app = LabelingApp(path, "bench", 1, port=0, cache_frames=2, prefetch=args.prefetch)
+        with contextlib.redirect_stdout(sys.stderr):  # viser's banner: keep stdout for the figures
+            app = LabelingApp(path, "bench", 1, port=0, cache_frames=2, prefetch=args.prefetch)
         client = ViserTestClient(app.port, record=False)
         try:
             client.wait_for(lambda: client.node("/cloud") and client.command_by_label("Next frame"), timeout=30, what="first frame")
@@ -103,7 +105,8 @@ def main() -> int:
             server = np.asarray(session.switch_ms[-args.switches:])
         finally:
             client.close()
-            app.stop()
+            with contextlib.redirect_stdout(sys.stderr):
+                app.stop()
 
     e2e_a = np.asarray(e2e)
     res = {

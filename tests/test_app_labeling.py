@@ -578,3 +578,16 @@ def test_a_second_server_on_the_same_store_sees_new_rois(tmp_path, app_factory):
     c2.hotkey("Save")
     eventually(lambda: labels(path, annotator="bob"), what="bob saved")
     assert labels(path, annotator="bob")[0].roi_id == "roi1"
+
+
+def test_closing_the_browser_autosaves(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    c.drag("/tool", position=(0.0777, 0.0111, 0.9))
+    c.wait_for(lambda: "unsaved changes" in status_text(c), what="dirty")
+    c.close()
+    d = eventually(lambda: labels(path, annotator="alice"), what="autosave on disconnect")[0]
+    np.testing.assert_array_equal(d.p0, [0.0777, 0.0111, 0.9])
+    assert (d.frame_id, d.status) == (ids[0], "ok")

@@ -17,8 +17,8 @@ annotators' labels and other rounds' labels never reach the browser. Round >= 2 
 frames in a seeded shuffled order.
 
 Unsaved changes. Moving the tool marks the selected ROI dirty ("unsaved changes" in the
-panel); switching frames (next/previous/next unlabeled/go to) autosaves every dirty ROI of the
-frame as status "ok" first, so no demonstration is ever lost and no dialog interrupts a
+panel); switching frames (next/previous/next unlabeled/go to) and closing the browser autosave
+every dirty ROI of the frame as status "ok", so no demonstration is ever lost and no dialog interrupts a
 labeling run. Undo reverts unsaved edits first, then steps back through saved versions (each
 undo appends the previous version to the append-only history).
 """
@@ -307,8 +307,13 @@ class LabelingApp:
         session.start()
 
     def _on_disconnect(self, client: Any) -> None:
+        """A browser went away: save its unsaved edits (as a frame switch would), then close."""
         session = self.sessions.pop(client.client_id, None)
         if session is not None:
+            try:
+                session.submit(session._autosave).result(timeout=10)
+            except Exception:
+                pass
             session.close()
 
     def url(self) -> str:
