@@ -419,3 +419,19 @@ def test_history_and_latest_match_a_simple_model(tmp_path_factory, ops) -> None:
         assert len(s.demonstrations(latest=False, include_deleted=True)) == sum(map(len, model.values()))
     finally:
         s.close()
+
+
+def test_bundled_sample_dataset_is_compact() -> None:
+    sample = Path(__file__).resolve().parent.parent / "datasets" / "sample" / "sample.h5"
+    if not sample.is_file():
+        pytest.skip(f"{sample} not generated (make sample)")
+    files = [sample, *sample.with_suffix(".frames").iterdir()]
+    journal = sample.with_name("sample.h5.journal")
+    files += [journal] if journal.exists() else []
+    assert sum(f.stat().st_size for f in files) <= 10_000_000
+    with LabelStore(sample, readonly=True) as s:
+        fids = s.frame_ids()
+        assert len(fids) == 24
+        assert {s._state.frames[f]["encoding"] for f in fids} <= {"depth_u16", "depth_f32"}
+        fr = s.load_frame(fids[0])
+        assert fr.shape == (424, 512) and fr.colors is not None and fr.n_valid == s.frame_info(fids[0]).n_valid
