@@ -23,13 +23,11 @@ def serve(
 
     Args:
         store: The label store (HDF5) whose frames to label; labels are appended to it.
-        annotator: Your name; every label is saved under it.
-        round: Annotation round. Round 2 and later are blind: you only ever see your own labels
-            of this round, and the frames come in a shuffled order (seeded by --seed).
-        host: Interface to bind. Anything but loopback exposes the app to the network, and
-            viser has no authentication.
+        annotator: Your name; labels are saved under it (each browser can change its own in the panel).
+        round: Annotation round. Round 2 and later are blind (only your own labels of the round are shown) and shuffled.
+        host: Interface to bind. Anything but loopback exposes the app: viser has no authentication.
         port: TCP port (0 picks a free one).
-        seed: Seed of the round >= 2 frame shuffle.
+        seed: Seed of the frame shuffle in rounds 2 and later.
     """
     from annotator.app.labeling import LOOPBACK_HOSTS, LabelingApp
 
