@@ -425,6 +425,7 @@ class _ClientUI:
         self._cloud_frame: str | None = None
         self.last_switch_ms = 0.0
         self.closed = False
+        self._correcting: int | None = None  # sample index whose correction gizmo is out
         data = app.data
         gui, scene = client.gui, client.scene
 
@@ -550,10 +551,12 @@ class _ClientUI:
         self.review_status.content = "Drag the gizmo to the right cut, then **Save correction**."
 
     def save_correction(self) -> Any:
-        if self.gizmo_pose is None or getattr(self, "_correcting", None) is None:
+        if self.gizmo_pose is None or self._correcting is None:
             raise AnnotatorError("press 'Correct: drag the tool' first")
-        pos, wxyz = self.gizmo_pose
-        nz = quaternion_to_matrix(wxyz)[:, 2]
+        # The handle holds the last pose received (viser applies updates in message order on its
+        # event loop; only the callbacks run out of order on the thread pool).
+        pos = np.asarray(self.gizmo.position, np.float64)
+        nz = quaternion_to_matrix(np.asarray(self.gizmo.wxyz, np.float64))[:, 2]
         demo = self.app.data.correct(self._correcting, pos, nz)
         self.review_status.content = (f"Saved the corrected plane as {demo.annotator}'s round-{demo.round} label "
                                       f"({demo.provenance}).")
@@ -574,7 +577,7 @@ class _ClientUI:
         t0 = time.perf_counter()
         view = self.view
         s = view.sample
-        if getattr(self, "_correcting", None) is not None and (s is None or s.index != self._correcting):
+        if self._correcting is not None and (s is None or s.index != self._correcting):
             self._end_correction()
             self.review_status.content = "Correction dropped (another sample was selected)."
         self.info.content = view.info_markdown()
