@@ -265,12 +265,17 @@ class LabelStore:
                 self._lock.acquire()
                 try:
                     self._sync_locked()
+                except OSError as exc:
+                    self._lock.release()
+                    raise StoreError(f"{self.path}: cannot prepare the store for writing: {exc}") from exc
                 except BaseException:
                     self._lock.release()
                     raise
             self._depth += 1
             try:
                 yield
+            except OSError as exc:
+                raise StoreError(f"{self.path}: write failed: {exc}") from exc
             finally:
                 self._depth -= 1
                 if outer:
@@ -391,7 +396,8 @@ class LabelStore:
                 "n_points": frame.n_points, "n_valid": frame.n_valid, "shape": list(frame.shape) if frame.shape else None,
                 "camera_id": frame.camera_id, "source": frame.source, "group": group, "split": split,
                 "metadata": {str(k): str(v) for k, v in frame.metadata.items()},
-                "capture_time": frame.capture_time, "added_at": time.time(), "digest": frame_digest(frame),
+                "capture_time": frame.capture_time if frame.capture_time is not None and math.isfinite(frame.capture_time) else None,
+                "added_at": time.time(), "digest": frame_digest(frame),
             })
             return fid
 
