@@ -233,3 +233,20 @@ def test_import_real_kinect_frames_compactly(shared_data: Path, tmp_path: Path, 
             assert np.array_equal(ref.colors, back.colors) and back.shape == (480, 640)
     sizes = {p.name.split("-")[0]: p.stat().st_size for p in (tmp_path / "K.frames").iterdir()}
     assert sizes["tum_depth"] < 480 * 640 * 12 / 4  # depth + colour: under a quarter of raw float32 xyz
+
+
+def test_import_a_bag_all_frames_at_once(tmp_path: Path, capsys) -> None:
+    from annotator.clouds import write_bag
+
+    rng = np.random.default_rng(5)
+    frames = [Frame(points=rng.normal(size=(30, 3)).astype(np.float32)) for _ in range(3)]
+    bag = write_bag(tmp_path / "run1.bag", frames, topic="/kinect/points")
+    store = tmp_path / "S.h5"
+    code, out, _ = run(["import", bag, "--store", store, "--group", "pig3"], capsys)
+    assert code == 0 and "3 frames" in out, out
+    with LabelStore(store, readonly=True) as s:
+        assert s.frame_ids() == [f"run1/kinect/points/{i}" for i in range(3)]
+        for fid, f in zip(s.frame_ids(), frames):
+            assert np.array_equal(s.load_frame(fid).points, f.points) and s.frame_info(fid).group == "pig3"
+    code, out, _ = run(["export-labels", store, "--format", "json"], capsys)
+    assert code == 0 and json.loads(out) == []
