@@ -63,6 +63,8 @@ def app(tmp_path: Path):
     try:
         yield app, client, ui, path, err, cloud_fid
     finally:
+        with ui.lock:  # let a callback in flight finish, then ignore late ones
+            ui.closed = True
         client.close()
         app.stop()
         store.close()
