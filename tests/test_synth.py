@@ -247,3 +247,16 @@ def test_hanging_heads_render_with_ground_truth():
     for v, e in ears:
         pts = v.frame.points[(v.labels == LABEL_EAR[e.roi_id]).ravel()]
         assert np.linalg.norm(pts - e.reference.p0, axis=1).min() < 0.05
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    ({"camera_distance_m": (1.7, 1.3)}, "camera_distance_m"),
+    ({"camera_distance_m": (0.3, 1.0)}, "0.5 m"),
+    ({"hang_fraction": 1.5}, "hang_fraction"),
+    ({"camera_elevation_deg": (30.0, 95.0)}, "camera_elevation_deg"),
+    ({"spacing_m": 0.05}, "spacing_m"),
+    ({"camera_roll_deg": -1.0}, "camera_roll_deg"),
+])
+def test_scene_config_rejects_bad_values(kwargs, field):
+    with pytest.raises(ValueError, match=field):
+        SceneConfig(**kwargs)

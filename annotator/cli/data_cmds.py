@@ -77,9 +77,7 @@ def synth(
         raise AnnotatorError(f"--n-animals and --split apply to --preset none only (preset {preset!r} fixes them)")
     if n_animals is not None and n_animals < 1:
         raise AnnotatorError(f"--n-animals must be >= 1, got {n_animals}")
-    plans = preset_plans(preset, n_animals if n_animals is not None else 12)
-    if split:
-        plans = [type(plans[0])(split, plans[0].config, n_animals=plans[0].n_animals)]
+    plans = preset_plans(preset, n_animals if n_animals is not None else 12, split)
     if annotator:
         rounds = _broadcast(round, len(annotator), "round", 1)
         pos = _broadcast(position_sigma_m, len(annotator), "position-sigma-m", DEFAULT_POSITION_SIGMA_M)

@@ -79,8 +79,8 @@ def scene_seed(seed: int, index: int) -> int:
     return int(seed) * SEED_STRIDE + int(index)
 
 
-def preset_plans(preset: str, n_animals: int = 12) -> list[SplitPlan]:
-    """The split plans of a preset ("none": one unnamed split of ``n_animals``)."""
+def preset_plans(preset: str, n_animals: int = 12, split: str = "") -> list[SplitPlan]:
+    """The split plans of a preset ("none": one split ``split`` of ``n_animals``)."""
     base = SceneConfig()
     if preset == "sample":
         return [SplitPlan("train", base, n_animals=8), SplitPlan("val", base.shifted(), n_animals=2),
@@ -89,7 +89,7 @@ def preset_plans(preset: str, n_animals: int = 12) -> list[SplitPlan]:
         return [SplitPlan("train", base, n_ears=1632), SplitPlan("val", base.shifted(), n_ears=393),
                 SplitPlan("test", base, n_ears=220)]
     if preset == "none":
-        return [SplitPlan("", base, n_animals=n_animals)]
+        return [SplitPlan(split, base, n_animals=n_animals)]
     raise ValueError(f"unknown preset {preset!r}; choose one of {', '.join(PRESETS)}")
 
 

@@ -58,6 +58,26 @@ class SceneConfig:
     min_visible_pixels: int = 150
     noise: KinectNoise = field(default_factory=KinectNoise)
 
+    def __post_init__(self) -> None:
+        for name in ("camera_distance_m", "camera_elevation_deg", "camera_azimuth_deg"):
+            lo, hi = (float(v) for v in getattr(self, name))
+            if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
+                raise ValueError(f"SceneConfig.{name} must be a range (lo, hi) with lo <= hi, got {getattr(self, name)}")
+        if self.camera_distance_m[0] <= 0.5:
+            raise ValueError(f"SceneConfig.camera_distance_m must stay beyond the Kinect's 0.5 m minimum range, got {self.camera_distance_m}")
+        if not (-89.0 <= self.camera_elevation_deg[0] and self.camera_elevation_deg[1] <= 89.0):
+            raise ValueError(f"SceneConfig.camera_elevation_deg must lie within -89..89, got {self.camera_elevation_deg}")
+        for name in ("camera_roll_deg", "aim_jitter_m", "head_yaw_deg", "head_tilt_deg", "head_shift_m"):
+            v = float(getattr(self, name))
+            if not (np.isfinite(v) and v >= 0):
+                raise ValueError(f"SceneConfig.{name} must be >= 0, got {v}")
+        if not 0.0 <= self.hang_fraction <= 1.0:
+            raise ValueError(f"SceneConfig.hang_fraction must be within 0..1, got {self.hang_fraction}")
+        if not 0.0005 <= self.spacing_m <= 0.01:
+            raise ValueError(f"SceneConfig.spacing_m must be within 0.0005..0.01 m, got {self.spacing_m}")
+        if not 0.0 <= self.min_visible_fraction <= 1.0 or self.min_visible_pixels < 1:
+            raise ValueError("SceneConfig.min_visible_fraction must be within 0..1 and min_visible_pixels >= 1")
+
     def shifted(self) -> "SceneConfig":
         """The validation viewpoint distribution: a movable tripod (paper section 2.1), so a
         wider spread of camera distance, elevation, azimuth and roll."""
