@@ -260,3 +260,18 @@ def test_hanging_heads_render_with_ground_truth():
 def test_scene_config_rejects_bad_values(kwargs, field):
     with pytest.raises(ValueError, match=field):
         SceneConfig(**kwargs)
+
+
+def test_a_low_frontal_camera_sees_the_face_hide_the_near_ears_base():
+    """Seen from low in front (the validation tripod reaches such poses), the face stands
+    between the camera and part of the base of the ear on the camera's own side."""
+    cfg = SceneConfig(camera_elevation_deg=(15.0, 30.0), camera_azimuth_deg=(40.0, 60.0))
+    hits = []
+    for seed in range(6):
+        for v in generate_scene(seed, cfg):
+            near = "ear_left" if v.frame.camera_id == "left" else "ear_right"
+            for e in v.ears:
+                if e.roi_id == near and e.base_hidden_by in ("head", "snout"):
+                    assert 0.0 <= e.base_visible_fraction < 0.95
+                    hits.append((seed, v.frame.camera_id))
+    assert hits
