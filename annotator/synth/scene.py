@@ -218,14 +218,15 @@ def generate_scene(seed: int, config: SceneConfig = SceneConfig()) -> list[Synth
         for anat in head.ears:
             mine = surf_c.labels == anat.label
             ear_pts = surf_c.points[mine]
+            # the ear rendered alone: what would be seen without occlusion and noise
             _, alone = zbuffer(ear_pts, KINECT_V2)
             n_alone = int((alone >= 0).sum())
-            n_base_alone = int(((alone >= 0) & (surf_c.param[mine][np.maximum(alone, 0)] <= anat.base_s)).sum())
+            base_alone = ((alone >= 0) & (surf_c.param[mine][np.maximum(alone, 0)] <= anat.base_s)).reshape(labels.shape)
+            n_base_alone = int(base_alone.sum())
             seen = labels == anat.label
             n_seen = int(seen.sum())
             base_seen = seen & (sample_s <= anat.base_s)
             n_base_seen = int(base_seen.sum())
-            base_alone = ((alone >= 0) & (surf_c.param[mine][np.maximum(alone, 0)] <= anat.base_s)).reshape(labels.shape)
             hidden = base_alone & ~base_seen
             hidden_by = ""
             occ = raster.labels[hidden]
