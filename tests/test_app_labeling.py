@@ -591,3 +591,31 @@ def test_closing_the_browser_autosaves(store, app_factory):
     d = eventually(lambda: labels(path, annotator="alice"), what="autosave on disconnect")[0]
     np.testing.assert_array_equal(d.p0, [0.0777, 0.0111, 0.9])
     assert (d.frame_id, d.status) == (ids[0], "ok")
+
+
+def test_camera_presets_and_close_up_follow_the_roi(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+
+    def last(kind: str):
+        msgs = [m for m in c.messages_since(0) if m["type"] == kind]
+        return np.asarray(msgs[-1][kind.removeprefix("SetCamera").removesuffix("Message").replace("LookAt", "look_at").replace("UpDirection", "up_direction").replace("Position", "position").replace("Fov", "fov")]) if msgs else None
+
+    c.hotkey("Right view")
+    c.wait_for(lambda: last("SetCameraPositionMessage") is not None and last("SetCameraPositionMessage")[0] > 0.3, what="right view from +x")
+    c.hotkey("Left view")
+    c.wait_for(lambda: last("SetCameraPositionMessage")[0] < -0.3, what="left view from -x")
+    # The sensor view: camera at the origin, looking down +z (image y down: the client's up).
+    c.hotkey("Sensor view")
+    c.wait_for(lambda: np.array_equal(last("SetCameraPositionMessage"), [0, 0, 0]), what="sensor view")
+    la = last("SetCameraLookAtMessage")
+    assert la[0] == 0 and la[1] == 0 and la[2] > 0.5
+    np.testing.assert_array_equal(session_of(app).client.camera.up_direction, [0, -1, 0])
+    # Next frame: the close-up looks at the selected ROI's tool (its centre: unlabeled).
+    c.hotkey("Next frame")
+    c.wait_for(lambda: "Frame 2 / 4" in status_text(c), what="frame 2")
+    c.wait_for(lambda: np.allclose(last("SetCameraLookAtMessage"), (-0.05, 0.0, 0.92)), what="close-up on ear_left")
+    pos = last("SetCameraPositionMessage")
+    assert abs(np.linalg.norm(np.array([-0.05, 0.0, 0.92]) - pos) - 0.5) < 1e-9

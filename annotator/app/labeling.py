@@ -364,6 +364,7 @@ class ClientSession:
         self._sphere: Any = None
         self._placed: dict[str, GizmoPose] = {}
         self.adding_roi = False
+        self._camera_ready = False
         self._lock = threading.RLock()
 
     # ---- plumbing --------------------------------------------------------------------------
@@ -437,6 +438,7 @@ class ClientSession:
         first = next((i for i, f in enumerate(self.app.order) if not self.app.is_labeled(f, self.annotator)), 0)
         self.submit(self.show, first)
         self.submit(self.camera_preset, "sensor")
+        self.submit(self._start_following)
 
     def _build_gui(self) -> None:
         gui = self.client.gui
@@ -497,6 +499,7 @@ class ClientSession:
             self._button(gui, "Left view (2)", lambda: self.camera_preset("left"))
             self._button(gui, "Right view (3)", lambda: self.camera_preset("right"))
             self._button(gui, "Orbit about tool (F)", self.orbit_about_tool)
+            self.follow = gui.add_checkbox("Close-up on each frame", initial_value=True, hint="on every frame switch, look at the selected ROI's tool as F does")
         if app.round == 1:
             self._build_agreement(gui)
         with gui.add_folder("Hotkeys", expand_by_default=False):
@@ -682,6 +685,8 @@ class ClientSession:
         self.adding_roi = False
         self._select(first)
         self._gui_set(self.goto, index + 1)
+        if self.follow.value and self.selected is not None and self._camera_ready:
+            self.orbit_about_tool()
         self.switch_ms.append((time.perf_counter() - t0) * 1000.0)
         if index + 1 < n:
             self.app.prefetch(self.app.order[index + 1])
@@ -865,6 +870,10 @@ class ClientSession:
         i = nearest_point_on_ray(self.frame.points, origin, direction)
         if i is not None:
             self.client.camera.look_at = tuple(float(v) for v in self.frame.points[i])
+
+    def _start_following(self) -> None:
+        """The first frame opens in the sensor view; later frames follow the ROI (if chosen)."""
+        self._camera_ready = True
 
     def orbit_about_tool(self) -> None:
         """Close-up: orbit about the tool's P0, seen from 0.5 m along the sensor's ray to it."""
