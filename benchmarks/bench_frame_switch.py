@@ -59,6 +59,7 @@ def main() -> int:
     ap.add_argument("--frames", type=int, default=6, help="distinct frames cycled through (more than the app caches)")
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
     ap.add_argument("--prefetch", action="store_true", help="let the app prefetch the next frame (as `serve` does); off by default so every switch reads from the store")
+    ap.add_argument("--think-ms", type=float, default=0.0, help="pause between switches, as a labeler would (lets a prefetch finish)")
     args = ap.parse_args()
 
     from viser_client import ViserTestClient
@@ -94,7 +95,10 @@ def main() -> int:
                     client.set_value("Go to #", 1)  # back to the first frame
                 client.wait_for(lambda: client.count("PointCloudMessage") > before, timeout=30, what="new cloud")
                 session.wait_idle()
-                return (time.perf_counter() - t0) * 1000.0
+                dt = (time.perf_counter() - t0) * 1000.0
+                if args.think_ms > 0:
+                    time.sleep(args.think_ms / 1000.0)
+                return dt
 
             for _ in range(20):  # warm-up: allocator, caches, JIT-free but first-touch costs
                 step()
@@ -112,6 +116,7 @@ def main() -> int:
     res = {
         "frame": "512x424 (217088 valid points, RGB)",
         "prefetch": bool(args.prefetch),
+        "think_ms": float(args.think_ms),
         "points_per_frame": n_points,
         "switches": int(len(server)),
         "server_median_ms": float(np.median(server)),
@@ -129,7 +134,7 @@ def main() -> int:
     if args.json:
         print(json.dumps(res, indent=2))
     else:
-        print(f"frame switch, {res['frame']}, {res['switches']} switches, prefetch {'on' if args.prefetch else 'off (every switch reads the store)'}")
+        print(f"frame switch, {res['frame']}, {res['switches']} switches, prefetch {'on' if args.prefetch else 'off (every switch reads the store)'}, think time {args.think_ms:.0f} ms")
         print(f"  server-side (read + prepare + queue): median {res['server_median_ms']:.1f} ms, p90 {res['server_p90_ms']:.1f} ms, max {res['server_max_ms']:.1f} ms (target < {TARGET_MS:.0f} ms)")
         print(f"  until the client has the new cloud:   median {res['client_received_median_ms']:.1f} ms, p90 {res['client_received_p90_ms']:.1f} ms")
         print(f"  RSS before {res['rss_before_mib']} MiB, after {res['rss_after_mib']} MiB, growth {res['rss_growth_mib']} MiB (limit {growth_limit:.0f} MiB)")

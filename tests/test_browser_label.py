@@ -92,18 +92,26 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
             for i in range(close.count()):  # "software WebGL" notice: not part of the app
                 close.nth(i).click()
 
-            # Click on the cloud: aim at a real cloud point ~80 px below the tool (off its gizmo,
-            # which keeps clicks for itself).
+            # Click on the cloud: aim at a real cloud point ~60 px from the tool, up-left first
+            # (the gizmo's handles sit right and below it, and it keeps clicks for itself).
             frame = sess.frame
             cam = sess.client.camera
             tool_u, tool_v = project(cam, sess.tool_plane()[0], box["width"], box["height"])
-            uv = np.array([project(cam, p, box["width"], box["height"]) for p in frame.points[::7]])
-            aim = np.array([tool_u, tool_v + 80.0])
-            target = frame.points[::7][int(np.argmin(np.linalg.norm(uv - aim, axis=1)))].astype(np.float64)
-            u, v = project(cam, target, box["width"], box["height"])
-            assert 0 < u < box["width"] and 0 < v < box["height"], "the cloud is not in view"
-            page.mouse.click(box["x"] + u, box["y"] + v)
-            wait(lambda: sess.last_click is not None, what="the click to reach the server")
+            sub = frame.points[::3]
+            uv = np.array([project(cam, p, box["width"], box["height"]) for p in sub])
+            for angle in (225.0, 270.0, 180.0, 135.0, 315.0, 90.0):
+                a = np.radians(angle)
+                aim = np.array([tool_u + 60.0 * np.cos(a), tool_v + 60.0 * np.sin(a)])
+                target = sub[int(np.argmin(np.linalg.norm(uv - aim, axis=1)))].astype(np.float64)
+                u, v = project(cam, target, box["width"], box["height"])
+                assert 0 < u < box["width"] and 0 < v < box["height"], "the cloud is not in view"
+                page.mouse.click(box["x"] + u, box["y"] + v)
+                try:
+                    wait(lambda: sess.last_click is not None, timeout=3.0, what="the click to reach the server")
+                    break
+                except AssertionError:
+                    continue
+            assert sess.last_click is not None, "no click on the cloud reached the server"
             sess.wait_idle()
             assert sess.working[sess.selected].dirty
             clicked = sess.working[sess.selected].p0.copy()
