@@ -29,6 +29,8 @@ def main() -> int:
     ap.add_argument("--repeats", type=int, default=300)
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--target-ms", type=float, default=10.0)
+    ap.add_argument("--width", type=int, default=None, help="untrained net with this last point-layer width (1024 = the paper)")
+    ap.add_argument("--fc", type=int, nargs="+", default=None, help="with --width: FC widths (paper: 512 256)")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
 
@@ -42,13 +44,15 @@ def main() -> int:
     from annotator.model.train import TrainConfig, load_model, set_threads
 
     set_threads(a.threads)
-    if (a.run / "best.pt").is_file():
+    if (a.run / "best.pt").is_file() and a.width is None:
         model, ck = load_model(a.run)
         source = str(a.run)
     else:
         torch.manual_seed(0)
         d = TrainConfig()
-        model = build_network(NetConfig(arch=d.arch, mlp=d.mlp, fc=d.fc, dropout=d.dropout)).eval()
+        mlp = d.mlp if a.width is None else d.mlp[:-1] + (a.width,)
+        fc = d.fc if a.fc is None else tuple(a.fc)
+        model = build_network(NetConfig(arch=d.arch, mlp=mlp, fc=fc, dropout=d.dropout)).eval()
         ck = {"n_points": 1024, "radius_m": 0.15}
         source = "default architecture, initial weights (no trained run found)"
     n = int(ck.get("n_points", 1024))

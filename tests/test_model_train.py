@@ -196,3 +196,17 @@ def test_ddp_two_gloo_processes_keep_identical_parameters(tmp_path):
     assert (tmp_path / "ddp" / "best.pt").is_file()
     rows = (tmp_path / "ddp" / "log.csv").read_text().strip().splitlines()
     assert len(rows) == 3  # one writer (rank 0), one row per epoch
+
+
+def test_study_size_trains_on_growing_subsets(tmp_path, capsys):
+    store = tmp_path / "S.h5"
+    make_store(store, n_groups=6, views=1)
+    ts = tmp_path / "t.h5"
+    export_store(store, ts, n_points=64, fractions=(0.67, 0.0, 0.33))
+    assert main(["study-size", str(ts), "--out", str(tmp_path / "study"), "--fractions", "0.5", "1.0",
+                 "--epochs", "1", "--json"]) == 0
+    csv_rows = (tmp_path / "study" / "size_study.csv").read_text().strip().splitlines()
+    assert len(csv_rows) == 3
+    n_train = [int(r.split(",")[1]) for r in csv_rows[1:]]
+    assert n_train == [4, 8]  # whole animals (2 ears each): half of 4 train animals, then all
+    assert (tmp_path / "study" / "size_study.png").stat().st_size > 1000

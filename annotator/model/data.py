@@ -32,7 +32,8 @@ the pool, re-centred on its bounding box, resampled; then with probability 1/2 t
 P0 x -> -x, and nz x -> -nz x. A reflection maps the plane {p : (p - P0) . nz = 0} onto
 {p : (p - M P0) . (M nz) = 0} for M = diag(-1, 1, 1), so the mirrored label is exactly the
 mirrored plane; depth (z) and gravity (y) are kept, so a mirrored left ear looks like a right
-ear seen by the same camera.
+ear seen by the same camera. Optionally (``rotate_deg``) the crop and its label are also
+rotated by a random angle about the crop frame's z axis (the camera's optical axis).
 """
 
 from __future__ import annotations
@@ -65,6 +66,14 @@ def mirror(points: np.ndarray, p0: np.ndarray, nz: np.ndarray) -> tuple[np.ndarr
     return points * sign, p0 * sign, nz * sign
 
 
+def rotate_z(points: np.ndarray, p0: np.ndarray, nz: np.ndarray, deg: float):
+    """Rotate a crop and its label by ``deg`` about the crop frame's z axis (the optical axis)."""
+    a = np.radians(deg)
+    c, s = np.cos(a), np.sin(a)
+    r = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]], dtype=np.float32)
+    return points @ r.T, p0 @ r.T, nz @ r.T
+
+
 @dataclass
 class Augment:
     """Load-time augmentation settings (training only)."""
@@ -72,6 +81,7 @@ class Augment:
     jitter_m: float = 0.02
     mirror: bool = True
     resample: bool = True
+    rotate_deg: float = 0.0
 
 
 @dataclass
@@ -146,6 +156,8 @@ class TrainSet:
             nz = self.nz[i].astype(np.float32)
             if augment.mirror and rng.random() < 0.5:
                 crop, p0, nz = mirror(crop, p0, nz)
+            if augment.rotate_deg > 0:
+                crop, p0, nz = rotate_z(crop, p0, nz, float(rng.uniform(-1, 1) * augment.rotate_deg))
             pts[k] = crop
             lab[k, :3] = p0
             lab[k, 3:] = nz

@@ -47,6 +47,8 @@ class TrainConfig:
     jitter_m: float = 0.02
     mirror: bool = True
     resample: bool = True
+    rotate_deg: float = 0.0
+    ema: float = 0.0
     seed: int = 0
     device: str = "cpu"
     threads: int = 0
@@ -204,16 +206,22 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     start, history, best_val = 0, [], math.inf
     if resume and last_path.exists():
         ck = torch.load(last_path, map_location=device, weights_only=False)
-        model.load_state_dict(ck["model"])
+        model.load_state_dict(ck.get("raw_model", ck["model"]))
         opt.load_state_dict(ck["optimizer"])
         start, history, best_val = ck["epoch"] + 1, ck["history"], ck["best_val"]
+    import copy
+
+    ema_model = copy.deepcopy(model) if cfg.ema > 0 else None
+    if ema_model is not None and resume and last_path.exists() and "ema_model" in ck:
+        ema_model.load_state_dict(ck["ema_model"])
     ddp = model
     if distributed:
         from torch.nn.parallel import DistributedDataParallel
 
         ddp = DistributedDataParallel(model, device_ids=[device] if device.startswith("cuda") else None)
-    aug = Augment(jitter_m=min(cfg.jitter_m, ts.jitter_m), mirror=cfg.mirror, resample=cfg.resample)
-    if not (aug.jitter_m > 0 or aug.mirror or aug.resample):
+    aug = Augment(jitter_m=min(cfg.jitter_m, ts.jitter_m), mirror=cfg.mirror, resample=cfg.resample,
+                  rotate_deg=cfg.rotate_deg)
+    if not (aug.jitter_m > 0 or aug.mirror or aug.resample or aug.rotate_deg > 0):
         aug = None  # no augmentation: train on the exported fixed samples
     per_rank = max(2, cfg.batch_size // world)
     meta = {"config": {**asdict(cfg), "mlp": list(cfg.mlp), "fc": list(cfg.fc)}, "trainset": str(trainset),
@@ -225,10 +233,13 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
                 csv.writer(fh).writerow(LOG_FIELDS)
 
     def save(path: Path, epoch: int, full: bool) -> None:
-        d = {"model": model.state_dict(), "net": net, "epoch": epoch, "meta": meta,
+        shown = ema_model if ema_model is not None else model
+        d = {"model": shown.state_dict(), "net": net, "epoch": epoch, "meta": meta,
              "radius_m": ts.radius_m, "n_points": ts.n_points}
         if full:
             d.update(optimizer=opt.state_dict(), history=history, best_val=best_val)
+            if ema_model is not None:
+                d.update(raw_model=model.state_dict(), ema_model=ema_model.state_dict())
         tmp = path.with_name(path.name + ".tmp")
         torch.save(d, tmp)
         tmp.replace(path)
@@ -257,12 +268,19 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
+            if ema_model is not None:
+                with torch.no_grad():
+                    for e, p in zip(ema_model.state_dict().values(), model.state_dict().values()):
+                        if e.dtype.is_floating_point:
+                            e.mul_(cfg.ema).add_(p.detach(), alpha=1 - cfg.ema)
+                        else:
+                            e.copy_(p)
             tot += float(loss.detach()) * len(mine)
             cnt += len(mine)
         train_loss = tot / max(cnt, 1)
         if rank == 0:
             if len(va):
-                vl, vp, vang = _evaluate_loss(model, ts, va, cfg, scale, device)
+                vl, vp, vang = _evaluate_loss(ema_model if ema_model is not None else model, ts, va, cfg, scale, device)
             else:
                 vl, vp, vang = math.nan, math.nan, math.nan
             row = {"epoch": epoch, "train_loss": train_loss, "val_loss": vl, "val_position_mae_m": vp,
@@ -287,7 +305,8 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
         dist.barrier()
     secs = [h["seconds"] for h in history]
     with torch.no_grad():
-        checksum = float(sum(p.double().sum() for p in model.parameters()))
+        final = ema_model if ema_model is not None else model
+        checksum = float(sum(p.double().sum() for p in final.parameters()))
     return {"param_checksum": checksum, "out": str(out), "epochs": cfg.epochs, "n_train": int(len(tr)), "n_val": int(len(va)),
             "best_val_loss": best_val, "seconds_per_epoch": float(np.mean(secs)) if secs else math.nan,
             "seconds_total": float(np.sum(secs)) if secs else 0.0}
