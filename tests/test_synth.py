@@ -169,6 +169,21 @@ def test_depth_noise_grows_with_range_as_configured(z):
     assert abs(float(np.mean(centre)) - z) < 5 * expected / math.sqrt(centre.size) + 1e-4
 
 
+def test_depth_noise_grows_at_oblique_incidence():
+    noise = KinectNoise()
+    tilt = 60.0
+    depth = _render([_wall(1.5, tilt_deg=tilt, half=5.0)], noise, seed=7)
+    exact = _render([_wall(1.5, tilt_deg=tilt, half=5.0)], KinectNoise(sigma_1m=0.0, quantization_m=0.0, flying_prob=0.0,
+                                                                      edge_dropout=0.0, grazing_start_deg=89.0))
+    band = (slice(162, 262), slice(247, 267))  # rays within ~2 deg of the axis: incidence ~ the tilt
+    resid = (depth[band] - exact[band]).astype(np.float64)
+    z = exact[band].astype(np.float64)
+    expected = np.sqrt(noise.sigma(z, math.cos(math.radians(tilt))) ** 2 + noise.quantization_m ** 2 / 12.0)
+    ratio = float(np.std(resid / expected))
+    assert abs(ratio - 1.0) < 0.1, ratio
+    assert noise.sigma(1.5, 0.5) > 1.4 * noise.sigma(1.5)
+
+
 def test_noise_free_model_is_exact():
     exact = KinectNoise(sigma_1m=0.0, quantization_m=0.0, flying_prob=0.0, edge_dropout=0.0)
     depth = _render([_wall(1.5)], exact)

@@ -29,7 +29,9 @@ class KinectNoise:
     """Time-of-flight noise model (distances in metres, angles in degrees).
 
     - depth noise: Gaussian along the ray, ``sigma(z) = sigma_1m * (z / 1 m) ** range_exponent``
-      (Kinect V2: about 1.5 mm at 1 m, growing about quadratically with range);
+      (Kinect V2: about 1.5 mm at 1 m, growing about quadratically with range), divided by
+      ``cos(incidence) ** incidence_exponent`` (less light returns from oblique surfaces;
+      cos clipped at 0.2);
     - missing returns at grazing incidence: the probability of no return rises linearly from 0 at
       ``grazing_start_deg`` to 1 at ``grazing_end_deg`` (angle between the ray and the surface normal);
     - flying pixels: a pixel whose 3x3 neighbourhood spans more than ``edge_threshold_m`` in depth
@@ -43,6 +45,7 @@ class KinectNoise:
 
     sigma_1m: float = 0.0015
     range_exponent: float = 2.0
+    incidence_exponent: float = 0.5
     grazing_start_deg: float = 70.0
     grazing_end_deg: float = 86.0
     flying_prob: float = 0.5
@@ -53,9 +56,10 @@ class KinectNoise:
     quantization_m: float = 0.001
     color_sigma: float = 3.0
 
-    def sigma(self, z: np.ndarray | float) -> np.ndarray | float:
-        """Depth noise standard deviation (m) at range ``z`` (m)."""
-        return self.sigma_1m * np.abs(z) ** self.range_exponent
+    def sigma(self, z: np.ndarray | float, cos_incidence: np.ndarray | float = 1.0) -> np.ndarray | float:
+        """Depth noise standard deviation (m) at range ``z`` (m) and incidence cosine ``cos_incidence``."""
+        c = np.clip(cos_incidence, 0.2, 1.0)
+        return self.sigma_1m * np.abs(z) ** self.range_exponent / c ** self.incidence_exponent
 
 
 #: A model without any noise (for ground-truth renders and tests).
@@ -250,7 +254,7 @@ def apply_tof_noise(raster: Raster, noise: KinectNoise, rng: np.random.Generator
     z = np.where(fly, lo + alpha * (hi - lo), z)
     z[ok & missing & (u_drop < noise.edge_dropout)] = np.nan
     # depth noise, range limits, quantisation
-    z = z + rng.standard_normal(idx.size) * noise.sigma(np.nan_to_num(z))
+    z = z + rng.standard_normal(idx.size) * noise.sigma(np.nan_to_num(z), cosi)
     z[~((z >= noise.min_range) & (z <= noise.max_range))] = np.nan
     if noise.quantization_m > 0:
         # whole sensor units, converted as the store and depth PNG readers do: float32(units) / float32(units per m)
