@@ -25,7 +25,12 @@ from annotator.app.tool import GizmoPose, gimbal_quaternions, nearest_point_on_r
 from annotator.clouds.frame import Frame  # noqa: E402
 from annotator.store import LabelStore  # noqa: E402
 
-pytestmark = pytest.mark.timeout(60)
+pytestmark = [
+    pytest.mark.timeout(60),
+    # A test ends by closing its client while the server may still be redrawing after the last
+    # action; viser then reports messages queued to the closed connection. Benign at teardown.
+    pytest.mark.filterwarnings("ignore:Queued a .* on a closed connection:UserWarning"),
+]
 
 
 def bump_frame(seed: int, h: int = 48, w: int = 64) -> Frame:
@@ -398,8 +403,12 @@ def test_add_select_and_delete_rois(tmp_path, app_factory):
     c.wait_for(lambda: "roi2" in status_text(c), what="roi2")
     with LabelStore(path, readonly=True) as s:
         centers = {r.roi_id: np.asarray(r.center) for r in s.rois(ids[0])}
-    np.testing.assert_allclose(centers["roi1"], p_left, atol=1e-7)
-    np.testing.assert_allclose(centers["roi2"], p_right, atol=1e-7)
+    # An ROI is centred on the cloud within 5 cm of the pick (the tool's P0 stays at the pick).
+    pts = frame.points[frame.valid].astype(np.float64)
+    for roi, p in (("roi1", p_left), ("roi2", p_right)):
+        near = pts[np.linalg.norm(pts - p, axis=1) <= 0.05]
+        assert len(near) > 10
+        np.testing.assert_allclose(centers[roi], near.mean(axis=0), atol=1e-9)
     c.hotkey("Save")  # saves both new ROIs (each a tool at its click)
     eventually(lambda: len(labels(path, frame_id=ids[0])) == 2, what="two labels")
     got = {d.roi_id: d for d in labels(path, frame_id=ids[0])}

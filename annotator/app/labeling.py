@@ -37,7 +37,7 @@ from typing import Any, Callable
 import numpy as np
 
 from annotator.app import scene as scene_draw
-from annotator.app.tool import GizmoPose, PoseSequencer, gimbal_quaternions, nearest_point_on_ray, plane_from_gizmos
+from annotator.app.tool import GizmoPose, PoseSequencer, gimbal_quaternions, nearest_point_on_ray, plane_from_gizmos, roi_center_near
 from annotator.errors import AnnotatorError
 
 __all__ = ["HOTKEYS", "LabelingApp", "ClientSession", "PreparedFrame", "frame_order", "LOOPBACK_HOSTS"]
@@ -310,8 +310,9 @@ class LabelingApp:
         """A browser went away: save its unsaved edits (as a frame switch would), then close."""
         session = self.sessions.pop(client.client_id, None)
         if session is not None:
+            session.disconnected = True  # queued GUI work is skipped from now on
             try:
-                session.submit(session._autosave).result(timeout=10)
+                session.submit(session._autosave, always=True).result(timeout=10)
             except Exception:
                 pass
             session.close()
@@ -358,6 +359,7 @@ class ClientSession:
         self.color_mode = "rgb"
         self.point_size = 0.0025
         self.closed = False
+        self.disconnected = False
         self.switch_ms: list[float] = []
         self._cloud: Any = None
         self._others: list[Any] = []
@@ -368,16 +370,17 @@ class ClientSession:
         self._lock = threading.RLock()
 
     # ---- plumbing --------------------------------------------------------------------------
-    def submit(self, fn: Callable[..., Any], *args: Any) -> Future:
-        """Run ``fn`` on this session's worker thread, after everything submitted before it."""
+    def submit(self, fn: Callable[..., Any], *args: Any, always: bool = False) -> Future:
+        """Run ``fn`` on this session's worker thread, after everything submitted before it.
+        Once the browser has gone, only ``always`` work (the autosave) still runs."""
         if self.closed:
             fut: Future = Future()
             fut.set_result(None)
             return fut
-        return self.executor.submit(self._guarded, fn, *args)
+        return self.executor.submit(self._guarded, fn, always, *args)
 
-    def _guarded(self, fn: Callable[..., Any], *args: Any) -> Any:
-        if self.closed:
+    def _guarded(self, fn: Callable[..., Any], always: bool, *args: Any) -> Any:
+        if self.closed or (self.disconnected and not always):
             return None
         try:
             with self._lock:
@@ -892,11 +895,14 @@ class ClientSession:
         self.adding_roi = True
         self._refresh_status()
 
-    def _new_roi(self, center: np.ndarray) -> None:
-        assert self.frame_id is not None
+    def _new_roi(self, point: np.ndarray) -> None:
+        """A new ROI picked at cloud ``point``: centred on the local cloud around it, with the
+        tool's P0 at the picked point."""
+        assert self.frame_id is not None and self.frame is not None
         self._tool_moved()
+        center = roi_center_near(self.frame.points, point)
         roi_id = self.app.add_roi(self.frame_id, center)
-        self.working[roi_id] = Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center), True)
+        self.working[roi_id] = Working(np.asarray(point, dtype=np.float64).copy(), self._default_nz(center), True)
         self._select(roi_id)
 
     def select_roi(self, roi_id: str) -> None:

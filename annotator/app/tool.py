@@ -26,6 +26,7 @@ __all__ = [
     "PoseSequencer",
     "gimbal_quaternions",
     "nearest_point_on_ray",
+    "roi_center_near",
     "plane_from_gizmos",
 ]
 
@@ -144,3 +145,13 @@ def nearest_point_on_ray(
     best = float(np.min(ang))
     near = np.flatnonzero(ang <= best + angle_tolerance_rad)
     return int(near[np.argmin(t[near])])
+
+
+def roi_center_near(points: np.ndarray, point: np.ndarray, radius_m: float = 0.05) -> np.ndarray:
+    """Centre (3,) m for a new ROI picked at ``point``: the mean of the cloud points within
+    ``radius_m`` of it (the ear's local centroid, a steadier crop centre than the click itself,
+    and not the annotator's cut point, which a blind second round must not be shown)."""
+    pts = np.asarray(points, dtype=np.float64)
+    p = np.asarray(point, dtype=np.float64).reshape(3)
+    near = pts[np.einsum("ij,ij->i", pts - p, pts - p) <= radius_m * radius_m]
+    return near.mean(axis=0) if len(near) else p.copy()
