@@ -481,10 +481,18 @@ def test_binds_loopback_by_default_and_warns_otherwise(store):
         [str(exe), "serve", str(path), "--annotator", "alice", "--host", "0.0.0.0", "--port", "0"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )
+    killer = threading.Timer(30.0, proc.kill)  # never hang the suite on a silent process
+    killer.start()
     try:
-        line = proc.stderr.readline()
-        assert "viser has no authentication" in line
+        lines = []
+        for line in proc.stderr:
+            lines.append(line)
+            if "viser has no authentication" in line:
+                break
+        assert any("viser has no authentication" in x for x in lines), lines
+        assert any("0.0.0.0" in x for x in lines)
     finally:
+        killer.cancel()
         proc.terminate()
         proc.wait(timeout=10)
 
