@@ -636,3 +636,18 @@ def test_camera_presets_and_close_up_follow_the_roi(store, app_factory):
     c.wait_for(lambda: np.allclose(last("SetCameraLookAtMessage"), (-0.05, 0.0, 0.92)), what="close-up on ear_left")
     pos = last("SetCameraPositionMessage")
     assert abs(np.linalg.norm(np.array([-0.05, 0.0, 0.92]) - pos) - 0.5) < 1e-9
+
+
+def test_save_and_next_walks_ears_then_frames(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    c.drag("/tool", position=(0.01, 0.0, 0.9))
+    c.hotkey("Save and next")  # ear_left saved; ear_right selected
+    c.wait_for(lambda: "**ear_right: unlabeled**" in status_text(c), what="ear_right selected")
+    c.drag("/tool", position=(0.02, 0.0, 0.9))
+    c.hotkey("Save and next")  # frame done: on to the next unlabeled frame
+    c.wait_for(lambda: "Frame 2 / 4" in status_text(c) and "1 of 4 labeled" in status_text(c), what="frame 2")
+    got = {d.roi_id: d.p0.tolist() for d in labels(path, frame_id=ids[0])}
+    assert got == {"ear_left": [0.01, 0.0, 0.9], "ear_right": [0.02, 0.0, 0.9]}

@@ -49,6 +49,7 @@ PROVENANCE = "annotator serve"
 #: (label, hotkey, modifier, description) of every command; listed in the GUI and docs.
 HOTKEYS: list[tuple[str, str, str | None, str]] = [
     ("Save", "enter", None, "save the frame's changed ROIs (status ok)"),
+    ("Save and next", "space", None, "save, then the frame's next unlabeled ROI, else the next unlabeled frame"),
     ("Next frame", "N", None, "next frame (autosaves)"),
     ("Previous frame", "B", None, "previous frame (autosaves)"),
     ("Next unlabeled", "U", None, "jump to the next frame not fully labeled (autosaves)"),
@@ -480,6 +481,7 @@ class ClientSession:
         with gui.add_folder("Label"):
             self.comment = gui.add_text("Comment", initial_value="")
             self._button(gui, "Save (Enter)", self.save, color="green")
+            self._button(gui, "Save and next (Space)", self.save_and_next, color="green")
             self._button(gui, "Skip ROI (K)", lambda: self.mark("skip"))
             self._button(gui, "Unsure (I)", lambda: self.mark("unsure"))
             self._button(gui, "Undo (Z)", self.undo)
@@ -515,7 +517,7 @@ class ClientSession:
                 + "\n| Drag arrows | move P0; drag the rings to tilt nz |"
             )
         actions: dict[str, Callable[[], Any]] = {
-            "Save": self.save, "Next frame": self.next_frame, "Previous frame": self.prev_frame,
+            "Save": self.save, "Save and next": self.save_and_next, "Next frame": self.next_frame, "Previous frame": self.prev_frame,
             "Next unlabeled": self.next_unlabeled, "Skip ROI": lambda: self.mark("skip"),
             "Unsure": lambda: self.mark("unsure"), "Undo": self.undo, "Add ROI": self.add_roi,
             "Next ROI": self.next_roi, "Delete label": self.delete_label,
@@ -798,6 +800,19 @@ class ClientSession:
             if w.dirty or roi_id == self.selected:
                 self._write(roi_id, w.p0, w.nz, "ok", comment if roi_id == self.selected else w.comment)
         self._select(self.selected)
+
+    def save_and_next(self) -> None:
+        """Save; then select the frame's next ROI without a decision, or, with none left, go to
+        the next frame not fully labeled: one key per ear."""
+        self.save()
+        ids = list(self.working)
+        if self.selected in ids:
+            ids = ids[ids.index(self.selected) + 1 :] + ids[: ids.index(self.selected)]
+        todo = [r for r in ids if self.working[r].status not in DECIDED]
+        if todo:
+            self.select_roi(todo[0])
+        elif self.working:
+            self.next_unlabeled()
 
     def mark(self, status: str) -> None:
         """Save the selected ROI as ``skip`` or ``unsure`` with the comment box's text."""
