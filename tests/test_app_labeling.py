@@ -30,6 +30,9 @@ pytestmark = [
     # A test ends by closing its client while the server may still be redrawing after the last
     # action; viser then reports messages queued to the closed connection. Benign at teardown.
     pytest.mark.filterwarnings("ignore:Queued a .* on a closed connection:UserWarning"),
+    # Likewise a GUI value set by the server just as the server stops: viser hands our (async)
+    # callback to an event loop that has closed.
+    pytest.mark.filterwarnings("ignore:coroutine .* was never awaited:RuntimeWarning"),
 ]
 
 
@@ -555,6 +558,7 @@ def test_each_browser_labels_under_its_own_name_and_sees_only_its_labels(store, 
     eventually(lambda: labels(path, annotator="alice"), what="alice's label")
     b = connect(app)
     b.set_value("Annotator", "bob")
+    b.click_button("Label as this name")
     b.wait_for(lambda: "annotator `bob`" in status_text(b), what="b is bob")
     start_b = b.message_count()
     b.drag("/tool", position=(0.0464, 0.0575, 0.9686))

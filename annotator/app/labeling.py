@@ -451,12 +451,7 @@ class ClientSession:
         self.md_status = gui.add_markdown("")
         self.md_progress = gui.add_markdown("")
         self.name_box = gui.add_text("Annotator", initial_value=self.annotator, hint="your name: labels are saved under it, and you see only yours")
-
-        async def on_name(event: Any) -> None:
-            if event.client_id is not None:
-                self.submit(self.set_annotator, str(event.target.value))
-
-        self.name_box.on_update(on_name)
+        self._button(gui, "Label as this name", lambda: self.set_annotator(str(self.name_box.value)))
         with gui.add_folder("Frame"):
             self._button(gui, "Previous (B)", self.prev_frame)
             self._button(gui, "Next (N)", self.next_frame)
