@@ -601,6 +601,22 @@ def test_a_second_server_on_the_same_store_sees_new_rois(tmp_path, app_factory):
     assert labels(path, annotator="bob")[0].roi_id == "roi1"
 
 
+def test_stopping_the_server_autosaves(store):
+    path, ids = store
+    app = LabelingApp(path, "alice", 1, port=0)
+    c = ViserTestClient(app.port)
+    try:
+        c.wait_for(lambda: "### Frame" in status_text(c) and "labeled" in status_text(c), what="ready")
+        session_of(app).wait_idle()
+        c.drag("/tool", position=(0.0555, 0.0111, 0.9))
+        c.wait_for(lambda: "unsaved changes" in status_text(c), what="dirty")
+    finally:
+        app.stop()
+        c.close()
+    d = labels(path, annotator="alice")[0]
+    np.testing.assert_array_equal(d.p0, [0.0555, 0.0111, 0.9])
+
+
 def test_closing_the_browser_autosaves(store, app_factory):
     path, ids = store
     start, connect = app_factory

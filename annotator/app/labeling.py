@@ -17,8 +17,8 @@ annotators' labels and other rounds' labels never reach the browser. Round >= 2 
 frames in a seeded shuffled order.
 
 Unsaved changes. Moving the tool marks the selected ROI dirty ("unsaved changes" in the
-panel); switching frames (next/previous/next unlabeled/go to) and closing the browser autosave
-every dirty ROI of the frame as status "ok", so no demonstration is ever lost and no dialog interrupts a
+panel); switching frames (next/previous/next unlabeled/go to), closing the browser and
+stopping the server autosave every dirty ROI of the frame as status "ok", so no demonstration is ever lost and no dialog interrupts a
 labeling run. Undo reverts unsaved edits first, then steps back through saved versions (each
 undo appends the previous version to the append-only history).
 """
@@ -323,7 +323,13 @@ class LabelingApp:
         return f"http://{host}:{self.port}"
 
     def stop(self) -> None:
+        """Autosave every browser's unsaved edits, then shut down and close the store."""
         for session in list(self.sessions.values()):
+            session.disconnected = True
+            try:
+                session.submit(session._autosave, always=True).result(timeout=10)
+            except Exception:
+                pass
             session.close()
         self.sessions.clear()
         if self._prefetcher is not None:
