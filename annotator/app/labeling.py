@@ -18,8 +18,8 @@ frames in a seeded shuffled order.
 
 Unsaved changes. Moving the tool marks the selected ROI dirty ("unsaved changes" in the
 panel); switching frames (next/previous/next unlabeled/go to), closing the browser and
-stopping the server autosave every dirty ROI of the frame as status "ok", so no demonstration is ever lost and no dialog interrupts a
-labeling run. Undo reverts unsaved edits first, then steps back through saved versions (each
+stopping the server autosave every dirty ROI of the frame as status "ok", so no demonstration
+is ever lost and no dialog interrupts a labeling run. Undo reverts unsaved edits first, then steps back through saved versions (each
 undo appends the previous version to the append-only history).
 """
 
