@@ -2,7 +2,7 @@
 
 Head frame (metres): origin at the cranium centre, x forward (towards the snout), y to the
 animal's left, z up (dorsal). The head is a union of superquadrics (cranium, jowls, a tapered
-snout ending in a flat snout disc) cut off flat at the neck; each ear is a cupped, leaf-shaped
+face wedge and a tapered snout ending in a flat snout disc) cut off flat at the neck; each ear is a cupped, leaf-shaped
 sheet rising from the top of the cranium and bending forward by its posture
 (erect -> intermediate -> flopped).
 
