@@ -2,9 +2,9 @@
 
 Head frame (metres): origin at the cranium centre, x forward (towards the snout), y to the
 animal's left, z up (dorsal). The head is a union of superquadrics (cranium, jowls, a tapered
-face wedge and a tapered snout ending in a flat snout disc) cut off flat at the neck; each ear is a cupped, leaf-shaped
-sheet rising from the top of the cranium and bending forward by its posture
-(erect -> intermediate -> flopped).
+face wedge and a tapered snout ending in a flat snout disc) cut off flat at the neck; each
+ear is a cupped, leaf-shaped sheet rising from the top of the cranium and bending forward by
+its posture (erect -> intermediate -> flopped).
 
 The reference cut of an ear (paper section 1.1): a plane roughly parallel to the head surface,
 far enough out that the ear canal is separated. Here: P0 on the axis of the ear's cupped base
