@@ -9,9 +9,8 @@ Steps (CLI, with nice):
        disagree by ~0.009 m / 5.4 degrees, the paper's inter-rater error)
   annotator export WORK/paper.h5 --out WORK/demo.h5 --annotator sim-expert --round 1   (noisy labels)
   annotator export WORK/paper.h5 --out WORK/ref.h5 --labels references                  (same crops, true planes)
-  annotator train WORK/demo.h5 --out WORK/epoch_time --epochs 2     -> seconds per epoch (full train split)
-  [subset of --fraction of the train animals, annotator.model.study.subset_trainset]
-  annotator train WORK/demo_sub.h5 --out WORK/noise --epochs E
+  [with --fraction < 1: a subset of the train animals, annotator.model.study.subset_trainset]
+  annotator train WORK/demo.h5 --out WORK/noise --epochs 15 --warmup-epochs 1   -> s per epoch (log.csv)
   annotator evaluate WORK/noise WORK/ref.h5 --json --split test     -> model error against the references
 The training noise is the error of the demonstrations against the references on the train
 split. Exits 1 when the model's test error is not below that noise (position and angle).
@@ -44,9 +43,9 @@ def cli(args: list[str], capture: bool = False) -> str:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--work", type=Path, default=REPO / "runs" / "synth_paper")
-    ap.add_argument("--fraction", type=float, default=0.25, help="fraction of the train animals for the noise run")
-    ap.add_argument("--epochs", type=int, default=40, help="epochs of the noise run")
-    ap.add_argument("--timing-epochs", type=int, default=2)
+    ap.add_argument("--fraction", type=float, default=1.0, help="fraction of the train animals for the noise run")
+    ap.add_argument("--epochs", type=int, default=15, help="epochs of the noise run")
+    ap.add_argument("--warmup-epochs", type=int, default=1)
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
 
@@ -74,28 +73,29 @@ def main() -> int:
     cam_r = np.concatenate([r.p0[j] + r.offset[j], r.nz[j]], axis=1)
     noise = summarize_errors(*compare_planes(cam_d, cam_r)).as_dict()
 
+    if a.fraction < 1.0:
+        sub = w / f"demo_{a.fraction:g}.h5"
+        n_sub = subset_trainset(demo, sub, a.fraction, seed=0)
+    else:
+        sub, n_sub = demo, sizes["train"]
     t0 = time.perf_counter()
-    cli(["train", str(demo), "--out", str(w / "epoch_time"), "--epochs", str(a.timing_epochs), "--overwrite"])
-    with open(w / "epoch_time" / "log.csv") as fh:
-        secs = [float(row["seconds"]) for row in csv.DictReader(fh)]
-    epoch_s = float(np.mean(secs))
-
-    sub = w / f"demo_{a.fraction:g}.h5"
-    n_sub = subset_trainset(demo, sub, a.fraction, seed=0)
-    t0 = time.perf_counter()
-    cli(["train", str(sub), "--out", str(w / "noise"), "--epochs", str(a.epochs), "--overwrite"])
+    cli(["train", str(sub), "--out", str(w / "noise"), "--epochs", str(a.epochs), "--warmup-epochs",
+         str(a.warmup_epochs), "--overwrite"])
     noise_train_s = time.perf_counter() - t0
+    with open(w / "noise" / "log.csv") as fh:
+        secs = [float(row["seconds"]) for row in csv.DictReader(fh)]
+    epoch_s = float(np.mean(secs))  # includes the validation pass over the val split
     res = json.loads(cli(["evaluate", str(w / "noise"), str(ref), "--json", "--split", "test"], capture=True))["test"]
     res_demo = json.loads(cli(["evaluate", str(w / "noise"), str(demo), "--json", "--split", "test"], capture=True))["test"]
     ok = res["position_mae_m"] < noise["position_mae_m"] and res["angle_mae_deg"] < noise["angle_mae_deg"]
-    out = {"sizes": sizes, "seconds_per_epoch_full_train": epoch_s, "timing_epochs": a.timing_epochs,
+    out = {"sizes": sizes, "seconds_per_epoch": epoch_s, "epoch_train_samples": n_sub,
            "noise_train_vs_reference": noise, "noise_run": {"n_train": n_sub, "epochs": a.epochs,
            "train_seconds": noise_train_s, "test_vs_reference": res, "test_vs_demonstrations": res_demo},
            "pass": ok}
     if a.json:
         print(json.dumps(out, indent=2))
     else:
-        print(f"sizes {sizes}; {epoch_s:.1f} s per epoch on the {sizes.get('train')} train samples")
+        print(f"sizes {sizes}; {epoch_s:.1f} s per epoch on {n_sub} train samples (+ validation)")
         print(f"training noise (demonstrations vs references, train): {noise['position_mae_m']:.4f} m, {noise['angle_mae_deg']:.2f}°")
         print(f"model ({n_sub} train samples, {a.epochs} epochs, {noise_train_s / 60:.1f} min) vs references on test: "
               f"{res['position_mae_m']:.4f} ({res['position_std_m']:.4f}) m, {res['angle_mae_deg']:.2f} ({res['angle_std_deg']:.2f})°")

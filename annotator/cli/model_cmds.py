@@ -65,6 +65,7 @@ def train(
     epochs: int = 150,
     batch_size: int = 16,
     lr: float = 1e-3,
+    warmup_epochs: int = 5,
     nz_weight: float = 1.0,
     jitter: float = 0.02,
     no_mirror: bool = False,
@@ -89,6 +90,7 @@ def train(
         epochs: Training epochs (cosine learning-rate schedule after a short warm-up).
         batch_size: Samples per step (over all processes).
         lr: Peak learning rate (AdamW).
+        warmup_epochs: Epochs of linear learning-rate warm-up.
         nz_weight: Weight of the normal's MSE against P0's (P0 in units of the crop radius).
         jitter: Load-time crop-centre jitter radius, metres (at most the export's --jitter).
         no_mirror: Switch off mirror augmentation (x axis).
@@ -104,7 +106,8 @@ def train(
     from annotator.model.train import TrainConfig
     from annotator.model.train import train as _train
 
-    cfg = TrainConfig(arch=arch, epochs=epochs, batch_size=batch_size, lr=lr, nz_weight=nz_weight,
+    cfg = TrainConfig(arch=arch, epochs=epochs, batch_size=batch_size, lr=lr, warmup_epochs=warmup_epochs,
+                      nz_weight=nz_weight,
                       jitter_m=jitter, mirror=not no_mirror, seed=seed, device=device, threads=threads,
                       init_from=str(init_from) if init_from else "")
     cfg.mlp = cfg.mlp[:-1] + (width,)
