@@ -23,14 +23,24 @@ def _dir_bytes(path: Path) -> int:
     return sum(f.stat().st_size for f in path.rglob("*") if f.is_file())
 
 
-def _labels(store: LabelStore) -> dict:
-    """Everything label-like in a store, as exactly comparable tuples (no timestamps/uids)."""
+def _planes(p0: np.ndarray, nz: np.ndarray, exact: bool) -> tuple:
+    # Bit-exact on one machine. Across CPUs, numpy's float64 trig/pow kernels (SSE, AVX2,
+    # AVX-512 builds) may differ in the last bit of the anatomy's normals; frames do not
+    # (depth is quantised to millimetres), so planes are compared to 1e-9 m / 1e-9 there.
+    a, b = np.asarray(p0, np.float64), np.asarray(nz, np.float64)
+    if not exact:
+        a, b = np.round(a, 9), np.round(b, 9)
+    return tuple(a.tolist()), tuple(b.tolist())
+
+
+def _labels(store: LabelStore, exact: bool = True) -> dict:
+    """Everything label-like in a store, as comparable tuples (no timestamps/uids)."""
     return {
         "frames": [(i.frame_id, i.group, i.split, i.camera_id, i.source, i.n_valid) for i in store.frame_infos()],
         "rois": [(r.frame_id, r.roi_id, tuple(np.asarray(r.center).tolist())) for r in store.rois()],
-        "refs": [(r.frame_id, r.roi_id, tuple(r.p0.tolist()), tuple(r.nz.tolist())) for r in store.references()],
-        "demos": sorted((d.frame_id, d.roi_id, d.annotator, d.round, tuple(d.p0.tolist()), tuple(d.nz.tolist()),
-                         d.status, d.provenance) for d in store.demonstrations()),
+        "refs": [(r.frame_id, r.roi_id, *_planes(r.p0, r.nz, exact)) for r in store.references()],
+        "demos": sorted((d.frame_id, d.roi_id, d.annotator, d.round, *_planes(d.p0, d.nz, exact), d.status, d.provenance)
+                        for d in store.demonstrations()),
     }
 
 
@@ -91,7 +101,7 @@ def test_make_sample_regenerates_the_sample_bit_for_bit(tmp_path, sample_store):
     out = tmp_path / "sample.h5"
     assert main(["synth", "--preset", "sample", "--out", str(out), "--no-progress"]) == 0
     with LabelStore(out, readonly=True) as fresh:
-        assert _labels(fresh) == _labels(sample_store)
+        assert _labels(fresh, exact=False) == _labels(sample_store, exact=False)
         for fid in sample_store.frame_ids():
             a, b = sample_store.load_frame(fid), fresh.load_frame(fid)
             assert a.points.tobytes() == b.points.tobytes()
@@ -105,6 +115,21 @@ def test_make_sample_regenerates_the_sample_bit_for_bit(tmp_path, sample_store):
 
 
 # ------------------------------------------------------------------ writer and CLI
+
+
+def test_same_seed_gives_bit_identical_labels(tmp_path):
+    """On one machine the whole dataset, planes included, is bit-for-bit reproducible."""
+    ann = (SimAnnotator("sim", 1), SimAnnotator("sim", 2))
+    for name in ("a.h5", "b.h5"):
+        write_dataset(tmp_path / name, 2, seed=11, split="train", annotators=ann, progress=False)
+    with LabelStore(tmp_path / "a.h5", readonly=True) as a, LabelStore(tmp_path / "b.h5", readonly=True) as b:
+        assert _labels(a, exact=True) == _labels(b, exact=True)
+        for fid in a.frame_ids():
+            assert a.load_frame(fid).points.tobytes() == b.load_frame(fid).points.tobytes()
+    other = tmp_path / "c.h5"
+    write_dataset(other, 2, seed=12, split="train", annotators=ann, progress=False)
+    with LabelStore(tmp_path / "a.h5", readonly=True) as a, LabelStore(other, readonly=True) as c:
+        assert _labels(a)["refs"] != _labels(c)["refs"]
 
 
 def test_write_dataset_round_trips_through_the_store(tmp_path):
