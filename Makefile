@@ -5,6 +5,8 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 SAMPLE := datasets/sample/sample.h5
+# make demo labels a working copy, so the committed sample stays as it was made.
+DEMO_STORE := .demo/sample.h5
 PORT ?= 8080
 ANNOTATOR ?= demo
 
@@ -21,7 +23,10 @@ $(STAMP): pyproject.toml Makefile
 install: $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/annotator serve $(SAMPLE) --annotator $(ANNOTATOR) --port $(PORT)
+	@test -f $(DEMO_STORE) || { mkdir -p $(dir $(DEMO_STORE)) && \
+	  cp -r $(SAMPLE) $(SAMPLE).journal $(basename $(SAMPLE)).frames $(dir $(DEMO_STORE)) && \
+	  echo "demo labels go to $(DEMO_STORE) (rm -r $(dir $(DEMO_STORE)) to start over)"; }
+	$(BIN)/annotator serve $(DEMO_STORE) --annotator $(ANNOTATOR) --port $(PORT)
 
 # Debian's chromium for the browser tests; never a downloaded browser.
 chromium:
