@@ -34,7 +34,7 @@ REPO = Path(__file__).resolve().parent.parent
 def cli(args: list[str], capture: bool = False) -> str:
     exe = Path(sys.executable).parent / "annotator"
     print("$ annotator " + " ".join(args), file=sys.stderr, flush=True)
-    r = subprocess.run(["nice", "-n", "10", str(exe), *args], text=True, stdout=subprocess.PIPE if capture else None)
+    r = subprocess.run(["nice", "-n", "10", str(exe), *args], text=True, stdout=subprocess.PIPE if capture else sys.stderr)
     if r.returncode != 0:
         raise SystemExit(f"command failed ({r.returncode}): annotator {' '.join(args)}")
     return r.stdout if capture else ""

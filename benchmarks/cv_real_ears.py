@@ -31,8 +31,8 @@ REPO = Path(__file__).resolve().parent.parent
 def run(args: list[str], capture: bool = False) -> str:
     exe = Path(sys.executable).parent / "annotator"
     cmd = ["nice", "-n", "10", str(exe), *args]
-    print("$ " + " ".join(cmd[3:] and ["annotator", *args]), file=sys.stderr, flush=True)
-    r = subprocess.run(cmd, text=True, stdout=subprocess.PIPE if capture else None)
+    print("$ annotator " + " ".join(args), file=sys.stderr, flush=True)
+    r = subprocess.run(cmd, text=True, stdout=subprocess.PIPE if capture else sys.stderr)
     if r.returncode != 0:
         raise SystemExit(f"command failed ({r.returncode}): annotator {' '.join(args)}")
     return r.stdout if capture else ""

@@ -112,7 +112,11 @@ def train(
                       init_from=str(init_from) if init_from else "")
     cfg.mlp = cfg.mlp[:-1] + (width,)
     cfg.fc = tuple(fc)
+    import os
+
     res = _train(trainset, out, cfg, resume=resume, overwrite=overwrite)
+    if os.environ.get("RANK", "0") != "0":
+        return 0
     print(f"trained {res['epochs']} epochs on {res['n_train']} samples ({res['n_val']} val), "
           f"{res['seconds_per_epoch']:.2f} s/epoch -> {res['out']}")
     return 0
