@@ -19,6 +19,7 @@ __all__ = [
     "CuttingPlane",
     "ErrorSummary",
     "angle_errors_deg",
+    "as_vec3",
     "matrix_to_quaternion",
     "planes_to_array",
     "position_errors_m",
@@ -36,7 +37,8 @@ _MIN_NORM = 1e-6
 _MIN_SIN_ROB = 1e-4  # |nz x rob| below this: rob is (nearly) parallel to nz (< 0.006 deg)
 
 
-def _as_vec3(value: object, name: str) -> np.ndarray:
+def as_vec3(value: object, name: str) -> np.ndarray:
+    """(3,) float64 from 3 finite numbers; ValueError naming ``name`` otherwise."""
     try:
         arr = np.asarray(value, dtype=np.float64).reshape(-1)
     except (TypeError, ValueError) as exc:
@@ -56,8 +58,8 @@ class CuttingPlane:
     nz: np.ndarray
 
     def __init__(self, p0: object, nz: object) -> None:
-        p = _as_vec3(p0, "p0")
-        n = _as_vec3(nz, "nz")
+        p = as_vec3(p0, "p0")
+        n = as_vec3(nz, "nz")
         norm = float(np.linalg.norm(n))
         if norm <= _MIN_NORM:
             raise ValueError(f"nz must have norm > {_MIN_NORM:g}, got {norm:g}")

@@ -25,7 +25,6 @@ undo appends the previous version to the append-only history).
 
 from __future__ import annotations
 
-import asyncio
 import collections
 import threading
 import time

@@ -10,15 +10,14 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import re
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable
 
 import numpy as np
 
+from annotator.atomic import atomic_write
 from annotator.clouds.frame import Frame
 from annotator.clouds.ply import read_ply, write_ply
 from annotator.errors import CloudReadError
@@ -134,17 +133,8 @@ def write_paper_json(path: str | Path, planes: Iterable[CuttingPlane] | np.ndarr
         }
         for p in _planes_list(planes)
     ]
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            json.dump(doc, fh)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_write(path, "w", encoding="utf-8") as fh:
+        json.dump(doc, fh)
     return path
 
 

@@ -7,13 +7,12 @@ write carry ``comment annotator shape H W`` so an organized cloud stays organize
 
 from __future__ import annotations
 
-import os
 import re
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from annotator.atomic import atomic_write
 from annotator.clouds._common import finish_frame, library_boundary, read_bytes
 from annotator.clouds.frame import Frame
 from annotator.errors import CloudReadError
@@ -107,15 +106,6 @@ def write_ply(path: str | Path, frame: Frame, *, text: bool = False) -> Path:
     if frame.camera_id and not any(ch.isspace() for ch in frame.camera_id):
         comments.append(f"annotator camera_id {frame.camera_id}")
     ply = PlyData([PlyElement.describe(rec, "vertex")], text=text, byte_order="<", comments=comments)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            ply.write(fh)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_write(path, "wb") as fh:
+        ply.write(fh)
     return path

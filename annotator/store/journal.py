@@ -16,6 +16,7 @@ import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
+from annotator.atomic import fsync_path
 from annotator.errors import StoreError
 
 __all__ = ["JournalRead", "encode_line", "decode_line", "read_journal", "append_lines", "create_journal"]
@@ -135,14 +136,6 @@ def _check_schema(path: Path, schema: object) -> None:
         )
 
 
-def fsync_dir(path: Path) -> None:
-    fd = os.open(path, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
-
-
 def create_journal(path: Path, gen: str, schema: int) -> tuple[int, tuple[int, int]]:
     """Atomically (re)create the journal with only its header. Returns (header_end, identity)."""
     tmp = path.with_name(path.name + ".tmp")
@@ -155,7 +148,7 @@ def create_journal(path: Path, gen: str, schema: int) -> tuple[int, tuple[int, i
     finally:
         os.close(fd)
     os.replace(tmp, path)
-    fsync_dir(path.parent)
+    fsync_path(path.parent)
     return len(line), _ident(st)
 
 

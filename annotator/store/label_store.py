@@ -21,15 +21,15 @@ from pathlib import Path
 from typing import Iterable, Iterator
 
 
+from annotator.atomic import fsync_path
 from annotator.clouds.frame import Frame
 from annotator.errors import AnnotatorError, StoreError
 from annotator.geometry import CuttingPlane
-from annotator.store.journal import append_lines, create_journal, encode_line, fsync_dir, read_journal
+from annotator.store.journal import append_lines, create_journal, encode_line, read_journal
 from annotator.store.layout import (
     SCHEMA_VERSION,
     StorePaths,
     frame_digest,
-    fsync_file,
     new_gen,
     read_checkpoint,
     read_cloud,
@@ -244,7 +244,7 @@ class LabelStore:
             old = self._meta["migrated_from"]
             backup = p.label.with_name(f"{p.label.name}.v{old}.bak")
             shutil.copy2(p.label, backup)
-            fsync_dir(backup.parent)
+            fsync_path(backup.parent)
             warnings.warn(f"{p.label}: migrated from schema {old} to {SCHEMA_VERSION}; the original is kept as {backup.name}",
                           RuntimeWarning, stacklevel=3)
             self._checkpoint_locked()
@@ -386,7 +386,7 @@ class LabelStore:
             p = self.paths
             if not p.frames.is_dir():
                 p.frames.mkdir(exist_ok=True)
-                fsync_dir(p.frames.parent)
+                fsync_path(p.frames.parent)
             name = p.cloud_name(fid)
             encoding = write_cloud(p.frames / name, frame, fid)
             if self._batch is not None:
@@ -411,13 +411,13 @@ class LabelStore:
                 p = self.paths
                 if not p.frames.is_dir():
                     p.frames.mkdir(exist_ok=True)
-                    fsync_dir(p.frames.parent)
+                    fsync_path(p.frames.parent)
                 name = p.cloud_name(frame_id)
                 tmp = p.frames / (name + ".tmp")
                 shutil.copyfile(src.paths.frames / rec["cloud_file"], tmp)
-                fsync_file(tmp)
+                fsync_path(tmp)
                 os.replace(tmp, p.frames / name)
-                fsync_dir(p.frames)
+                fsync_path(p.frames)
                 if self._batch is not None:
                     self._batch_files.append(p.frames / name)
                 rec["cloud_file"] = name

@@ -24,10 +24,10 @@ from pathlib import Path
 import h5py
 import numpy as np
 
+from annotator.atomic import fsync_path
 from annotator.clouds.camera import CameraIntrinsics, depth_to_points
 from annotator.clouds.frame import Frame
 from annotator.errors import SchemaError, StoreError
-from annotator.store.journal import fsync_dir
 from annotator.store.records import Demonstration, pred_to_dict
 from annotator.store.state import StoreState
 
@@ -66,18 +66,10 @@ class StorePaths:
         return f"{safe}-{hashlib.sha1(frame_id.encode('utf-8')).hexdigest()[:10]}.h5"
 
 
-def fsync_file(path: Path) -> None:
-    fd = os.open(path, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
-
-
 def _commit(tmp: Path, final: Path) -> None:
-    fsync_file(tmp)
+    fsync_path(tmp)
     os.replace(tmp, final)
-    fsync_dir(final.parent)
+    fsync_path(final.parent)
 
 
 # ---------------------------------------------------------------- column tables

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from annotator.errors import StoreError
-from annotator.geometry import CuttingPlane
+from annotator.geometry import CuttingPlane, as_vec3
 
 __all__ = [
     "STATUSES",
@@ -245,14 +245,9 @@ def check_plane(p0: object, nz: object) -> CuttingPlane:
 
 def check_vec3(value: object, name: str) -> np.ndarray:
     try:
-        arr = np.asarray(value, dtype=np.float64).reshape(-1)
-    except (TypeError, ValueError) as exc:
-        raise StoreError(f"{name} must be 3 numbers, got {value!r}") from exc
-    if arr.shape != (3,):
-        raise StoreError(f"{name} must be 3 numbers, got {arr.size}")
-    if not np.all(np.isfinite(arr)):
-        raise StoreError(f"{name} must be finite, got {arr.tolist()}")
-    return arr
+        return as_vec3(value, name)
+    except ValueError as exc:
+        raise StoreError(str(exc)) from exc
 
 
 def check_round(value: object) -> int:
