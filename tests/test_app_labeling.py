@@ -18,7 +18,7 @@ from scipy.spatial.transform import Rotation
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from viser_client import ViserTestClient  # noqa: E402
+from viser_client import ViserTestClient, eventually  # noqa: E402
 
 from annotator.app.labeling import LabelingApp, frame_order  # noqa: E402
 from annotator.app.tool import GizmoPose, gimbal_quaternions, nearest_point_on_ray, plane_from_gizmos  # noqa: E402
@@ -59,16 +59,6 @@ def make_store(path: Path, n_frames: int = 4, rois: bool = True) -> list[str]:
                 s.add_roi(fid, "ear_right", center=(0.05, 0.0, 0.92))
             ids.append(fid)
     return ids
-
-
-def eventually(pred, timeout: float = 8.0, what: str = "condition"):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        value = pred()
-        if value:
-            return value
-        time.sleep(0.02)
-    raise AssertionError(f"timed out waiting for {what}")
 
 
 def labels(path: Path, **kw) -> list:
@@ -579,7 +569,7 @@ def test_each_browser_labels_under_its_own_name_and_sees_only_its_labels(store, 
 
 def test_a_second_server_on_the_same_store_sees_new_rois(tmp_path, app_factory):
     path = tmp_path / "two.h5"
-    ids = make_store(path, n_frames=2, rois=False)
+    make_store(path, n_frames=2, rois=False)
     start, connect = app_factory
     app1 = start(path, "alice", 1)
     app2 = start(path, "bob", 1)

@@ -20,6 +20,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from annotator.app.labeling import LabelingApp  # noqa: E402
 from annotator.geometry import quaternion_to_matrix  # noqa: E402
 from annotator.store import LabelStore  # noqa: E402
+from viser_client import eventually  # noqa: E402
 
 CHROMIUM = Path("/usr/bin/chromium")
 SAMPLE = Path(__file__).resolve().parent.parent / "datasets" / "sample" / "sample.h5"
@@ -59,13 +60,7 @@ def project(cam, point: np.ndarray, width: float, height: float) -> tuple[float,
 
 
 def wait(pred, timeout: float = 20.0, what: str = "condition"):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        value = pred()
-        if value:
-            return value
-        time.sleep(0.05)
-    raise AssertionError(f"timed out waiting for {what}")
+    return eventually(pred, timeout=timeout, what=what, interval=0.05)
 
 
 def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):

@@ -14,7 +14,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from test_review import build_review_store  # noqa: E402
-from viser_client import ViserTestClient  # noqa: E402
+from viser_client import ViserTestClient, eventually  # noqa: E402
 
 from annotator.app.review import ReviewApp, ReviewData  # noqa: E402
 from annotator.clouds.frame import Frame  # noqa: E402
@@ -22,16 +22,6 @@ from annotator.geometry import compare_planes, quaternion_to_matrix, tool_pose  
 from annotator.store import LabelStore, PredictionIn  # noqa: E402
 
 pytestmark = pytest.mark.timeout(60)
-
-
-def eventually(pred, timeout: float = 8.0, what: str = "condition"):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        value = pred()
-        if value:
-            return value
-        time.sleep(0.02)
-    raise AssertionError(f"timed out waiting for {what}")
 
 
 def add_cloud_sample(path: Path) -> str:

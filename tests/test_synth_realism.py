@@ -6,7 +6,6 @@ labels."""
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 from annotator.synth import generate_scene
 from annotator.synth.dataset import scene_seed

@@ -33,6 +33,17 @@ from viser import _messages as vm
 __all__ = ["ViserTestClient"]
 
 
+def eventually(pred: Callable[[], Any], timeout: float = 8.0, what: str = "condition", interval: float = 0.02) -> Any:
+    """Poll ``pred`` until it returns something truthy (returned); AssertionError after ``timeout`` s."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        value = pred()
+        if value:
+            return value
+        time.sleep(interval)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
 def _decode_binary(value: Any, buffers: list[memoryview]) -> Any:
     if isinstance(value, dict):
         if "__binary_index" in value and "dtype" in value:
