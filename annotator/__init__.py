@@ -3,7 +3,7 @@
 Follows Philipsen & Moeslund, "Cutting Pose Prediction from Point Clouds", Sensors 20(6):1563, 2020.
 """
 
-from annotator.clouds import KINECT_V2, CameraIntrinsics, Frame
+from annotator.clouds import KINECT_V2, CameraIntrinsics, Frame, LabeledFrame, read_cloud, read_path
 from annotator.errors import AnnotatorError, CloudReadError, SchemaError, StoreError, StoreLockedError
 from annotator.geometry import (
     DEFAULT_ROB,
@@ -16,6 +16,7 @@ from annotator.geometry import (
     summarize_errors,
     tool_pose,
 )
+from annotator.store import Demonstration, LabelStore, Prediction, PredictionIn, Reference, Roi
 
 __version__ = "0.1.0"
 
@@ -26,8 +27,15 @@ __all__ = [
     "CameraIntrinsics",
     "CloudReadError",
     "CuttingPlane",
+    "Demonstration",
     "ErrorSummary",
     "Frame",
+    "LabelStore",
+    "LabeledFrame",
+    "Prediction",
+    "PredictionIn",
+    "Reference",
+    "Roi",
     "SchemaError",
     "StoreError",
     "StoreLockedError",
@@ -35,6 +43,8 @@ __all__ = [
     "compare_planes",
     "matrix_to_quaternion",
     "position_errors_m",
+    "read_cloud",
+    "read_path",
     "summarize_errors",
     "tool_pose",
     "__version__",
