@@ -54,7 +54,7 @@ def main() -> int:
         fc = d.fc if a.fc is None else tuple(a.fc)
         model = build_network(NetConfig(arch=d.arch, mlp=mlp, fc=fc, dropout=d.dropout)).eval()
         ck = {"n_points": 1024, "radius_m": 0.15}
-        source = "default architecture, initial weights (no trained run found)"
+        source = ("untrained (--width given)" if a.width is not None else "default architecture, initial weights (no trained run found)")
     n = int(ck.get("n_points", 1024))
     if a.backend == "torch":
         net = FusedPlaneNet(model, n, a.threads)
