@@ -40,6 +40,8 @@ test: $(STAMP) chromium
 	$(BIN)/python -m pytest -q; rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "no tests were collected"; exit 1; fi; exit $$rc
 
+# The speed and memory targets (minutes). The training studies (benchmarks/cv_real_ears.py,
+# benchmarks/study_synth_paper.py) take much longer and are run by hand; see docs/model.md.
 bench: $(STAMP)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
 

@@ -1,7 +1,7 @@
 """Synthetic paper-sized set (Table 1 sizes): training time per epoch, and learning through
 human-level label noise.
 
-    python benchmarks/bench_train.py [--work runs/synth_paper] [--fraction 0.25] [--epochs 40] [--json]
+    python benchmarks/study_synth_paper.py [--work runs/synth_paper] [--fraction 0.25] [--epochs 40] [--json]
 
 Steps (CLI, with nice):
   annotator synth --preset paper --annotator sim-expert --round 1 --out WORK/paper.h5
