@@ -92,6 +92,10 @@ def main_() -> int:
     ap.add_argument("--switches", type=int, default=300)
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
+    # With --json, stdout carries only the JSON: the importer's and viser's messages go to stderr.
+    stdout = sys.stdout
+    if args.json:
+        sys.stdout = sys.stderr
 
     from viser_client import ViserTestClient
 
@@ -207,7 +211,7 @@ def main_() -> int:
     res["ok"] = not fails
     res["failures"] = fails
     if args.json:
-        print(json.dumps(res))
+        print(json.dumps(res), file=stdout)
     else:
         print(f"review of {res['samples']} samples (+ store build {build_s:.1f} s, ReviewData {data_s:.2f} s, "
               f"client GUI {gui_s:.2f} s)")
