@@ -253,12 +253,10 @@ class EarPredictor:
 
     def crop(self, frame, center) -> tuple[np.ndarray, np.ndarray, bool]:
         """(points (n,3) crop frame, offset (3,) camera frame, resampled)."""
-        from annotator.model.crop import DEFAULT_MIN_POINTS, CropError, bbox_center, sample_indices
+        from annotator.model.crop import DEFAULT_MIN_POINTS, CropError, bbox_center, sample_indices, sphere_points
 
         c = np.asarray(center, dtype=np.float64)
-        cand = self._window(frame, c)
-        d = cand - c.astype(np.float32)
-        inside = cand[np.einsum("ij,ij->i", d, d) <= np.float32(self.radius ** 2)]
+        inside = sphere_points(self._window(frame, c), c, self.radius)
         if len(inside) < DEFAULT_MIN_POINTS:
             raise CropError(f"only {len(inside)} valid points within {self.radius:g} m of {np.round(c, 4).tolist()}")
         off = bbox_center(inside)
