@@ -156,12 +156,7 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
 
     from annotator.geometry import DEFAULT_ROB, tool_pose
     from annotator.model.crop import CropError, bbox_center
-    from annotator.store import LabelStore
-
-    try:
-        from annotator.store import PredictionIn
-    except ImportError:  # pragma: no cover - older store layout
-        from annotator.store.records import PredictionIn
+    from annotator.store import LabelStore, PredictionIn
 
     if not model_id:
         raise PredictError("--model-id must not be empty")
@@ -184,8 +179,7 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
                 if (fid, roi) not in existing:
                     store.add_roi(fid, roi, center=tuple(float(v) for v in c))
             if c is None or not np.all(np.isfinite(c)):
-                pts = frame.points.reshape(-1, 3)
-                c = bbox_center(pts[np.all(np.isfinite(pts), axis=1)])
+                c = bbox_center(frame.valid_points())
             t0 = time.perf_counter()
             try:
                 p0, nz, resampled = pred.predict(frame, c)
