@@ -12,7 +12,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import IO, Iterator
 
-__all__ = ["atomic_write", "fsync_path"]
+__all__ = ["atomic_write", "commit_tmp", "fsync_path"]
 
 
 def fsync_path(path: str | os.PathLike) -> None:
@@ -22,6 +22,16 @@ def fsync_path(path: str | os.PathLike) -> None:
         os.fsync(fd)
     finally:
         os.close(fd)
+
+
+def commit_tmp(tmp: str | os.PathLike, target: str | os.PathLike) -> None:
+    """Durably move a finished temporary file over ``target`` (fsync, rename, fsync the directory).
+
+    For files written by a library that needs a path of its own (h5py) rather than an open file.
+    """
+    fsync_path(tmp)
+    os.replace(tmp, target)
+    fsync_path(Path(target).parent)
 
 
 @contextmanager

@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Iterable, Iterator
 
 
-from annotator.atomic import fsync_path
+from annotator.atomic import commit_tmp, fsync_path
 from annotator.clouds.frame import Frame
 from annotator.errors import AnnotatorError, StoreError
 from annotator.geometry import CuttingPlane
@@ -415,9 +415,7 @@ class LabelStore:
                 name = p.cloud_name(frame_id)
                 tmp = p.frames / (name + ".tmp")
                 shutil.copyfile(src.paths.frames / rec["cloud_file"], tmp)
-                fsync_path(tmp)
-                os.replace(tmp, p.frames / name)
-                fsync_path(p.frames)
+                commit_tmp(tmp, p.frames / name)
                 if self._batch is not None:
                     self._batch_files.append(p.frames / name)
                 rec["cloud_file"] = name

@@ -24,7 +24,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from annotator.atomic import fsync_path
+from annotator.atomic import commit_tmp
 from annotator.clouds.camera import CameraIntrinsics, depth_to_points
 from annotator.clouds.frame import Frame
 from annotator.errors import SchemaError, StoreError
@@ -64,12 +64,6 @@ class StorePaths:
     def cloud_name(self, frame_id: str) -> str:
         safe = re.sub(r"[^A-Za-z0-9._-]+", "_", frame_id)[:80]
         return f"{safe}-{hashlib.sha1(frame_id.encode('utf-8')).hexdigest()[:10]}.h5"
-
-
-def _commit(tmp: Path, final: Path) -> None:
-    fsync_path(tmp)
-    os.replace(tmp, final)
-    fsync_path(final.parent)
 
 
 # ---------------------------------------------------------------- column tables
@@ -223,7 +217,7 @@ def write_checkpoint(paths: StorePaths, state: StoreState, journal_gen: str, jou
         _write_table(f, "predictions", PRED_COLUMNS, [
             pred_to_dict(p) for by_roi in state.preds.values() for p in by_roi.values()
         ])
-    _commit(tmp, paths.label)
+    commit_tmp(tmp, paths.label)
 
 
 def read_checkpoint(path: Path) -> tuple[StoreState, dict]:
@@ -358,7 +352,7 @@ def write_cloud(path: Path, frame: Frame, frame_id: str) -> str:
             f.create_dataset("colors", data=frame.colors, chunks=(rows, 3) if n else None, **(_GZIP if n else {}))
         if frame.extrinsics is not None:
             f.create_dataset("extrinsics", data=frame.extrinsics)
-    _commit(tmp, path)
+    commit_tmp(tmp, path)
     return encoding
 
 
