@@ -299,14 +299,10 @@ class LabelStore:
             self._batch, self._batch_files = [], []
             try:
                 yield self
-                recs = self._batch
-                self._batch = None
-                if recs:
-                    self._append([{"k": "batch", "records": recs}] if len(recs) > 1 else recs, len(recs))
+                if self._batch:
+                    self._append(self._batch)
             except BaseException:
-                files = self._batch_files
-                self._batch, self._batch_files = None, []
-                self._discard(files)
+                self._discard(self._batch_files)
                 raise
             finally:
                 self._batch, self._batch_files = None, []
@@ -319,10 +315,11 @@ class LabelStore:
                 pass
         self._load_full()  # drop the in-memory effects of the discarded records
 
-    def _append(self, recs: list[dict], count: int) -> None:
-        data = b"".join(encode_line(r) for r in recs)
-        self._journal_end = append_lines(self.paths.journal, data, self._journal_id, truncate_to=self._journal_end)
-        self._journal_records += count
+    def _append(self, recs: list[dict]) -> None:
+        """Journal ``recs`` as one line (several go into one ``batch`` record: all or nothing) and fsync."""
+        line = encode_line(recs[0] if len(recs) == 1 else {"k": "batch", "records": recs})
+        self._journal_end = append_lines(self.paths.journal, line, self._journal_id, truncate_to=self._journal_end)
+        self._journal_records += len(recs)
 
     def _emit(self, rec: dict) -> None:
         """Record one change (inside _write): journal + fsync, then apply; or stage it in a batch."""
@@ -330,7 +327,7 @@ class LabelStore:
             self._state.apply(rec)
             self._batch.append(rec)
             return
-        self._append([rec], 1)
+        self._append([rec])
         self._state.apply(rec)
 
     def _emit_many(self, recs: list[dict]) -> None:
@@ -340,7 +337,7 @@ class LabelStore:
             for r in recs:
                 self._emit(r)
             return
-        self._append([{"k": "batch", "records": recs}] if len(recs) > 1 else recs, len(recs))
+        self._append(recs)
         for r in recs:
             self._state.apply(r)
 
