@@ -234,23 +234,22 @@ def collect_sources(store, labels: str = "demonstrations", annotator: str | None
         rnd = f" in round {round}" if round is not None else ""
         raise ExportError(f"{store.path if hasattr(store, 'path') else 'store'}: no {labels}{who}{rnd} to export")
 
-    frames = sorted({f for f, _ in planes}, key=lambda f: f)
+    by_frame: dict[str, list[tuple[str, tuple[np.ndarray, np.ndarray]]]] = {}
+    for (f, roi), plane in sorted(planes.items()):
+        by_frame.setdefault(f, []).append((roi, plane))
+    frames = list(by_frame)  # sorted
     infos = {f: store.frame_info(f) for f in frames}
     groups = {f: (infos[f].group or f"frame:{f}") for f in frames}
     auto = assign_splits(list(groups.values()), fractions, seed, folds, fold)
-    centers: dict[tuple[str, str], np.ndarray] = {}
-    for f in frames:
-        for r in store.rois(f):
-            c = np.asarray(r.center, dtype=float) if r.center is not None else np.full(3, np.nan)
-            centers[(f, r.roi_id)] = c
     sources: list[SampleSource] = []
     for f in frames:
         info = infos[f]
         if not info.has_cloud:
             continue
+        centers = {r.roi_id: r.center for r in store.rois(f)}
         frame = store.load_frame(f)
         pts = np.asarray(frame.points, dtype=np.float32).reshape(-1, 3)
-        valid = np.all(np.isfinite(pts), axis=1)
+        frame_center = None  # the fallback crop centre, computed once per frame if needed
         if split:
             sp = split
         elif folds and folds > 1:
@@ -259,12 +258,14 @@ def collect_sources(store, labels: str = "demonstrations", annotator: str | None
             sp = info.split
         else:
             sp = auto[groups[f]]
-        for (ff, roi), (p0, nz) in sorted(planes.items()):
-            if ff != f:
-                continue
-            c = centers.get((f, roi), np.full(3, np.nan))
+        for roi, (p0, nz) in by_frame[f]:
+            c = centers.get(roi)
+            c = np.full(3, np.nan) if c is None else np.asarray(c, dtype=float)
             if c.shape != (3,) or not np.all(np.isfinite(c)):
-                c = bbox_center(pts[valid]) if valid.any() else np.full(3, np.nan)
+                if frame_center is None:
+                    valid = np.all(np.isfinite(pts), axis=1)
+                    frame_center = bbox_center(pts[valid]) if valid.any() else np.full(3, np.nan)
+                c = frame_center
             sources.append(SampleSource(f, roi, groups[f], sp, pts, c, p0, nz))
     return sources
 
