@@ -29,13 +29,14 @@ import collections
 import threading
 import time
 from concurrent.futures import Future, ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
 
 from annotator.app import scene as scene_draw
+from annotator.app.frames import FrameCache, PreparedFrame
 from annotator.app.tool import GizmoPose, PoseSequencer, gimbal_quaternions, nearest_point_on_ray, plane_from_gizmos, roi_center_near
 from annotator.errors import AnnotatorError
 
@@ -76,24 +77,6 @@ def frame_order(frame_ids: list[str], round: int, seed: int) -> list[str]:
     return [ids[i] for i in rng.permutation(len(ids))]
 
 
-@dataclass(frozen=True)
-class PreparedFrame:
-    """A frame ready to draw: finite points (M,3) float32 m and their colours."""
-
-    frame_id: str
-    points: np.ndarray
-    rgb: np.ndarray | None
-    centroid: np.ndarray
-    _depth: list = field(default_factory=list, repr=False)
-
-    def colors(self, mode: str) -> np.ndarray:
-        if mode == "depth" or self.rgb is None:
-            if not self._depth:
-                self._depth.append(scene_draw.depth_colors(self.points))
-            return self._depth[0]
-        return self.rgb
-
-
 @dataclass
 class Working:
     """The annotator's current (possibly unsaved) plane for one ROI."""
@@ -105,7 +88,7 @@ class Working:
     comment: str = ""
 
 
-class LabelingApp:
+class LabelingApp(FrameCache):
     """Serve ``store_path`` for ``annotator`` in ``round`` on ``host:port`` (0 = a free port).
 
     ``app.port`` is the bound port; ``app.sessions`` maps viser client ids to sessions;
@@ -151,10 +134,7 @@ class LabelingApp:
                 raise AnnotatorError(f"{self.store_path}: no frame with a point cloud to label")
             self.order = frame_order(ids, self.round, self.seed)
             self._index = {fid: i for i, fid in enumerate(self.order)}
-            self._cache: collections.OrderedDict[str, PreparedFrame] = collections.OrderedDict()
-            self._cache_size = max(1, int(cache_frames))
-            self._cache_lock = threading.Lock()
-            self._prefetcher = ThreadPoolExecutor(max_workers=1, thread_name_prefix="annotator-prefetch") if prefetch else None
+            FrameCache.__init__(self, cache_frames, prefetch=prefetch, thread_name="annotator-prefetch")
             self.sessions: dict[int, ClientSession] = {}
             self.server = viser.ViserServer(host=host, port=port, verbose=verbose)
         except BaseException:
@@ -261,44 +241,9 @@ class LabelingApp:
         with self.lock:
             return list(self.store.history(fid, roi_id, annotator or self.annotator, self.round))
 
-    def prepared(self, fid: str) -> PreparedFrame:
-        """The frame's finite points and colours, from a small LRU cache."""
-        with self._cache_lock:
-            hit = self._cache.get(fid)
-            if hit is not None:
-                self._cache.move_to_end(fid)
-                return hit
+    def _read_frame(self, fid: str) -> Any:
         with self.lock:
-            frame = self.store.load_frame(fid)
-        valid = frame.valid
-        pts = np.ascontiguousarray(frame.points[valid], dtype=np.float32)
-        rgb = None if frame.colors is None else np.ascontiguousarray(frame.colors[valid])
-        centroid = pts.mean(axis=0).astype(np.float64) if len(pts) else np.array([0.0, 0.0, 1.0])
-        prep = PreparedFrame(fid, pts, rgb, centroid)
-        with self._cache_lock:
-            self._cache[fid] = prep
-            self._cache.move_to_end(fid)
-            while len(self._cache) > self._cache_size:
-                self._cache.popitem(last=False)
-        return prep
-
-    def prefetch(self, fid: str) -> None:
-        """Read ``fid`` into the cache in the background (the frame a user will likely open next)."""
-        if self._prefetcher is None:
-            return
-        with self._cache_lock:
-            if fid in self._cache:
-                return
-        try:
-            self._prefetcher.submit(self._prefetch_quietly, fid)
-        except RuntimeError:  # shut down
-            pass
-
-    def _prefetch_quietly(self, fid: str) -> None:
-        try:
-            self.prepared(fid)
-        except Exception:  # a real read error surfaces when the frame is opened
-            pass
+            return self.store.load_frame(fid)
 
     # ---- lifecycle -------------------------------------------------------------------------
     def _on_connect(self, client: Any) -> None:
@@ -331,8 +276,7 @@ class LabelingApp:
                 pass
             session.close()
         self.sessions.clear()
-        if self._prefetcher is not None:
-            self._prefetcher.shutdown(wait=True, cancel_futures=True)
+        self._stop_prefetch()
         try:
             self.server.stop()
         finally:

@@ -15,12 +15,10 @@ to its demonstrated P0, rotated so the camera's "up" (-y) is viser's +z.
 
 from __future__ import annotations
 
-import collections
 import html
 import threading
 import time
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -38,7 +36,8 @@ from annotator.compare import (
     parse_selector,
     split_order,
 )
-from annotator.app.scene import cloud_colors, draw_cloud, draw_plane, draw_tool, scissor_glb_bytes
+from annotator.app.frames import FrameCache
+from annotator.app.scene import draw_cloud, draw_plane, draw_tool, scissor_glb_bytes
 from annotator.errors import AnnotatorError
 from annotator.geometry import DEFAULT_ROB, CuttingPlane, matrix_to_quaternion, quaternion_to_matrix, tool_rotation
 
@@ -628,8 +627,9 @@ class _ClientUI:
         self._cloud_frame = want
         if want is None:
             return
-        pts, cols = self.app.prepared_cloud(want)
-        self.cloud = draw_cloud(self.client.scene, "/sample/cloud", pts, cols, point_size=0.002)
+        frame = self.app.prepared(want)
+        self.cloud = draw_cloud(self.client.scene, "/sample/cloud", frame.points, frame.colors("rgb"), point_size=0.002,
+                                assume_finite=True)
 
     def prefetch_neighbours(self) -> None:
         """Read the clouds of the rows before and after the current one in the background."""
@@ -650,7 +650,7 @@ def _rob_ok(nz: np.ndarray) -> bool:
         return False
 
 
-class ReviewApp:
+class ReviewApp(FrameCache):
     """The review web app over an open store. ``clients`` maps client id -> its UI state.
 
     Start with :meth:`start` (or construct with ``start=True``); the server binds ``host``
@@ -670,12 +670,7 @@ class ReviewApp:
         except AnnotatorError:
             self.has_scissor_mesh = False
         self.clients: dict[int, _ClientUI] = {}
-        self._frames_lock = threading.Lock()
-        self._cache_lock = threading.Lock()
-        self._cache: collections.OrderedDict[str, tuple[np.ndarray, np.ndarray]] = collections.OrderedDict()
-        self._cache_size = max(1, int(cache_frames))
-        self._pending: set[str] = set()
-        self._prefetcher = ThreadPoolExecutor(max_workers=1, thread_name_prefix="review-prefetch")
+        FrameCache.__init__(self, cache_frames, thread_name="review-prefetch")
         self.server = viser.ViserServer(host=host, port=port, label="annotator review", verbose=verbose)
         # Look at the sample (drawn around the origin) from the sensor's side, slightly above.
         self.server.initial_camera.up = (0.0, 0.0, 1.0)
@@ -698,47 +693,11 @@ class ReviewApp:
             with ui.lock:
                 ui.closed = True
 
-    def prepared_cloud(self, frame_id: str) -> tuple[np.ndarray, np.ndarray]:
-        """(finite points (N,3) float32 m, colours (N,3) uint8) of a frame, from a small LRU cache."""
-        with self._cache_lock:
-            hit = self._cache.get(frame_id)
-            if hit is not None:
-                self._cache.move_to_end(frame_id)
-                return hit
-        with self._frames_lock:  # one reader at a time; a prefetch of the same frame finishes first
-            with self._cache_lock:
-                hit = self._cache.get(frame_id)
-            if hit is not None:
-                return hit
-            frame = self.data.store.load_frame(frame_id)
-            pts = np.ascontiguousarray(frame.points[frame.valid], dtype=np.float32)
-            cols = cloud_colors(pts, None if frame.colors is None else frame.colors[frame.valid])
-            with self._cache_lock:
-                self._cache[frame_id] = (pts, cols)
-                while len(self._cache) > self._cache_size:
-                    self._cache.popitem(last=False)
-            return pts, cols
-
-    def prefetch(self, frame_id: str) -> None:
-        """Prepare ``frame_id``'s cloud in the background (the frame a reviewer likely opens next)."""
-        with self._cache_lock:
-            if frame_id in self._cache or frame_id in self._pending:
-                return
-            self._pending.add(frame_id)
-
-        def run() -> None:
-            try:
-                self.prepared_cloud(frame_id)
-            except AnnotatorError:
-                pass  # shown as an error when the sample is opened
-            finally:
-                with self._cache_lock:
-                    self._pending.discard(frame_id)
-
-        self._prefetcher.submit(run)
+    def _read_frame(self, frame_id: str) -> Any:
+        return self.data.store.load_frame(frame_id)
 
     def stop(self) -> None:
-        self._prefetcher.shutdown(wait=True, cancel_futures=True)
+        self._stop_prefetch()
         self.server.stop()
 
 

@@ -1,0 +1,119 @@
+"""Frames ready to draw, shared by the labeling app and the review app.
+
+:class:`FrameCache` keeps a few :class:`PreparedFrame` in an LRU cache and reads the frame a
+user will likely open next on one background thread, so a frame switch rarely waits for the
+store. An app subclasses it and says how to read a frame (:meth:`FrameCache._read_frame`).
+"""
+
+from __future__ import annotations
+
+import collections
+import threading
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from annotator.app import scene as scene_draw
+
+__all__ = ["FrameCache", "PreparedFrame"]
+
+
+@dataclass(frozen=True)
+class PreparedFrame:
+    """A frame ready to draw: finite points (M,3) float32 m (camera frame), their RGB (M,3)
+    uint8 or None, and the points' centroid (3,) m."""
+
+    frame_id: str
+    points: np.ndarray
+    rgb: np.ndarray | None
+    centroid: np.ndarray
+    _depth: list = field(default_factory=list, repr=False)
+
+    @classmethod
+    def of(cls, frame_id: str, frame: Any) -> "PreparedFrame":
+        """From a store frame (``points`` (N,3) m, ``colors`` (N,3) or None, ``valid`` (N,))."""
+        valid = frame.valid
+        pts = np.ascontiguousarray(frame.points[valid], dtype=np.float32)
+        rgb = None if frame.colors is None else np.ascontiguousarray(frame.colors[valid])
+        centroid = pts.mean(axis=0).astype(np.float64) if len(pts) else np.array([0.0, 0.0, 1.0])
+        prep = cls(frame_id, pts, rgb, centroid)
+        prep.colors("rgb")  # a cloud without RGB is drawn by depth: colour it here, off the draw path
+        return prep
+
+    def colors(self, mode: str) -> np.ndarray:
+        """(M,3) uint8: the RGB (``mode="rgb"``, by depth where the cloud has none) or by depth."""
+        if mode == "depth" or self.rgb is None:
+            if not self._depth:
+                self._depth.append(scene_draw.depth_colors(self.points))
+            return self._depth[0]
+        return self.rgb
+
+
+class FrameCache:
+    """An LRU cache of ``size`` prepared frames with one prefetch thread (none if not
+    ``prefetch``). Subclasses implement :meth:`_read_frame` and call :meth:`_stop_prefetch`
+    when they shut down."""
+
+    def __init__(self, size: int, *, prefetch: bool = True, thread_name: str = "annotator-prefetch") -> None:
+        self._cache: collections.OrderedDict[str, PreparedFrame] = collections.OrderedDict()
+        self._cache_size = max(1, int(size))
+        self._cache_lock = threading.Lock()
+        self._read_lock = threading.Lock()  # one reader at a time: a prefetch of the same frame finishes first
+        self._pending: set[str] = set()
+        self._prefetcher = ThreadPoolExecutor(max_workers=1, thread_name_prefix=thread_name) if prefetch else None
+
+    def _read_frame(self, frame_id: str) -> Any:
+        """The store's frame ``frame_id`` (raises AnnotatorError when it cannot be read)."""
+        raise NotImplementedError
+
+    def _cached(self, frame_id: str) -> PreparedFrame | None:
+        with self._cache_lock:
+            hit = self._cache.get(frame_id)
+            if hit is not None:
+                self._cache.move_to_end(frame_id)
+            return hit
+
+    def prepared(self, frame_id: str) -> PreparedFrame:
+        """The frame's finite points and colours, from the cache (read from the store on a miss)."""
+        hit = self._cached(frame_id)
+        if hit is not None:
+            return hit
+        with self._read_lock:
+            hit = self._cached(frame_id)
+            if hit is not None:
+                return hit
+            prep = PreparedFrame.of(frame_id, self._read_frame(frame_id))
+            with self._cache_lock:
+                self._cache[frame_id] = prep
+                while len(self._cache) > self._cache_size:
+                    self._cache.popitem(last=False)
+            return prep
+
+    def prefetch(self, frame_id: str) -> None:
+        """Read ``frame_id`` into the cache in the background (the frame a user will likely open next)."""
+        if self._prefetcher is None:
+            return
+        with self._cache_lock:
+            if frame_id in self._cache or frame_id in self._pending:
+                return
+            self._pending.add(frame_id)
+        try:
+            self._prefetcher.submit(self._prefetch_quietly, frame_id)
+        except RuntimeError:  # shut down
+            with self._cache_lock:
+                self._pending.discard(frame_id)
+
+    def _prefetch_quietly(self, frame_id: str) -> None:
+        try:
+            self.prepared(frame_id)
+        except Exception:  # a real read error surfaces when the frame is opened
+            pass
+        finally:
+            with self._cache_lock:
+                self._pending.discard(frame_id)
+
+    def _stop_prefetch(self) -> None:
+        if self._prefetcher is not None:
+            self._prefetcher.shutdown(wait=True, cancel_futures=True)
