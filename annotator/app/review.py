@@ -607,10 +607,8 @@ class _ClientUI:
                 self.tool.visible = False
             else:
                 lab = s.demonstrated if at == "demonstrated" else s.predicted
-                pos, quat = CuttingPlane(lab.p0, lab.nz).pose(DEFAULT_ROB) if _rob_ok(lab.nz) else (
-                    lab.p0, matrix_to_quaternion(_z_rotation(lab.nz)))
-                self.tool.position = tuple(float(v) for v in pos)
-                self.tool.wxyz = tuple(float(v) for v in quat)
+                self.tool.position = tuple(float(v) for v in lab.p0)
+                self.tool.wxyz = tuple(float(v) for v in matrix_to_quaternion(_z_rotation(lab.nz)))
                 self.tool.visible = True
         self._render_cloud(s)
         self.last_switch_ms = (time.perf_counter() - t0) * 1000
@@ -640,14 +638,6 @@ class _ClientUI:
         for p in (pos + 1, pos - 1):
             if 0 <= p < len(self.view.rows) and samples[self.view.rows[p]].has_cloud:
                 self.app.prefetch(samples[self.view.rows[p]].frame_id)
-
-
-def _rob_ok(nz: np.ndarray) -> bool:
-    try:
-        tool_rotation(nz, DEFAULT_ROB)
-        return True
-    except ValueError:
-        return False
 
 
 class ReviewApp(FrameCache):
