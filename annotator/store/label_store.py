@@ -51,6 +51,7 @@ from annotator.store.records import (
     check_status,
     check_text,
     check_vec3,
+    cloudless_frame_record,
     demo_from_dict,
     demo_to_dict,
     pred_to_dict,
@@ -367,6 +368,12 @@ class LabelStore:
             n += 1
         return f"f{n:06d}"
 
+    def _make_frames_dir(self) -> None:
+        """Create ``S.frames/`` durably on first use (inside _write)."""
+        if not self.paths.frames.is_dir():
+            self.paths.frames.mkdir(exist_ok=True)
+            fsync_path(self.paths.frames.parent)
+
     def add_frame(self, frame: Frame, frame_id: str | None = None, group: str = "", split: str = "") -> str:
         """Store a frame's cloud (immutable once written). ``group``: animal/scene id for
         leakage-free splits. Returns the frame id (``f000001``... when None)."""
@@ -381,9 +388,7 @@ class LabelStore:
             if fid in self._state.frames:
                 raise StoreError(f"frame_id {fid!r} is already in the store")
             p = self.paths
-            if not p.frames.is_dir():
-                p.frames.mkdir(exist_ok=True)
-                fsync_path(p.frames.parent)
+            self._make_frames_dir()
             name = p.cloud_name(fid)
             encoding = write_cloud(p.frames / name, frame, fid)
             if self._batch is not None:
@@ -406,9 +411,7 @@ class LabelStore:
                 raise StoreError(f"frame_id {frame_id!r} is already in the store")
             if rec["has_cloud"]:
                 p = self.paths
-                if not p.frames.is_dir():
-                    p.frames.mkdir(exist_ok=True)
-                    fsync_path(p.frames.parent)
+                self._make_frames_dir()
                 name = p.cloud_name(frame_id)
                 tmp = p.frames / (name + ".tmp")
                 shutil.copyfile(src.paths.frames / rec["cloud_file"], tmp)
@@ -426,11 +429,7 @@ class LabelStore:
         with self._write():
             if frame_id in self._state.frames:
                 raise StoreError(f"frame_id {frame_id!r} is already in the store")
-            self._emit({
-                "k": "frame", "frame_id": frame_id, "has_cloud": False, "cloud_file": "", "encoding": "",
-                "n_points": 0, "n_valid": 0, "shape": None, "camera_id": "", "source": source, "group": group,
-                "split": split, "metadata": {}, "capture_time": None, "added_at": time.time(), "digest": "",
-            })
+            self._emit(cloudless_frame_record(frame_id, source, time.time(), group, split))
             return frame_id
 
     def frame_ids(self) -> list[str]:

@@ -19,7 +19,7 @@ import h5py
 import numpy as np
 
 from annotator.errors import SchemaError
-from annotator.store.records import Demonstration, check_plane
+from annotator.store.records import Demonstration, check_plane, cloudless_frame_record
 from annotator.store.state import StoreState
 
 __all__ = ["read_v0"]
@@ -45,10 +45,7 @@ def read_v0(f: h5py.File) -> StoreState:
         except Exception as exc:
             raise SchemaError(f"{name}: schema 0 row {i} ({fid!r}): {exc}") from exc
         if fid not in state.frames:
-            state.apply({"k": "frame", "frame_id": fid, "has_cloud": False, "cloud_file": "", "encoding": "",
-                         "n_points": 0, "n_valid": 0, "shape": None, "source": f"migrated from schema 0 ({name})",
-                         "camera_id": "", "group": "", "split": "", "metadata": {}, "capture_time": None,
-                         "added_at": created, "digest": ""})
+            state.apply(cloudless_frame_record(fid, f"migrated from schema 0 ({name})", created))
             state.apply({"k": "roi", "frame_id": fid, "roi_id": "roi0", "center": [0.0, 0.0, 0.0]})
         uid = hashlib.sha1(f"v0:{i}:{fid}:{annotator}:".encode() + row.tobytes()).hexdigest()[:32]
         p0, nz = plane.p0, plane.nz

@@ -310,6 +310,15 @@ def pred_to_dict(x: Prediction) -> dict:
     }
 
 
+def cloudless_frame_record(frame_id: str, source: str, added_at: float, group: str = "", split: str = "") -> dict:
+    """The journal record of a frame without a cloud (planes-only samples); ``added_at`` Unix s."""
+    return {
+        "k": "frame", "frame_id": frame_id, "has_cloud": False, "cloud_file": "", "encoding": "",
+        "n_points": 0, "n_valid": 0, "shape": None, "camera_id": "", "source": source, "group": group,
+        "split": split, "metadata": {}, "capture_time": None, "added_at": added_at, "digest": "",
+    }
+
+
 def roi_from_dict(d: dict) -> Roi:
     return Roi(frame_id=d["frame_id"], roi_id=d["roi_id"], center=_ro(d["center"]))
 
