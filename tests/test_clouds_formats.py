@@ -495,3 +495,15 @@ def test_round_trip_property(frame, planes, text):
         assert len(s.planes) == len(planes)
         for a, b in zip(s.planes, planes):
             assert np.array_equal(a.p0, b.p0) and np.allclose(a.nz, b.nz, rtol=0, atol=1e-15)
+
+
+def test_frame_float_colors_with_nan_become_black_without_warning():
+    """0-255 float colours with a NaN channel: that channel is 0 (as the PLY and NPY readers
+    make it), not an undefined cast of NaN to uint8."""
+    import warnings
+
+    cols = np.array([[np.nan, 128.0, 300.0], [10.4, np.nan, -5.0]])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        frame = Frame(points=np.zeros((2, 3)), colors=cols)
+    np.testing.assert_array_equal(frame.colors, [[0, 128, 255], [10, 0, 0]])

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from annotator.clouds._common import finish_frame, library_boundary, read_bytes, unpack_rgb
-from annotator.clouds.frame import Frame
+from annotator.clouds.frame import Frame, colors_to_uint8
 from annotator.errors import CloudReadError
 
 __all__ = ["read_npy", "read_npz"]
@@ -68,11 +68,7 @@ def _colors_uint8(path: Path, cols: np.ndarray | None, n: int) -> np.ndarray | N
         raise CloudReadError(path, f"colors must be ({n},3) like the points, got {c.shape}")
     if not np.issubdtype(c.dtype, np.number):
         raise CloudReadError(path, f"colors must be numbers, got dtype {c.dtype}")
-    if np.issubdtype(c.dtype, np.floating):
-        c = np.nan_to_num(c.astype(np.float64))
-        if c.max(initial=0.0) <= 1.0:
-            c = np.round(c * 255.0)
-    return np.clip(c, 0, 255).astype(np.uint8)
+    return colors_to_uint8(c)
 
 
 def read_npy(path: str | Path) -> Frame:

@@ -8,7 +8,20 @@ import numpy as np
 
 from annotator.clouds.camera import CameraIntrinsics
 
-__all__ = ["Frame"]
+__all__ = ["Frame", "colors_to_uint8"]
+
+
+def colors_to_uint8(colors: np.ndarray) -> np.ndarray:
+    """RGB as uint8: floats all <= 1 are taken as [0, 1] and scaled by 255, others as 0-255;
+    NaN becomes 0 and everything is clipped to 0..255."""
+    c = np.asarray(colors)
+    if c.dtype == np.uint8:
+        return c
+    if np.issubdtype(c.dtype, np.floating):
+        c = np.nan_to_num(c.astype(np.float64))
+        if c.max(initial=0.0) <= 1.0:
+            c = np.round(c * 255.0)
+    return np.clip(c, 0, 255).astype(np.uint8)
 
 
 @dataclass(frozen=True, eq=False)
@@ -46,11 +59,7 @@ class Frame:
             cols = np.asarray(self.colors)
             if cols.shape != pts.shape:
                 raise ValueError(f"colors must be (N,3) like points {pts.shape}, got {cols.shape}")
-            if cols.dtype != np.uint8:
-                if np.issubdtype(cols.dtype, np.floating) and np.nanmax(cols, initial=0.0) <= 1.0:
-                    cols = np.round(np.nan_to_num(cols) * 255.0)
-                cols = np.clip(cols, 0, 255).astype(np.uint8)
-            object.__setattr__(self, "colors", np.ascontiguousarray(cols))
+            object.__setattr__(self, "colors", np.ascontiguousarray(colors_to_uint8(cols)))
         if self.shape is not None:
             h, w = (int(s) for s in self.shape)
             if h * w != len(pts):

@@ -14,7 +14,7 @@ import numpy as np
 
 from annotator.atomic import atomic_write
 from annotator.clouds._common import finish_frame, library_boundary, read_bytes
-from annotator.clouds.frame import Frame
+from annotator.clouds.frame import Frame, colors_to_uint8
 from annotator.errors import CloudReadError
 
 __all__ = ["read_ply", "write_ply"]
@@ -64,11 +64,7 @@ def read_ply(path: str | Path) -> Frame:
         colors = None
         for triple in _COLOR_NAMES:
             if all(c in props for c in triple):
-                cols = np.stack([np.asarray(vert[c]) for c in triple], axis=1)
-                if np.issubdtype(cols.dtype, np.floating):
-                    cols = np.nan_to_num(cols.astype(np.float64))
-                    cols = np.round(cols * 255.0) if cols.max(initial=0.0) <= 1.0 else cols
-                colors = np.clip(cols, 0, 255).astype(np.uint8)
+                colors = colors_to_uint8(np.stack([np.asarray(vert[c]) for c in triple], axis=1))
                 break
     shape = None
     camera_id = ""
