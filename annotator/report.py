@@ -20,7 +20,7 @@ from typing import Any
 from annotator.compare import Comparison, Selector, SelectorError, compare, parse_selector, save_histogram
 from annotator.geometry import ErrorSummary
 
-__all__ = ["Report", "build_report", "default_against", "summary_table_rows"]
+__all__ = ["Report", "build_report", "compare_model", "default_against", "summary_table_rows"]
 
 
 @dataclass(frozen=True)
@@ -56,6 +56,20 @@ def default_against(store: Any) -> Selector:
         return Selector("reference")
     choices = ", ".join(f"annotator={a},round={r}" for a, r in sets) or "none"
     raise SelectorError(f"name the labels to compare with (--against); demonstration sets: {choices}")
+
+
+def compare_model(store: Any, model_id: str, against: "str | Selector | None" = None) -> Comparison:
+    """``against`` (default :func:`default_against`) as ``a``, the demonstrations ("truth"), vs
+    ``model=model_id`` as ``b``, as the paper compares them; :class:`SelectorError` if no
+    (frame, ROI) has both."""
+    against_sel = parse_selector(against) if against is not None else default_against(store)
+    comp = compare(store, against_sel, parse_selector(f"model={model_id}"))
+    if comp.n == 0:
+        raise SelectorError(
+            f"{getattr(store, 'path', 'store')}: no (frame, ROI) has both a prediction of "
+            f"{model_id!r} and a label of {against_sel}"
+        )
+    return comp
 
 
 def summary_table_rows(by_split: dict[str, Comparison], overall: Comparison | None = None) -> list[list[str]]:
@@ -103,19 +117,11 @@ def build_report(
 ) -> Report:
     """Compare ``model=model_id`` with ``against`` (default :func:`default_against`) and write
     the report into ``out_dir`` (created). ``histogram_path`` overrides where the PNG goes."""
-    against_sel = parse_selector(against) if against is not None else default_against(store)
-    model_sel = parse_selector(f"model={model_id}")
-    # a = the demonstrations ("truth"), b = the model, as the paper compares them.
-    comp = compare(store, against_sel, model_sel)
-    if comp.n == 0:
-        raise SelectorError(
-            f"{getattr(store, 'path', 'store')}: no (frame, ROI) has both a prediction of "
-            f"{model_id!r} and a label of {against_sel}"
-        )
+    comp = compare_model(store, model_id, against)
     by_split = comp.by_split()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    title = title or f"Model {model_id} against {against_sel}"
+    title = title or f"Model {model_id} against {comp.a}"
     hist = save_histogram(by_split, histogram_path or out / "histograms.png", title=title)
 
     store_name = Path(str(getattr(store, "path", "store"))).name

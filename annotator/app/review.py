@@ -105,7 +105,7 @@ class ReviewData:
         reviewer: str = "reviewer",
         round: int = 1,
     ) -> None:
-        from annotator.report import default_against
+        from annotator.report import compare_model, default_against
 
         self.store = store
         self.model_id = model_id
@@ -120,13 +120,8 @@ class ReviewData:
         if len(sels) > 2:
             raise SelectorError(f"review compares with one or two label sets, got {len(sels)}")
         self.against = sels
-        self.model = parse_selector(f"model={model_id}")
-        self.primary = compare(store, sels[0], self.model)
-        if self.primary.n == 0:
-            raise SelectorError(
-                f"{getattr(store, 'path', 'store')}: no (frame, ROI) has both a prediction of "
-                f"{model_id!r} and a label of {sels[0]}"
-            )
+        self.primary = compare_model(store, model_id, sels[0])
+        self.model = self.primary.b
         extras: list[tuple[str, Comparison]] = []
         if len(sels) == 2:
             extras.append((f"{sels[1]} vs {self.model}", compare(store, sels[1], self.model)))
