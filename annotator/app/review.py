@@ -319,10 +319,8 @@ class ReviewView:
         """Sample indices of the ``k`` best, median and worst *visible* samples (combined score)."""
         if not self.rows:
             return {"best": [], "median": [], "worst": []}
-        rows = sorted(self.rows, key=lambda i: self.data.samples[i].score)
-        sub = self.data.primary.subset(rows)
-        picks = sub.best_median_worst(k, key="score")
-        return {kind: [rows[j] for j in idx] for kind, idx in picks.items()}
+        picks = self.data.primary.subset(self.rows).best_median_worst(k, key="score")
+        return {kind: [self.rows[j] for j in idx] for kind, idx in picks.items()}
 
     def jump(self, kind: str, k: int = 4) -> ReviewSample | None:
         """Select the next of the ``k`` best/median/worst (cycles through the four on repeats)."""
