@@ -151,3 +151,24 @@ def test_window_crop_equals_a_full_scan():
         assert len(a) == len(b) > 1000
         p0, nz, _ = pred.predict(frame, c)
         assert np.all(np.isfinite(p0)) and abs(np.linalg.norm(nz) - 1) < 1e-9
+
+
+@pytest.mark.parametrize("uc, vc, z", [(41.6, 211.0, 1.61), (472.4, 211.0, 1.61), (257.0, 40.0, 1.0),
+                                       (30.0, 380.0, 0.8)])
+def test_window_holds_every_sphere_point_off_the_optical_axis(uc, vc, z):
+    """A sphere off the optical axis projects wider than fx r / (z - r): the window must still
+    hold every pixel whose ray meets it. Each pixel's point is the point of its ray closest to
+    the centre, so every ray that meets the sphere has a point inside it."""
+    from annotator.clouds.camera import KINECT_V2 as intr
+    from annotator.clouds.frame import Frame
+
+    v, u = np.mgrid[0:intr.height, 0:intr.width].astype(np.float64)
+    rays = np.stack([(u - intr.cx) / intr.fx, (v - intr.cy) / intr.fy, np.ones_like(u)], axis=-1)
+    c = np.array([(uc - intr.cx) * z / intr.fx, (vc - intr.cy) * z / intr.fy, z])
+    depth = (rays @ c) / np.einsum("hwi,hwi->hw", rays, rays)
+    frame = Frame(points=(rays * depth[..., None]).reshape(-1, 3), shape=(intr.height, intr.width),
+                  intrinsics=intr)
+    pred = EarPredictor(FusedPlaneNet(_trained_like("full"), 64), 0.15, 64)
+    full = sphere_points(frame.points, c, 0.15)
+    np.testing.assert_array_equal(sphere_points(pred._window(frame, c), c, 0.15), full)
+    assert len(full) > 1000

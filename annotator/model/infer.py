@@ -229,6 +229,17 @@ class EarPredictor:
         self.rng = np.random.default_rng(seed)
         self._pts = np.empty((self.n, 3), dtype=np.float32)
 
+    def _span(self, f: float, c: float, x: float, z: float, n: int) -> tuple[int, int]:
+        """Pixel range [lo, hi) along one image axis (focal ``f``, principal point ``c``, ``n``
+        pixels) of the rays that meet the sphere at lateral ``x``, depth ``z`` (m; z > radius).
+
+        The extremes of x/z over the sphere are the slopes k of its tangent planes x = k z:
+        (z^2 - r^2) k^2 - 2 x z k + x^2 - r^2 = 0; a pixel of margin covers float rounding."""
+        a = z * z - self.radius ** 2
+        s = self.radius * np.sqrt(x * x + a)
+        lo, hi = f * (x * z - s) / a + c, f * (x * z + s) / a + c
+        return max(0, int(np.floor(lo)) - 1), min(n, int(np.ceil(hi)) + 2)
+
     def _window(self, frame, center: np.ndarray) -> np.ndarray:
         """The frame's points (k,3) whose pixels can hold points of the sphere (all if unknown)."""
         pts = frame.points
@@ -241,12 +252,8 @@ class EarPredictor:
         if z - self.radius <= 0.05:
             return pts.reshape(-1, 3)
         h, w = shape
-        u = intr.fx * center[0] / z + intr.cx
-        v = intr.fy * center[1] / z + intr.cy
-        ru = intr.fx * self.radius / (z - self.radius) + 2
-        rv = intr.fy * self.radius / (z - self.radius) + 2
-        u0, u1 = max(0, int(u - ru)), min(w, int(np.ceil(u + ru)) + 1)
-        v0, v1 = max(0, int(v - rv)), min(h, int(np.ceil(v + rv)) + 1)
+        u0, u1 = self._span(intr.fx, intr.cx, center[0], z, w)
+        v0, v1 = self._span(intr.fy, intr.cy, center[1], z, h)
         if u0 >= u1 or v0 >= v1:
             return pts[:0].reshape(-1, 3)
         return pts.reshape(h, w, 3)[v0:v1, u0:u1].reshape(-1, 3)
