@@ -507,3 +507,16 @@ def test_frame_float_colors_with_nan_become_black_without_warning():
         warnings.simplefilter("error")
         frame = Frame(points=np.zeros((2, 3)), colors=cols)
     np.testing.assert_array_equal(frame.colors, [[0, 128, 255], [10, 0, 0]])
+
+
+def test_read_path_passes_intrinsics_to_depth_pngs_only(tmp_path):
+    depth = np.zeros((424, 512), dtype=np.uint16)
+    depth[0, 0] = 1000
+    Image.fromarray(depth).save(tmp_path / "k_depth.png")
+    intr = {"fx": 500.0, "fy": 400.0, "cx": 256.0, "cy": 212.0, "depth_scale": 1000.0}
+    (lf,) = read_path(tmp_path / "k_depth.png", intrinsics=intr)
+    assert (lf.frame.intrinsics.fx, lf.frame.intrinsics.fy) == (500.0, 400.0)
+    np.testing.assert_allclose(lf.frame.points[0], [-256 / 500, -212 / 400, 1.0], rtol=1e-6)
+    write_ply(tmp_path / "plain.ply", lf.frame)
+    (ply,) = read_path(tmp_path / "plain.ply", intrinsics=intr)  # not a depth image: ignored
+    assert ply.frame.intrinsics is None

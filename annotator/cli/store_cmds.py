@@ -82,8 +82,7 @@ def import_clouds(
         intrinsics: Camera intrinsics JSON (fx, fy, cx, cy[, width, height, depth_scale]) for depth
             PNGs that have no NAME.intrinsics.json beside them.
     """
-    from annotator.clouds import LabeledFrame, read_cloud, read_path
-    from annotator.clouds.depth import find_color_image
+    from annotator.clouds import read_path
     from annotator.store import LabelStore
     from annotator.store.layout import frame_digest
 
@@ -93,10 +92,7 @@ def import_clouds(
     with LabelStore(store) as s:
         for path in [q for p in paths for q in _expand(Path(p))]:
             try:
-                if intrinsics is not None and (format == "png" or (format is None and path.suffix.lower() == ".png")):
-                    items = [LabeledFrame(path.stem, read_cloud(path, "png", intrinsics=intrinsics, color=find_color_image(path)), ())]
-                else:
-                    items = read_path(path, format)
+                items = read_path(path, format, intrinsics=intrinsics)
                 if not items:
                     raise AnnotatorError("no clouds in it")
                 n_planes = sum(len(it.planes) for it in items)

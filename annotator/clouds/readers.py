@@ -92,12 +92,18 @@ def read_cloud(
     return read_depth_png(p, intrinsics=intrinsics, color=color)
 
 
-def read_path(path: str | Path, format: str | None = None) -> list[LabeledFrame]:  # noqa: A002
+def read_path(
+    path: str | Path,
+    format: str | None = None,  # noqa: A002 - the public keyword
+    *,
+    intrinsics: IntrinsicsLike = None,
+) -> list[LabeledFrame]:
     """Read anything into named frames (with planes where the data has them).
 
     - a one-frame file -> one LabeledFrame named by the file stem; a PLY with a paper-layout
       ``NAME.json`` beside it gets its planes; a depth PNG gets its colour image by name
-      (``*depth*`` -> ``*color*``/``*rgb*``) and its intrinsics as ``read_cloud`` finds them;
+      (``*depth*`` -> ``*color*``/``*rgb*``) and ``intrinsics`` (as ``read_cloud`` takes them;
+      ignored for the other formats), else its intrinsics as ``read_cloud`` finds them;
     - a bag -> one LabeledFrame per PointCloud2 message, named ``bagstem/topic/index`` (topic
       without its leading slash, index per topic from 0);
     - a paper-layout directory -> ``read_paper_dir`` (sorted by name).
@@ -116,7 +122,7 @@ def read_path(path: str | Path, format: str | None = None) -> list[LabeledFrame]
             for f in read_bag(root)
         ]
     if fmt == "png":
-        return [LabeledFrame(p.stem, read_cloud(p, "png", color=find_color_image(p)), ())]
+        return [LabeledFrame(p.stem, read_cloud(p, "png", intrinsics=intrinsics, color=find_color_image(p)), ())]
     frame = read_cloud(p, fmt)
     planes = ()
     label = p.with_suffix(".json")
