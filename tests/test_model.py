@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import torch
@@ -149,6 +151,10 @@ def test_window_crop_equals_a_full_scan():
         a = sphere_points(win, c, 0.15)
         b = sphere_points(frame.points, c, 0.15)
         assert len(a) == len(b) > 1000
+        # camera-frame points: a camera-to-world pose (synthetic frames carry one) changes nothing
+        posed = dataclasses.replace(frame, extrinsics=np.diag([1.0, -1.0, -1.0, 1.0]))
+        win_posed = pred._window(posed, np.asarray(c))
+        assert len(win_posed) == len(win) < len(frame.points) // 4
         p0, nz, _ = pred.predict(frame, c)
         assert np.all(np.isfinite(p0)) and abs(np.linalg.norm(nz) - 1) < 1e-9
 

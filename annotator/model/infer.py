@@ -241,12 +241,13 @@ class EarPredictor:
         return max(0, int(np.floor(lo)) - 1), min(n, int(np.ceil(hi)) + 2)
 
     def _window(self, frame, center: np.ndarray) -> np.ndarray:
-        """The frame's points (k,3) whose pixels can hold points of the sphere (all if unknown)."""
+        """The frame's points (k,3) whose pixels can hold points of the sphere (all if unknown).
+
+        Frame points are in the camera frame whatever the extrinsics (camera-to-world) say."""
         pts = frame.points
         intr = getattr(frame, "intrinsics", None)
         shape = getattr(frame, "shape", None)
-        ext = getattr(frame, "extrinsics", None)
-        if intr is None or shape is None or ext is not None and not np.allclose(np.asarray(ext), np.eye(4)):
+        if intr is None or shape is None:
             return pts.reshape(-1, 3)
         z = center[2]
         if z - self.radius <= 0.05:
