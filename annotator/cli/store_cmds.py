@@ -14,6 +14,7 @@ import numpy as np
 import tyro
 
 from annotator.errors import AnnotatorError, StoreError
+from annotator.geometry import DEFAULT_ROB
 
 __all__ = ["COMMANDS", "import_clouds", "import_planes", "label", "info", "merge", "export_labels"]
 
@@ -427,7 +428,7 @@ def export_labels(
     annotator: Optional[str] = None,
     round: Optional[int] = None,
     model_id: Optional[str] = None,
-    rob: tuple[float, float, float] = (0.0, -1.0, 0.0),
+    rob: tuple[float, float, float] = DEFAULT_ROB,
     all_versions: bool = False,
 ) -> int:
     """Export labels: JSON or CSV rows with the 6-DoF tool pose, or the paper's PLY + JSON layout.
