@@ -454,7 +454,7 @@ class _ClientUI:
             gui.add_image(app.histogram, label="errors per split (Fig. 12)", format="png")
 
         # scene: a parent frame holding the sample in its camera frame, centred on demo P0.
-        self.root = scene.add_frame("/sample", show_axes=False)
+        self.root = scene.add_frame("/sample", show_axes=False, wxyz=_CAM_TO_WORLD_WXYZ)
         self.planes: dict[str, Any] = {}
         self.tool = None
         if app.has_scissor_mesh:
@@ -584,8 +584,7 @@ class _ClientUI:
             self.last_switch_ms = (time.perf_counter() - t0) * 1000
             return
         self.root.visible = True
-        # world = R_cw (cam - demo_p0)
-        self.root.wxyz = _CAM_TO_WORLD_WXYZ
+        # world = R_cw (cam - demo_p0); the rotation R_cw was set with the node
         self.root.position = tuple(-_CAM_TO_WORLD @ np.asarray(s.demonstrated.p0, np.float64))
         for kind, lab, shown, color in (("demo", s.demonstrated, self.show_demo.value, DEMO_COLOR),
                                         ("pred", s.predicted, self.show_pred.value, PRED_COLOR)):
