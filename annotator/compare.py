@@ -38,11 +38,14 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = [
     "Comparison",
     "Label",
+    "PLANE_STATUSES",
     "SORT_KEYS",
     "Selector",
     "SelectorError",
     "compare",
     "compare_labels",
+    "figure_to_rgb",
+    "frame_splits",
     "histogram_figure",
     "parse_selector",
     "save_histogram",
@@ -275,8 +278,7 @@ class Comparison:
     def order(self, key: SortKey = "score", descending: bool = False) -> np.ndarray:
         """Row indices sorted by ``key`` (stable; ties keep store order)."""
         err = self.errors(key)
-        idx = np.argsort(-err if descending else err, kind="stable")
-        return idx
+        return np.argsort(-err if descending else err, kind="stable")
 
     def worst(self, k: int = 10, key: SortKey = "score") -> list[int]:
         """Indices of the ``k`` largest errors, worst first."""
@@ -511,5 +513,3 @@ def save_histogram(
     FigureCanvasAgg(fig).print_png(str(path))
     return path
 
-
-__all__ += ["PLANE_STATUSES", "figure_to_rgb", "frame_splits"]
