@@ -44,6 +44,13 @@ def _seq_pairs(seq) -> list[tuple]:
     return pairs
 
 
+def _unit_normal(raw: np.ndarray) -> np.ndarray:
+    """(6,) raw ``[P0 m, nz]`` -> float64 ``[P0 m, unit nz]``."""
+    r = raw.astype(np.float64)
+    r[3:] /= max(np.linalg.norm(r[3:]), 1e-12)
+    return r
+
+
 class FusedPlaneNet:
     """Inference-only PlaneNet for batch 1 and a fixed point count ``n_points``."""
 
@@ -128,9 +135,7 @@ class FusedPlaneNet:
 
     def predict(self, points: np.ndarray) -> np.ndarray:
         """(n_points, 3) -> (6,) ``[P0 m, unit nz]`` float64 in the crop frame."""
-        r = self.forward_raw(points).astype(np.float64)
-        r[3:] /= max(np.linalg.norm(r[3:]), 1e-12)
-        return r
+        return _unit_normal(self.forward_raw(points))
 
     def as_module(self):
         """A plain torch ``nn.Module`` (1, n, 3) -> (1, 6) raw with the fused weights (for ONNX)."""
@@ -213,9 +218,7 @@ class OrtPlaneNet:
         return self.session.run(None, {"points": self._x})[0][0]
 
     def predict(self, points: np.ndarray) -> np.ndarray:
-        r = self.forward_raw(points).astype(np.float64)
-        r[3:] /= max(np.linalg.norm(r[3:]), 1e-12)
-        return r
+        return _unit_normal(self.forward_raw(points))
 
 
 class EarPredictor:
