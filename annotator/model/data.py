@@ -147,11 +147,11 @@ class TrainSet:
             if len(inside) < DEFAULT_MIN_POINTS:  # jitter moved off the object: no jitter
                 inside = pool[np.einsum("ij,ij->i", pool, pool) <= r2]
             off = bbox_center(inside).astype(np.float32)
-            if augment.resample:
-                sel, _ = sample_indices(len(inside), n, rng)
-                crop = inside[sel] - off
+            if augment.resample or len(inside) < n:
+                sel = sample_indices(len(inside), n, rng)[0]
             else:
-                crop = inside[:n] - off if len(inside) >= n else inside[sample_indices(len(inside), n, rng)[0]] - off
+                sel = slice(n)
+            crop = inside[sel] - off
             p0 = p0_c - off
             nz = self.nz[i].astype(np.float32)
             if augment.mirror and rng.random() < 0.5:
