@@ -124,15 +124,17 @@ def tool_rotation(nz: object, rob: object = DEFAULT_ROB) -> np.ndarray:
     if np.any(~np.isfinite(n)) or np.any(norms <= _MIN_NORM):
         raise ValueError("nz must be finite with norm > 1e-6")
     n = n / norms
-    rn = np.linalg.norm(r)
-    if not np.all(np.isfinite(r)) or rn <= _MIN_NORM:
-        raise ValueError(f"rob must be a finite non-zero vector, got {r.tolist()}")
-    x = np.cross(n, np.broadcast_to(r / rn, n.shape))
+    r = np.broadcast_to(r, n.shape)
+    rn = np.linalg.norm(r, axis=1, keepdims=True)  # per row: an (N,3) rob is N cell vectors
+    bad = np.flatnonzero(~np.isfinite(r).all(axis=1) | (rn[:, 0] <= _MIN_NORM))
+    if bad.size:
+        raise ValueError(f"rob must be a finite non-zero vector, got {r[bad[0]].tolist()}")
+    x = np.cross(n, r / rn)
     xn = np.linalg.norm(x, axis=1, keepdims=True)
     bad = np.flatnonzero(xn[:, 0] < _MIN_SIN_ROB)
     if bad.size:
         raise ValueError(
-            f"rob {r.tolist()} is (nearly) parallel to nz {n[bad[0]].tolist()}: the tool roll is "
+            f"rob {r[bad[0]].tolist()} is (nearly) parallel to nz {n[bad[0]].tolist()}: the tool roll is "
             "undefined; choose a robot-cell vector that is never parallel to a cutting normal"
         )
     x = x / xn

@@ -94,6 +94,21 @@ def test_tool_rotation_refuses_parallel_rob():
         tool_rotation([0, 0, 1], (0, 0, 0))
 
 
+def test_tool_rotation_per_row_rob_is_normalised_per_row():
+    """(N,3) rob: each row is its own cell vector; the parallel test (sin < 1e-4) is per row,
+    not scaled by the norm of the whole (N,3) array."""
+    n = 100
+    nz = np.tile([0.0, 0.0, 1.0], (n, 1))
+    rob = np.tile([0.0, -1.0, 0.0], (n, 1))
+    rob[0] = [0.0, -np.sin(5e-4), np.cos(5e-4)]  # 5e-4 rad off nz: allowed
+    rot = tool_rotation(nz, rob)
+    np.testing.assert_allclose(rot[0], tool_rotation(nz[0], rob[0]), atol=1e-12)
+    np.testing.assert_allclose(rot[1:], np.broadcast_to(tool_rotation(nz[0], rob[1]), (n - 1, 3, 3)), atol=1e-12)
+    rob[1] = [0.0, 1e-6, 1.0]
+    with pytest.raises(ValueError, match=r"parallel to nz"):
+        tool_rotation(nz, rob)
+
+
 def test_quaternion_matches_shepperd_on_random_rotations():
     rng = np.random.default_rng(1)
     rots = random_rotations(rng, 2000)
