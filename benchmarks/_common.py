@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 
@@ -14,3 +16,15 @@ def rss_mib() -> float:
         if line.startswith("VmRSS:"):
             return int(line.split()[1]) / 1024.0
     return float("nan")
+
+
+def annotator_cli(args: list[str], capture: bool = False) -> str:
+    """Run ``annotator ARGS`` (this venv's, under ``nice -n 10``), echoing the command on stderr;
+    the child's stdout goes to stderr unless ``capture`` (then it is returned). Exits on failure."""
+    exe = Path(sys.executable).parent / "annotator"
+    print("$ annotator " + " ".join(args), file=sys.stderr, flush=True)
+    r = subprocess.run(["nice", "-n", "10", str(exe), *args], check=False, text=True,
+                       stdout=subprocess.PIPE if capture else sys.stderr)
+    if r.returncode != 0:
+        raise SystemExit(f"command failed ({r.returncode}): annotator {' '.join(args)}")
+    return r.stdout if capture else ""

@@ -18,7 +18,6 @@ import argparse
 import json
 import math
 import os
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -26,16 +25,8 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parent.parent
-
-
-def run(args: list[str], capture: bool = False) -> str:
-    exe = Path(sys.executable).parent / "annotator"
-    cmd = ["nice", "-n", "10", str(exe), *args]
-    print("$ annotator " + " ".join(args), file=sys.stderr, flush=True)
-    r = subprocess.run(cmd, text=True, stdout=subprocess.PIPE if capture else sys.stderr)
-    if r.returncode != 0:
-        raise SystemExit(f"command failed ({r.returncode}): annotator {' '.join(args)}")
-    return r.stdout if capture else ""
+sys.path.insert(0, str(REPO / "benchmarks"))
+from _common import annotator_cli as run  # noqa: E402
 
 
 def pooled(rows: list[dict]) -> dict:

@@ -21,7 +21,6 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -29,15 +28,8 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parent.parent
-
-
-def cli(args: list[str], capture: bool = False) -> str:
-    exe = Path(sys.executable).parent / "annotator"
-    print("$ annotator " + " ".join(args), file=sys.stderr, flush=True)
-    r = subprocess.run(["nice", "-n", "10", str(exe), *args], text=True, stdout=subprocess.PIPE if capture else sys.stderr)
-    if r.returncode != 0:
-        raise SystemExit(f"command failed ({r.returncode}): annotator {' '.join(args)}")
-    return r.stdout if capture else ""
+sys.path.insert(0, str(REPO / "benchmarks"))
+from _common import annotator_cli as cli  # noqa: E402
 
 
 def main() -> int:
