@@ -20,6 +20,7 @@ __all__ = [
     "ErrorSummary",
     "angle_errors_deg",
     "as_vec3",
+    "compare_planes",
     "matrix_to_quaternion",
     "planes_to_array",
     "position_errors_m",
@@ -290,5 +291,3 @@ def compare_planes(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray
     b = np.asarray(b, dtype=np.float64).reshape(-1, 6)
     return position_errors_m(a[:, :3], b[:, :3]), angle_errors_deg(a[:, 3:], b[:, 3:])
 
-
-__all__.append("compare_planes")
