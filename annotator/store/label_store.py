@@ -141,7 +141,9 @@ class LabelStore:
         return f"LabelStore({str(self.path)!r}, {mode}, {len(self._state.frames)} frames, {len(self._state.demos)} demonstration versions)"
 
     def close(self) -> None:
-        """Checkpoint (if this process wrote since the last one and the lock is free) and close."""
+        """Checkpoint (when the journal holds records, whoever wrote them) and close. A checkpoint
+        that fails, e.g. because another process keeps the lock past ``lock_timeout``, is skipped
+        with a warning: the journal already holds everything."""
         with self._mutex:
             if self._closed:
                 return
