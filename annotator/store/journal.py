@@ -17,7 +17,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from annotator.atomic import fsync_path
-from annotator.errors import StoreError
+from annotator.errors import SchemaError, StoreError
+from annotator.store.layout import SCHEMA_VERSION
 
 __all__ = ["JournalRead", "encode_line", "decode_line", "read_journal", "append_lines", "create_journal"]
 
@@ -125,9 +126,6 @@ def read_journal(path: Path, start: int = 0, expect_ident: tuple[int, int] | Non
 
 
 def _check_schema(path: Path, schema: object) -> None:
-    from annotator.errors import SchemaError
-    from annotator.store.layout import SCHEMA_VERSION
-
     if not isinstance(schema, int) or schema < 1:
         raise SchemaError(f"{path}: unknown journal schema version {schema!r}")
     if schema > SCHEMA_VERSION:
