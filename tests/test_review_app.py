@@ -229,3 +229,24 @@ def test_review_command_serves_the_store(tmp_path: Path) -> None:
             proc.wait(timeout=10)
         except subprocess.TimeoutExpired:
             os.kill(proc.pid, signal.SIGKILL)
+
+
+def test_one_render_per_step(app) -> None:
+    """A step renders the sample once: the server setting the Row box (or the sort boxes) must
+    not run the GUI callbacks into a second, nested render."""
+    _, _, ui, _, _, _ = app
+    renders = []
+    original = ui.render
+
+    def counting() -> None:
+        renders.append(ui.view.current)
+        original()
+
+    ui.render = counting
+    for step in (lambda: ui.view.step(1), lambda: ui.view.step(1), ui._worst_first):
+        renders.clear()
+        before = int(ui.row_number.value)
+        ui._do(step)
+        assert len(renders) == 1, renders
+        assert ui.view.position + 1 == int(ui.row_number.value)
+    assert before != 1 and ui.view.position == 0  # worst first: back to row 1

@@ -466,11 +466,17 @@ class _ClientUI:
         self.b_prev_next.on_click(lambda e: self._do(lambda: self.view.step(-1 if "prev" in e.target.value else 1)))
         self.b_jump.on_click(lambda e: self._do(lambda: self.view.jump(e.target.value)))
         self.b_worst_first.on_click(lambda _: self._do(self._worst_first))
-        self.row_number.on_update(lambda _: self._do(lambda: self.view.select_row(int(self.row_number.value) - 1)))
+
+        def from_browser(fn: Any) -> Any:
+            # viser also runs input callbacks, synchronously and with client_id None, when the
+            # server sets a value (render sets the Row box): those would render a second time.
+            return lambda e: None if e.client_id is None else self._do(fn)
+
+        self.row_number.on_update(from_browser(lambda: self.view.select_row(int(self.row_number.value) - 1)))
         for h in (self.sort, self.descending, self.f_split, self.f_annotator, self.f_frame, self.f_pos, self.f_ang):
-            h.on_update(lambda _: self._do(self._apply_filters))
+            h.on_update(from_browser(self._apply_filters))
         for h in (self.show_demo, self.show_pred, self.tool_at, self.show_cloud):
-            h.on_update(lambda _: self._do(lambda: None))
+            h.on_update(from_browser(lambda: None))
         self.b_accept.on_click(lambda _: self._action(self.accept))
         self.b_correct.on_click(lambda _: self._do(self.start_correction))
         self.b_save.on_click(lambda _: self._action(self.save_correction))
