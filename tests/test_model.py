@@ -76,6 +76,20 @@ def _sources(n: int = 6, seed: int = 0, n_ears: int = 2):
     return out
 
 
+def test_trainset_without_its_attributes_is_refused_naming_file_and_attribute(tmp_path):
+    import h5py
+
+    from annotator.model.data import TrainSetError
+
+    built, _ = build_trainset(_sources(1), n_points=64)
+    path = tmp_path / "t.h5"
+    write_trainset(path, built)
+    with h5py.File(path, "a") as f:
+        del f.attrs["radius_m"]
+    with pytest.raises(TrainSetError, match=r"t\.h5: missing attribute 'radius_m'"):
+        load_trainset(path)
+
+
 def test_augmented_batches_keep_labels_consistent(tmp_path):
     built, refused = build_trainset(_sources(3), n_points=256, jitter_m=0.02)
     assert not refused

@@ -187,6 +187,9 @@ def load_trainset(path: str | Path) -> TrainSet:
         for key in need:
             if key not in f:
                 raise TrainSetError(f"{path}: missing dataset {key!r}")
+        for key in ("radius_m", "n_points"):
+            if key not in f.attrs:
+                raise TrainSetError(f"{path}: missing attribute {key!r}")
         ts = TrainSet(
             path=str(path),
             points=f["points"][()].astype(np.float32),
