@@ -255,12 +255,7 @@ class LabelingApp(FrameCache):
         """A browser went away: save its unsaved edits (as a frame switch would), then close."""
         session = self.sessions.pop(client.client_id, None)
         if session is not None:
-            session.disconnected = True  # queued GUI work is skipped from now on
-            try:
-                session.submit(session._autosave, always=True).result(timeout=10)
-            except Exception:
-                pass
-            session.close()
+            session.end()
 
     def url(self) -> str:
         host = "localhost" if self.host in ("127.0.0.1", "::1", "0.0.0.0") else self.host
@@ -269,12 +264,7 @@ class LabelingApp(FrameCache):
     def stop(self) -> None:
         """Autosave every browser's unsaved edits, then shut down and close the store."""
         for session in list(self.sessions.values()):
-            session.disconnected = True
-            try:
-                session.submit(session._autosave, always=True).result(timeout=10)
-            except Exception:
-                pass
-            session.close()
+            session.end()
         self.sessions.clear()
         self._stop_prefetch()
         try:
@@ -359,6 +349,16 @@ class ClientSession:
     def close(self) -> None:
         self.closed = True
         self.executor.shutdown(wait=False, cancel_futures=True)
+
+    def end(self) -> None:
+        """The browser went away or the server stops: save unsaved edits (as a frame switch
+        would; queued GUI work is skipped from now on), then close."""
+        self.disconnected = True
+        try:
+            self.submit(self._autosave, always=True).result(timeout=10)
+        except Exception:
+            pass
+        self.close()
 
     def _button(self, gui: Any, label: str, action: Callable[[], Any], **kw: Any) -> Any:
         btn = gui.add_button(label, **kw)
