@@ -78,6 +78,17 @@ def test_import_is_all_or_nothing_per_file_with_reasons(tmp_path: Path, capsys) 
         assert np.array_equal(s.load_frame("good").points, good.points)
 
 
+def test_import_of_a_paper_dir_keeps_read_paper_dir_order(tmp_path: Path, capsys) -> None:
+    d = tmp_path / "paper"
+    frame = Frame(points=np.random.default_rng(1).normal(size=(20, 3)).astype(np.float32))
+    for name in ("a.b", "a", "a-b"):  # file-name order a-b, a.b, a; sample-name order a, a-b, a.b
+        write_paper_sample(d, name, frame, np.array([[0, 0, 0.1, 0, 0, 1]]))
+    code, out, _ = run(["import", d, "--store", tmp_path / "S.h5", "--annotator", "ann"], capsys)
+    assert code == 0, out
+    with LabelStore(tmp_path / "S.h5", readonly=True) as s:
+        assert s.frame_ids() == [lf.name for lf in read_paper_dir(d)] == ["a", "a-b", "a.b"]
+
+
 def test_import_planes_pairs_demonstrated_and_predicted_rows(shared_data: Path, tmp_path: Path, capsys) -> None:
     pp = shared_data / "paper_predictions"
     store = tmp_path / "S.h5"

@@ -31,7 +31,9 @@ def _existing_store(path: Path, readonly: bool = True):
 
 
 def _expand(path: Path) -> list[Path]:
-    """A paper-layout directory becomes its NAME.ply files, so each sample is all-or-nothing."""
+    """A paper-layout directory becomes its NAME.ply files (in read_paper_dir's order), so each
+    sample is all-or-nothing."""
+    from annotator.clouds.paper import paper_plys
     from annotator.clouds.readers import detect_format
 
     if path.is_dir():
@@ -40,8 +42,7 @@ def _expand(path: Path) -> list[Path]:
         except AnnotatorError:
             return [path]
         if fmt == "paper":
-            plys = sorted(p for p in path.iterdir() if p.suffix.lower() == ".ply" and p.is_file())
-            return plys or [path]
+            return paper_plys(path) or [path]
     return [path]
 
 

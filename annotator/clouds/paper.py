@@ -23,7 +23,7 @@ from annotator.clouds.ply import read_ply, write_ply
 from annotator.errors import CloudReadError
 from annotator.geometry import CuttingPlane
 
-__all__ = ["LabeledFrame", "read_paper_dir", "read_paper_json", "write_paper_json", "write_paper_sample"]
+__all__ = ["LabeledFrame", "paper_plys", "read_paper_dir", "read_paper_json", "write_paper_json", "write_paper_sample"]
 
 _NAME_RE = re.compile(r"^[^/\\\x00]+$")
 
@@ -93,6 +93,11 @@ def read_paper_json(path: str | Path) -> tuple[CuttingPlane, ...]:
     return tuple(planes)
 
 
+def paper_plys(root: Path) -> list[Path]:
+    """The ``NAME.ply`` files directly in ``root``, in sample-name order (plain string order of NAME)."""
+    return sorted((p for p in root.iterdir() if p.suffix.lower() == ".ply" and p.is_file()), key=lambda p: p.stem)
+
+
 def read_paper_dir(path: str | Path) -> list[LabeledFrame]:
     """Every ``NAME.ply`` + ``NAME.json`` pair in ``path`` (not recursive), sorted by name
     (plain string order). A PLY without its JSON is an error naming the PLY; JSON files without a
@@ -100,7 +105,7 @@ def read_paper_dir(path: str | Path) -> list[LabeledFrame]:
     root = Path(path)
     if not root.is_dir():
         raise CloudReadError(root, "not a directory" if root.exists() else "no such directory")
-    plys = sorted((p for p in root.iterdir() if p.suffix.lower() == ".ply" and p.is_file()), key=lambda p: p.stem)
+    plys = paper_plys(root)
     if not plys:
         raise CloudReadError(root, "no NAME.ply + NAME.json pairs in the directory")
     out = []
