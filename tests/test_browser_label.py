@@ -20,11 +20,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from annotator.app.labeling import LabelingApp  # noqa: E402
 from annotator.geometry import quaternion_to_matrix  # noqa: E402
 from annotator.store import LabelStore  # noqa: E402
-from viser_client import eventually  # noqa: E402
+from viser_client import CHROMIUM, CHROMIUM_ARGS, eventually  # noqa: E402
 
-CHROMIUM = Path("/usr/bin/chromium")
 SAMPLE = Path(__file__).resolve().parent.parent / "datasets" / "sample" / "sample.h5"
-ARGS = ["--headless", "--no-sandbox", "--enable-unsafe-swiftshader", "--disable-gpu", "--disable-background-networking", "--no-first-run"]
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(120)]
 
@@ -73,7 +71,7 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
     app = LabelingApp(path, "browser-user", 1, port=0)
     try:
         with sync_api.sync_playwright() as pw:
-            browser = pw.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=ARGS)
+            browser = pw.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS)
             page = browser.new_page(viewport={"width": 1280, "height": 800})
             page.goto(app.url().replace("localhost", "127.0.0.1"))
             page.get_by_text("Connected").first.wait_for(timeout=30_000)

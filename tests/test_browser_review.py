@@ -6,21 +6,23 @@ from __future__ import annotations
 
 import math
 import shutil
+import sys
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from annotator.app.review import ReviewApp, ReviewData
-from annotator.clouds.paper import read_paper_dir
-from annotator.store import LabelStore, PredictionIn
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from viser_client import CHROMIUM, CHROMIUM_ARGS, eventually  # noqa: E402
+
+from annotator.app.review import ReviewApp, ReviewData  # noqa: E402
+from annotator.clouds.paper import read_paper_dir  # noqa: E402
+from annotator.store import LabelStore, PredictionIn  # noqa: E402
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(120)]
 
-CHROMIUM = "/usr/bin/chromium"
-ARGS = ["--headless", "--no-sandbox", "--enable-unsafe-swiftshader", "--disable-gpu",
-        "--disable-background-networking", "--no-first-run"]
 
 
 def ear_review_store(path: Path, ears_dir: Path, n: int = 8) -> dict[str, tuple[float, float]]:
@@ -54,7 +56,7 @@ def ear_review_store(path: Path, ears_dir: Path, n: int = 8) -> dict[str, tuple[
 
 
 def test_review_in_chromium(shared_data: Path, tmp_path: Path, artifacts_dir: Path) -> None:
-    if not Path(CHROMIUM).exists():
+    if not CHROMIUM.exists():
         pytest.skip(f"{CHROMIUM} not found (make test installs Debian chromium with apt)")
     sync_api = pytest.importorskip("playwright.sync_api")
     path = tmp_path / "ears.h5"
@@ -64,7 +66,7 @@ def test_review_in_chromium(shared_data: Path, tmp_path: Path, artifacts_dir: Pa
     app = ReviewApp(ReviewData(store, "perturbed", "alice/1", reviewer="rita"), port=0, verbose=False)
     try:
         with sync_api.sync_playwright() as pw:
-            browser = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
+            browser = pw.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS)
             page = browser.new_page(viewport={"width": 1400, "height": 900})
             page.goto(f"http://127.0.0.1:{app.port}/")
             page.get_by_text("position error", exact=False).first.wait_for(timeout=30_000)
@@ -73,13 +75,12 @@ def test_review_in_chromium(shared_data: Path, tmp_path: Path, artifacts_dir: Pa
             d_m, t_deg = truth[worst]
             page.get_by_text(f"position error {d_m * 1000:.1f} mm", exact=False).first.wait_for(timeout=10_000)
             page.get_by_role("button", name="Accept prediction").click()
-            deadline = time.monotonic() + 10
-            saved = []
-            while time.monotonic() < deadline and not saved:
+
+            def saved() -> list:
                 with LabelStore(path, readonly=True) as s:
-                    saved = [d for d in s.demonstrations(annotator="rita", round=1) if d.frame_id == worst]
-                time.sleep(0.1)
-            assert saved and saved[0].provenance == "model:perturbed"
+                    return [d for d in s.demonstrations(annotator="rita", round=1) if d.frame_id == worst]
+
+            assert eventually(saved, timeout=10, what="the accepted label in the store", interval=0.1)[0].provenance == "model:perturbed"
             page.get_by_text("accepted by rita", exact=False).first.wait_for(timeout=10_000)
             for close in page.locator(".mantine-Notification-closeButton").all():  # "software WebGL" notice
                 close.click()

@@ -20,6 +20,7 @@ from __future__ import annotations
 import collections
 import threading
 import time
+from pathlib import Path
 from typing import Any, Callable
 
 import msgspec
@@ -30,7 +31,13 @@ from websockets.sync.client import connect
 import viser
 from viser import _messages as vm
 
-__all__ = ["ViserTestClient"]
+__all__ = ["CHROMIUM", "CHROMIUM_ARGS", "ViserTestClient", "eventually"]
+
+#: The browser tests' real browser: Debian's chromium (never a downloaded one), run with the
+#: flags DEVELOPERS.md prescribes.
+CHROMIUM = Path("/usr/bin/chromium")
+CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--enable-unsafe-swiftshader", "--disable-gpu",
+                 "--disable-background-networking", "--no-first-run"]
 
 
 def eventually(pred: Callable[[], Any], timeout: float = 8.0, what: str = "condition", interval: float = 0.02) -> Any:
