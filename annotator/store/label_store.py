@@ -353,13 +353,13 @@ class LabelStore:
 
     def _checkpoint_locked(self) -> None:
         p = self.paths
-        nxt = new_gen()
-        write_checkpoint(p, self._state, self._journal_gen or "", self._journal_end, nxt)
-        self._journal_end, self._journal_id = create_journal(p.journal, nxt, SCHEMA_VERSION)
-        self._journal_gen = nxt
+        meta = {"schema_version": SCHEMA_VERSION, "journal_gen": self._journal_gen or "",
+                "journal_offset": self._journal_end, "journal_next_gen": new_gen(), "migrated_from": None}
+        write_checkpoint(p, self._state, meta["journal_gen"], meta["journal_offset"], meta["journal_next_gen"])
+        self._journal_end, self._journal_id = create_journal(p.journal, meta["journal_next_gen"], SCHEMA_VERSION)
+        self._journal_gen = meta["journal_next_gen"]
         self._label_id = _label_ident(p.label)
-        self._meta = {**self._meta, "schema_version": SCHEMA_VERSION, "journal_gen": self._meta.get("journal_gen", ""),
-                      "journal_next_gen": nxt, "migrated_from": None}
+        self._meta = meta  # what the label file now says (read_checkpoint would give the same)
         self._journal_records = 0
 
     # ------------------------------------------------------------------ frames
