@@ -379,6 +379,16 @@ def test_reader_loads_a_frame_another_instance_added(store_path: Path) -> None:
         reader.refresh()
 
 
+def test_damaged_cloud_file_is_a_store_error_naming_it(store_path: Path) -> None:
+    with LabelStore(store_path) as s:
+        s.add_frame(organized_frame(5, h=8, w=8), "f")
+        cloud = next(s.paths.frames.iterdir())
+        with h5py.File(cloud, "r+") as f:
+            del f.attrs["encoding"]
+        with pytest.raises(StoreError, match=rf"{cloud.name}.*encoding"):
+            s.load_frame("f")
+
+
 from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 

@@ -360,30 +360,38 @@ def read_cloud(path: Path) -> Frame:
     """Read a frame cloud file back into a Frame (points bit-exact on finite values)."""
     try:
         f = h5py.File(path, "r")
-    except (OSError, FileNotFoundError) as exc:
+    except OSError as exc:
         raise StoreError(f"{path}: cannot read the frame cloud ({exc})") from exc
     with f:
-        encoding = str(f.attrs["encoding"])
-        shape_a = [int(v) for v in f.attrs["shape"]]
-        shape = None if shape_a[0] == 0 else (shape_a[0], shape_a[1])
-        intr_d = json.loads(f.attrs["intrinsics"])
-        intr = CameraIntrinsics.from_dict(intr_d) if intr_d else None
-        if encoding == "xyz":
-            points = f["points"][()]
-        elif encoding in ("depth_f32", "depth_u16"):
-            d = f["depth"][()]
-            z = _z_from_u16(d, np.float32(intr.depth_scale)) if encoding == "depth_u16" else d
-            points = depth_to_points(z, intr)
-        else:
-            raise SchemaError(f"{path}: unknown cloud encoding {encoding!r}")
-        colors = f["colors"][()] if "colors" in f else None
-        ext = f["extrinsics"][()] if "extrinsics" in f else None
-        ct = float(f.attrs["capture_time"])
-        return Frame(
-            points=points, colors=colors, shape=shape, intrinsics=intr, extrinsics=ext,
-            source=str(f.attrs["source"]), camera_id=str(f.attrs["camera_id"]),
-            capture_time=None if np.isnan(ct) else ct, metadata=json.loads(f.attrs["metadata"]),
-        )
+        try:
+            return _frame_from_file(f, path)
+        except (KeyError, ValueError, TypeError, AttributeError, OSError) as exc:  # a damaged or foreign file
+            raise StoreError(f"{path}: damaged frame cloud file ({type(exc).__name__}: {exc})") from exc
+
+
+def _frame_from_file(f: h5py.File, path: Path) -> Frame:
+    """The Frame stored in an open cloud file (read_cloud turns a damaged file into StoreError)."""
+    encoding = str(f.attrs["encoding"])
+    shape_a = [int(v) for v in f.attrs["shape"]]
+    shape = None if shape_a[0] == 0 else (shape_a[0], shape_a[1])
+    intr_d = json.loads(f.attrs["intrinsics"])
+    intr = CameraIntrinsics.from_dict(intr_d) if intr_d else None
+    if encoding == "xyz":
+        points = f["points"][()]
+    elif encoding in ("depth_f32", "depth_u16"):
+        d = f["depth"][()]
+        z = _z_from_u16(d, np.float32(intr.depth_scale)) if encoding == "depth_u16" else d
+        points = depth_to_points(z, intr)
+    else:
+        raise SchemaError(f"{path}: unknown cloud encoding {encoding!r}")
+    colors = f["colors"][()] if "colors" in f else None
+    ext = f["extrinsics"][()] if "extrinsics" in f else None
+    ct = float(f.attrs["capture_time"])
+    return Frame(
+        points=points, colors=colors, shape=shape, intrinsics=intr, extrinsics=ext,
+        source=str(f.attrs["source"]), camera_id=str(f.attrs["camera_id"]),
+        capture_time=None if np.isnan(ct) else ct, metadata=json.loads(f.attrs["metadata"]),
+    )
 
 
 def new_gen() -> str:
