@@ -129,6 +129,21 @@ def test_import_planes_refuses_bad_rows_and_takes_csv(tmp_path: Path, capsys) ->
         assert s.demonstrations(round=2)[1].p0.tolist() == [0.5, 0, 0.2]
 
 
+def test_import_planes_csv_first_row_is_data_unless_it_is_a_header(tmp_path: Path, capsys) -> None:
+    """A first row in upper-case exponent notation (or with a NaN) is data, never dropped as a
+    header: dropping it would shift every frame id KEY/iiii against its paired file."""
+    store = tmp_path / "S.h5"
+    (tmp_path / "up.csv").write_text("0,0,1E-1,0,0,1\n0.5,0,2E-1,1,0,0\n")
+    code, out, _ = run(["import-planes", tmp_path / "up.csv", "--store", store, "--annotator", "a"], capsys)
+    assert code == 0, out
+    with LabelStore(store, readonly=True) as s:
+        assert s.frame_ids() == ["up/0000", "up/0001"]
+        assert [d.p0[2] for d in s.demonstrations()] == [0.1, 0.2]
+    (tmp_path / "nan.csv").write_text("nan,0,0.1,0,0,1\n0.5,0,0.2,1,0,0\n")
+    code, out, _ = run(["import-planes", tmp_path / "nan.csv", "--store", store, "--annotator", "a"], capsys)
+    assert code == 1 and "row 0" in out and "p0" in out
+
+
 def test_label_info_and_export_with_tool_pose(tmp_path: Path, capsys) -> None:
     store = tmp_path / "S.h5"
     with LabelStore(store) as s:

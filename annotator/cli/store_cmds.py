@@ -132,6 +132,18 @@ def import_clouds(
     return 1 if refused else 0
 
 
+def _is_header(line: str) -> bool:
+    """A CSV line with a field that is not a number but has letters (``p0x``); ``1E-3``, ``nan``
+    and ``inf`` are numbers, so a first row of data is never dropped."""
+    for field in line.split(","):
+        try:
+            float(field)
+        except ValueError:
+            if re.search(r"[A-Za-z_]", field):
+                return True
+    return False
+
+
 def _load_plane_rows(path: Path) -> np.ndarray:
     if not path.is_file():
         raise AnnotatorError(f"{path}: no such file")
@@ -141,7 +153,7 @@ def _load_plane_rows(path: Path) -> np.ndarray:
         elif path.suffix.lower() == ".csv":
             text = path.read_text()
             lines = [ln for ln in text.splitlines() if ln.strip()]
-            if lines and re.search(r"[A-Za-df-z_]", lines[0]):  # a header row
+            if lines and _is_header(lines[0]):
                 lines = lines[1:]
             arr = np.loadtxt(io.StringIO("\n".join(lines)), delimiter=",", ndmin=2) if lines else np.zeros((0, 6))
         else:
