@@ -215,3 +215,12 @@ def test_mangled_ros2_bag_gives_frames_or_cloud_read_error(ros2_bag, member):
             _check(result)
 
     run()
+
+
+def test_deeply_nested_intrinsics_json_is_a_cloud_read_error(tmp_path):
+    """As for paper label files: JSON nested too deep for the parser is an error naming the file."""
+    depth = np.zeros((424, 512), dtype=np.uint16)
+    Image.fromarray(depth).save(tmp_path / "k_depth.png")
+    (tmp_path / "k_depth.intrinsics.json").write_text("[" * 100_000)
+    with pytest.raises(CloudReadError, match=r"k_depth\.intrinsics\.json: intrinsics file is not JSON"):
+        read_cloud(tmp_path / "k_depth.png")

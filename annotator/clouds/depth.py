@@ -43,7 +43,7 @@ def load_intrinsics(source: CameraIntrinsics | dict | str | Path, size: tuple[in
         text = read_bytes(where)
         try:
             source = json.loads(text)
-        except (ValueError, UnicodeDecodeError) as exc:
+        except (ValueError, UnicodeDecodeError, RecursionError) as exc:
             raise CloudReadError(where, f"intrinsics file is not JSON: {exc}") from exc
     if not isinstance(source, dict):
         raise CloudReadError(where, f"intrinsics must be a JSON object, got {type(source).__name__}")
