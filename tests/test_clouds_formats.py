@@ -520,3 +520,15 @@ def test_read_path_passes_intrinsics_to_depth_pngs_only(tmp_path):
     write_ply(tmp_path / "plain.ply", lf.frame)
     (ply,) = read_path(tmp_path / "plain.ply", intrinsics=intr)  # not a depth image: ignored
     assert ply.frame.intrinsics is None
+
+
+def test_pointcloud2_stamp_rounding_carries_into_the_second():
+    """capture_time just below a whole second: the nanoseconds round to 1e9 and carry (6.0 s),
+    rather than wrapping to 0 in the same second (5.0 s)."""
+    from rosbags.typesys import Stores, get_typestore
+
+    from annotator.clouds.bags import frame_to_pointcloud2
+
+    for ct, want in ((5.9999999999, (6, 0)), (1_700_000_123.5, (1_700_000_123, 500_000_000)), (2.0, (2, 0))):
+        msg = frame_to_pointcloud2(Frame(np.zeros((1, 3)), capture_time=ct), get_typestore(Stores.ROS2_HUMBLE))
+        assert (msg.header.stamp.sec, msg.header.stamp.nanosec) == want, ct

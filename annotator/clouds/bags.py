@@ -9,6 +9,7 @@ seconds), ``camera_id`` = header ``frame_id``.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any, Iterator
 
@@ -198,8 +199,11 @@ def frame_to_pointcloud2(frame: Frame, typestore) -> Any:
         c = cols.astype(np.uint32)
         rec["rgb"] = (c[:, 0] << 16) | (c[:, 1] << 8) | c[:, 2]
     h, w = frame.shape if frame.shape is not None else (1, frame.n_points)
-    sec = int(frame.capture_time or 0.0)
-    nanosec = int(round(((frame.capture_time or 0.0) - sec) * 1e9)) % 1_000_000_000
+    ct = frame.capture_time or 0.0
+    sec = math.floor(ct)
+    nanosec = int(round((ct - sec) * 1e9))  # from the fraction: ct * 1e9 would lose ~100 ns at Unix times
+    if nanosec == 1_000_000_000:  # rounded up into the next second
+        sec, nanosec = sec + 1, 0
     stamp = t["builtin_interfaces/msg/Time"](sec=sec, nanosec=nanosec)
     header_cls = t["std_msgs/msg/Header"]
     try:
