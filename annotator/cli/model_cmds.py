@@ -8,6 +8,8 @@ from typing import Callable, Literal, Optional
 
 import tyro
 
+from annotator.geometry import DEFAULT_ROB
+
 Pos = tyro.conf.Positional
 
 
@@ -154,7 +156,7 @@ def predict(
     model_id: str,
     roi_from: Literal["demonstrations", "references", "detections"] = "demonstrations",
     detections: Optional[Path] = None,
-    rob: tuple[float, float, float] = (0.0, -1.0, 0.0),
+    rob: tuple[float, float, float] = DEFAULT_ROB,
     backend: Literal["torch", "onnx"] = "torch",
     poses: Optional[Path] = None,
     json: bool = False,
