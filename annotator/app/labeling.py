@@ -26,6 +26,7 @@ undo appends the previous version to the append-only history).
 from __future__ import annotations
 
 import collections
+import sys
 import threading
 import time
 from concurrent.futures import Future, ThreadPoolExecutor
@@ -40,9 +41,21 @@ from annotator.app.frames import FrameCache, PreparedFrame
 from annotator.app.tool import GizmoPose, PoseSequencer, gimbal_quaternions, nearest_point_on_ray, plane_from_gizmos, roi_center_near
 from annotator.errors import AnnotatorError
 
-__all__ = ["HOTKEYS", "LabelingApp", "ClientSession", "PreparedFrame", "frame_order", "LOOPBACK_HOSTS"]
+__all__ = ["HOTKEYS", "LabelingApp", "ClientSession", "PreparedFrame", "frame_order", "LOOPBACK_HOSTS", "warn_if_exposed"]
 
 LOOPBACK_HOSTS = ("127.0.0.1", "localhost", "::1")
+
+
+def warn_if_exposed(host: str) -> None:
+    """Print a warning on stderr when ``host`` is not loopback: viser has no authentication."""
+    if host not in LOOPBACK_HOSTS:
+        print(
+            f"annotator: warning: binding {host}: viser has no authentication, so anyone who can "
+            "reach this port can read the clouds and write labels under any name. Use a trusted "
+            "network or an SSH tunnel (ssh -L 8080:localhost:8080 ...) instead.",
+            file=sys.stderr,
+        )
+
 DECIDED = ("ok", "unsure", "skip")
 PROVENANCE = "annotator serve"
 

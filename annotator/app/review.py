@@ -37,7 +37,7 @@ from annotator.compare import (
     split_order,
 )
 from annotator.app.frames import FrameCache
-from annotator.app.labeling import LOOPBACK_HOSTS
+from annotator.app.labeling import warn_if_exposed
 from annotator.app.scene import draw_cloud, draw_plane, draw_tool, scissor_glb_bytes
 from annotator.errors import AnnotatorError
 from annotator.geometry import DEFAULT_ROB, CuttingPlane, matrix_to_quaternion, quaternion_to_matrix, tool_rotation
@@ -706,9 +706,7 @@ def serve_review(
 
     if not Path(store_path).is_file():
         raise AnnotatorError(f"{store_path}: no such store file")
-    if host not in LOOPBACK_HOSTS:
-        print(f"WARNING: serving on {host}: viser has no authentication; anyone who reaches this "
-              "port can read and write labels.", flush=True)
+    warn_if_exposed(host)
     with LabelStore(store_path) as store:
         data = ReviewData(store, model_id, against or None, compare_models, reviewer=reviewer, round=round)
         app = ReviewApp(data, host=host, port=port)

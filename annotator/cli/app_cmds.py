@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 from typing import Callable
 
@@ -29,15 +28,9 @@ def serve(
         port: TCP port (0 picks a free one).
         seed: Seed of the frame shuffle in rounds 2 and later.
     """
-    from annotator.app.labeling import LOOPBACK_HOSTS, LabelingApp
+    from annotator.app.labeling import LabelingApp, warn_if_exposed
 
-    if host not in LOOPBACK_HOSTS:
-        print(
-            f"annotator: warning: binding {host}: viser has no authentication, so anyone who can "
-            "reach this port can read the clouds and write labels under any name. Use a trusted "
-            "network or an SSH tunnel (ssh -L 8080:localhost:8080 ...) instead.",
-            file=sys.stderr,
-        )
+    warn_if_exposed(host)
     app = LabelingApp(store, annotator, round, host=host, port=port, seed=seed)
     done, total = app.progress()
     print(
