@@ -13,26 +13,31 @@ from annotator.model.crop import CropError, bbox_center, make_crop, sphere_point
 from annotator.model.data import Augment, load_trainset, mirror
 from annotator.model.export import SampleSource, build_trainset, write_trainset
 from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
-from annotator.model.network import ARCHS, NetConfig, build_network
+from annotator.model.network import ARCHS, P0_HEADS, NetConfig, build_network
 from annotator.model.toy import toy_frame
 
 TINY = dict(mlp=(16, 16, 32), fc=(32, 16), dropout=0.0)
 
 
-def _trained_like(arch: str, seed: int = 0):
-    """A tiny net with non-trivial batch-norm statistics (a few train-mode passes)."""
+def _trained_like(arch: str, seed: int = 0, p0_head: str = "fc"):
+    """A tiny net with non-trivial batch-norm statistics (a few train-mode passes) and, for the
+    vote head, non-zero vote weights (it starts at the centroid)."""
     torch.manual_seed(seed)
-    net = build_network(NetConfig(arch=arch, **TINY))
+    net = build_network(NetConfig(arch=arch, p0_head=p0_head, **TINY))
     net.train()
     with torch.no_grad():
         for _ in range(3):
             net(torch.randn(8, 64, 3) * 0.05 + 0.01)
+        if p0_head == "vote":
+            net.vote_p.out.weight.normal_(0.0, 0.3)
+            net.vote_p.out.bias.normal_(0.0, 0.3)
     return net.eval()
 
 
+@pytest.mark.parametrize("p0_head", P0_HEADS)
 @pytest.mark.parametrize("arch", ARCHS)
-def test_network_shapes_and_permutation_invariance(arch):
-    net = _trained_like(arch)
+def test_network_shapes_and_permutation_invariance(arch, p0_head):
+    net = _trained_like(arch, p0_head=p0_head)
     x = torch.randn(3, 200, 3) * 0.05
     out = net(x)
     assert out.shape == (3, 6)
@@ -52,6 +57,24 @@ def test_variants_differ_in_sharing():
     assert count(full) > count(early) > count(late)
     with pytest.raises(ValueError, match="unknown arch"):
         NetConfig(arch="middle")
+    with pytest.raises(ValueError, match="unknown p0_head"):
+        NetConfig(p0_head="mean")
+
+
+def test_vote_head_starts_at_the_centroid_and_moves_with_the_points():
+    torch.manual_seed(0)
+    net = build_network(NetConfig(p0_head="vote", **TINY)).eval()
+    x = torch.randn(2, 300, 3) * 0.05 + torch.tensor([0.03, -0.02, 0.01])
+    np.testing.assert_allclose(net.predict(x)[:, :3].numpy(), x.mean(dim=1).numpy(), atol=1e-6)
+    net = _trained_like("full", seed=1, p0_head="vote")
+    with torch.no_grad():  # weights only, no offsets: P0 is a convex combination of the points
+        net.vote_p.out.weight[1:] = 0.0
+        net.vote_p.out.bias[1:] = 0.0
+    for shift in (0.0, 0.4):
+        xs = x + shift
+        p0 = net.predict(xs)[:, :3]
+        assert torch.all(p0 >= xs.amin(dim=1) - 1e-6) and torch.all(p0 <= xs.amax(dim=1) + 1e-6)
+        assert not torch.allclose(p0, xs.mean(dim=1), atol=1e-4)  # learned weights, not the mean
 
 
 def test_mirror_maps_the_plane_onto_the_mirrored_points():
@@ -134,9 +157,10 @@ def test_crop_is_centred_and_flags_resampling():
         make_crop(pts, [5.0, 5.0, 5.0], 0.15, 128, rng, what="frame x")
 
 
+@pytest.mark.parametrize("p0_head", P0_HEADS)
 @pytest.mark.parametrize("arch", ARCHS)
-def test_fused_inference_equals_the_network(arch):
-    net = _trained_like(arch, seed=3)
+def test_fused_inference_equals_the_network(arch, p0_head):
+    net = _trained_like(arch, seed=3, p0_head=p0_head)
     x = (torch.randn(128, 3) * 0.05).numpy()
     fused = FusedPlaneNet(net, 128)
     ref = net.predict(torch.from_numpy(x)[None])[0].numpy()
@@ -144,9 +168,9 @@ def test_fused_inference_equals_the_network(arch):
     np.testing.assert_allclose(fused.predict(x), ref, atol=2e-5)  # buffers reused: same answer
 
 
-@pytest.mark.parametrize("arch", ["full", "late"])
-def test_onnx_runtime_gives_the_same_numbers(tmp_path, arch):
-    net = _trained_like(arch, seed=4)
+@pytest.mark.parametrize("arch, p0_head", [("full", "fc"), ("late", "fc"), ("full", "vote"), ("early", "vote")])
+def test_onnx_runtime_gives_the_same_numbers(tmp_path, arch, p0_head):
+    net = _trained_like(arch, seed=4, p0_head=p0_head)
     path = export_onnx(net, tmp_path / "m.onnx", 128)
     ort = OrtPlaneNet(path)
     fused = FusedPlaneNet(net, 128)

@@ -36,9 +36,10 @@ def _toy_trainset(path, n_frames: int, n_points: int = 128, seed: int = 0):
     return path
 
 
-def test_tiny_overfit_16_samples(tmp_path):
+@pytest.mark.parametrize("p0_head", ["fc", "vote"])
+def test_tiny_overfit_16_samples(tmp_path, p0_head):
     ts_path = _toy_trainset(tmp_path / "t.h5", 8, n_points=64)
-    cfg = TrainConfig(**TINY, epochs=200, threads=1, batch_size=16, lr=3e-3, weight_decay=0.0, warmup_epochs=0,
+    cfg = TrainConfig(**TINY, p0_head=p0_head, epochs=200, threads=1, batch_size=16, lr=3e-3, weight_decay=0.0, warmup_epochs=0,
                       jitter_m=0.0, mirror=False, resample=False)
     res = train(ts_path, tmp_path / "run", cfg, progress=False)
     assert res["n_train"] == 16
@@ -71,6 +72,21 @@ def test_seeded_runs_are_identical_and_resumable(tmp_path):
     rows = (tmp_path / "r" / "log.csv").read_text().strip().splitlines()
     assert rows[0].startswith("epoch,train_loss") and len(rows) == 4
     assert (tmp_path / "r" / "loss.png").stat().st_size > 1000
+
+
+def test_init_from_starts_from_the_weights_and_refuses_another_network(tmp_path):
+    ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
+    train(ts_path, tmp_path / "a", TrainConfig(**TINY, epochs=2, batch_size=4, p0_head="vote"), progress=False)
+    a, _ = load_model(tmp_path / "a", "last")
+    # learning rate 0: the fine-tuned weights are the initial ones, so they must be run a's
+    train(ts_path, tmp_path / "b", TrainConfig(**TINY, epochs=1, batch_size=4, lr=0.0, warmup_epochs=0,
+                                               p0_head="vote", init_from=str(tmp_path / "a")), progress=False)
+    b, _ = load_model(tmp_path / "b", "last")
+    for (name, pa), pb in zip(a.named_parameters(), b.parameters()):
+        assert torch.equal(pa, pb), name
+    with pytest.raises(TrainError, match=r"different network \(p0_head vote there, fc here\)"):
+        train(ts_path, tmp_path / "c", TrainConfig(**TINY, epochs=1, batch_size=4, init_from=str(tmp_path / "a")),
+              progress=False)
 
 
 def test_cli_export_train_evaluate_predict_round_trip(tmp_path, capsys):

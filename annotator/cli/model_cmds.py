@@ -73,6 +73,7 @@ def train(
     no_mirror: bool = False,
     width: int = 256,
     fc: tuple[int, ...] = (256, 128),
+    p0_head: Literal["fc", "vote"] = "fc",
     seed: int = 0,
     device: str = "cpu",
     threads: int = 0,
@@ -98,6 +99,8 @@ def train(
         no_mirror: Switch off mirror augmentation (x axis).
         width: Width of the last point layer (the paper: 1024; 256 is as accurate here and 4x faster).
         fc: Widths of the fully connected layers (the paper: 512 256).
+        p0_head: How P0 comes out: fc (the paper's linear output) or vote (a softmax-weighted
+            mean of per-point votes; see docs/model.md).
         seed: Seed of initialisation, order and augmentation.
         device: cpu, cuda or cuda:N.
         threads: torch threads (0: one, best on a shared 2-core machine).
@@ -109,7 +112,7 @@ def train(
     from annotator.model.train import train as _train
 
     cfg = TrainConfig(arch=arch, epochs=epochs, batch_size=batch_size, lr=lr, warmup_epochs=warmup_epochs,
-                      nz_weight=nz_weight,
+                      nz_weight=nz_weight, p0_head=p0_head,
                       jitter_m=jitter, mirror=not no_mirror, seed=seed, device=device, threads=threads,
                       init_from=str(init_from) if init_from else "")
     cfg.mlp = cfg.mlp[:-1] + (width,)

@@ -72,11 +72,6 @@ class FusedPlaneNet:
         def fc(seq):
             return [fuse_affine(c, b) for c, b in _seq_pairs(seq)]
 
-        def out(p, n, s=self.scale):
-            wp, bp = fuse_affine(p)
-            wn, bn = fuse_affine(n)
-            return wp * s, bp * s, wn, bn
-
         if cfg.arch == "full":
             self.branches = [(feat(model.feat_p), fc(model.fc_p)), (feat(model.feat_n), fc(model.fc_n))]
         elif cfg.arch == "early":
@@ -84,7 +79,21 @@ class FusedPlaneNet:
             self.branches = [(f, fc(model.fc_p)), (None, fc(model.fc_n))]
         else:
             self.branches = [(feat(model.feat), fc(model.fc)), (None, [])]
-        wp, bp, wn, bn = out(model.out_p, model.out_n)
+        self.p0_head = getattr(cfg, "p0_head", "fc")
+        wn, bn = fuse_affine(model.out_n)
+        if self.p0_head == "vote":
+            v = model.vote_p
+            wl, bl = fuse_affine(v.point)
+            wc = v.context.weight.detach().T.contiguous().numpy()
+            wo, bo = fuse_affine(v.out)
+            wo[:, 1:] *= self.scale  # offsets in metres: P0 = sum w (x + scale * offset)
+            bo[1:] *= self.scale
+            self.vote = (wl, bl, wc, wo, bo)
+            wp, bp = np.zeros((wn.shape[0], 3), np.float32), np.zeros(3, np.float32)  # unused
+        else:
+            self.vote = None
+            wp, bp = fuse_affine(model.out_p)
+            wp, bp = wp * self.scale, bp * self.scale
         self.out = [(wp, bp), (wn, bn)]
         T = lambda a: torch.from_numpy(np.ascontiguousarray(a))  # noqa: E731
         self._t = []
@@ -101,6 +110,10 @@ class FusedPlaneNet:
                 [torch.empty(n_points, w.shape[1]) for w, _ in f_layers] if f_layers is not None else None,
                 [torch.empty(1, w.shape[1]) for w, _ in fc_layers],
             ))
+        if self.vote is not None:
+            self._vote_t = tuple(T(a) for a in self.vote)
+            self._vote_buf = (torch.empty(1, self.vote[0].shape[1]), torch.empty(n_points, self.vote[0].shape[1]),
+                              torch.empty(n_points, 4))
         self._res = torch.empty(1, 6)
 
     def forward_raw(self, points: np.ndarray) -> np.ndarray:
@@ -109,7 +122,7 @@ class FusedPlaneNet:
 
         with torch.inference_mode():
             self._x.copy_(torch.from_numpy(np.asarray(points, dtype=np.float32)))
-            g = None
+            g = local = None
             for k, ((f_layers, fc_layers), (f_buf, fc_buf)) in enumerate(zip(self._t, self._buf)):
                 if f_layers is not None:
                     h = self._x
@@ -117,21 +130,39 @@ class FusedPlaneNet:
                         torch.addmm(b, h, w, out=o)
                         o.relu_()
                         h = o
+                    local = h
                     g = h.amax(dim=0, keepdim=True)
                 h = g
                 for (w, b), o in zip(fc_layers, fc_buf):
                     torch.addmm(b, h, w, out=o)
                     o.relu_()
                     h = o
+                if k == 0 or self.arch == "late":
+                    self._p0_into(h, local)
+                if k == 1 or self.arch == "late":
+                    w, b = self._out_t[1]
+                    torch.addmm(b, h, w, out=self._res[:, 3:])
                 if self.arch == "late":
-                    wp, bp = self._out_t[0]
-                    wn, bn = self._out_t[1]
-                    torch.addmm(bp, h, wp, out=self._res[:, :3])
-                    torch.addmm(bn, h, wn, out=self._res[:, 3:])
                     break
-                w, b = self._out_t[k]
-                torch.addmm(b, h, w, out=self._res[:, 3 * k: 3 * k + 3])
             return self._res[0].numpy().copy()
+
+    def _p0_into(self, h, local) -> None:
+        """P0 (metres) from the P0 branch's FC output ``h`` (1, F) and point features ``local``."""
+        import torch
+
+        if self.vote is None:
+            w, b = self._out_t[0]
+            torch.addmm(b, h, w, out=self._res[:, :3])
+            return
+        wl, bl, wc, wo, bo = self._vote_t
+        ctx, hid, o = self._vote_buf
+        torch.addmm(bl[None], h, wc, out=ctx)
+        torch.addmm(ctx, local, wl, out=hid)
+        hid.relu_()
+        torch.addmm(bo, hid, wo, out=o)
+        wgt = torch.softmax(o[:, 0], dim=0)
+        o[:, 1:] += self._x
+        torch.mv(o[:, 1:].T, wgt, out=self._res[0, :3])
 
     def predict(self, points: np.ndarray) -> np.ndarray:
         """(n_points, 3) -> (6,) ``[P0 m, unit nz]`` float64 in the crop frame."""
@@ -154,22 +185,36 @@ class FusedPlaneNet:
                     self.f.append(nn.ModuleList([_lin(w, b) for w, b in (f_layers or [])]))
                     self.fc.append(nn.ModuleList([_lin(w, b) for w, b in fc_layers]))
                 self.o = nn.ModuleList([_lin(w, b) for w, b in fused.out])
+                self.vote = fused.vote is not None
+                if self.vote:
+                    wl, bl, wc, wo, bo = fused.vote
+                    self.v_point = _lin(wl, bl)
+                    self.v_ctx = _lin(wc, np.zeros(wc.shape[1], np.float32))
+                    self.v_out = _lin(wo, bo)
+
+            def p0(self, x, h, local):
+                if not self.vote:
+                    return self.o[0](h)
+                o = self.v_out(torch.relu(self.v_point(local) + self.v_ctx(h)))
+                w = torch.softmax(o[:, 0], dim=0)
+                return (w[None, :] @ (x + o[:, 1:]))
 
             def forward(self, x):
                 x = x[0]
-                outs, g = [], None
+                outs, g, local = [], None, None
                 for k in range(2):
                     if len(self.f[k]):
                         h = x
                         for lin in self.f[k]:
                             h = torch.relu(lin(h))
+                        local = h
                         g = h.amax(dim=0, keepdim=True)
                     h = g
                     for lin in self.fc[k]:
                         h = torch.relu(lin(h))
                     if self.arch == "late":
-                        return torch.cat([self.o[0](h), self.o[1](h)], dim=1)
-                    outs.append(self.o[k](h))
+                        return torch.cat([self.p0(x, h, local), self.o[1](h)], dim=1)
+                    outs.append(self.p0(x, h, local) if k == 0 else self.o[1](h))
                 return torch.cat(outs, dim=1)
 
         def _lin(w, b):

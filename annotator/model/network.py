@@ -9,6 +9,15 @@ Variants (paper Table 3):
 - ``full``: two separate networks (point MLP + max pool + FC) for P0 and for nz;
 - ``early``: one shared point feature (point MLP + max pool), split into two FC heads after it;
 - ``late``: shared point feature and FC layers, split only at the final linear outputs.
+
+P0 heads (``p0_head``):
+- ``fc`` (the paper's): a linear output from the P0 branch's last FC layer;
+- ``vote``: every point votes. From its per-point feature (the P0 branch's last point layer,
+  before the pool) plus the branch's FC output as context, a small per-point layer (``VOTE_WIDTH``
+  channels, ReLU) gives a weight logit and an offset; P0 = sum_i softmax(logit)_i (x_i + offset_i).
+  A global max-pool feature says *what* is there but only coarsely *where*; the vote ties P0 to
+  the points, which measured ~2x lower position error on the synthetic paper-sized set (see
+  docs/model.md). Initialised to P0 = the centroid of the points.
 """
 
 from __future__ import annotations
@@ -18,9 +27,11 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
-__all__ = ["ARCHS", "NetConfig", "PlaneNet", "build_network", "decode"]
+__all__ = ["ARCHS", "P0_HEADS", "VOTE_WIDTH", "NetConfig", "PlaneNet", "build_network", "decode"]
 
 ARCHS = ("full", "early", "late")
+P0_HEADS = ("fc", "vote")
+VOTE_WIDTH = 64
 
 
 @dataclass
@@ -32,10 +43,13 @@ class NetConfig:
     fc: tuple[int, ...] = (512, 256)
     dropout: float = 0.3
     scale: float = 0.15
+    p0_head: str = "fc"
 
     def __post_init__(self) -> None:
         if self.arch not in ARCHS:
             raise ValueError(f"unknown arch {self.arch!r}; choose one of {', '.join(ARCHS)}")
+        if self.p0_head not in P0_HEADS:
+            raise ValueError(f"unknown p0_head {self.p0_head!r}; choose one of {', '.join(P0_HEADS)}")
         self.mlp = tuple(int(w) for w in self.mlp)
         self.fc = tuple(int(w) for w in self.fc)
         if not self.mlp or not self.fc or min(self.mlp + self.fc) < 1:
@@ -67,14 +81,35 @@ def _fc(c_in: int, widths: tuple[int, ...], dropout: float) -> nn.Sequential:
 
 
 class _Feature(nn.Module):
-    """Shared per-point MLP then channel-wise max pool: (B, 3, n) -> (B, C)."""
+    """Shared per-point MLP then channel-wise max pool: (B, 3, n) -> (B, C), or with
+    ``per_point`` also the (B, C, n) features before the pool."""
 
     def __init__(self, widths: tuple[int, ...]) -> None:
         super().__init__()
         self.mlp = _point_mlp(widths)
 
-    def forward(self, x: torch.Tensor) -> torch.Tensor:
-        return self.mlp(x).amax(dim=2)
+    def forward(self, x: torch.Tensor, per_point: bool = False):
+        h = self.mlp(x)
+        return (h.amax(dim=2), h) if per_point else h.amax(dim=2)
+
+
+class _Vote(nn.Module):
+    """P0 as a softmax-weighted mean of per-point votes x_i + offset_i (units of ``scale``)."""
+
+    def __init__(self, c_point: int, c_context: int) -> None:
+        super().__init__()
+        self.point = nn.Conv1d(c_point, VOTE_WIDTH, 1)
+        self.context = nn.Linear(c_context, VOTE_WIDTH, bias=False)
+        self.out = nn.Conv1d(VOTE_WIDTH, 4, 1)  # weight logit, offset xyz
+        nn.init.zeros_(self.out.weight)
+        nn.init.zeros_(self.out.bias)
+
+    def forward(self, x: torch.Tensor, local: torch.Tensor, context: torch.Tensor) -> torch.Tensor:
+        """x (B, 3, n) scaled points, local (B, C, n), context (B, F) -> (B, 3) P0 / scale."""
+        h = torch.relu(self.point(local) + self.context(context)[:, :, None])
+        o = self.out(h)
+        w = torch.softmax(o[:, 0], dim=1)
+        return torch.einsum("bn,bcn->bc", w, x + o[:, 1:])
 
 
 class PlaneNet(nn.Module):
@@ -103,21 +138,29 @@ class PlaneNet(nn.Module):
             self.fc = _fc(c, cfg.fc, cfg.dropout)
             self.out_p = nn.Linear(f, 3)
             self.out_n = nn.Linear(f, 3)
+        if cfg.p0_head == "vote":
+            del self.out_p
+            self.vote_p = _Vote(c, f)
+
+    def _p0(self, x: torch.Tensor, local: torch.Tensor, h: torch.Tensor) -> torch.Tensor:
+        return self.vote_p(x, local, h) if self.config.p0_head == "vote" else self.out_p(h)
 
     def forward(self, points: torch.Tensor) -> torch.Tensor:
         """(B, n, 3) metres -> (B, 6) ``[P0 / scale, nz]`` (raw, unnormalised)."""
         x = (points / self.config.scale).transpose(1, 2)
         arch = self.config.arch
         if arch == "full":
-            p = self.out_p(self.fc_p(self.feat_p(x)))
+            g, local = self.feat_p(x, per_point=True)
+            p = self._p0(x, local, self.fc_p(g))
             n = self.out_n(self.fc_n(self.feat_n(x)))
         elif arch == "early":
-            g = self.feat(x)
-            p = self.out_p(self.fc_p(g))
+            g, local = self.feat(x, per_point=True)
+            p = self._p0(x, local, self.fc_p(g))
             n = self.out_n(self.fc_n(g))
         else:
-            h = self.fc(self.feat(x))
-            p = self.out_p(h)
+            g, local = self.feat(x, per_point=True)
+            h = self.fc(g)
+            p = self._p0(x, local, h)
             n = self.out_n(h)
         return torch.cat([p, n], dim=1)
 

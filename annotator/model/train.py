@@ -38,6 +38,7 @@ class TrainConfig:
     mlp: tuple[int, ...] = (64, 64, 64, 128, 256)
     fc: tuple[int, ...] = (256, 128)
     dropout: float = 0.3
+    p0_head: str = "fc"
     epochs: int = 150
     batch_size: int = 16
     lr: float = 1e-3
@@ -55,7 +56,8 @@ class TrainConfig:
     init_from: str = ""
 
     def net_dict(self, scale: float) -> dict:
-        return {"arch": self.arch, "mlp": list(self.mlp), "fc": list(self.fc), "dropout": self.dropout, "scale": scale}
+        return {"arch": self.arch, "mlp": list(self.mlp), "fc": list(self.fc), "dropout": self.dropout, "scale": scale,
+                "p0_head": self.p0_head}
 
 
 def set_threads(threads: int = 0, default: int = 2) -> int:
@@ -201,6 +203,12 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     model = build_network(net).to(device)
     if cfg.init_from:
         init, _ = load_model(cfg.init_from, device=device)
+        theirs = {k: init.config.as_dict()[k] for k in ("arch", "mlp", "fc", "p0_head")}
+        ours = {k: model.config.as_dict()[k] for k in theirs}
+        if theirs != ours:
+            diff = ", ".join(f"{k} {theirs[k]} there, {ours[k]} here" for k in theirs if theirs[k] != ours[k])
+            raise TrainError(f"--init-from {cfg.init_from}: a different network ({diff}); "
+                             "train with the same --arch/--width/--fc/--p0-head")
         model.load_state_dict(init.state_dict())
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start, history, best_val = 0, [], math.inf
