@@ -460,6 +460,15 @@ def test_colour_mode_and_point_size_reach_the_browser(store, app_factory):
     c.wait_for(lambda: abs(c.node("/cloud")["props"]["point_size"] - 0.006) < 1e-9, what="point size")
 
 
+def test_browser_url_reaches_wildcard_and_ipv6_binds():
+    from annotator.app.labeling import browser_url
+
+    assert browser_url("0.0.0.0", 8080) == "http://127.0.0.1:8080"
+    assert browser_url("::1", 8080) == "http://[::1]:8080"
+    assert browser_url("::", 81) == "http://[::1]:81"
+    assert browser_url("10.0.0.7", 8080) == "http://10.0.0.7:8080"
+
+
 def test_binds_loopback_by_default_and_warns_otherwise(store):
     import subprocess
 
@@ -467,6 +476,7 @@ def test_binds_loopback_by_default_and_warns_otherwise(store):
     app = LabelingApp(path, "alice", 1, port=0)
     try:
         assert app.server.get_host() == "127.0.0.1"
+        assert app.url() == f"http://127.0.0.1:{app.port}"
     finally:
         app.stop()
     exe = Path(sys.executable).parent / "annotator"

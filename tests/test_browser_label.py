@@ -73,7 +73,7 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
         with sync_api.sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS)
             page = browser.new_page(viewport={"width": 1280, "height": 800})
-            page.goto(app.url().replace("localhost", "127.0.0.1"))
+            page.goto(app.url())
             page.get_by_text("Connected").first.wait_for(timeout=30_000)
             page.get_by_text("Frame 1 / 2").first.wait_for(timeout=30_000)
             sess = wait(lambda: next(iter(app.sessions.values()), None), what="session")

@@ -41,7 +41,7 @@ from annotator.app.frames import FrameCache, PreparedFrame
 from annotator.app.tool import GizmoPose, PoseSequencer, gimbal_quaternions, nearest_point_on_ray, plane_from_gizmos, roi_center_near
 from annotator.errors import AnnotatorError
 
-__all__ = ["HOTKEYS", "LabelingApp", "ClientSession", "PreparedFrame", "frame_order", "LOOPBACK_HOSTS", "warn_if_exposed"]
+__all__ = ["HOTKEYS", "LabelingApp", "ClientSession", "PreparedFrame", "frame_order", "LOOPBACK_HOSTS", "browser_url", "warn_if_exposed"]
 
 LOOPBACK_HOSTS = ("127.0.0.1", "localhost", "::1")
 
@@ -55,6 +55,14 @@ def warn_if_exposed(host: str) -> None:
             "network or an SSH tunnel (ssh -L 8080:localhost:8080 ...) instead.",
             file=sys.stderr,
         )
+
+
+def browser_url(host: str, port: int) -> str:
+    """The URL a browser on this machine opens for a server bound to ``host:port``: a wildcard
+    bind (0.0.0.0, ::) is reached through loopback, and IPv6 literals get brackets."""
+    host = {"0.0.0.0": "127.0.0.1", "": "127.0.0.1", "::": "::1"}.get(host, host)
+    return f"http://[{host}]:{port}" if ":" in host else f"http://{host}:{port}"
+
 
 DECIDED = ("ok", "unsure", "skip")
 PROVENANCE = "annotator serve"
@@ -271,8 +279,7 @@ class LabelingApp(FrameCache):
             session.end()
 
     def url(self) -> str:
-        host = "localhost" if self.host in ("127.0.0.1", "::1", "0.0.0.0") else self.host
-        return f"http://{host}:{self.port}"
+        return browser_url(self.host, self.port)
 
     def stop(self) -> None:
         """Autosave every browser's unsaved edits, then shut down and close the store."""

@@ -37,7 +37,7 @@ from annotator.compare import (
     split_order,
 )
 from annotator.app.frames import FrameCache
-from annotator.app.labeling import warn_if_exposed
+from annotator.app.labeling import browser_url, warn_if_exposed
 from annotator.app.scene import draw_cloud, draw_plane, draw_tool, scissor_glb_bytes
 from annotator.errors import AnnotatorError
 from annotator.geometry import DEFAULT_ROB, CuttingPlane, matrix_to_quaternion, quaternion_to_matrix, tool_rotation
@@ -711,7 +711,7 @@ def serve_review(
         data = ReviewData(store, model_id, against or None, compare_models, reviewer=reviewer, round=round)
         app = ReviewApp(data, host=host, port=port)
         print(f"review: {data.primary.n} samples of model {model_id} against {data.against[0]}; "
-              f"open http://{host}:{app.port}", flush=True)
+              f"open {browser_url(host, app.port)}", flush=True)
         try:
             while True:
                 time.sleep(1.0)
