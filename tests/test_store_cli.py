@@ -174,6 +174,7 @@ def test_label_info_and_export_with_tool_pose(tmp_path: Path, capsys) -> None:
     code, out, _ = run(["export-labels", store, "--format", "csv", "--rob", "1", "0", "0", "--out", tmp_path / "l.csv"], capsys)
     recs = list(csv.DictReader((tmp_path / "l.csv").open()))
     assert len(recs) == 2
+    assert not list(tmp_path.glob(".l.csv.*"))  # written through a temporary file, none left behind
     r2 = next(r for r in recs if r["round"] == "2")
     _, quat_x = tool_pose((0.1, 0.2, 0.3), (0, 0, 1), (1, 0, 0))
     assert [float(r2[k]) for k in ("qw", "qx", "qy", "qz")] == quat_x.tolist()

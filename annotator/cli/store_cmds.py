@@ -475,7 +475,10 @@ def export_labels(
     if out is None:
         sys.stdout.write(text)
     else:
-        out.write_text(text)
+        from annotator.atomic import atomic_write
+
+        with atomic_write(out, "w", encoding="utf-8") as fh:  # a re-export never leaves half a file
+            fh.write(text)
         print(f"wrote {len(rows)} rows to {out}", file=sys.stderr)
     return 0
 
