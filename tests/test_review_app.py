@@ -53,8 +53,7 @@ def app(tmp_path: Path):
     try:
         yield app, client, ui, path, err, cloud_fid
     finally:
-        with ui.lock:  # let a callback in flight finish, then ignore late ones
-            ui.closed = True
+        ui.close()  # let a callback in flight finish, then ignore late ones
         client.close()
         app.stop()
         store.close()
@@ -144,6 +143,36 @@ def test_jump_sort_filter_and_table(app) -> None:
     client.wait_for(lambda: [ui.view.data.samples[i].frame_id for i in ui.view.rows] == expect, what="filtered rows")
     client.click_button("Step through worst first")
     wait_shown(client, expect[-1])
+
+
+def test_a_burst_of_clicks_applies_in_the_order_sent(app) -> None:
+    """Clicks sent back to back, without waiting for the renders, apply in the order sent (one
+    render each): four steps, best, worst, two steps -> the rows the view went through."""
+    _, client, ui, _, err, _ = app
+    by_err = sorted(err, key=err.get)
+    shown_rows: list[str] = []
+    original = ui.render
+
+    def recording() -> None:
+        original()
+        shown_rows.append(ui.view.sample.frame_id)
+
+    ui.render = recording
+    wait_shown(client, by_err[-1])  # starts on the worst (row 1 of the descending sort)
+    for _ in range(3):
+        start = ui.view.position
+        shown_rows.clear()
+        for _ in range(4):
+            client.set_value("Step", "next ▶")
+        client.set_value("Jump (Fig. 13)", "best")
+        client.set_value("Jump (Fig. 13)", "worst")
+        client.set_value("Step", "next ▶")
+        client.set_value("Step", "next ▶")
+        eventually(lambda: len(shown_rows) >= 8, what="eight renders")
+        ui.wait_idle()
+        rows = [ui.view.data.samples[i].frame_id for i in ui.view.rows]
+        best = ui.view.data.samples[ui.view.best_median_worst(4)["best"][0]].frame_id
+        assert shown_rows == rows[start + 1: start + 5] + [best] + by_err[::-1][:3], (start, rows, shown_rows)
 
 
 def test_accept_and_correct_from_the_browser(app) -> None:

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import html
 import threading
+from concurrent.futures import ThreadPoolExecutor
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -419,6 +420,7 @@ class _ClientUI:
         self.last_switch_ms = 0.0
         self.closed = False
         self._correcting: int | None = None  # sample index whose correction gizmo is out
+        self.executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix=f"review-client{client.client_id}")
         data = app.data
         gui, scene = client.gui, client.scene
 
@@ -463,26 +465,59 @@ class _ClientUI:
         self.gizmo = None
         self.cloud = None
 
-        self.b_prev_next.on_click(lambda e: self._do(lambda: self.view.step(-1 if "prev" in e.target.value else 1)))
-        self.b_jump.on_click(lambda e: self._do(lambda: self.view.jump(e.target.value)))
-        self.b_worst_first.on_click(lambda _: self._do(self._worst_first))
+        # Ordering: viser runs synchronous callbacks on a thread pool, where two quick clicks may
+        # run in either order. These callbacks are coroutines (run on viser's event loop in
+        # websocket-message order) that only queue the work on this tab's single worker thread.
+        def queued(fn: Any, browser_only: bool = False) -> Any:
+            async def cb(event: Any) -> None:
+                # viser also runs input callbacks, with client_id None, when the server sets a
+                # value (render sets the Row box): those would render a second time.
+                if not (browser_only and event.client_id is None):
+                    # the value now, in message order: the handle may hold a later one by the
+                    # time the worker runs this
+                    self._queue(fn, event.target.value)
+            return cb
 
-        def from_browser(fn: Any) -> Any:
-            # viser also runs input callbacks, synchronously and with client_id None, when the
-            # server sets a value (render sets the Row box): those would render a second time.
-            return lambda e: None if e.client_id is None else self._do(fn)
-
-        self.row_number.on_update(from_browser(lambda: self.view.select_row(int(self.row_number.value) - 1)))
+        self.b_prev_next.on_click(queued(lambda v: self._do(lambda: self.view.step(-1 if "prev" in v else 1))))
+        self.b_jump.on_click(queued(lambda v: self._do(lambda: self.view.jump(v))))
+        self.b_worst_first.on_click(queued(lambda _: self._do(self._worst_first)))
+        self.row_number.on_update(queued(lambda v: self._do(lambda: self.view.select_row(int(v) - 1)), browser_only=True))
         for h in (self.sort, self.descending, self.f_split, self.f_annotator, self.f_frame, self.f_pos, self.f_ang):
-            h.on_update(from_browser(self._apply_filters))
+            h.on_update(queued(lambda _: self._do(self._apply_filters), browser_only=True))
         for h in (self.show_demo, self.show_pred, self.tool_at, self.show_cloud):
-            h.on_update(from_browser(lambda: None))
-        self.b_accept.on_click(lambda _: self._action(self.accept))
-        self.b_correct.on_click(lambda _: self._do(self.start_correction))
-        self.b_save.on_click(lambda _: self._action(self.save_correction))
+            h.on_update(queued(lambda _: self._do(lambda: None), browser_only=True))
+        self.b_accept.on_click(queued(lambda _: self._action(self.accept)))
+        self.b_correct.on_click(queued(lambda _: self._do(self.start_correction)))
+        self.b_save.on_click(queued(lambda _: self._action(self.save_correction)))
         self.render()
 
     # --- actions --------------------------------------------------------------------------
+
+    def _queue(self, fn: Any, *args: Any) -> None:
+        """Run ``fn(*args)`` on this tab's worker thread, after everything queued before it."""
+        if not self.closed:
+            try:
+                self.executor.submit(self._guarded, fn, *args)
+            except RuntimeError:  # shut down by a disconnect racing this event
+                pass
+
+    @staticmethod
+    def _guarded(fn: Any, *args: Any) -> None:
+        try:
+            fn(*args)
+        except Exception:  # keep the tab's worker alive; show it on the console
+            import traceback
+
+            traceback.print_exc()
+
+    def wait_idle(self, timeout: float = 10.0) -> None:
+        """Block until every queued action of this tab has run (tests, benchmarks)."""
+        self.executor.submit(lambda: None).result(timeout=timeout)
+
+    def close(self) -> None:
+        with self.lock:
+            self.closed = True
+        self.executor.shutdown(wait=False, cancel_futures=True)
 
     def _do(self, fn: Any) -> None:
         with self.lock:
@@ -679,8 +714,7 @@ class ReviewApp(FrameCache):
     def _on_disconnect(self, client: Any) -> None:
         ui = self.clients.pop(client.client_id, None)
         if ui is not None:
-            with ui.lock:
-                ui.closed = True
+            ui.close()
 
     def _read_frame(self, frame_id: str) -> Any:
         return self.data.store.load_frame(frame_id)
