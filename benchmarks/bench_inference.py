@@ -52,7 +52,7 @@ def main() -> int:
         d = TrainConfig()
         mlp = d.mlp if a.width is None else d.mlp[:-1] + (a.width,)
         fc = d.fc if a.fc is None else tuple(a.fc)
-        model = build_network(NetConfig(arch=d.arch, mlp=mlp, fc=fc, dropout=d.dropout)).eval()
+        model = build_network(NetConfig(arch=d.arch, mlp=mlp, fc=fc, dropout=d.dropout, p0_head=d.p0_head)).eval()
         ck = {"n_points": 1024, "radius_m": 0.15}
         source = ("untrained (--width given)" if a.width is not None else "default architecture, initial weights (no trained run found)")
     n = int(ck.get("n_points", 1024))

@@ -85,8 +85,8 @@ def test_init_from_starts_from_the_weights_and_refuses_another_network(tmp_path)
     for (name, pa), pb in zip(a.named_parameters(), b.parameters()):
         assert torch.equal(pa, pb), name
     with pytest.raises(TrainError, match=r"different network \(p0_head vote there, fc here\)"):
-        train(ts_path, tmp_path / "c", TrainConfig(**TINY, epochs=1, batch_size=4, init_from=str(tmp_path / "a")),
-              progress=False)
+        train(ts_path, tmp_path / "c", TrainConfig(**TINY, epochs=1, batch_size=4, p0_head="fc",
+                                                   init_from=str(tmp_path / "a")), progress=False)
 
 
 def test_cli_export_train_evaluate_predict_round_trip(tmp_path, capsys):

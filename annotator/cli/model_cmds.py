@@ -73,7 +73,7 @@ def train(
     no_mirror: bool = False,
     width: int = 256,
     fc: tuple[int, ...] = (256, 128),
-    p0_head: Literal["fc", "vote"] = "fc",
+    p0_head: Literal["vote", "fc"] = "vote",
     seed: int = 0,
     device: str = "cpu",
     threads: int = 0,
@@ -99,8 +99,8 @@ def train(
         no_mirror: Switch off mirror augmentation (x axis).
         width: Width of the last point layer (the paper: 1024; 256 is as accurate here and 4x faster).
         fc: Widths of the fully connected layers (the paper: 512 256).
-        p0_head: How P0 comes out: fc (the paper's linear output) or vote (a softmax-weighted
-            mean of per-point votes; see docs/model.md).
+        p0_head: How P0 comes out: vote (a softmax-weighted mean of per-point votes; about half
+            the position error, see docs/model.md) or fc (the paper's linear output).
         seed: Seed of initialisation, order and augmentation.
         device: cpu, cuda or cuda:N.
         threads: torch threads (0: one, best on a shared 2-core machine).

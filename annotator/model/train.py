@@ -38,7 +38,7 @@ class TrainConfig:
     mlp: tuple[int, ...] = (64, 64, 64, 128, 256)
     fc: tuple[int, ...] = (256, 128)
     dropout: float = 0.3
-    p0_head: str = "fc"
+    p0_head: str = "vote"
     epochs: int = 150
     batch_size: int = 16
     lr: float = 1e-3
