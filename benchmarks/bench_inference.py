@@ -80,7 +80,8 @@ def main() -> int:
         times.append((time.perf_counter() - t0) * 1000.0)
     cfg = model.config
     res = {"median_ms": float(np.median(times)), "p90_ms": float(np.percentile(times, 90)), "points": n,
-           "arch": f"{cfg.arch} mlp={list(cfg.mlp)} fc={list(cfg.fc)}", "backend": a.backend,
+           "arch": f"{cfg.arch} mlp={list(cfg.mlp)} fc={list(cfg.fc)} p0_head={cfg.p0_head}",
+           "backend": a.backend,
            "threads": torch.get_num_threads(), "frame": "512x424", "model": source}
     if a.json:
         print(json.dumps(res))
