@@ -74,7 +74,7 @@ def test_seeded_runs_are_identical_and_resumable(tmp_path):
     assert (tmp_path / "r" / "loss.png").stat().st_size > 1000
 
 
-def test_init_from_starts_from_the_weights_and_refuses_another_network(tmp_path):
+def test_init_from_and_resume_refuse_another_network(tmp_path):
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
     train(ts_path, tmp_path / "a", TrainConfig(**TINY, epochs=2, batch_size=4, p0_head="vote"), progress=False)
     a, _ = load_model(tmp_path / "a", "last")
@@ -87,6 +87,12 @@ def test_init_from_starts_from_the_weights_and_refuses_another_network(tmp_path)
     with pytest.raises(TrainError, match=r"different network \(p0_head vote there, fc here\)"):
         train(ts_path, tmp_path / "c", TrainConfig(**TINY, epochs=1, batch_size=4, p0_head="fc",
                                                    init_from=str(tmp_path / "a")), progress=False)
+    # resuming a run with another head (e.g. an old FC run under the new default) says so too
+    before = (tmp_path / "a" / "last.pt").read_bytes()
+    with pytest.raises(TrainError, match=r"--resume .*different network \(p0_head vote there, fc here\)"):
+        train(ts_path, tmp_path / "a", TrainConfig(**TINY, epochs=3, batch_size=4, p0_head="fc"), resume=True,
+              progress=False)
+    assert (tmp_path / "a" / "last.pt").read_bytes() == before
 
 
 def test_cli_export_train_evaluate_predict_round_trip(tmp_path, capsys):

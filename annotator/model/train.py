@@ -112,6 +112,16 @@ def load_model(run: str | Path, which: str = "best", device: str = "cpu"):
     return model, ckpt
 
 
+def _check_same_network(theirs, ours, what: str) -> None:
+    """TrainError naming the differences when two NetConfigs do not share one weight layout."""
+    keys = ("arch", "mlp", "fc", "p0_head")
+    a, b = theirs.as_dict(), ours.as_dict()
+    diff = [f"{k} {a[k]} there, {b[k]} here" for k in keys if a[k] != b[k]]
+    if diff:
+        raise TrainError(f"{what}: a different network ({', '.join(diff)}); "
+                         "train with the same --arch/--width/--fc/--p0-head")
+
+
 def _evaluate_loss(model, ts, idx, cfg, scale, device) -> tuple[float, float, float]:
     """(loss, position MAE m, angle MAE deg) on the fixed exported samples ``idx``."""
     import torch
@@ -203,17 +213,13 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     model = build_network(net).to(device)
     if cfg.init_from:
         init, _ = load_model(cfg.init_from, device=device)
-        theirs = {k: init.config.as_dict()[k] for k in ("arch", "mlp", "fc", "p0_head")}
-        ours = {k: model.config.as_dict()[k] for k in theirs}
-        if theirs != ours:
-            diff = ", ".join(f"{k} {theirs[k]} there, {ours[k]} here" for k in theirs if theirs[k] != ours[k])
-            raise TrainError(f"--init-from {cfg.init_from}: a different network ({diff}); "
-                             "train with the same --arch/--width/--fc/--p0-head")
+        _check_same_network(init.config, model.config, f"--init-from {cfg.init_from}")
         model.load_state_dict(init.state_dict())
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start, history, best_val = 0, [], math.inf
     if resume and last_path.exists():
         ck = torch.load(last_path, map_location=device, weights_only=False)
+        _check_same_network(build_network(ck["net"]).config, model.config, f"--resume {out}")
         model.load_state_dict(ck.get("raw_model", ck["model"]))
         opt.load_state_dict(ck["optimizer"])
         start, history, best_val = ck["epoch"] + 1, ck["history"], ck["best_val"]
