@@ -17,9 +17,9 @@ from __future__ import annotations
 
 import html
 import threading
-from concurrent.futures import ThreadPoolExecutor
 import time
 from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any

@@ -79,8 +79,9 @@ class FusedPlaneNet:
             self.branches = [(f, fc(model.fc_p)), (None, fc(model.fc_n))]
         else:
             self.branches = [(feat(model.feat), fc(model.fc)), (None, [])]
-        self.p0_head = getattr(cfg, "p0_head", "fc")
+        self.p0_head = cfg.p0_head
         wn, bn = fuse_affine(model.out_n)
+        p_out = None  # the FC head's P0 layer (W, b); None for the vote head
         if self.p0_head == "vote":
             v = model.vote_p
             wl, bl = fuse_affine(v.point)
@@ -89,12 +90,11 @@ class FusedPlaneNet:
             wo[:, 1:] *= self.scale  # offsets in metres: P0 = sum w (x + scale * offset)
             bo[1:] *= self.scale
             self.vote = (wl, bl, wc, wo, bo)
-            wp, bp = np.zeros((wn.shape[0], 3), np.float32), np.zeros(3, np.float32)  # unused
         else:
             self.vote = None
             wp, bp = fuse_affine(model.out_p)
-            wp, bp = wp * self.scale, bp * self.scale
-        self.out = [(wp, bp), (wn, bn)]
+            p_out = (wp * self.scale, bp * self.scale)
+        self.out = [p_out, (wn, bn)]
         T = lambda a: torch.from_numpy(np.ascontiguousarray(a))  # noqa: E731
         self._t = []
         for f_layers, fc_layers in self.branches:
@@ -102,7 +102,7 @@ class FusedPlaneNet:
                 [(T(w), T(b)) for w, b in f_layers] if f_layers is not None else None,
                 [(T(w), T(b)) for w, b in fc_layers],
             ))
-        self._out_t = [(T(w), T(b)) for w, b in self.out]
+        self._out_t = [None if o is None else (T(o[0]), T(o[1])) for o in self.out]
         self._x = torch.zeros(n_points, 3)
         self._buf = []
         for f_layers, fc_layers in self._t:
@@ -184,8 +184,8 @@ class FusedPlaneNet:
                 for f_layers, fc_layers in fused.branches:
                     self.f.append(nn.ModuleList([_lin(w, b) for w, b in (f_layers or [])]))
                     self.fc.append(nn.ModuleList([_lin(w, b) for w, b in fc_layers]))
-                self.o = nn.ModuleList([_lin(w, b) for w, b in fused.out])
                 self.vote = fused.vote is not None
+                self.o = nn.ModuleList([nn.Identity() if o is None else _lin(*o) for o in fused.out])
                 if self.vote:
                     wl, bl, wc, wo, bo = fused.vote
                     self.v_point = _lin(wl, bl)
