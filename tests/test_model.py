@@ -59,6 +59,8 @@ def test_variants_differ_in_sharing():
         NetConfig(arch="middle")
     with pytest.raises(ValueError, match="unknown p0_head"):
         NetConfig(p0_head="mean")
+    with pytest.raises(ValueError, match=r"dropout 1.0 is not in \[0, 1\)"):
+        NetConfig(dropout=1.0)
 
 
 def test_vote_head_starts_at_the_centroid_and_moves_with_the_points():

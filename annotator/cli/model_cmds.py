@@ -74,6 +74,7 @@ def train(
     width: int = 256,
     fc: tuple[int, ...] = (256, 128),
     p0_head: Literal["vote", "fc"] = "vote",
+    dropout: float = 0.3,
     seed: int = 0,
     device: str = "cpu",
     threads: int = 0,
@@ -101,6 +102,7 @@ def train(
         fc: Widths of the fully connected layers (the paper: 512 256).
         p0_head: How P0 comes out: vote (a softmax-weighted mean of per-point votes; about half
             the position error, see docs/model.md) or fc (the paper's linear output).
+        dropout: Dropout after the last FC layer of each branch (0 to 1).
         seed: Seed of initialisation, order and augmentation.
         device: cpu, cuda or cuda:N.
         threads: torch threads (0: one, best on a shared 2-core machine).
@@ -112,7 +114,7 @@ def train(
     from annotator.model.train import train as _train
 
     cfg = TrainConfig(arch=arch, epochs=epochs, batch_size=batch_size, lr=lr, warmup_epochs=warmup_epochs,
-                      nz_weight=nz_weight, p0_head=p0_head,
+                      nz_weight=nz_weight, p0_head=p0_head, dropout=dropout,
                       jitter_m=jitter, mirror=not no_mirror, seed=seed, device=device, threads=threads,
                       init_from=str(init_from) if init_from else "")
     cfg.mlp = cfg.mlp[:-1] + (width,)

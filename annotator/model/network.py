@@ -50,6 +50,8 @@ class NetConfig:
             raise ValueError(f"unknown arch {self.arch!r}; choose one of {', '.join(ARCHS)}")
         if self.p0_head not in P0_HEADS:
             raise ValueError(f"unknown p0_head {self.p0_head!r}; choose one of {', '.join(P0_HEADS)}")
+        if not 0.0 <= self.dropout < 1.0:
+            raise ValueError(f"dropout {self.dropout} is not in [0, 1)")
         self.mlp = tuple(int(w) for w in self.mlp)
         self.fc = tuple(int(w) for w in self.fc)
         if not self.mlp or not self.fc or min(self.mlp + self.fc) < 1:

@@ -204,13 +204,16 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
         raise TrainError(f"{trainset}: the train split has {len(tr)} samples; need at least 2")
     out = Path(out)
     last_path = out / "last.pt"
+    scale = float(ts.radius_m)
+    net = cfg.net_dict(scale)
+    try:
+        model = build_network(net).to(device)
+    except ValueError as exc:  # a bad width, head or dropout from the command line
+        raise TrainError(f"network settings: {exc}") from exc
     if rank == 0:
         if last_path.exists() and not (resume or overwrite):
             raise TrainError(f"{out} already holds a run; pass --resume to continue it or --overwrite")
         out.mkdir(parents=True, exist_ok=True)
-    scale = float(ts.radius_m)
-    net = cfg.net_dict(scale)
-    model = build_network(net).to(device)
     if cfg.init_from:
         init, _ = load_model(cfg.init_from, device=device)
         _check_same_network(init.config, model.config, f"--init-from {cfg.init_from}")
