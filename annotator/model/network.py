@@ -16,8 +16,8 @@ P0 heads (``p0_head``):
   before the pool) plus the branch's FC output as context, a small per-point layer (``VOTE_WIDTH``
   channels, ReLU) gives a weight logit and an offset; P0 = sum_i softmax(logit)_i (x_i + offset_i).
   A global max-pool feature says *what* is there but only coarsely *where*; the vote ties P0 to
-  the points, which measured ~2x lower position error on the synthetic paper-sized set (see
-  docs/model.md). Initialised to P0 = the centroid of the points.
+  the points: 21–43 % lower position error than ``fc`` on the synthetic paper-sized set and on
+  the real ears (docs/model.md). Initialised to P0 = the centroid of the points.
 """
 
 from __future__ import annotations
