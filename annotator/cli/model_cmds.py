@@ -100,8 +100,8 @@ def train(
         no_mirror: Switch off mirror augmentation (x axis).
         width: Width of the last point layer (the paper: 1024; 256 is as accurate here and 4x faster).
         fc: Widths of the fully connected layers (the paper: 512 256).
-        p0_head: How P0 comes out: vote (a softmax-weighted mean of per-point votes; about half
-            the position error, see docs/model.md) or fc (the paper's linear output).
+        p0_head: How P0 comes out: vote (a softmax-weighted mean of per-point votes; 21-43 %
+            lower position error here, see docs/model.md) or fc (the paper's linear output).
         dropout: Dropout after the last FC layer of each branch (0 to 1).
         seed: Seed of initialisation, order and augmentation.
         device: cpu, cuda or cuda:N.

@@ -141,6 +141,8 @@ class PlaneNet(nn.Module):
             self.out_p = nn.Linear(f, 3)
             self.out_n = nn.Linear(f, 3)
         if cfg.p0_head == "vote":
+            # out_p was built and is dropped so that every other layer draws the same initial
+            # weights under either head (a like-for-like comparison for one seed)
             del self.out_p
             self.vote_p = _Vote(c, f)
 
