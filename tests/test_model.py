@@ -63,7 +63,7 @@ def test_variants_differ_in_sharing():
         NetConfig(dropout=1.0)
 
 
-def test_vote_head_starts_at_the_centroid_and_moves_with_the_points():
+def test_vote_head_starts_at_the_centroid_and_weights_alone_stay_inside_the_points():
     torch.manual_seed(0)
     net = build_network(NetConfig(p0_head="vote", **TINY)).eval()
     x = torch.randn(2, 300, 3) * 0.05 + torch.tensor([0.03, -0.02, 0.01])

@@ -79,10 +79,9 @@ class FusedPlaneNet:
             self.branches = [(f, fc(model.fc_p)), (None, fc(model.fc_n))]
         else:
             self.branches = [(feat(model.feat), fc(model.fc)), (None, [])]
-        self.p0_head = cfg.p0_head
         wn, bn = fuse_affine(model.out_n)
         p_out = None  # the FC head's P0 layer (W, b); None for the vote head
-        if self.p0_head == "vote":
+        if cfg.p0_head == "vote":
             v = model.vote_p
             wl, bl = fuse_affine(v.point)
             wc = v.context.weight.detach().T.contiguous().numpy()
