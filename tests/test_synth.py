@@ -11,7 +11,7 @@ import pytest
 from annotator.clouds.camera import KINECT_V2, depth_to_points, project_points
 from annotator.geometry import CuttingPlane, compare_planes, summarize_errors
 from annotator.synth import KinectNoise, SceneConfig, SimAnnotator, generate_scene
-from annotator.synth.head import LABEL_EAR, LABEL_HEAD, LABEL_SNOUT
+from annotator.synth.head import CUT_HEIGHT_M, LABEL_EAR, LABEL_HEAD, LABEL_SNOUT, build_head, sample_head_params
 from annotator.synth.kinect import BeltPlane, apply_tof_noise, rasterize
 from annotator.synth.shapes import Surface
 
@@ -113,6 +113,22 @@ def test_every_visible_ear_has_its_reference_at_the_ear_base(scenes):
     assert n_ears >= 2 * len(scenes)
     # like the real crops (median 26 mm from the nearest point), P0 sits off the surface
     assert 0.01 < float(np.median(near_p0)) < 0.04
+
+
+def test_the_reference_cut_is_a_fixed_height_over_the_head_for_every_ear():
+    # The reference must follow from the visible anatomy: no hidden per-ear randomness in P0
+    # (it used to be 18-28 mm out, drawn at random). An ear whose axis never rises that far
+    # (bent forward early) takes P0 a quarter of the way along its axis instead.
+    heights = []
+    for seed in range(12):
+        head = build_head(sample_head_params(np.random.default_rng(seed)))
+        heights += [float((a.p0 - a.root) @ a.head_normal) for a in head.ears]
+    heights = np.array(heights)
+    rising = heights >= CUT_HEIGHT_M - 1e-9
+    assert rising.mean() > 0.6
+    # P0 is the first axis sample at or above the height: within one ~2 mm step of it
+    assert np.all(heights[rising] < CUT_HEIGHT_M + 0.0025), heights[rising].max()
+    assert np.all(heights[~rising] > 0.012), heights[~rising]
 
 
 def test_ear_ids_are_anatomical_and_stable_across_views(scenes):

@@ -9,7 +9,7 @@ its posture (erect -> intermediate -> flopped).
 The reference cut of an ear (paper section 1.1): a plane roughly parallel to the head surface,
 far enough out that the ear canal is separated. Here: P0 on the axis of the ear's cupped base
 (the middle of the base cross-section, so it lies in the air inside the cup, 1.5-2.5 cm from
-the ear's skin, as the real P0 lies in front of the visible surface), ``cut_height`` out from
+the ear's skin, as the real P0 lies in front of the visible surface), ``CUT_HEIGHT_M`` out from
 the head surface; nz = normalize(n_head + 0.5 t_ear), between the head's outward surface
 normal at the ear root and the ear's direction there, pointing out towards the ear.
 """
@@ -25,7 +25,7 @@ from annotator.synth.shapes import Superquadric, Surface, concat_surfaces, sampl
 __all__ = [
     "LABEL_NONE", "LABEL_BELT", "LABEL_HEAD", "LABEL_SNOUT", "LABEL_CUT", "LABEL_EAR",
     "PART_NAMES", "EarParams", "HeadParams", "EarAnatomy", "PigHead", "sample_head_params", "build_head",
-    "POSTURES",
+    "POSTURES", "CUT_HEIGHT_M",
 ]
 
 LABEL_NONE = 0
@@ -41,6 +41,10 @@ PART_NAMES = {LABEL_BELT: "belt", LABEL_HEAD: "head", LABEL_SNOUT: "snout", LABE
               **{v: k for k, v in LABEL_EAR.items()}}
 
 POSTURES = ("erect", "intermediate", "flopped")
+#: P0's height over the head surface (m), the same for every ear: the reference cut is a fixed
+#: procedure on the visible anatomy, so a model can learn it; experts' spread is the simulated
+#: annotators' noise (annotator.synth.annotators), not part of the reference.
+CUT_HEIGHT_M = 0.023
 _POSTURE_RANGE = {"erect": (0.0, 0.25), "intermediate": (0.35, 0.65), "flopped": (0.75, 1.0)}
 
 
@@ -58,7 +62,7 @@ class EarParams:
     root_lateral_deg: float  # root direction from the top of the head towards the side
     splay_deg: float  # ear direction at the root, tilted outwards from the head's up axis
     forward_deg: float  # ... and forwards
-    cut_height: float  # P0's height over the head surface
+    cut_height: float = CUT_HEIGHT_M  # P0's height over the head surface (m); CUT_HEIGHT_M for every drawn ear
 
     @property
     def bend_deg(self) -> float:
@@ -104,8 +108,11 @@ def sample_head_params(rng: np.random.Generator) -> HeadParams:
             base_radius=float(radius * rng.uniform(0.95, 1.05)),
             root_x=float(rng.uniform(-0.35, -0.05)), root_lateral_deg=float(rng.uniform(38, 52)),
             splay_deg=float(rng.uniform(15, 35)), forward_deg=float(rng.uniform(0, 20)),
-            cut_height=float(rng.uniform(0.018, 0.028)),
+            cut_height=CUT_HEIGHT_M,
         ))
+        # Drawn and unused: it keeps every later draw, and so every scene's cloud, as it was when
+        # the cut height was random (it was unobservable: a hidden +-5 mm in the reference).
+        rng.uniform(0.018, 0.028)
     return HeadParams(scale=scale, snout_length=float(rng.uniform(0.85, 1.2)),
                       snout_droop_deg=float(rng.uniform(8, 22)), jowl=float(rng.uniform(0.9, 1.1)),
                       skin=skin, ears=(ears[0], ears[1]))
