@@ -33,13 +33,13 @@ def generated_crops(n_scenes: int, seed: int = 7):
     """(name, crop points, p0, nz) of every visible ear of ``n_scenes`` scenes of dataset ``seed``."""
     from annotator.synth import generate_scene
     from annotator.synth.dataset import scene_seed
-    from annotator.synth.realism import crop_sphere
+    from annotator.model.crop import sphere_points
 
     out = []
     for i in range(n_scenes):
         for view in generate_scene(scene_seed(seed, i)):
             for ear in view.ears:
-                crop = crop_sphere(view.frame.points, ear.reference.p0, 0.15)
+                crop = sphere_points(view.frame.points, ear.reference.p0, 0.15)
                 out.append((f"{view.frame.source} {ear.roi_id}", crop, ear.reference.p0, ear.reference.nz))
     return out
 
@@ -68,7 +68,7 @@ def make_figure(out_png: Path, shared: Path | None) -> None:
 
     from annotator.synth import generate_scene
     from annotator.synth.dataset import scene_seed
-    from annotator.synth.realism import crop_sphere
+    from annotator.model.crop import sphere_points
 
     views = [generate_scene(scene_seed(7, i))[j] for i, j in ((0, 0), (3, 1), (5, 0))]
     fig, axs = plt.subplots(3, 4, figsize=(17, 12.5), gridspec_kw={"height_ratios": [1, 1, 1.1]})
@@ -102,7 +102,7 @@ def make_figure(out_png: Path, shared: Path | None) -> None:
     gen = []
     for v in views[:2]:
         ear = v.ears[0]
-        crop = crop_sphere(v.frame.points, ear.reference.p0, 0.15)
+        crop = sphere_points(v.frame.points, ear.reference.p0, 0.15)
         gen.append((f"generated: {v.frame.source.split(':')[1]} {v.frame.camera_id} {ear.roi_id}", crop,
                     ear.reference.p0, ear.reference.nz))
     for k, (name, pts, p0, nz) in enumerate(gen):

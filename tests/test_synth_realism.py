@@ -9,7 +9,8 @@ import numpy as np
 
 from annotator.synth import generate_scene
 from annotator.synth.dataset import scene_seed
-from annotator.synth.realism import crop_sphere, crop_stats, nearest_neighbour_distances, read_real_crops, summarize_crops
+from annotator.model.crop import sphere_points
+from annotator.synth.realism import crop_stats, nearest_neighbour_distances, read_real_crops, summarize_crops
 
 
 def test_nearest_neighbour_distances_on_a_grid():
@@ -24,7 +25,7 @@ def test_generated_crops_match_the_real_crops_within_a_factor_of_two(shared_data
     for i in range(8):
         for view in generate_scene(scene_seed(7, i)):
             for ear in view.ears:
-                gen_stats.append(crop_stats(crop_sphere(view.frame.points, ear.reference.p0, 0.15), ear.reference.p0))
+                gen_stats.append(crop_stats(sphere_points(view.frame.points, ear.reference.p0, 0.15), ear.reference.p0))
     gen = summarize_crops(gen_stats)
     assert real["n_crops"] == 70 and gen["n_crops"] >= 16
 

@@ -2,7 +2,8 @@
 
 The paper crops a sphere of r = 0.15 m around the ear (section 2.3); the real crops in
 ``shared/data/real_ears`` have an extent of about 0.29 x 0.21 x 0.23 m, about 4.6 mm point
-spacing and 1,084-1,937 points. :func:`crop_stats` measures the same three figures for any crop.
+spacing and 1,084-1,937 points. :func:`crop_stats` measures the same three figures for any crop
+(cropped with :func:`annotator.model.crop.sphere_points`, the crop the model's data uses).
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["CropStats", "crop_sphere", "crop_stats", "nearest_neighbour_distances", "read_real_crops", "summarize_crops"]
+__all__ = ["CropStats", "crop_stats", "nearest_neighbour_distances", "read_real_crops", "summarize_crops"]
 
 
 @dataclass(frozen=True)
@@ -25,13 +26,6 @@ class CropStats:
     spacing: float
     count: int
     p0_to_surface: float
-
-
-def crop_sphere(points: np.ndarray, center: np.ndarray, radius: float = 0.15) -> np.ndarray:
-    """The finite points of (N,3) ``points`` within ``radius`` (m) of ``center``."""
-    p = np.asarray(points, dtype=np.float64)
-    p = p[np.all(np.isfinite(p), axis=1)]
-    return p[np.linalg.norm(p - np.asarray(center, dtype=np.float64), axis=1) <= radius]
 
 
 def nearest_neighbour_distances(points: np.ndarray, chunk: int = 1024) -> np.ndarray:
