@@ -1,7 +1,8 @@
 """Synthetic paper-sized set (Table 1 sizes): training time per epoch, and learning through
 human-level label noise.
 
-    python benchmarks/study_synth_paper.py [--work runs/synth_paper] [--fraction 0.25] [--epochs 40] [--json]
+    python benchmarks/study_synth_paper.py [--work runs/synth_paper] [--fraction 0.25] [--epochs 15]
+                                           [--threads 2] [--json]
 
 Steps (CLI, with nice):
   annotator synth --preset paper --annotator sim-expert --round 1 --out WORK/paper.h5
@@ -10,7 +11,8 @@ Steps (CLI, with nice):
   annotator export WORK/paper.h5 --out WORK/demo.h5 --annotator sim-expert --round 1   (noisy labels)
   annotator export WORK/paper.h5 --out WORK/ref.h5 --labels references                  (same crops, true planes)
   [with --fraction < 1: a subset of the train animals, annotator.model.study.subset_trainset]
-  annotator train WORK/demo.h5 --out WORK/noise --epochs 15 --warmup-epochs 1   -> s per epoch (log.csv)
+  annotator train WORK/demo.h5 --out WORK/noise [--epochs E] [--threads T]  -> s per epoch (log.csv)
+      (the default recipe, 150 epochs: about 70 min with 2 threads on a 2-core CPU)
   annotator evaluate WORK/noise WORK/ref.h5 --json --split test     -> model error against the references
 The training noise is the error of the demonstrations against the references on the train
 split. Exits 1 when the model's test error is not below that noise (position and angle).
@@ -36,8 +38,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--work", type=Path, default=REPO / "runs" / "synth_paper")
     ap.add_argument("--fraction", type=float, default=1.0, help="fraction of the train animals for the noise run")
-    ap.add_argument("--epochs", type=int, default=15, help="epochs of the noise run")
-    ap.add_argument("--warmup-epochs", type=int, default=1)
+    ap.add_argument("--epochs", type=int, default=None, help="epochs of the noise run (default: the recipe's)")
+    ap.add_argument("--threads", type=int, default=None, help="torch threads for training (default: train's)")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
 
@@ -71,8 +73,8 @@ def main() -> int:
     else:
         sub, n_sub = demo, sizes["train"]
     t0 = time.perf_counter()
-    cli(["train", str(sub), "--out", str(w / "noise"), "--epochs", str(a.epochs), "--warmup-epochs",
-         str(a.warmup_epochs), "--overwrite"])
+    extra = (["--epochs", str(a.epochs)] if a.epochs else []) + (["--threads", str(a.threads)] if a.threads else [])
+    cli(["train", str(sub), "--out", str(w / "noise"), *extra, "--overwrite"])
     noise_train_s = time.perf_counter() - t0
     with open(w / "noise" / "log.csv") as fh:
         secs = [float(row["seconds"]) for row in csv.DictReader(fh)]
@@ -81,7 +83,7 @@ def main() -> int:
     res_demo = json.loads(cli(["evaluate", str(w / "noise"), str(demo), "--json", "--split", "test"], capture=True))["test"]
     ok = res["position_mae_m"] < noise["position_mae_m"] and res["angle_mae_deg"] < noise["angle_mae_deg"]
     out = {"sizes": sizes, "seconds_per_epoch": epoch_s, "epoch_train_samples": n_sub,
-           "noise_train_vs_reference": noise, "noise_run": {"n_train": n_sub, "epochs": a.epochs,
+           "noise_train_vs_reference": noise, "noise_run": {"n_train": n_sub, "epochs": len(secs),
            "train_seconds": noise_train_s, "test_vs_reference": res, "test_vs_demonstrations": res_demo},
            "pass": ok}
     if a.json:
@@ -89,7 +91,7 @@ def main() -> int:
     else:
         print(f"sizes {sizes}; {epoch_s:.1f} s per epoch on {n_sub} train samples (+ validation)")
         print(f"training noise (demonstrations vs references, train): {noise['position_mae_m']:.4f} m, {noise['angle_mae_deg']:.2f}°")
-        print(f"model ({n_sub} train samples, {a.epochs} epochs, {noise_train_s / 60:.1f} min) vs references on test: "
+        print(f"model ({n_sub} train samples, {len(secs)} epochs, {noise_train_s / 60:.1f} min) vs references on test: "
               f"{res['position_mae_m']:.4f} ({res['position_std_m']:.4f}) m, {res['angle_mae_deg']:.2f} ({res['angle_std_deg']:.2f})°")
         print("PASS" if ok else "FAIL: model error is not below the training noise")
     return 0 if ok else 1
