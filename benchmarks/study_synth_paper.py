@@ -12,7 +12,7 @@ Steps (CLI, with nice):
   annotator export WORK/paper.h5 --out WORK/ref.h5 --labels references                  (same crops, true planes)
   [with --fraction < 1: a subset of the train animals, annotator.model.study.subset_trainset]
   annotator train WORK/demo.h5 --out WORK/noise [--epochs E] [--threads T]  -> s per epoch (log.csv)
-      (the default recipe, 150 epochs: about 70 min with 2 threads on a 2-core CPU)
+      (the default recipe, 150 epochs: 55 min with --threads 2 on an otherwise idle 2-core CPU)
   annotator evaluate WORK/noise WORK/ref.h5 --json --split test     -> model error against the references
 The training noise is the error of the demonstrations against the references on the train
 split. Exits 1 when the model's test error is not below that noise (position and angle).
