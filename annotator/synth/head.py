@@ -10,8 +10,9 @@ The reference cut of an ear (paper section 1.1): a plane roughly parallel to the
 far enough out that the ear canal is separated. Here: P0 on the axis of the ear's cupped base
 (the middle of the base cross-section, so it lies in the air inside the cup, 1.5-2.5 cm from
 the ear's skin, as the real P0 lies in front of the visible surface), ``CUT_HEIGHT_M`` out from
-the head surface (an ear whose axis never rises that far: a quarter of the way along it); nz = normalize(n_head + 0.5 t_ear), between the head's outward surface
-normal at the ear root and the ear's direction there, pointing out towards the ear.
+the head surface (an ear whose axis never rises that far: a quarter of the way along it);
+nz = normalize(n_head + 0.5 t_ear), between the head's outward surface normal at the ear root
+and the ear's direction there, pointing out towards the ear.
 """
 
 from __future__ import annotations
