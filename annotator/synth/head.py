@@ -63,7 +63,7 @@ class EarParams:
     root_lateral_deg: float  # root direction from the top of the head towards the side
     splay_deg: float  # ear direction at the root, tilted outwards from the head's up axis
     forward_deg: float  # ... and forwards
-    cut_height: float = CUT_HEIGHT_M  # P0's height over the head surface (m); CUT_HEIGHT_M for every drawn ear
+    cut_height: float = CUT_HEIGHT_M  # P0's height over the head surface (m)
 
     @property
     def bend_deg(self) -> float:
@@ -109,7 +109,6 @@ def sample_head_params(rng: np.random.Generator) -> HeadParams:
             base_radius=float(radius * rng.uniform(0.95, 1.05)),
             root_x=float(rng.uniform(-0.35, -0.05)), root_lateral_deg=float(rng.uniform(38, 52)),
             splay_deg=float(rng.uniform(15, 35)), forward_deg=float(rng.uniform(0, 20)),
-            cut_height=CUT_HEIGHT_M,
         ))
         # Drawn and unused: it keeps every later draw, and so every scene's cloud, as it was when
         # the cut height was random (it was unobservable: a hidden +-5 mm in the reference).
