@@ -108,8 +108,10 @@ def test_selected_sample_errors_and_planes(app) -> None:
     for at, lab in (("predicted", p), ("demonstrated", d)):
         client.set_value("Scissor mesh at", at)
         pos, quat = tool_pose(lab.p0, lab.nz)
+        # position and orientation arrive as two messages: wait for both
         tool = client.wait_for(lambda: (n := client.node("/sample/tool")) and np.allclose(n.get("position", (9, 9, 9)), pos)
-                               and n, what=f"tool at the {at} pose")
+                               and np.allclose(n.get("wxyz", (9, 9, 9, 9)), quat, atol=1e-9) and n,
+                               what=f"tool at the {at} pose")
         np.testing.assert_allclose(tool["wxyz"], quat, atol=1e-9)
 
 
