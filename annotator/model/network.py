@@ -62,6 +62,11 @@ class NetConfig:
         d["mlp"], d["fc"] = list(self.mlp), list(self.fc)
         return d
 
+    @classmethod
+    def from_dict(cls, d: dict) -> "NetConfig":
+        """The inverse of :meth:`as_dict` (keys a checkpoint lacks take their defaults)."""
+        return cls(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items()})
+
 
 def _point_mlp(widths: tuple[int, ...]) -> nn.Sequential:
     layers: list[nn.Module] = []
@@ -189,5 +194,5 @@ def decode(raw: torch.Tensor, scale: float) -> torch.Tensor:
 def build_network(config: NetConfig | dict | None = None) -> PlaneNet:
     """A PlaneNet from a NetConfig or its ``as_dict()``."""
     if isinstance(config, dict):
-        config = NetConfig(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in config.items()})
+        config = NetConfig.from_dict(config)
     return PlaneNet(config)

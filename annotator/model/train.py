@@ -176,7 +176,7 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     from tqdm import tqdm
 
     from annotator.model.data import Augment, load_trainset
-    from annotator.model.network import build_network
+    from annotator.model.network import NetConfig, build_network
 
     cfg = cfg or TrainConfig()
     world = int(os.environ.get("WORLD_SIZE", "1"))
@@ -222,7 +222,7 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     start, history, best_val = 0, [], math.inf
     if resume and last_path.exists():
         ck = torch.load(last_path, map_location=device, weights_only=False)
-        _check_same_network(build_network(ck["net"]).config, model.config, f"--resume {out}")
+        _check_same_network(NetConfig.from_dict(ck["net"]), model.config, f"--resume {out}")
         model.load_state_dict(ck.get("raw_model", ck["model"]))
         opt.load_state_dict(ck["optimizer"])
         start, history, best_val = ck["epoch"] + 1, ck["history"], ck["best_val"]
