@@ -16,14 +16,12 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+from viser_client import ViserTestClient, eventually
 
-from viser_client import ViserTestClient, eventually  # noqa: E402
-
-from annotator.app.labeling import LabelingApp, frame_order  # noqa: E402
-from annotator.app.tool import GizmoPose, gimbal_quaternions, nearest_point_on_ray, plane_from_gizmos  # noqa: E402
-from annotator.clouds.frame import Frame  # noqa: E402
-from annotator.store import LabelStore  # noqa: E402
+from annotator.app.labeling import LabelingApp, frame_order
+from annotator.app.tool import GizmoPose, gimbal_quaternions, nearest_point_on_ray, plane_from_gizmos
+from annotator.clouds.frame import Frame
+from annotator.store import LabelStore
 
 pytestmark = [
     pytest.mark.timeout(60),

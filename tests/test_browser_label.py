@@ -15,12 +15,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-from annotator.app.labeling import LabelingApp  # noqa: E402
-from annotator.geometry import quaternion_to_matrix  # noqa: E402
-from annotator.store import LabelStore  # noqa: E402
-from viser_client import CHROMIUM, CHROMIUM_ARGS, eventually  # noqa: E402
+from annotator.app.labeling import LabelingApp
+from annotator.geometry import quaternion_to_matrix
+from annotator.store import LabelStore
+from viser_client import CHROMIUM, CHROMIUM_ARGS, eventually
 
 SAMPLE = Path(__file__).resolve().parent.parent / "datasets" / "sample" / "sample.h5"
 

@@ -13,13 +13,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+from viser_client import CHROMIUM, CHROMIUM_ARGS, eventually
 
-from viser_client import CHROMIUM, CHROMIUM_ARGS, eventually  # noqa: E402
-
-from annotator.app.review import ReviewApp, ReviewData  # noqa: E402
-from annotator.clouds.paper import read_paper_dir  # noqa: E402
-from annotator.store import LabelStore, PredictionIn  # noqa: E402
+from annotator.app.review import ReviewApp, ReviewData
+from annotator.clouds.paper import read_paper_dir
+from annotator.store import LabelStore, PredictionIn
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(120)]
 

@@ -11,15 +11,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+from test_review import build_review_store
+from viser_client import ViserTestClient, eventually
 
-from test_review import build_review_store  # noqa: E402
-from viser_client import ViserTestClient, eventually  # noqa: E402
-
-from annotator.app.review import ReviewApp, ReviewData  # noqa: E402
-from annotator.clouds.frame import Frame  # noqa: E402
-from annotator.geometry import compare_planes, quaternion_to_matrix, tool_pose  # noqa: E402
-from annotator.store import LabelStore, PredictionIn  # noqa: E402
+from annotator.app.review import ReviewApp, ReviewData
+from annotator.clouds.frame import Frame
+from annotator.geometry import compare_planes, quaternion_to_matrix, tool_pose
+from annotator.store import LabelStore, PredictionIn
 
 pytestmark = pytest.mark.timeout(60)
 
