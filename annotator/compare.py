@@ -14,54 +14,58 @@ are paired (the intra-rater case of ``--rounds 1 2``); if that does not resolve 
 comparison is ambiguous and raises :class:`SelectorError`, asking to name the annotators.
 
 Errors come from :func:`annotator.geometry.compare_planes` only (position in metres, angle in
-degrees); summaries are :class:`annotator.geometry.ErrorSummary`. The review app, ``annotator
-report`` and ``annotator agreement`` all use :func:`compare`.
+degrees); summaries are :class:`annotator.geometry.ErrorSummary`. Split order
+(:data:`SPLIT_ORDER`) and sort keys (:data:`SORT_KEYS`) are defined here once. This module is
+pure selection and pairing (numpy only): histograms and the Table-2 summary are drawn by
+:mod:`annotator.figures`. The review app, ``annotator report`` and ``annotator agreement`` all
+use :func:`compare` / :func:`compare_model`.
 """
 
 from __future__ import annotations
 
-import math
 import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from pathlib import Path
-from typing import TYPE_CHECKING, Any, Literal
+from typing import Any, Literal
 
 import numpy as np
 
 from annotator.errors import AnnotatorError
 from annotator.geometry import ErrorSummary, compare_planes, summarize_errors
 
-if TYPE_CHECKING:  # pragma: no cover
-    from matplotlib.figure import Figure
-
 __all__ = [
     "Comparison",
     "Label",
+    "NO_SPLIT",
     "PLANE_STATUSES",
     "SORT_KEYS",
+    "SPLIT_ORDER",
     "Selector",
     "SelectorError",
     "compare",
     "compare_labels",
-    "figure_to_rgb",
+    "compare_model",
+    "default_against",
     "frame_splits",
-    "histogram_figure",
     "parse_selector",
-    "save_histogram",
     "select",
+    "split_name",
     "split_order",
 ]
 
 #: Statuses whose latest demonstration carries a plane that takes part in comparisons.
 PLANE_STATUSES = ("ok", "unsure")
 
-#: Keys to rank pairs by: position error, angle error, or ``score`` (see :attr:`Comparison.score`).
-SORT_KEYS = ("position", "angle", "score")
-SortKey = Literal["position", "angle", "score"]
+#: Keys to rank pairs by, default first: ``score`` (see :attr:`Comparison.score`), position
+#: error, angle error.
+SORT_KEYS = ("score", "position", "angle")
+SortKey = Literal["score", "position", "angle"]
 
 #: Conventional split order in tables and figures; other splits follow alphabetically.
-_SPLIT_ORDER = ("train", "val", "test")
+SPLIT_ORDER = ("train", "val", "test")
+
+#: How tables and figures name the frames that have no split ("" in :attr:`Comparison.splits`).
+NO_SPLIT = "(no split)"
 
 
 class SelectorError(AnnotatorError, ValueError):
@@ -206,8 +210,13 @@ def select(store: Any, sel: "str | Selector") -> list[Label]:
 def split_order(splits: Iterable[str]) -> list[str]:
     """Distinct split names in table order: train, val, test, then the rest alphabetically."""
     uniq = set(splits)
-    known = [s for s in _SPLIT_ORDER if s in uniq]
+    known = [s for s in SPLIT_ORDER if s in uniq]
     return known + sorted(uniq - set(known))
+
+
+def split_name(split: str) -> str:
+    """A split as tables and figures print it: ``""`` (no split) becomes :data:`NO_SPLIT`."""
+    return split or NO_SPLIT
 
 
 @dataclass(frozen=True, eq=False)
@@ -326,13 +335,6 @@ class Comparison:
             "angle_deg": float(self.angle_deg[i]),
         }
 
-    def rows(self) -> list[dict[str, Any]]:
-        return [self.row(i) for i in range(self.n)]
-
-    def describe(self) -> str:
-        """One line like the paper: ``n=64  0.012 (0.006) m, 3.241 (1.775)°``."""
-        return f"n={self.n}  {self.summary}"
-
 
 def _pair(
     a_labels: Sequence[Label], b_labels: Sequence[Label], a: Selector, b: Selector
@@ -428,88 +430,44 @@ def compare(store: Any, a: "str | Selector", b: "str | Selector", split: str | N
     return compare_labels(la, lb, a=a_sel, b=b_sel, split_of=splits, split=split)
 
 
-# --- figures -------------------------------------------------------------------------------
+def default_against(store: Any) -> Selector:
+    """The label set a model is compared with when none is named.
 
-
-def _hist_bins(values: np.ndarray, bins: int) -> np.ndarray:
-    hi = float(np.max(values)) if values.size else 1.0
-    hi = hi if hi > 0 and math.isfinite(hi) else 1.0
-    return np.linspace(0.0, hi * 1.0001, bins + 1)
-
-
-def histogram_figure(
-    comparisons: "Comparison | Mapping[str, Comparison]",
-    *,
-    bins: int = 30,
-    title: str | None = None,
-    width_in: float = 9.0,
-    row_height_in: float = 2.4,
-    dpi: int = 100,
-) -> "Figure":
-    """Histograms of position error (mm) and angle error (degrees), one row per comparison.
-
-    Pass one :class:`Comparison` (one row), or a mapping label -> Comparison, e.g.
-    ``comp.by_split()`` for the paper's Fig. 12 (train / val / test). Each panel marks the mean
-    (solid) and prints ``mean (std)``. Returns a matplotlib Figure (no pyplot, thread safe).
+    The single (annotator, round) of the store's demonstrations if there is only one, else the
+    references if there are any; otherwise :class:`SelectorError` listing the choices.
     """
-    from matplotlib.figure import Figure
-
-    if isinstance(comparisons, Comparison):
-        name = comparisons.split if comparisons.split else "all"
-        comparisons = {name: comparisons}
-    items = [(k or "(no split)", c) for k, c in comparisons.items()]
-    if not items:
-        raise ValueError("histogram_figure needs at least one comparison")
-    colors = {"train": "#4c72b0", "val": "#dd8452", "test": "#55a868"}
-    fig = Figure(figsize=(width_in, row_height_in * len(items) + (0.4 if title else 0.0)), dpi=dpi)
-    axes = fig.subplots(len(items), 2, squeeze=False)
-    for r, (name, comp) in enumerate(items):
-        color = colors.get(name, "#8172b3")
-        pos_mm = np.asarray(comp.position_m) * 1000.0
-        ang = np.asarray(comp.angle_deg)
-        s = comp.summary
-        for c, (vals, unit, mean, std) in enumerate(
-            [(pos_mm, "mm", s.position_mae_m * 1000, s.position_std_m * 1000),
-             (ang, "°", s.angle_mae_deg, s.angle_std_deg)]
-        ):
-            ax = axes[r][c]
-            if vals.size:
-                ax.hist(vals, bins=_hist_bins(vals, bins), color=color, alpha=0.8, edgecolor="white", linewidth=0.4)
-                ax.axvline(mean, color="black", linewidth=1.0)
-                ax.text(0.98, 0.92, f"{mean:.2f} ({std:.2f}) {unit}\nn = {comp.n}", transform=ax.transAxes,
-                        ha="right", va="top", fontsize=8,
-                        bbox={"facecolor": "white", "alpha": 0.8, "edgecolor": "none"})
-            else:
-                ax.text(0.5, 0.5, "no pairs", transform=ax.transAxes, ha="center", va="center")
-            kind = "Position error (mm)" if c == 0 else "Angle error (°)"
-            ax.set_title(f"{name}: {kind}", fontsize=9)
-            ax.set_ylabel("count", fontsize=8)
-            ax.tick_params(labelsize=7)
-            ax.set_xlim(left=0.0)
-    if title:
-        fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    return fig
+    demos = store.demonstrations(latest=True)
+    sets = sorted({(d.annotator, int(d.round)) for d in demos})
+    if len(sets) == 1:
+        return Selector("demonstrations", annotator=sets[0][0], round=sets[0][1])
+    if store.references():
+        return Selector("reference")
+    choices = ", ".join(f"annotator={a},round={r}" for a, r in sets) or "none"
+    raise SelectorError(f"name the labels to compare with (--against); demonstration sets: {choices}")
 
 
-def figure_to_rgb(fig: "Figure") -> np.ndarray:
-    """Render a matplotlib Figure to an (H, W, 3) uint8 image (for ``gui.add_image``)."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
+def compare_model(store: Any, model_id: str, against: "str | Selector | None" = None) -> Comparison:
+    """``against`` (default :func:`default_against`) as ``a``, the demonstrations ("truth"), vs
+    ``model=model_id`` as ``b``, as the paper compares them; :class:`SelectorError` if no
+    (frame, ROI) has both."""
+    against_sel = parse_selector(against) if against is not None else default_against(store)
+    comp = compare(store, against_sel, parse_selector(f"model={model_id}"))
+    if comp.n == 0:
+        raise SelectorError(
+            f"{getattr(store, 'path', 'store')}: no (frame, ROI) has both a prediction of "
+            f"{model_id!r} and a label of {against_sel}"
+        )
+    return comp
 
-    canvas = FigureCanvasAgg(fig)
-    canvas.draw()
-    return np.asarray(canvas.buffer_rgba())[..., :3].copy()
+
+#: Figure functions that lived here before :mod:`annotator.figures`; importable from here until
+#: the app switches (then this shim goes).
+_MOVED_TO_FIGURES = ("figure_to_rgb", "histogram_figure", "save_histogram")
 
 
-def save_histogram(
-    comparisons: "Comparison | Mapping[str, Comparison]", path: "str | Path", **kwargs: Any
-) -> Path:
-    """Write :func:`histogram_figure` as a PNG; returns the path."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
+def __getattr__(name: str) -> Any:
+    if name in _MOVED_TO_FIGURES:
+        import annotator.figures
 
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig = histogram_figure(comparisons, **kwargs)
-    FigureCanvasAgg(fig).print_png(str(path))
-    return path
-
+        return getattr(annotator.figures, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

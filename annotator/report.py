@@ -17,10 +17,13 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
-from annotator.compare import Comparison, Selector, SelectorError, compare, parse_selector, save_histogram
+from annotator.compare import Comparison, Selector, compare_model, default_against, split_name
+from annotator.figures import SummaryTable, html_table, markdown_table, save_histogram, summary_table
 from annotator.geometry import ErrorSummary
 
-__all__ = ["Report", "build_report", "compare_model", "default_against", "summary_table_rows"]
+# default_against / compare_model moved to annotator.compare; importable from here until the
+# review app switches (then drop them from this import and __all__).
+__all__ = ["Report", "build_report", "compare_model", "default_against"]
 
 
 @dataclass(frozen=True)
@@ -41,43 +44,10 @@ class Report:
         out["all"] = self.comparison.summary
         return out
 
-
-def default_against(store: Any) -> Selector:
-    """The label set a model is compared with when none is named.
-
-    The single (annotator, round) of the store's demonstrations if there is only one, else the
-    references if there are any; otherwise :class:`SelectorError` listing the choices.
-    """
-    demos = store.demonstrations(latest=True)
-    sets = sorted({(d.annotator, int(d.round)) for d in demos})
-    if len(sets) == 1:
-        return Selector("demonstrations", annotator=sets[0][0], round=sets[0][1])
-    if store.references():
-        return Selector("reference")
-    choices = ", ".join(f"annotator={a},round={r}" for a, r in sets) or "none"
-    raise SelectorError(f"name the labels to compare with (--against); demonstration sets: {choices}")
-
-
-def compare_model(store: Any, model_id: str, against: "str | Selector | None" = None) -> Comparison:
-    """``against`` (default :func:`default_against`) as ``a``, the demonstrations ("truth"), vs
-    ``model=model_id`` as ``b``, as the paper compares them; :class:`SelectorError` if no
-    (frame, ROI) has both."""
-    against_sel = parse_selector(against) if against is not None else default_against(store)
-    comp = compare(store, against_sel, parse_selector(f"model={model_id}"))
-    if comp.n == 0:
-        raise SelectorError(
-            f"{getattr(store, 'path', 'store')}: no (frame, ROI) has both a prediction of "
-            f"{model_id!r} and a label of {against_sel}"
-        )
-    return comp
-
-
-def summary_table_rows(by_split: dict[str, Comparison], overall: Comparison | None = None) -> list[list[str]]:
-    """Rows ``[split, n, position m "mean (std)", angle deg "mean (std)"]`` (paper Table 2)."""
-    rows = [[s or "(none)", str(c.n), c.summary.position_text(), c.summary.angle_text()] for s, c in by_split.items()]
-    if overall is not None and len(by_split) != 1:
-        rows.append(["all", str(overall.n), overall.summary.position_text(), overall.summary.angle_text()])
-    return rows
+    @property
+    def table(self) -> SummaryTable:
+        """The Table-2 summary the report prints (:func:`annotator.figures.summary_table`)."""
+        return summary_table(self.comparison)
 
 
 def _sample_rows(comp: Comparison, k: int) -> list[list[str]]:
@@ -89,19 +59,6 @@ def _sample_rows(comp: Comparison, k: int) -> list[list[str]]:
     return rows
 
 
-def _md_table(header: list[str], rows: list[list[str]]) -> str:
-    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
-    lines += ["| " + " | ".join(r) + " |" for r in rows]
-    return "\n".join(lines)
-
-
-def _html_table(header: list[str], rows: list[list[str]]) -> str:
-    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
-    body = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>" for r in rows)
-    return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
-
-
-SUMMARY_HEADER = ["Split", "n", "Position error (m)", "Angle error (°)"]
 SAMPLE_HEADER = ["", "frame", "ROI", "position error (mm)", "angle error (°)"]
 
 
@@ -126,7 +83,7 @@ def build_report(
 
     store_name = Path(str(getattr(store, "path", "store"))).name
     stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    summary_rows = summary_table_rows(by_split, comp)
+    table = summary_table(comp)
     unpaired = f"{comp.only_a} label(s) without a prediction, {comp.only_b} prediction(s) without a label"
     try:
         rel_hist = hist.resolve().relative_to(out.resolve()).as_posix()
@@ -137,20 +94,20 @@ def build_report(
           f"Store `{store_name}`, {comp.n} paired samples ({unpaired}); generated {stamp}.", "",
           "Mean (standard deviation) of the per-sample errors: position = distance between the P0s, "
           "angle = angle between the normals nz.", "",
-          _md_table(SUMMARY_HEADER, summary_rows), "",
+          table.markdown(), "",
           f"![Error histograms per split]({rel_hist})", ""]
     page = [f"<h1>{html.escape(title)}</h1>",
             f"<p>Store <code>{html.escape(store_name)}</code>, {comp.n} paired samples "
             f"({html.escape(unpaired)}); generated {stamp}.</p>",
             "<p>Mean (standard deviation) of the per-sample errors: position = distance between the "
             "P0s, angle = angle between the normals nz.</p>",
-            _html_table(SUMMARY_HEADER, summary_rows),
+            table.html(),
             f'<p><img src="{html.escape(rel_hist)}" alt="Error histograms per split" style="max-width:100%"></p>']
     for split, c in by_split.items():
         rows = _sample_rows(c, samples)
-        name = split or "(no split)"
-        md += [f"## {name}: best, median and worst samples", "", _md_table(SAMPLE_HEADER, rows), ""]
-        page += [f"<h2>{html.escape(name)}: best, median and worst samples</h2>", _html_table(SAMPLE_HEADER, rows)]
+        name = split_name(split)
+        md += [f"## {name}: best, median and worst samples", "", markdown_table(SAMPLE_HEADER, rows), ""]
+        page += [f"<h2>{html.escape(name)}: best, median and worst samples</h2>", html_table(SAMPLE_HEADER, rows)]
     md_path = out / "report.md"
     md_path.write_text("\n".join(md), encoding="utf-8")
     html_path = out / "report.html"

@@ -9,16 +9,15 @@ import pytest
 from PIL import Image
 
 from annotator.compare import (
+    NO_SPLIT,
     Label,
     Selector,
     SelectorError,
     compare_labels,
-    figure_to_rgb,
-    histogram_figure,
     parse_selector,
-    save_histogram,
     split_order,
 )
+from annotator.figures import figure_to_rgb, histogram_figure, save_histogram, summary_table
 from annotator.geometry import compare_planes
 
 
@@ -157,3 +156,52 @@ def test_histogram_png(tmp_path) -> None:
     empty = compare_labels([], [])
     assert empty.n == 0 and math.isnan(empty.summary.position_mae_m)
     assert len(histogram_figure(empty).axes) == 2  # an empty comparison still draws ("no pairs")
+
+
+def test_summary_table_one_builder_for_every_layout() -> None:
+    """Table 2 from a comparison, from named comparisons and from per-split summaries: splits in
+    the one split order, an ``all`` row only where a comparison spans several splits, and the
+    same cells in Markdown, HTML and text."""
+    a, b = known_noise_case()
+    split_of = {"f0": "train", "f1": "test", "f2": "train", "f3": ""}
+    comp = compare_labels(a, b, a="alice/1", b="alice/2", split_of=split_of)
+    table = summary_table(comp)
+    assert [(r.split, r.summary.n) for r in table.rows] == [("train", 2), ("test", 1), (NO_SPLIT, 1), ("all", 4)]
+    assert table.header() == ["Split", "n", "Position error (m)", "Angle error (°)"]
+    md = table.markdown()
+    assert "| train | 2 | 0.020 (0.010) | 4.000 (2.000) |" in md
+    assert "| all | 4 | 0.025 (0.011) | 5.000 (2.236) |" in md
+    assert "<td>test</td><td>1</td><td>0.020 (0.000)</td><td>4.000 (0.000)</td>" in table.html()
+    lines = table.text().splitlines()
+    assert lines[0] == "       train: n = 2     0.020 (0.010) m, 4.000 (2.000)°"
+    assert table.text(position_digits=4).splitlines()[-1].endswith("0.0250 (0.0112) m, 5.000 (2.236)°")
+    assert [r.split for r in summary_table(comp, total=False).rows] == ["train", "test", NO_SPLIT]
+    # one split: no total row
+    single = compare_labels(a, b, split_of={f"f{i}": "test" for i in range(4)})
+    assert [r.split for r in summary_table(single).rows] == ["test"]
+    # named comparisons get a comparison column
+    named = summary_table([("r1 vs r2", comp), ("r1 vs r1", compare_labels(a, a))])
+    assert named.header()[0] == "Comparison"
+    assert "| r1 vs r1 | (no split) | 4 | 0.000 (0.000) | 0.000 (0.000) |" in named.markdown()
+    # per-split summaries as model.evaluate returns them (split -> as_dict()), any order in
+    by_split = {s: c.summary.as_dict() for s, c in reversed(comp.by_split().items())}
+    from_dicts = summary_table(by_split)
+    assert [r.split for r in from_dicts.rows] == ["train", "test", NO_SPLIT]
+    assert from_dicts.rows[0].summary == comp.by_split()["train"].summary
+
+
+def test_compare_imports_no_matplotlib_and_keeps_moved_names() -> None:
+    """compare is pure pairing; the figure functions it used to hold are still reachable from it
+    (until the app switches to annotator.figures) and are the figures module's own."""
+    import subprocess
+    import sys
+
+    code = "import sys, annotator.compare; print('matplotlib' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "False"
+    import annotator.compare as compare_module
+    import annotator.figures as figures
+
+    assert compare_module.histogram_figure is figures.histogram_figure
+    with pytest.raises(AttributeError):
+        compare_module.no_such_name  # noqa: B018

@@ -68,7 +68,8 @@ def agreement(
         hist: Where to write the histogram PNG (default: beside the store, named after the sets).
         worst: How many worst pairs to list (ranked by position/mean + angle/mean).
     """
-    from annotator.compare import compare, save_histogram
+    from annotator.compare import compare
+    from annotator.figures import save_histogram, summary_table
 
     sel_a, sel_b = _agreement_selectors(rounds, annotators, a, b)
     with _open_readonly(store) as s:
@@ -87,8 +88,7 @@ def agreement(
     print(f"n = {comp.n}  ({comp.only_a} unpaired in {comp.a}, {comp.only_b} unpaired in {comp.b})")
     print(f"error: {comp.summary}")
     if len(set(comp.splits)) > 1:
-        for name, c in comp.by_split().items():
-            print(f"  {name or '(no split)':>10}: n = {c.n:<5} {c.summary}")
+        print(summary_table(comp, total=False).text())
     if worst > 0:
         print(f"worst {min(worst, comp.n)} pairs:")
         print(f"  {'frame':<16} {'ROI':<8} {'split':<6} {'pos (mm)':>9} {'angle (°)':>9}")
@@ -125,8 +125,7 @@ def report(
     with _open_readonly(store) as s:
         rep = build_report(s, model, out, against, samples=samples)
     print(f"{rep.comparison.a} vs {rep.comparison.b}: {rep.comparison.n} pairs")
-    for name, summ in rep.summaries.items():
-        print(f"  {name or '(no split)':>10}: n = {summ.n:<5} {summ}")
+    print(rep.table.text())
     print(f"wrote {rep.markdown}, {rep.html}, {rep.histograms}")
     return 0
 

@@ -1,0 +1,240 @@
+"""Figures and tables of comparisons: the paper's Fig. 12 histograms and its Table 2 summary.
+
+- :func:`summary_table` is the one builder of "Table 2": mean (std) of the position error (m)
+  and angle error (degrees) per split, in :func:`annotator.compare.split_order`, with an
+  ``all`` row where a comparison spans several splits. It renders as Markdown, HTML or text
+  lines; ``annotator report``, ``annotator agreement``, ``annotator evaluate`` and the review
+  app all print it through here.
+- :func:`histogram_figure` / :func:`save_histogram` / :func:`figure_to_rgb`: error histograms,
+  one row per split or comparison (matplotlib's object API, no pyplot: thread safe).
+
+Selection and pairing live in :mod:`annotator.compare`, which imports no matplotlib; this module
+imports it only inside the figure functions.
+"""
+
+from __future__ import annotations
+
+import html
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Union
+
+import numpy as np
+
+from annotator.compare import Comparison, split_name, split_order
+from annotator.geometry import ErrorSummary
+
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.figure import Figure
+
+__all__ = [
+    "SummaryRow",
+    "SummaryTable",
+    "figure_to_rgb",
+    "histogram_figure",
+    "html_table",
+    "markdown_table",
+    "save_histogram",
+    "summary_table",
+]
+
+#: Name of the row that summarises every split of a comparison.
+ALL = "all"
+
+#: What a table can be built from: one comparison, (name, comparison) pairs, or per-split
+#: summaries (e.g. :func:`annotator.model.evaluate.evaluate`'s result: split -> as_dict()).
+TableSource = Union[Comparison, Sequence[tuple[str, Comparison]], Mapping[str, Union[ErrorSummary, Mapping[str, Any]]]]
+
+
+def markdown_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
+    """A Markdown (GitHub) table of string cells."""
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    lines += ["| " + " | ".join(r) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def html_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
+    """An HTML ``<table>`` of string cells (escaped)."""
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>" for r in rows)
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+
+
+@dataclass(frozen=True)
+class SummaryRow:
+    """One row of Table 2: ``comparison`` name ("" in a one-comparison table), ``split`` as
+    printed (a split name, ``all``, or ``(no split)``) and its :class:`ErrorSummary`."""
+
+    comparison: str
+    split: str
+    summary: ErrorSummary
+
+
+@dataclass(frozen=True)
+class SummaryTable:
+    """Table 2 rows and their renderings. Position in metres, angle in degrees, mean (std)."""
+
+    rows: tuple[SummaryRow, ...]
+
+    @property
+    def named(self) -> bool:
+        """Whether the table has a comparison column (built from several named comparisons)."""
+        return any(r.comparison for r in self.rows)
+
+    def header(self) -> list[str]:
+        cols = ["Split", "n", "Position error (m)", "Angle error (°)"]
+        return (["Comparison"] + cols) if self.named else cols
+
+    def cells(self, position_digits: int = 3, angle_digits: int = 3) -> list[list[str]]:
+        """Rows as strings, in :meth:`header` order."""
+        out = []
+        for r in self.rows:
+            cells = [r.split, str(r.summary.n), r.summary.position_text(position_digits),
+                     r.summary.angle_text(angle_digits)]
+            out.append(([r.comparison] + cells) if self.named else cells)
+        return out
+
+    def markdown(self, position_digits: int = 3) -> str:
+        """A Markdown (GitHub) table."""
+        return markdown_table(self.header(), self.cells(position_digits))
+
+    def html(self, position_digits: int = 3) -> str:
+        """An HTML ``<table>`` (cells escaped)."""
+        return html_table(self.header(), self.cells(position_digits))
+
+    def text(self, position_digits: int = 3, indent: str = "  ") -> str:
+        """Plain lines for a terminal, e.g. ``       val: n = 64    0.013 (0.007) m, 4.566 (2.460)°``."""
+        lines = []
+        for r in self.rows:
+            s = r.summary
+            name = f"{r.comparison}  " if r.comparison else ""
+            lines.append(f"{indent}{name}{r.split:>10}: n = {s.n:<5} "
+                         f"{s.position_text(position_digits)} m, {s.angle_text()}°")
+        return "\n".join(lines)
+
+    def summaries(self) -> dict[str, ErrorSummary]:
+        """split (as printed) -> summary, for a one-comparison table."""
+        return {r.split: r.summary for r in self.rows}
+
+
+def _comparison_rows(name: str, comp: Comparison, total: bool | None) -> list[SummaryRow]:
+    parts = comp.by_split()
+    rows = [SummaryRow(name, split_name(s), c.summary) for s, c in parts.items()]
+    if total or (total is None and len(parts) > 1):
+        rows.append(SummaryRow(name, ALL, comp.summary))
+    return rows
+
+
+def _as_summary(value: "ErrorSummary | Mapping[str, Any]") -> ErrorSummary:
+    if isinstance(value, ErrorSummary):
+        return value
+    return ErrorSummary(int(value["n"]), float(value["position_mae_m"]), float(value["position_std_m"]),
+                        float(value["angle_mae_deg"]), float(value["angle_std_deg"]))
+
+
+def summary_table(source: TableSource, *, total: bool | None = None) -> SummaryTable:
+    """Build Table 2 (the one builder; see the module docstring).
+
+    ``source``: a :class:`Comparison` (one row per split), a sequence of ``(name, Comparison)``
+    (rows per comparison and split, with a comparison column), or a mapping split ->
+    :class:`ErrorSummary` or its ``as_dict()`` (rows per split; no ``all`` row, the per-split
+    summaries cannot be pooled). ``total``: add the ``all`` row of each comparison (default:
+    where it spans more than one split).
+    """
+    if isinstance(source, Comparison):
+        return SummaryTable(tuple(_comparison_rows("", source, total)))
+    if isinstance(source, Mapping):
+        return SummaryTable(tuple(SummaryRow("", split_name(s), _as_summary(source[s]))
+                                  for s in split_order(source)))
+    rows: list[SummaryRow] = []
+    for name, comp in source:
+        rows += _comparison_rows(str(name), comp, total)
+    return SummaryTable(tuple(rows))
+
+
+# --- histograms (paper Fig. 12) ------------------------------------------------------------
+
+
+def _hist_bins(values: np.ndarray, bins: int) -> np.ndarray:
+    hi = float(np.max(values)) if values.size else 1.0
+    hi = hi if hi > 0 and math.isfinite(hi) else 1.0
+    return np.linspace(0.0, hi * 1.0001, bins + 1)
+
+
+def histogram_figure(
+    comparisons: "Comparison | Mapping[str, Comparison]",
+    *,
+    bins: int = 30,
+    title: str | None = None,
+    width_in: float = 9.0,
+    row_height_in: float = 2.4,
+    dpi: int = 100,
+) -> "Figure":
+    """Histograms of position error (mm) and angle error (degrees), one row per comparison.
+
+    Pass one :class:`Comparison` (one row), or a mapping label -> Comparison, e.g.
+    ``comp.by_split()`` for the paper's Fig. 12 (train / val / test). Each panel marks the mean
+    (solid) and prints ``mean (std)``. Returns a matplotlib Figure (no pyplot, thread safe).
+    """
+    from matplotlib.figure import Figure
+
+    if isinstance(comparisons, Comparison):
+        name = comparisons.split if comparisons.split else "all"
+        comparisons = {name: comparisons}
+    items = [(split_name(k), c) for k, c in comparisons.items()]
+    if not items:
+        raise ValueError("histogram_figure needs at least one comparison")
+    colors = {"train": "#4c72b0", "val": "#dd8452", "test": "#55a868"}
+    fig = Figure(figsize=(width_in, row_height_in * len(items) + (0.4 if title else 0.0)), dpi=dpi)
+    axes = fig.subplots(len(items), 2, squeeze=False)
+    for r, (name, comp) in enumerate(items):
+        color = colors.get(name, "#8172b3")
+        pos_mm = np.asarray(comp.position_m) * 1000.0
+        ang = np.asarray(comp.angle_deg)
+        s = comp.summary
+        for c, (vals, unit, mean, std) in enumerate(
+            [(pos_mm, "mm", s.position_mae_m * 1000, s.position_std_m * 1000),
+             (ang, "°", s.angle_mae_deg, s.angle_std_deg)]
+        ):
+            ax = axes[r][c]
+            if vals.size:
+                ax.hist(vals, bins=_hist_bins(vals, bins), color=color, alpha=0.8, edgecolor="white", linewidth=0.4)
+                ax.axvline(mean, color="black", linewidth=1.0)
+                ax.text(0.98, 0.92, f"{mean:.2f} ({std:.2f}) {unit}\nn = {comp.n}", transform=ax.transAxes,
+                        ha="right", va="top", fontsize=8,
+                        bbox={"facecolor": "white", "alpha": 0.8, "edgecolor": "none"})
+            else:
+                ax.text(0.5, 0.5, "no pairs", transform=ax.transAxes, ha="center", va="center")
+            kind = "Position error (mm)" if c == 0 else "Angle error (°)"
+            ax.set_title(f"{name}: {kind}", fontsize=9)
+            ax.set_ylabel("count", fontsize=8)
+            ax.tick_params(labelsize=7)
+            ax.set_xlim(left=0.0)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def figure_to_rgb(fig: "Figure") -> np.ndarray:
+    """Render a matplotlib Figure to an (H, W, 3) uint8 image (for ``gui.add_image``)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    return np.asarray(canvas.buffer_rgba())[..., :3].copy()
+
+
+def save_histogram(
+    comparisons: "Comparison | Mapping[str, Comparison]", path: "str | Path", **kwargs: Any
+) -> Path:
+    """Write :func:`histogram_figure` as a PNG; returns the path."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig = histogram_figure(comparisons, **kwargs)
+    FigureCanvasAgg(fig).print_png(str(path))
+    return path
