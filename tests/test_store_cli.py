@@ -117,8 +117,7 @@ def test_import_planes_refuses_bad_rows_and_takes_csv(tmp_path: Path, capsys) ->
     store = tmp_path / "S.h5"
     code, out, _ = run(["import-planes", tmp_path / "x_demonstrated.npy", "--store", store, "--annotator", "a"], capsys)
     assert code == 1 and "row 1" in out and "nz" in out
-    with LabelStore(store, readonly=True) as s:
-        assert s.frame_ids() == []
+    assert not store.exists()  # a refused import leaves no (empty) store behind
     (tmp_path / "planes.csv").write_text("p0x,p0y,p0z,nzx,nzy,nzz\n0,0,0.1,0,0,1\n0.5,0,0.2,1,0,0\n")
     code, out, _ = run(["import-planes", tmp_path / "planes.csv", "--store", store, "--annotator", "a", "--round", "2", "--key", "set1"], capsys)
     assert code == 0, out
