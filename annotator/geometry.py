@@ -5,6 +5,23 @@ camera frame of the cloud they belong to. A cutting plane is the paper's 5-DoF l
 P0 a point on the plane (the cut point between the scissor blades), nz the unit normal, which
 is the tool's z-axis. Roll about nz is not part of the label; the tool pose gets it from a fixed
 robot-cell vector ``rob`` (paper section 2.7).
+
+Policy where ``rob`` is parallel to nz
+--------------------------------------
+The tool's x-axis is ``nz x rob``; where ``|nz x rob| < 1e-4`` (nz within 0.006 degrees of
++-rob) the roll about nz, hence the 6-DoF pose, is undefined. The 5-DoF label itself is fine:
+it never depends on ``rob``, so it is stored, exported, compared and trained on as usual. Only
+a pose is refused, and geometry never invents a roll for one:
+
+- :func:`tool_rotation`, :func:`tool_pose` and :meth:`CuttingPlane.pose` raise
+  :class:`RollUndefinedError` (an :class:`~annotator.errors.AnnotatorError`, so the CLI prints
+  one line naming rob and nz; also a ``ValueError``).
+- Whoever writes many poses (``export-labels``, ``predict --poses``) catches it per row and
+  writes that row with a null pose and the message as ``pose_error``; the other rows are not
+  affected. :func:`roll_defined` tells beforehand which rows have a pose.
+- Drawing, where the roll only turns the tool's picture about nz, uses
+  :func:`drawing_rotation`: the roll from ``rob`` where defined, else from the camera x-axis
+  (else y). Never use it for a pose the robot executes.
 """
 
 from __future__ import annotations
@@ -14,21 +31,34 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from annotator.errors import AnnotatorError
+
 __all__ = [
     "DEFAULT_ROB",
     "CuttingPlane",
     "ErrorSummary",
+    "GeometryError",
+    "RollUndefinedError",
     "angle_errors_deg",
     "as_vec3",
     "compare_planes",
+    "drawing_rotation",
     "matrix_to_quaternion",
-    "planes_to_array",
     "position_errors_m",
     "quaternion_to_matrix",
+    "roll_defined",
     "summarize_errors",
     "tool_pose",
     "tool_rotation",
 ]
+
+
+class GeometryError(AnnotatorError, ValueError):
+    """A vector, plane or rotation input is malformed (the message names which and why)."""
+
+
+class RollUndefinedError(GeometryError):
+    """``rob`` is (nearly) parallel to nz: the tool roll, hence the 6-DoF pose, is undefined."""
 
 #: Default robot-cell vector: camera-frame "up" for a level Kinect (image y points down).
 #: Any fixed vector that is never parallel to a cutting normal works; configure it per cell.
@@ -39,15 +69,15 @@ _MIN_SIN_ROB = 1e-4  # |nz x rob| below this: rob is (nearly) parallel to nz (< 
 
 
 def as_vec3(value: object, name: str) -> np.ndarray:
-    """(3,) float64 from 3 finite numbers; ValueError naming ``name`` otherwise."""
+    """(3,) float64 from 3 finite numbers; :class:`GeometryError` naming ``name`` otherwise."""
     try:
         arr = np.asarray(value, dtype=np.float64).reshape(-1)
     except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name} must be 3 numbers, got {value!r}") from exc
+        raise GeometryError(f"{name} must be 3 numbers, got {value!r}") from exc
     if arr.shape != (3,):
-        raise ValueError(f"{name} must be 3 numbers, got {arr.size}")
+        raise GeometryError(f"{name} must be 3 numbers, got {arr.size}")
     if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite, got {arr.tolist()}")
+        raise GeometryError(f"{name} must be finite, got {arr.tolist()}")
     return arr
 
 
@@ -63,7 +93,7 @@ class CuttingPlane:
         n = as_vec3(nz, "nz")
         norm = float(np.linalg.norm(n))
         if norm <= _MIN_NORM:
-            raise ValueError(f"nz must have norm > {_MIN_NORM:g}, got {norm:g}")
+            raise GeometryError(f"nz must have norm > {_MIN_NORM:g}, got {norm:g}")
         p.setflags(write=False)
         n = n / norm
         n.setflags(write=False)
@@ -75,7 +105,7 @@ class CuttingPlane:
         """From one ``[P0x, P0y, P0z, nzx, nzy, nzz]`` row (the paper's label layout)."""
         arr = np.asarray(row, dtype=np.float64).reshape(-1)
         if arr.shape != (6,):
-            raise ValueError(f"a plane row must have 6 numbers [P0, nz], got {arr.size}")
+            raise GeometryError(f"a plane row must have 6 numbers [P0, nz], got {arr.size}")
         return cls(arr[:3], arr[3:])
 
     def as_array(self) -> np.ndarray:
@@ -103,44 +133,70 @@ class CuttingPlane:
         return f"CuttingPlane(p0=[{p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}], nz=[{n[0]:.4f}, {n[1]:.4f}, {n[2]:.4f}])"
 
 
-def planes_to_array(planes: "list[CuttingPlane]") -> np.ndarray:
-    """(N,6) float64 ``[P0, nz]`` rows."""
-    if not planes:
-        return np.zeros((0, 6))
-    return np.stack([p.as_array() for p in planes])
+def _unit_rows(nz: object) -> np.ndarray:
+    n = np.atleast_2d(np.asarray(nz, dtype=np.float64))
+    norms = np.linalg.norm(n, axis=1, keepdims=True)
+    if n.shape[-1] != 3 or np.any(~np.isfinite(n)) or np.any(norms <= _MIN_NORM):
+        raise GeometryError("nz must be finite 3-vectors with norm > 1e-6")
+    return n / norms
+
+
+def _rob_rows(rob: object, shape: tuple[int, ...]) -> np.ndarray:
+    r = np.broadcast_to(np.asarray(rob, dtype=np.float64), shape)
+    rn = np.linalg.norm(r, axis=1, keepdims=True)  # per row: an (N,3) rob is N cell vectors
+    bad = np.flatnonzero(~np.isfinite(r).all(axis=1) | (rn[:, 0] <= _MIN_NORM))
+    if bad.size:
+        raise GeometryError(f"rob must be a finite non-zero vector, got {r[bad[0]].tolist()}")
+    return r / rn
+
+
+def roll_defined(nz: object, rob: object = DEFAULT_ROB) -> np.ndarray:
+    """(N,) bool (or a bool for one (3,) nz): where ``rob`` fixes the tool roll about ``nz``,
+    i.e. where :func:`tool_rotation` gives a pose (see the policy in the module docstring)."""
+    n = _unit_rows(nz)
+    ok = np.linalg.norm(np.cross(n, _rob_rows(rob, n.shape)), axis=1) >= _MIN_SIN_ROB
+    return bool(ok[0]) if np.ndim(nz) == 1 else ok
 
 
 def tool_rotation(nz: object, rob: object = DEFAULT_ROB) -> np.ndarray:
     """Tool rotation R = [nx ny nz] (columns), paper section 2.7.
 
     ``nx = normalize(nz x rob)``, ``ny = nz x nx``. ``nz`` and ``rob`` are (3,) or (N,3);
-    returns (3,3) or (N,3,3). Raises ValueError where ``rob`` is (nearly) parallel to ``nz``,
-    since the roll is then undefined.
+    returns (3,3) or (N,3,3). Raises :class:`RollUndefinedError` where ``rob`` is (nearly)
+    parallel to ``nz``, since the roll is then undefined (module docstring: the policy).
     """
-    n = np.asarray(nz, dtype=np.float64)
-    r = np.asarray(rob, dtype=np.float64)
-    single = n.ndim == 1
-    n = np.atleast_2d(n)
-    norms = np.linalg.norm(n, axis=1, keepdims=True)
-    if np.any(~np.isfinite(n)) or np.any(norms <= _MIN_NORM):
-        raise ValueError("nz must be finite with norm > 1e-6")
-    n = n / norms
-    r = np.broadcast_to(r, n.shape)
-    rn = np.linalg.norm(r, axis=1, keepdims=True)  # per row: an (N,3) rob is N cell vectors
-    bad = np.flatnonzero(~np.isfinite(r).all(axis=1) | (rn[:, 0] <= _MIN_NORM))
-    if bad.size:
-        raise ValueError(f"rob must be a finite non-zero vector, got {r[bad[0]].tolist()}")
-    x = np.cross(n, r / rn)
+    single = np.ndim(nz) == 1
+    n = _unit_rows(nz)
+    r = _rob_rows(rob, n.shape)
+    x = np.cross(n, r)
     xn = np.linalg.norm(x, axis=1, keepdims=True)
     bad = np.flatnonzero(xn[:, 0] < _MIN_SIN_ROB)
     if bad.size:
-        raise ValueError(
-            f"rob {r[bad[0]].tolist()} is (nearly) parallel to nz {n[bad[0]].tolist()}: the tool roll is "
+        raw = np.broadcast_to(np.asarray(rob, dtype=np.float64), n.shape)
+        raise RollUndefinedError(
+            f"rob {raw[bad[0]].tolist()} is (nearly) parallel to nz {n[bad[0]].tolist()}: the tool roll is "
             "undefined; choose a robot-cell vector that is never parallel to a cutting normal"
         )
     x = x / xn
     y = np.cross(n, x)
     rot = np.stack([x, y, n], axis=2)
+    return rot[0] if single else rot
+
+
+def drawing_rotation(nz: object, rob: object = DEFAULT_ROB) -> np.ndarray:
+    """A rotation whose z column is ``nz``, for drawing only: :func:`tool_rotation` where
+    ``rob`` fixes the roll, else the roll from the camera x-axis (else y). (3,) or (N,3) nz.
+
+    The picture of the tool then turns about nz by an arbitrary angle, which no label or
+    comparison depends on; a pose for the robot must come from :func:`tool_rotation`.
+    """
+    single = np.ndim(nz) == 1
+    n = _unit_rows(nz)
+    r = np.array(_rob_rows(rob, n.shape))
+    for fallback in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0)):
+        bad = np.linalg.norm(np.cross(n, r), axis=1) < _MIN_SIN_ROB
+        r[bad] = fallback
+    rot = tool_rotation(n, r)
     return rot[0] if single else rot
 
 
@@ -223,7 +279,7 @@ def position_errors_m(p0_a: np.ndarray, p0_b: np.ndarray) -> np.ndarray:
     a = np.asarray(p0_a, dtype=np.float64).reshape(-1, 3)
     b = np.asarray(p0_b, dtype=np.float64).reshape(-1, 3)
     if a.shape != b.shape:
-        raise ValueError(f"cannot pair {len(a)} positions with {len(b)}")
+        raise GeometryError(f"cannot pair {len(a)} positions with {len(b)}")
     return np.linalg.norm(a - b, axis=1)
 
 
@@ -236,7 +292,7 @@ def angle_errors_deg(nz_a: np.ndarray, nz_b: np.ndarray) -> np.ndarray:
     a = np.asarray(nz_a, dtype=np.float64).reshape(-1, 3)
     b = np.asarray(nz_b, dtype=np.float64).reshape(-1, 3)
     if a.shape != b.shape:
-        raise ValueError(f"cannot pair {len(a)} normals with {len(b)}")
+        raise GeometryError(f"cannot pair {len(a)} normals with {len(b)}")
     cross = np.linalg.norm(np.cross(a, b), axis=1)
     dot = np.einsum("ij,ij->i", a, b)
     return np.degrees(np.arctan2(cross, dot))
@@ -261,13 +317,13 @@ class ErrorSummary:
             "angle_std_deg": self.angle_std_deg,
         }
 
-    def position_text(self) -> str:
-        """e.g. ``0.008 (0.004)`` (metres)."""
-        return f"{self.position_mae_m:.3f} ({self.position_std_m:.3f})"
+    def position_text(self, digits: int = 3) -> str:
+        """e.g. ``0.008 (0.004)`` (metres, ``digits`` decimals)."""
+        return f"{self.position_mae_m:.{digits}f} ({self.position_std_m:.{digits}f})"
 
-    def angle_text(self) -> str:
-        """e.g. ``4.470 (2.702)`` (degrees)."""
-        return f"{self.angle_mae_deg:.3f} ({self.angle_std_deg:.3f})"
+    def angle_text(self, digits: int = 3) -> str:
+        """e.g. ``4.470 (2.702)`` (degrees, ``digits`` decimals)."""
+        return f"{self.angle_mae_deg:.{digits}f} ({self.angle_std_deg:.{digits}f})"
 
     def __str__(self) -> str:
         return f"{self.position_text()} m, {self.angle_text()}°"
@@ -278,7 +334,7 @@ def summarize_errors(position_m: np.ndarray, angle_deg: np.ndarray) -> ErrorSumm
     pos = np.asarray(position_m, dtype=np.float64).reshape(-1)
     ang = np.asarray(angle_deg, dtype=np.float64).reshape(-1)
     if pos.shape != ang.shape:
-        raise ValueError(f"{pos.size} position errors but {ang.size} angle errors")
+        raise GeometryError(f"{pos.size} position errors but {ang.size} angle errors")
     if pos.size == 0:
         nan = math.nan
         return ErrorSummary(0, nan, nan, nan, nan)

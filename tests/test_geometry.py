@@ -5,14 +5,18 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from annotator.errors import AnnotatorError
 from annotator.geometry import (
     DEFAULT_ROB,
     CuttingPlane,
+    RollUndefinedError,
     angle_errors_deg,
     compare_planes,
+    drawing_rotation,
     matrix_to_quaternion,
     position_errors_m,
     quaternion_to_matrix,
+    roll_defined,
     summarize_errors,
     tool_pose,
     tool_rotation,
@@ -92,6 +96,57 @@ def test_tool_rotation_refuses_parallel_rob():
         tool_pose([0, 0, 0], [0, -1, 0])  # default rob is (0, -1, 0)
     with pytest.raises(ValueError, match="rob"):
         tool_rotation([0, 0, 1], (0, 0, 0))
+
+
+def test_parallel_rob_policy_refuses_poses_and_draws_with_a_fallback_roll():
+    """The one policy (geometry's docstring): a pose where rob is parallel to nz raises
+    RollUndefinedError, an AnnotatorError (the CLI prints one line, no traceback) and a
+    ValueError; roll_defined says which rows have a pose; drawing_rotation keeps nz and takes
+    the roll from camera x (else y) only where rob cannot give it."""
+    nz = np.array([[0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1e-7, 1.0], [1.0, 0.0, 0.0]])
+    with pytest.raises(RollUndefinedError, match=r"rob \[0\.0, -1\.0, 0\.0\] is \(nearly\) parallel") as info:
+        tool_pose(np.zeros((4, 3)), nz)
+    assert isinstance(info.value, AnnotatorError) and isinstance(info.value, ValueError)
+    with pytest.raises(RollUndefinedError):
+        CuttingPlane([0, 0, 0], [0, 1, 0]).pose()
+    np.testing.assert_array_equal(roll_defined(nz), [False, True, True, True])
+    np.testing.assert_array_equal(roll_defined(nz, (0, 0, 1)), [True, False, False, True])
+    assert roll_defined([0, 0, 1]) is True and roll_defined([0, 0, 1], (0, 0, -3)) is False
+
+    drawn = drawing_rotation(nz, (0, 0, 1))
+    for r, n in zip(drawn, nz):
+        np.testing.assert_allclose(r.T @ r, np.eye(3), atol=1e-12)
+        assert np.linalg.det(r) == pytest.approx(1.0)
+        np.testing.assert_allclose(r[:, 2], n / np.linalg.norm(n), atol=1e-12)
+    np.testing.assert_allclose(drawn[0], tool_rotation(nz[0], (0, 0, 1)), atol=0)  # rob gives the roll
+    np.testing.assert_allclose(drawn[1], tool_rotation(nz[1], (1, 0, 0)), atol=0)  # fallback: camera x
+    np.testing.assert_allclose(drawing_rotation([1, 0, 0], (1, 0, 0)), tool_rotation([1, 0, 0], (0, 1, 0)), atol=0)
+    np.testing.assert_allclose(drawing_rotation(nz[3]), tool_rotation(nz[3]), atol=0)
+
+
+def test_export_labels_writes_pose_error_for_a_parallel_rob(tmp_path, capsys):
+    """export-labels follows the policy: the row whose nz is parallel to --rob keeps its plane
+    and gets a null pose with the reason; the other rows get their poses; exit status 0."""
+    import json
+
+    from annotator.cli import main
+    from annotator.store import LabelStore
+
+    store = tmp_path / "S.h5"
+    with LabelStore(store) as s:
+        s.add_cloudless_frame("f1")
+        s.add_roi("f1", "up")
+        s.add_roi("f1", "side")
+    for roi, nz in (("up", ("0", "0", "1")), ("side", ("1", "0", "0"))):
+        assert main(["label", str(store), "--frame", "f1", "--roi", roi, "--p0", "0", "0", "1", "--nz", *nz,
+                     "--annotator", "a"]) == 0
+    capsys.readouterr()
+    assert main(["export-labels", str(store), "--format", "json", "--rob", "0", "0", "1"]) == 0
+    rows = {r["roi_id"]: r for r in json.loads(capsys.readouterr().out)}
+    assert rows["up"]["position"] is None and rows["up"]["quaternion_wxyz"] is None
+    assert "parallel" in rows["up"]["pose_error"] and rows["up"]["nz"] == [0, 0, 1]
+    _, quat = tool_pose((0, 0, 1), (1, 0, 0), (0, 0, 1))
+    assert rows["side"]["quaternion_wxyz"] == quat.tolist() and "pose_error" not in rows["side"]
 
 
 def test_tool_rotation_per_row_rob_is_normalised_per_row():
