@@ -1,0 +1,366 @@
+// The annotator's WebXR page: one frame's cloud at 1:1, the scissors to grab, a status panel.
+//
+// Labeling rules live on the server (a LabelingSession per connection); this page only draws
+// what the server's state says and sends what the labeler did. Geometry sent and received is in
+// the cloud's camera frame (metres; x right, y down, z forward). Built into ../static/vr.js by
+// `make vr` (esbuild bundles three.js in), so nothing is fetched from anywhere but our server.
+import * as THREE from 'three';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+
+const GRAB_RADIUS = 0.12; // m (world): a grip squeezed this close to P0 grabs the tool
+const VIEW_POINT = new THREE.Vector3(0, 1.3, -0.7); // where the cloud's centroid is placed
+const POINT_SIZE = 0.004; // m, about the Kinect's pixel spacing at 1.5 m
+// Camera frame -> three.js (y up, z back): half a turn about x.
+const CAM_TO_THREE = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(1, 0, 0), Math.PI);
+const Z = new THREE.Vector3(0, 0, 1);
+// xr-standard gamepad buttons
+const TRIGGER = 0, SQUEEZE = 1, STICK = 3, BTN_LOWER = 4, BTN_UPPER = 5; // A/X, B/Y
+
+// ---- scene -----------------------------------------------------------------------------------
+const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+renderer.setPixelRatio(window.devicePixelRatio);
+renderer.setSize(window.innerWidth, window.innerHeight);
+renderer.xr.enabled = true;
+renderer.xr.setReferenceSpaceType('local-floor');
+document.getElementById('view').appendChild(renderer.domElement);
+
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(0x202326);
+scene.add(new THREE.HemisphereLight(0xffffff, 0x445566, 2.0));
+const sun = new THREE.DirectionalLight(0xffffff, 1.5);
+sun.position.set(1, 3, 2);
+scene.add(sun);
+scene.add(new THREE.GridHelper(10, 20, 0x888888, 0x444444)); // the floor (y = 0)
+
+const camera = new THREE.PerspectiveCamera(60, window.innerWidth / window.innerHeight, 0.01, 50);
+camera.position.set(0.25, 1.55, 0.1);
+const orbit = new OrbitControls(camera, renderer.domElement);
+orbit.target.copy(VIEW_POINT);
+orbit.update();
+
+const world = new THREE.Group(); // what the free hand moves, turns and scales
+scene.add(world);
+const cloud = new THREE.Group(); // the sensor's camera frame
+cloud.quaternion.copy(CAM_TO_THREE);
+world.add(cloud);
+
+const pointsGeom = new THREE.BufferGeometry();
+const points = new THREE.Points(pointsGeom, new THREE.PointsMaterial({ size: POINT_SIZE, vertexColors: true }));
+points.frustumCulled = false;
+cloud.add(points);
+
+const cropSphere = new THREE.LineSegments(
+  new THREE.WireframeGeometry(new THREE.SphereGeometry(1, 16, 12)),
+  new THREE.LineBasicMaterial({ color: 0x99bbff, transparent: true, opacity: 0.18, depthWrite: false }),
+);
+cropSphere.visible = false;
+cloud.add(cropSphere);
+
+// The tool, in its own frame: origin = P0, +z = nz (as the GLB is drawn).
+const tool = new THREE.Group();
+tool.visible = false;
+cloud.add(tool);
+const disc = new THREE.Mesh(
+  new THREE.CircleGeometry(0.05, 48),
+  new THREE.MeshBasicMaterial({ color: 0x3399ff, transparent: true, opacity: 0.35, side: THREE.DoubleSide, depthWrite: false }),
+);
+const dot = new THREE.Mesh(new THREE.SphereGeometry(0.004, 16, 12), new THREE.MeshBasicMaterial({ color: 0xe62828 }));
+const arrow = new THREE.ArrowHelper(Z, new THREE.Vector3(), 0.06, 0x28c83c, 0.015, 0.008);
+tool.add(disc, dot, arrow);
+new GLTFLoader().load('scissors.glb', (gltf) => { tool.add(gltf.scene); setToolLook(); });
+
+// ---- the status panel (a canvas texture, floating to the left of the cloud) -------------------
+const panelCanvas = document.createElement('canvas');
+panelCanvas.width = 640;
+panelCanvas.height = 360;
+const panelTex = new THREE.CanvasTexture(panelCanvas);
+panelTex.colorSpace = THREE.SRGBColorSpace;
+const panel = new THREE.Mesh(new THREE.PlaneGeometry(0.48, 0.27), new THREE.MeshBasicMaterial({ map: panelTex, transparent: true }));
+panel.position.set(-0.5, 1.45, -0.75);
+panel.lookAt(0, 1.5, 0);
+scene.add(panel);
+
+// ---- controllers: drawn as simple shapes (three's model loader would fetch from a CDN) --------
+const grips = [0, 1].map((i) => {
+  const grip = renderer.xr.getControllerGrip(i);
+  const body = new THREE.Mesh(new THREE.BoxGeometry(0.03, 0.03, 0.1), new THREE.MeshStandardMaterial({ color: 0x555a60 }));
+  const tip = new THREE.Mesh(new THREE.ConeGeometry(0.012, 0.03, 12), new THREE.MeshStandardMaterial({ color: 0xd0d4d8 }));
+  tip.rotation.x = -Math.PI / 2;
+  tip.position.z = -0.065;
+  grip.add(body, tip);
+  grip.userData = { source: null, prev: [] };
+  grip.addEventListener('connected', (e) => { grip.userData.source = e.data; });
+  grip.addEventListener('disconnected', () => { endGrab(grip); grip.userData.source = null; });
+  scene.add(grip);
+  return grip;
+});
+
+// ---- talking to the server ---------------------------------------------------------------------
+let socket = null;
+let connected = false;
+let state = null; // the last state the server sent
+let cloudSeq = 0; // sequence number of the cloud on screen
+let placedSeq = -1; // cloud placed in front of the user for this sequence number
+let lastError = '';
+const sent = []; // every op sent (read by the tests)
+
+function send(op, fields = {}) {
+  if (!socket || socket.readyState !== WebSocket.OPEN) return;
+  const msg = { op, ...fields };
+  sent.push(msg);
+  socket.send(JSON.stringify(msg));
+}
+
+function connect() {
+  const url = `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`;
+  socket = new WebSocket(url);
+  socket.binaryType = 'arraybuffer';
+  socket.onopen = () => { connected = true; lastError = ''; drawPanel(); };
+  socket.onclose = () => {
+    connected = false;
+    drawPanel();
+    setTimeout(connect, 2000);
+  };
+  socket.onmessage = (ev) => {
+    if (ev.data instanceof ArrayBuffer) { showCloud(ev.data); return; }
+    const msg = JSON.parse(ev.data);
+    if (msg.type === 'state') { state = msg; lastError = ''; showState(); }
+    else if (msg.type === 'error') { lastError = msg.text; drawPanel(); }
+  };
+}
+
+const SRGB_TO_LINEAR = new Float32Array(256).map((_, i) => {
+  const c = i / 255;
+  return c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055) / 1.055, 2.4);
+});
+
+function showCloud(buf) {
+  const head = new DataView(buf, 0, 12);
+  const magic = String.fromCharCode(...new Uint8Array(buf, 0, 4));
+  if (magic !== 'CLD1') { lastError = 'bad cloud message'; return; }
+  const n = head.getUint32(4, true);
+  cloudSeq = head.getUint32(8, true);
+  const pos = new Float32Array(buf, 12, 3 * n);
+  const rgb = new Uint8Array(buf, 12 + 12 * n, 3 * n);
+  const col = new Float32Array(3 * n);
+  for (let i = 0; i < 3 * n; i++) col[i] = SRGB_TO_LINEAR[rgb[i]];
+  pointsGeom.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+  pointsGeom.setAttribute('color', new THREE.BufferAttribute(col, 3));
+  pointsGeom.computeBoundingSphere();
+  window.annotatorVR.cloudsReceived += 1;
+}
+
+function placeCloud(centroid) {
+  // The sensor's view, with the cloud's centroid at VIEW_POINT; the world transform starts over.
+  const c = new THREE.Vector3(...centroid).applyQuaternion(CAM_TO_THREE);
+  cloud.position.copy(VIEW_POINT).sub(c);
+  world.position.set(0, 0, 0);
+  world.quaternion.identity();
+  world.scale.setScalar(1);
+  worldGrabs.clear();
+}
+
+function showState() {
+  if (state.cloud_seq !== placedSeq && state.cloud_seq === cloudSeq && state.centroid) {
+    placeCloud(state.centroid);
+    placedSeq = state.cloud_seq;
+  }
+  if (state.crop_center) {
+    cropSphere.position.set(...state.crop_center);
+    cropSphere.scale.setScalar(state.crop_radius_m);
+    cropSphere.visible = true;
+  } else cropSphere.visible = false;
+  if (state.tool_p0 && state.tool_nz) {
+    if (!toolGrab) {
+      tool.position.set(...state.tool_p0);
+      const nz = new THREE.Vector3(...state.tool_nz).normalize();
+      // keep the roll the labeler left (it is not part of the label) unless nz changed
+      if (Z.clone().applyQuaternion(tool.quaternion).dot(nz) < 1 - 1e-9) tool.quaternion.setFromUnitVectors(Z, nz);
+    }
+    tool.visible = true;
+  } else tool.visible = false;
+  setToolLook();
+  drawPanel();
+}
+
+function setToolLook() {
+  const placed = !!(state && state.tool_placed);
+  const outside = !!(state && state.outside_crop);
+  dot.material.color.set(outside ? 0xffa000 : 0xe62828);
+  tool.traverse((o) => {
+    if (!o.isMesh || o === disc) return;
+    o.material.transparent = !placed;
+    o.material.opacity = placed ? 1.0 : 0.45;
+  });
+}
+
+function panelLines() {
+  if (!state) return [[connected ? 'waiting for the server…' : 'connecting…', '#ddd']];
+  const roi = state.rois.find((r) => r.roi_id === state.selected);
+  const lines = [
+    [`Frame ${state.index + 1} / ${state.n_frames}   ${state.frame_id}`, '#fff'],
+    [`${state.annotator} · round ${state.round} · done ${state.done} / ${state.total}`, '#bbb'],
+    [roi ? `ROI ${roi.roi_id}: ${roi.status ?? 'not labeled'}` : 'no ROI on this frame', '#fff'],
+    [state.dirty ? 'unsaved' : 'saved', state.dirty ? '#f0c040' : '#70d070'],
+  ];
+  if (state.outside_crop) lines.push(['P0 is outside the crop sphere', '#ffa000']);
+  for (const m of state.messages) lines.push([m.text, { info: '#9cf', warning: '#fc6', error: '#f77' }[m.level] || '#ddd']);
+  if (lastError) lines.push([lastError, '#f77']);
+  if (!connected) lines.push(['disconnected: reconnecting…', '#f77']);
+  return lines;
+}
+
+function drawPanel() {
+  const lines = panelLines();
+  const g = panelCanvas.getContext('2d');
+  g.clearRect(0, 0, panelCanvas.width, panelCanvas.height);
+  g.fillStyle = 'rgba(15,18,22,0.85)';
+  g.fillRect(0, 0, panelCanvas.width, panelCanvas.height);
+  g.font = '26px sans-serif';
+  lines.slice(0, 9).forEach(([text, color], i) => { g.fillStyle = color; g.fillText(text, 18, 42 + 38 * i); });
+  g.font = '18px sans-serif';
+  g.fillStyle = '#889';
+  g.fillText('trigger save · A/X next/prev · B unsure · Y next unlabeled · stick undo', 18, panelCanvas.height - 14);
+  panelTex.needsUpdate = true;
+  document.getElementById('info').textContent = lines.map(([t]) => t).join('\n');
+}
+
+// ---- grabbing ----------------------------------------------------------------------------------
+let toolGrab = null; // {grip, offset: tool's matrixWorld in the grip's frame}
+const worldGrabs = new Map(); // grip -> {grip0: Matrix4, world0: Matrix4}
+
+function anchorWorldGrabs() {
+  for (const [grip, g] of worldGrabs) {
+    g.grip0 = grip.matrixWorld.clone();
+    g.world0 = world.matrix.clone();
+  }
+}
+
+function startGrab(grip) {
+  const gripPos = new THREE.Vector3().setFromMatrixPosition(grip.matrixWorld);
+  const toolPos = new THREE.Vector3().setFromMatrixPosition(tool.matrixWorld);
+  if (!toolGrab && tool.visible && gripPos.distanceTo(toolPos) < GRAB_RADIUS) {
+    toolGrab = { grip, offset: grip.matrixWorld.clone().invert().multiply(tool.matrixWorld) };
+    return;
+  }
+  worldGrabs.set(grip, {});
+  anchorWorldGrabs();
+}
+
+function endGrab(grip) {
+  if (toolGrab && toolGrab.grip === grip) {
+    toolGrab = null;
+    const nz = Z.clone().applyQuaternion(tool.quaternion).normalize();
+    send('move_tool', { p0: tool.position.toArray(), nz: nz.toArray() });
+  } else if (worldGrabs.delete(grip)) anchorWorldGrabs();
+}
+
+function updateGrabs() {
+  if (toolGrab) {
+    // tool (in the cloud frame) = cloud^-1 * grip * offset: rigid, keeping the grab offset
+    const m = cloud.matrixWorld.clone().invert().multiply(toolGrab.grip.matrixWorld).multiply(toolGrab.offset);
+    const s = new THREE.Vector3();
+    m.decompose(tool.position, tool.quaternion, s);
+  }
+  const grabs = [...worldGrabs.entries()];
+  let m = null;
+  if (grabs.length === 1) {
+    const [grip, g] = grabs[0];
+    m = grip.matrixWorld.clone().multiply(g.grip0.clone().invert()).multiply(g.world0);
+  } else if (grabs.length >= 2) {
+    const p = grabs.slice(0, 2).map(([grip, g]) => [
+      new THREE.Vector3().setFromMatrixPosition(g.grip0), new THREE.Vector3().setFromMatrixPosition(grip.matrixWorld)]);
+    const mid0 = p[0][0].clone().add(p[1][0]).multiplyScalar(0.5);
+    const mid = p[0][1].clone().add(p[1][1]).multiplyScalar(0.5);
+    const s = p[0][1].distanceTo(p[1][1]) / Math.max(p[0][0].distanceTo(p[1][0]), 1e-3);
+    m = new THREE.Matrix4().makeTranslation(mid.x, mid.y, mid.z)
+      .multiply(new THREE.Matrix4().makeScale(s, s, s))
+      .multiply(new THREE.Matrix4().makeTranslation(-mid0.x, -mid0.y, -mid0.z))
+      .multiply(grabs[0][1].world0);
+  }
+  if (m) m.decompose(world.position, world.quaternion, world.scale);
+}
+
+// ---- buttons -----------------------------------------------------------------------------------
+function pollButtons() {
+  for (const grip of grips) {
+    const src = grip.userData.source;
+    if (!src || !src.gamepad) continue;
+    const left = src.handedness === 'left';
+    const now = src.gamepad.buttons.map((b) => b.pressed);
+    const prev = grip.userData.prev;
+    const pressed = (k) => now[k] && !prev[k];
+    const released = (k) => !now[k] && prev[k];
+    if (pressed(SQUEEZE)) startGrab(grip);
+    if (released(SQUEEZE)) endGrab(grip);
+    if (pressed(TRIGGER)) send('save');
+    if (pressed(BTN_LOWER)) send(left ? 'prev' : 'next');
+    if (pressed(BTN_UPPER)) (left ? send('next_unlabeled') : send('mark', { status: 'unsure' }));
+    if (pressed(STICK)) send('undo');
+    grip.userData.prev = now;
+  }
+}
+
+// ---- the Enter VR button (says why it is disabled) ---------------------------------------------
+const enterBtn = document.getElementById('enter');
+const why = document.getElementById('why');
+async function setupEnterButton() {
+  const no = (reason) => { enterBtn.disabled = true; why.textContent = reason; };
+  if (!window.isSecureContext) return no('VR needs a secure context: open this page over https (annotator serve --https) or on localhost (adb reverse for a Quest).');
+  if (!navigator.xr) return no('This browser has no WebXR (navigator.xr is missing): use the Quest browser, or Chrome with a SteamVR/OpenXR headset.');
+  let ok = false;
+  try { ok = await navigator.xr.isSessionSupported('immersive-vr'); } catch (e) { return no(`WebXR refused: ${e.message}`); }
+  if (!ok) return no('No VR headset: this browser supports WebXR but not immersive-vr (is the headset connected and its runtime running?).');
+  enterBtn.disabled = false;
+  why.textContent = '';
+  enterBtn.onclick = async () => {
+    if (renderer.xr.isPresenting) { renderer.xr.getSession().end(); return; }
+    try {
+      const session = await navigator.xr.requestSession('immersive-vr', { optionalFeatures: ['local-floor', 'bounded-floor'] });
+      await renderer.xr.setSession(session);
+      enterBtn.textContent = 'Exit VR';
+      session.addEventListener('end', () => { enterBtn.textContent = 'Enter VR'; toolGrab = null; worldGrabs.clear(); });
+    } catch (e) { why.textContent = `could not enter VR: ${e.message}`; }
+  };
+}
+
+// ---- the loop ----------------------------------------------------------------------------------
+window.addEventListener('resize', () => {
+  camera.aspect = window.innerWidth / window.innerHeight;
+  camera.updateProjectionMatrix();
+  renderer.setSize(window.innerWidth, window.innerHeight);
+});
+
+renderer.setAnimationLoop(() => {
+  scene.updateMatrixWorld(true);
+  if (renderer.xr.isPresenting) {
+    pollButtons();
+    updateGrabs();
+    orbit.enabled = false;
+  } else orbit.enabled = true;
+  renderer.render(scene, camera);
+  window.annotatorVR.framesRendered += 1;
+});
+
+// Read-only view of the page for tests and debugging.
+window.annotatorVR = {
+  framesRendered: 0,
+  cloudsReceived: 0,
+  get state() { return state; },
+  get connected() { return connected; },
+  get presenting() { return renderer.xr.isPresenting; },
+  get grabbingTool() { return !!toolGrab; },
+  get pointCount() { return pointsGeom.getAttribute('position') ? pointsGeom.getAttribute('position').count : 0; },
+  get sent() { return sent.slice(); },
+  toolMatrixWorld: () => tool.matrixWorld.toArray(),
+  cloudMatrixWorld: () => cloud.matrixWorld.toArray(),
+  gripMatrixWorld: (hand) => {
+    const g = grips.find((x) => x.userData.source && x.userData.source.handedness === hand);
+    return g ? g.matrixWorld.toArray() : null;
+  },
+};
+
+drawPanel();
+setupEnterButton();
+connect();
