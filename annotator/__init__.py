@@ -3,6 +3,7 @@
 Follows Philipsen & Moeslund, "Cutting Pose Prediction from Point Clouds", Sensors 20(6):1563, 2020.
 """
 
+from annotator._version import __version__
 from annotator.clouds import KINECT_V2, CameraIntrinsics, Frame, LabeledFrame, read_cloud, read_path
 from annotator.errors import AnnotatorError, CloudReadError, SchemaError, StoreError, StoreLockedError
 from annotator.geometry import (
@@ -17,8 +18,6 @@ from annotator.geometry import (
     tool_pose,
 )
 from annotator.store import Demonstration, LabelStore, Prediction, PredictionIn, Reference, Roi
-
-__version__ = "0.1.0"
 
 __all__ = [
     "DEFAULT_ROB",

@@ -31,11 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "tests"))
-sys.path.insert(0, str(REPO / "benchmarks"))
-
-from _common import rss_mib  # noqa: E402
+from _common import rss_mib  # benchmarks/ is the script's folder, first on sys.path
 
 TARGET_MS = 150.0
 
@@ -97,7 +93,7 @@ def main_() -> int:
     if args.json:
         sys.stdout = sys.stderr
 
-    from viser_client import ViserTestClient
+    from annotator._viser_client import ViserTestClient
 
     from annotator.app.review import ReviewApp, ReviewData
     from annotator.store import LabelStore

@@ -37,8 +37,8 @@ __all__ = [
 
 #: Radius (m) of the crop sphere the model sees around an ROI centre (paper section 2.4).
 CROP_RADIUS_M = 0.15
-#: The committed scissor mesh (tool frame: origin = P0, +z = nz, metres).
-SCISSOR_GLB = Path(__file__).resolve().parents[2] / "assets" / "scissor_mesh" / "scissors.glb"
+#: The scissor mesh, package data of ``annotator`` (tool frame: origin = P0, +z = nz, metres).
+SCISSOR_GLB = Path(__file__).resolve().parents[1] / "assets" / "scissors.glb"
 
 GREEN = (40, 200, 60)
 RED = (230, 40, 40)
@@ -52,7 +52,7 @@ def scissor_glb_bytes(path: Path = SCISSOR_GLB) -> bytes:
     except OSError as exc:
         raise AnnotatorError(
             f"{path}: cannot read the scissor mesh ({exc.strerror}); rebuild it with "
-            "`python assets/scissor_mesh/make_scissor_mesh.py`"
+            "`python annotator/assets/make_scissor_mesh.py` in a source checkout"
         ) from exc
 
 

@@ -8,14 +8,14 @@
   annotators (:class:`SimAnnotator`).
 
 Modules: ``shapes`` (surface primitives), ``head`` (the procedural head, ears and their
-anatomical cut), ``kinect`` (z-buffer renderer and time-of-flight noise), ``scene`` (cameras,
+anatomical cut), ``kinect`` (z-buffer renderer and time-of-flight noise), ``generator`` (cameras,
 placement, ground truth), ``annotators``, ``dataset``. See docs/synthetic.md.
 """
 
 from annotator.synth.annotators import DEFAULT_ANGLE_SIGMA_DEG, DEFAULT_POSITION_SIGMA_M, SimAnnotator
 from annotator.synth.dataset import PRESETS, DatasetSummary, SplitPlan, preset_plans, write_dataset, write_splits
 from annotator.synth.kinect import NO_NOISE, KinectNoise
-from annotator.synth.scene import CAMERAS, SceneConfig, SynthEar, SynthView, generate_scene
+from annotator.synth.generator import CAMERAS, SceneConfig, SynthEar, SynthView, generate_scene
 
 __all__ = [
     "CAMERAS",

@@ -22,7 +22,7 @@ from pathlib import Path
 
 from annotator.errors import AnnotatorError
 from annotator.synth.annotators import SimAnnotator
-from annotator.synth.scene import SceneConfig, generate_scene
+from annotator.synth.generator import SceneConfig, generate_scene
 
 __all__ = ["SplitPlan", "DatasetSummary", "write_dataset", "write_splits", "preset_plans", "PRESETS",
            "scene_seed", "remove_store"]

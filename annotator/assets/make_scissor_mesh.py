@@ -5,7 +5,8 @@ Tool frame (the frame of a cutting label): origin = P0, the cut point between th
 one just below it, and they turn about a pivot axis parallel to z); -x points back along the
 tool towards the hydraulic body and handle. Units: metres. Blades ~0.12 m long.
 
-Run: ``python assets/scissor_mesh/make_scissor_mesh.py`` (deterministic output).
+Run: ``python annotator/assets/make_scissor_mesh.py`` (deterministic output). The GLB is package
+data (pyproject ``[tool.setuptools.package-data]``), so an installed wheel carries it.
 """
 
 from __future__ import annotations
