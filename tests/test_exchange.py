@@ -89,6 +89,11 @@ def test_refused_depth_png_import_creates_no_store_and_names_the_flag(shared_dat
     rep = import_clouds([png], store)
     assert not rep.ok and not rep.created and not store.exists()
 
+    # refused only while writing (an annotator name the store refuses): the store it had just
+    # created goes again, with every file beside it
+    rep = import_clouds(_ears(shared_data, 1), store, annotator=" expert")
+    assert not rep.ok and "whitespace" in rep.refused[0][1] and list(tmp_path.iterdir()) == []
+
     with LabelStore(store) as s:
         s.add_cloudless_frame("kept")
     rep = import_clouds([png, tmp_path / "missing.pcd"], store)
