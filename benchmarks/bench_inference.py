@@ -4,8 +4,8 @@
 
 The network is the trained default architecture of ``--run`` (default: the fold-0 run of
 benchmarks/cv_real_ears.py when present; otherwise the default architecture with its initial
-weights, which costs the same arithmetic). The frame is a toy Kinect V2 frame (512x424, two
-ear patches). Prints the median and p90 over ``--repeats`` calls after a warm-up; exits 1 when
+weights, which costs the same arithmetic). The frame is the tests' toy Kinect V2 frame
+(tests/toy_frames.py: 512x424, two ear patches); the crop is the run's crop spec. Prints the median and p90 over ``--repeats`` calls after a warm-up; exits 1 when
 the median exceeds ``--target-ms`` (10 ms).
 """
 
@@ -34,18 +34,22 @@ def main() -> int:
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
 
+    import runpy
     import tempfile
 
     import torch
 
     from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
     from annotator.model.network import NetConfig, build_network
-    from annotator.model.toy import toy_frame
-    from annotator.model.train import TrainConfig, load_model, set_threads
+    from annotator.model.crop import CropSpec
+    from annotator.model.train import TrainConfig, checkpoint_crop_spec, load_model, set_threads
+
+    toy_frame = runpy.run_path(str(REPO / "tests" / "toy_frames.py"))["toy_frame"]  # test data, not package code
 
     set_threads(a.threads)
     if (a.run / "best.pt").is_file() and a.width is None:
         model, ck = load_model(a.run)
+        spec = checkpoint_crop_spec(ck, a.run)
         source = str(a.run)
     else:
         torch.manual_seed(0)
@@ -53,9 +57,9 @@ def main() -> int:
         mlp = d.mlp if a.width is None else d.mlp[:-1] + (a.width,)
         fc = d.fc if a.fc is None else tuple(a.fc)
         model = build_network(NetConfig(arch=d.arch, mlp=mlp, fc=fc, dropout=d.dropout, p0_head=d.p0_head)).eval()
-        ck = {"n_points": 1024, "radius_m": 0.15}
+        spec = CropSpec()
         source = ("untrained (--width given)" if a.width is not None else "default architecture, initial weights (no trained run found)")
-    n = int(ck.get("n_points", 1024))
+    n = spec.n_points
     if a.backend == "torch":
         net = FusedPlaneNet(model, n, a.threads)
     elif a.backend == "onnx":
@@ -68,7 +72,7 @@ def main() -> int:
                 with torch.inference_mode():
                     return model.predict(torch.from_numpy(pts)[None])[0].numpy()
         net = Eager()
-    pred = EarPredictor(net, float(ck.get("radius_m", 0.15)), n)
+    pred = EarPredictor(net, spec)
     frame, ears = toy_frame(np.random.default_rng(0))
     center = ears[0][0]
     for _ in range(20):

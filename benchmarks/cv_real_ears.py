@@ -25,8 +25,7 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(REPO / "benchmarks"))
-from _common import annotator_cli as run  # noqa: E402
+from _common import annotator_cli as run
 
 
 def pooled(rows: list[dict]) -> dict:

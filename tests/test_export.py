@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 
 from annotator.cli import main
+from annotator.model.crop import CropSpec
 from annotator.model.export import ExportError, assign_splits, export_store
-from annotator.model.toy import toy_frame
+from toy_frames import toy_frame
 from annotator.store import LabelStore
 
 
@@ -56,7 +57,7 @@ def _read(path):
 def test_layout_and_labels_map_back_to_the_camera_frame(store, tmp_path):
     path, truth = store
     out = tmp_path / "train.h5"
-    rep = export_store(path, out, labels="references", n_points=256, round=None)
+    rep = export_store(path, out, labels="references", spec=CropSpec(n_points=256), round=None)
     d = _read(out)
     n = len(truth)
     assert rep.n_samples == n and d["points"].shape == (n, 256, 3) and d["points"].dtype == np.float32
@@ -80,7 +81,7 @@ def test_layout_and_labels_map_back_to_the_camera_frame(store, tmp_path):
 def test_splits_never_separate_an_animal(store, tmp_path):
     path, _ = store
     out = tmp_path / "t.h5"
-    export_store(path, out, n_points=64, fractions=(0.5, 0.25, 0.25), round=1)
+    export_store(path, out, spec=CropSpec(n_points=64), fractions=(0.5, 0.25, 0.25), round=1)
     d = _read(out)
     by_group = {}
     for g, s in zip(d["group"], d["split"]):
@@ -92,7 +93,7 @@ def test_splits_never_separate_an_animal(store, tmp_path):
     # folds partition the groups; every group is tested exactly once
     tested = []
     for k in range(3):
-        export_store(path, out, n_points=64, folds=3, fold=k, round=1)
+        export_store(path, out, spec=CropSpec(n_points=64), folds=3, fold=k, round=1)
         d = _read(out)
         assert set(d["split"]) == {"train", "test"}
         tg = set(d["group"][d["split"] == "test"])
@@ -115,18 +116,18 @@ def test_assign_splits_is_seeded_and_validates():
 def test_cli_split_option_and_mean_rounds(store, tmp_path, capsys):
     path, truth = store
     out = tmp_path / "held.h5"
-    assert main(["export", str(path), "--out", str(out), "--split", "external", "--points", "64"]) == 0
+    assert main(["export", str(path), "--out", str(out), "--split", "external", "--points", "64", "--round", "1"]) == 0
     assert "wrote 24 samples" in capsys.readouterr().out
     d = _read(out)
     assert set(d["split"]) == {"external"}
     # the first group was labelled twice (round 2 shifted 1 cm in x): the mean is 5 mm off
-    export_store(path, out, n_points=64, mean_rounds=True)
+    export_store(path, out, spec=CropSpec(n_points=64), mean_rounds=True)
     d = _read(out)
     g0 = d["group"] == "pig00"
     for i in np.flatnonzero(g0):
         plane = truth[(d["frame_id"][i], d["roi"][i])]
         np.testing.assert_allclose(d["p0"][i] + d["offset"][i] - plane.p0, [0.005, 0, 0], atol=1e-5)
-    export_store(path, out, n_points=64, round=2)
+    export_store(path, out, spec=CropSpec(n_points=64), round=2)
     assert len(_read(out)["p0"]) == 4
 
 
@@ -140,7 +141,7 @@ def test_errors_name_what_is_wrong(store, tmp_path, capsys):
         s.add_roi(fid, "far", center=(5.0, 5.0, 5.0))
         s.add_demonstration(fid, "far", (5.0, 5.0, 5.0), (0, 0, 1), annotator="other", round=1)
     with pytest.raises(ExportError, match="nothing to write"):
-        export_store(path, tmp_path / "y.h5", annotator="other", n_points=64)
-    rep = export_store(path, tmp_path / "z.h5", n_points=64, round=1)
+        export_store(path, tmp_path / "y.h5", annotator="other", spec=CropSpec(n_points=64))
+    rep = export_store(path, tmp_path / "z.h5", spec=CropSpec(n_points=64), round=1)
     assert any("far" in r and "only 0 valid points" in r for r in rep.refused)
     assert rep.n_samples == 24

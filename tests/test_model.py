@@ -9,12 +9,12 @@ import pytest
 import torch
 
 from annotator.geometry import compare_planes
-from annotator.model.crop import CropError, bbox_center, make_crop, sphere_points
+from annotator.model.crop import CropError, CropSpec, bbox_center, make_crop, sphere_points
 from annotator.model.data import Augment, load_trainset, mirror
-from annotator.model.export import SampleSource, build_trainset, write_trainset
+from annotator.model.export import SampleSource, build_trainset
 from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
 from annotator.model.network import ARCHS, P0_HEADS, NetConfig, build_network
-from annotator.model.toy import toy_frame
+from toy_frames import toy_frame
 
 TINY = dict(mlp=(16, 16, 32), fc=(32, 16), dropout=0.0)
 
@@ -106,9 +106,9 @@ def test_trainset_without_its_attributes_is_refused_naming_file_and_attribute(tm
 
     from annotator.model.data import TrainSetError
 
-    built, _ = build_trainset(_sources(1), n_points=64)
+    built, _ = build_trainset(_sources(1), CropSpec(n_points=64))
     path = tmp_path / "t.h5"
-    write_trainset(path, built)
+    built.write(path)
     with h5py.File(path, "a") as f:
         del f.attrs["radius_m"]
     with pytest.raises(TrainSetError, match=r"t\.h5: missing attribute 'radius_m'"):
@@ -116,10 +116,10 @@ def test_trainset_without_its_attributes_is_refused_naming_file_and_attribute(tm
 
 
 def test_augmented_batches_keep_labels_consistent(tmp_path):
-    built, refused = build_trainset(_sources(3), n_points=256, jitter_m=0.02)
+    built, refused = build_trainset(_sources(3), CropSpec(n_points=256), jitter_m=0.02)
     assert not refused
     path = tmp_path / "t.h5"
-    write_trainset(path, built)
+    built.write(path)
     ts = load_trainset(path)
     idx = np.arange(len(ts))
     base_pts, base_lab = ts.batch(idx)
@@ -149,14 +149,14 @@ def test_crop_is_centred_and_flags_resampling():
     rng = np.random.default_rng(0)
     pts = rng.normal(scale=0.04, size=(300, 3)).astype(np.float32) * 0.03 / 0.04 + np.float32([0.1, 0.2, 1.0])
     pts[::10] = np.nan
-    c = make_crop(pts, [0.1, 0.2, 1.0], 0.15, 512, rng)
+    c = make_crop(pts, [0.1, 0.2, 1.0], CropSpec(0.15, 512), rng)
     assert c.resampled and c.n_in_sphere == 270 and c.points.shape == (512, 3)
     np.testing.assert_allclose(c.points.min(0) + c.points.max(0), 0, atol=1e-6)
     assert np.all(np.isfinite(c.points))
-    c2 = make_crop(pts, [0.1, 0.2, 1.0], 0.15, 128, rng)
+    c2 = make_crop(pts, [0.1, 0.2, 1.0], CropSpec(0.15, 128), rng)
     assert not c2.resampled and len(np.unique(c2.points, axis=0)) == 128
     with pytest.raises(CropError, match="only 0 valid points"):
-        make_crop(pts, [5.0, 5.0, 5.0], 0.15, 128, rng, what="frame x")
+        make_crop(pts, [5.0, 5.0, 5.0], CropSpec(0.15, 128), rng, what="frame x")
 
 
 @pytest.mark.parametrize("p0_head", P0_HEADS)
@@ -185,7 +185,7 @@ def test_onnx_runtime_gives_the_same_numbers(tmp_path, arch, p0_head):
 def test_window_crop_equals_a_full_scan():
     frame, ears = toy_frame(np.random.default_rng(2))
     net = FusedPlaneNet(_trained_like("full"), 64)
-    pred = EarPredictor(net, 0.15, 64)
+    pred = EarPredictor(net, CropSpec(0.15, 64))
     for c, _ in ears:
         win = pred._window(frame, np.asarray(c))
         a = sphere_points(win, c, 0.15)
@@ -214,7 +214,7 @@ def test_window_holds_every_sphere_point_off_the_optical_axis(uc, vc, z):
     depth = (rays @ c) / np.einsum("hwi,hwi->hw", rays, rays)
     frame = Frame(points=(rays * depth[..., None]).reshape(-1, 3), shape=(intr.height, intr.width),
                   intrinsics=intr)
-    pred = EarPredictor(FusedPlaneNet(_trained_like("full"), 64), 0.15, 64)
+    pred = EarPredictor(FusedPlaneNet(_trained_like("full"), 64), CropSpec(0.15, 64))
     full = sphere_points(frame.points, c, 0.15)
     np.testing.assert_array_equal(sphere_points(pred._window(frame, c), c, 0.15), full)
     assert len(full) > 1000

@@ -14,8 +14,9 @@ from annotator.cli import main
 from annotator.geometry import compare_planes, summarize_errors, tool_pose
 from annotator.model.data import load_trainset
 from annotator.model.evaluate import evaluate
-from annotator.model.export import SampleSource, build_trainset, export_store, write_trainset
-from annotator.model.toy import toy_frame
+from annotator.model.crop import CropSpec
+from annotator.model.export import SampleSource, build_trainset, export_store
+from toy_frames import toy_frame
 from annotator.model.train import TrainConfig, TrainError, load_model, train
 from annotator.store import LabelStore
 
@@ -31,8 +32,8 @@ def _toy_trainset(path, n_frames: int, n_points: int = 128, seed: int = 0):
         frame, ears = toy_frame(rng)
         for k, (c, plane) in enumerate(ears):
             src.append(SampleSource(f"f{i}", f"ear{k}", f"g{i}", "train", frame.points, c, plane.p0, plane.nz))
-    built, _ = build_trainset(src, n_points=n_points)
-    write_trainset(path, built)
+    built, _ = build_trainset(src, CropSpec(n_points=n_points))
+    built.write(path)
     return path
 
 
@@ -99,7 +100,7 @@ def test_cli_export_train_evaluate_predict_round_trip(tmp_path, capsys):
     store = tmp_path / "S.h5"
     make_store(store, n_groups=5, views=1)
     ts = tmp_path / "train.h5"
-    assert main(["export", str(store), "--out", str(ts), "--points", "128", "--val-fraction", "0.2",
+    assert main(["export", str(store), "--out", str(ts), "--points", "128", "--round", "1", "--val-fraction", "0.2",
                  "--test-fraction", "0.2"]) == 0
     run = tmp_path / "run"
     assert main(["train", str(ts), "--out", str(run), "--epochs", "3", "--batch-size", "4", "--width", "32",
@@ -145,7 +146,7 @@ def test_predict_from_yolo_detections(tmp_path):
     store = tmp_path / "S.h5"
     make_store(store, n_groups=2, views=1)
     ts = tmp_path / "t.h5"
-    export_store(store, ts, n_points=64)
+    export_store(store, ts, spec=CropSpec(n_points=64), round=1)
     run = tmp_path / "run"
     train(ts, run, TrainConfig(**TINY, epochs=1, batch_size=4), progress=False)
     with LabelStore(store, readonly=True) as s:
@@ -224,7 +225,7 @@ def test_study_size_trains_on_growing_subsets(tmp_path, capsys):
     store = tmp_path / "S.h5"
     make_store(store, n_groups=6, views=1)
     ts = tmp_path / "t.h5"
-    export_store(store, ts, n_points=64, fractions=(0.67, 0.0, 0.33))
+    export_store(store, ts, spec=CropSpec(n_points=64), round=1, fractions=(0.67, 0.0, 0.33))
     assert main(["study-size", str(ts), "--out", str(tmp_path / "study"), "--fractions", "0.5", "1.0",
                  "--epochs", "1", "--json"]) == 0
     csv_rows = (tmp_path / "study" / "size_study.csv").read_text().strip().splitlines()

@@ -9,6 +9,7 @@ from typing import Callable, Literal, Optional
 import tyro
 
 from annotator.geometry import DEFAULT_ROB
+from annotator.model.crop import DEFAULT_N_POINTS, DEFAULT_RADIUS_M
 
 Pos = tyro.conf.Positional
 
@@ -25,8 +26,8 @@ def export(
     test_fraction: float = 0.15,
     folds: int = 0,
     fold: int = 0,
-    radius: float = 0.15,
-    points: int = 1024,
+    radius: float = DEFAULT_RADIUS_M,
+    points: int = DEFAULT_N_POINTS,
     jitter: float = 0.03,
     sampling: Literal["random", "fps"] = "random",
     seed: int = 0,
@@ -51,11 +52,13 @@ def export(
         sampling: random (the paper) or fps (farthest-point).
         seed: Seed of the split assignment and the sampling.
     """
+    from annotator.model.crop import CropSpec
     from annotator.model.export import export_store
 
+    spec = CropSpec(radius, points, sampling)
     rep = export_store(store, out, labels, annotator, round, mean_rounds, split,
                        (1.0 - val_fraction - test_fraction, val_fraction, test_fraction), folds, fold,
-                       radius, points, jitter, sampling, seed)
+                       spec=spec, jitter_m=jitter, seed=seed)
     print(rep)
     return 0
 
@@ -147,11 +150,11 @@ def evaluate(
         checkpoint: best (on validation) or last.
         tta: Average over this many extra resampled/mirrored copies of each crop.
     """
+    from annotator.figures import summary_table
     from annotator.model.evaluate import evaluate as _evaluate
-    from annotator.model.evaluate import format_table
 
     res = _evaluate(run, trainset, split, checkpoint, tta=tta)
-    print(_json.dumps(res, indent=2) if json else format_table(res))
+    print(_json.dumps(res, indent=2) if json else summary_table(res).text(position_digits=4))
     return 0
 
 

@@ -1,10 +1,15 @@
-"""Sphere crops of a cloud around a crop centre, re-centred on their bounding box, and sampling.
+"""The crop: one spec, one crop centre, one sphere crop re-centred on its bounding box, sampling.
 
 All coordinates are metres in the camera frame of the cloud unless said otherwise. A *crop* is
-the set of valid points within ``radius`` of a crop centre (the detector's guess of where the
-ear is); its points are then expressed relative to the crop's own bounding-box centre, the
+the set of valid points within ``spec.radius_m`` of a crop centre (the detector's guess of where
+the ear is); its points are then expressed relative to the crop's own bounding-box centre, the
 *offset*, which is kept so that a plane predicted in the crop frame maps back to the camera
 frame by adding the offset to P0 (nz is unchanged: the crop frame is only translated).
+
+:class:`CropSpec` (radius, points, sampling) is written once here: ``annotator export`` records
+it in the training-set file's attributes, ``annotator train`` reads it from the set and stores
+it in the run, and ``predict`` crops with the run's spec; :func:`crop_spec_of` reads it back
+from a training set or a run (for the labeling app's crop sphere).
 
 Crops with fewer points than the network wants are **resampled with replacement and flagged**
 (``Crop.resampled``); crops with fewer than ``min_points`` (default 32) valid points are refused
@@ -13,7 +18,9 @@ with :class:`CropError`, since no cut can be inferred from such a crop.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -23,9 +30,13 @@ __all__ = [
     "DEFAULT_MIN_POINTS",
     "DEFAULT_N_POINTS",
     "DEFAULT_RADIUS_M",
+    "SAMPLINGS",
     "Crop",
     "CropError",
+    "CropSpec",
     "bbox_center",
+    "crop_center",
+    "crop_spec_of",
     "farthest_point_sample",
     "make_crop",
     "sample_indices",
@@ -35,10 +46,53 @@ __all__ = [
 DEFAULT_RADIUS_M = 0.15
 DEFAULT_N_POINTS = 1024
 DEFAULT_MIN_POINTS = 32
+SAMPLINGS = ("random", "fps")
 
 
 class CropError(AnnotatorError):
-    """A crop that cannot be used (too few valid points within the sphere)."""
+    """A crop that cannot be used (too few valid points within the sphere) or a bad crop spec."""
+
+
+@dataclass(frozen=True)
+class CropSpec:
+    """What the model sees: a sphere of ``radius_m`` metres, ``n_points`` points sampled from it
+    by ``sampling`` (``random``: the paper; ``fps``: farthest-point). Validated on creation."""
+
+    radius_m: float = DEFAULT_RADIUS_M
+    n_points: int = DEFAULT_N_POINTS
+    sampling: str = "random"
+
+    def __post_init__(self) -> None:
+        try:
+            r, n = float(self.radius_m), int(self.n_points)
+        except (TypeError, ValueError) as exc:
+            raise CropError(f"crop spec: radius and points must be numbers ({exc})") from exc
+        if not (math.isfinite(r) and r > 0):
+            raise CropError(f"crop radius must be a positive number of metres, got {self.radius_m}")
+        if n < 1 or n != self.n_points:
+            raise CropError(f"points per crop must be a positive whole number, got {self.n_points}")
+        if self.sampling not in SAMPLINGS:
+            raise CropError(f"unknown sampling {self.sampling!r} (random or fps)")
+        object.__setattr__(self, "radius_m", r)
+        object.__setattr__(self, "n_points", n)
+
+    def as_dict(self) -> dict:
+        """Plain data (the training-set attributes and the run's config use these keys)."""
+        return {"radius_m": self.radius_m, "n_points": self.n_points, "sampling": self.sampling}
+
+    @classmethod
+    def from_dict(cls, d, where: str = "crop spec") -> "CropSpec":
+        """The inverse of :meth:`as_dict`; ``sampling`` defaults to random (files older than it).
+        CropError naming ``where`` for a missing or bad field."""
+        for key in ("radius_m", "n_points"):
+            if key not in d:
+                raise CropError(f"{where}: missing {key!r}")
+        s = d.get("sampling", "random")
+        s = s.decode() if isinstance(s, bytes) else str(s)
+        try:
+            return cls(float(d["radius_m"]), int(d["n_points"]), s)
+        except (CropError, TypeError, ValueError) as exc:
+            raise CropError(f"{where}: {exc}") from exc
 
 
 @dataclass(frozen=True)
@@ -64,6 +118,24 @@ def bbox_center(points: np.ndarray) -> np.ndarray:
     lo = p.min(axis=0).astype(np.float64)
     hi = p.max(axis=0).astype(np.float64)
     return 0.5 * (lo + hi)
+
+
+def crop_center(frame, roi=None) -> np.ndarray:
+    """The crop centre (3,) float64, camera frame, m, of one ROI of a frame.
+
+    ``roi``: an ROI record (its ``.center``), a (3,) centre, or None. Its centre where it has a
+    finite one; otherwise the **fallback**: the bounding-box centre of the frame's valid points
+    (how the real-ear crops were made). NaN (3,) where the frame has no valid point either, which
+    :func:`make_crop` refuses. ``frame``: a Frame or (N,3) points (NaN rows = invalid).
+    """
+    c = getattr(roi, "center", roi)
+    if c is not None:
+        c = np.asarray(c, dtype=np.float64).reshape(-1)
+        if c.shape == (3,) and np.all(np.isfinite(c)):
+            return c
+    pts = np.asarray(getattr(frame, "points", frame), dtype=np.float32).reshape(-1, 3)
+    valid = pts[np.all(np.isfinite(pts), axis=1)]
+    return bbox_center(valid) if len(valid) else np.full(3, np.nan)
 
 
 def sphere_points(points: np.ndarray, center: np.ndarray, radius: float) -> np.ndarray:
@@ -111,28 +183,49 @@ def sample_indices(m: int, n: int, rng: np.random.Generator, method: str = "rand
         if points is None:
             raise ValueError("fps sampling needs the points")
         return farthest_point_sample(points, n, rng), False
-    raise ValueError(f"unknown sampling method {method!r} (random or fps)")
+    raise CropError(f"unknown sampling method {method!r} (random or fps)")
 
 
-def make_crop(points: np.ndarray, center: np.ndarray, radius: float = DEFAULT_RADIUS_M,
-              n_points: int = DEFAULT_N_POINTS, rng: np.random.Generator | None = None,
-              method: str = "random", min_points: int = DEFAULT_MIN_POINTS,
-              what: str = "crop") -> Crop:
-    """Crop a sphere of ``radius`` m around ``center``, centre it on its bounding box, sample.
+def make_crop(points: np.ndarray, center: np.ndarray, spec: CropSpec | None = None,
+              rng: np.random.Generator | None = None, what: str = "crop",
+              min_points: int = DEFAULT_MIN_POINTS, out: np.ndarray | None = None) -> Crop:
+    """Crop a sphere of ``spec.radius_m`` around ``center``, centre it on its bounding box, sample
+    ``spec.n_points`` by ``spec.sampling``.
 
-    Raises CropError (naming ``what``) when fewer than ``min_points`` valid points lie inside.
+    ``out``: an optional (n,3) float32 buffer for the points (reused by fast inference).
+    Raises CropError (naming ``what``) for a non-finite centre or fewer than ``min_points``
+    valid points inside.
     """
+    spec = CropSpec() if spec is None else spec
     rng = np.random.default_rng() if rng is None else rng
-    c = np.asarray(center, dtype=np.float64).reshape(3)
-    if not np.all(np.isfinite(c)):
-        raise CropError(f"{what}: crop centre is not finite: {c.tolist()}")
-    inside = sphere_points(points, c, radius)
+    c = np.asarray(center, dtype=np.float64).reshape(-1)
+    if c.shape != (3,) or not np.all(np.isfinite(c)):
+        raise CropError(f"{what}: crop centre is not 3 finite numbers: {c.tolist()}")
+    inside = sphere_points(points, c, spec.radius_m)
     if len(inside) < min_points:
         raise CropError(
-            f"{what}: only {len(inside)} valid points within {radius:g} m of the crop centre "
+            f"{what}: only {len(inside)} valid points within {spec.radius_m:g} m of the crop centre "
             f"{np.round(c, 4).tolist()} (need at least {min_points})"
         )
     offset = bbox_center(inside)
-    idx, resampled = sample_indices(len(inside), n_points, rng, method, inside)
-    out = (inside[idx] - offset.astype(np.float32)).astype(np.float32)
+    idx, resampled = sample_indices(len(inside), spec.n_points, rng, spec.sampling, inside)
+    if out is None:
+        out = np.empty((spec.n_points, 3), dtype=np.float32)
+    np.subtract(inside[idx], offset.astype(np.float32), out=out)
     return Crop(out, offset, c, len(inside), resampled)
+
+
+def crop_spec_of(path: str | Path) -> CropSpec:
+    """The crop spec of a training set (``.h5``, from its attributes) or of a trained run (a run
+    directory or its ``.pt``, as trained). For the labeling app: draw ``crop_spec_of(p).radius_m``.
+
+    Reads no weights; raises an AnnotatorError naming the file where it holds no spec.
+    """
+    path = Path(path)
+    if path.is_dir() or path.suffix == ".pt":
+        from annotator.model.train import run_crop_spec
+
+        return run_crop_spec(path)
+    from annotator.model.trainset import read_crop_spec
+
+    return read_crop_spec(path)

@@ -1,4 +1,8 @@
-"""Evaluation of a trained run on a training set: the paper's Table 2 per split."""
+"""Evaluation of a trained run on a training set: the paper's Table 2 per split.
+
+The table itself is built and printed by :func:`annotator.figures.summary_table` (the one
+Table-2 builder): ``summary_table(evaluate(run, trainset)).text(position_digits=4)``.
+"""
 
 from __future__ import annotations
 
@@ -6,7 +10,13 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["evaluate", "predict_trainset", "format_table"]
+from annotator.errors import AnnotatorError
+
+
+class EvaluateError(AnnotatorError):
+    """Evaluation cannot proceed (a split the training set lacks, a bad --tta)."""
+
+__all__ = ["EvaluateError", "evaluate", "predict_trainset"]
 
 
 def predict_trainset(model, ts, idx: np.ndarray, device: str = "cpu", tta: int = 0,
@@ -54,21 +64,18 @@ def evaluate(run: str | Path, trainset: str | Path, splits: list[str] | None = N
     from annotator.model.data import load_trainset
     from annotator.model.train import load_model, set_threads
 
+    if tta < 0:
+        raise EvaluateError(f"--tta must be 0 or more, got {tta}")
     set_threads(0)
     model, _ = load_model(run, which, device)
     ts = load_trainset(trainset)
+    missing = [sp for sp in splits or [] if sp not in ts.splits()]
+    if missing:
+        raise EvaluateError(f"{trainset}: no split {', '.join(map(repr, missing))} "
+                            f"(the set has {', '.join(ts.splits())})")
     result: dict[str, dict] = {}
     for sp in splits or ts.splits():
         idx = ts.indices(sp)
         pred = predict_trainset(model, ts, idx, device, tta)
         result[sp] = summarize_errors(*compare_planes(pred, ts.labels(idx))).as_dict()
     return result
-
-
-def format_table(result: dict[str, dict]) -> str:
-    """The paper's Table 2 layout: split, n, position MAE (std) m, angle MAE (std) deg."""
-    lines = [f"{'split':<10} {'n':>6}  {'position m':>16}  {'angle deg':>16}"]
-    for sp, r in result.items():
-        lines.append(f"{sp:<10} {r['n']:>6}  {r['position_mae_m']:>7.4f} ({r['position_std_m']:.4f})"
-                     f"  {r['angle_mae_deg']:>7.3f} ({r['angle_std_deg']:.3f})")
-    return "\n".join(lines)

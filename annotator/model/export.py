@@ -1,9 +1,9 @@
-"""Label store -> training set (HDF5, layout in :mod:`annotator.model.data`).
+"""Label store -> training set (HDF5, layout and writer in :mod:`annotator.model.trainset`).
 
 Each sample is one labelled ROI of one frame. Its **crop centre** is the ROI's centre (the
 detector's or labeller's guess of where the ear is; it carries no knowledge of P0); where the
 ROI has no finite centre it is the bounding-box centre of the frame's valid points (how the
-real-ear crops were made: their P0 sits ~3.5 cm from it). Training adds a random detector-like
+real-ear crops were made: their P0 sits ~3.5 cm from it): :func:`annotator.model.crop.crop_center`. Training adds a random detector-like
 offset to the crop centre at load time, so the network never learns "P0 = crop centre".
 
 Splits never separate a group (``FrameInfo.group``, the animal / scene; a frame without a
@@ -13,7 +13,6 @@ group is its own group), so both ears and both camera views of an animal land in
 from __future__ import annotations
 
 import hashlib
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -22,16 +21,16 @@ import numpy as np
 from annotator.errors import AnnotatorError
 from annotator.model.crop import (
     DEFAULT_MIN_POINTS,
-    DEFAULT_N_POINTS,
-    DEFAULT_RADIUS_M,
     CropError,
-    bbox_center,
+    CropSpec,
+    crop_center,
     make_crop,
     sphere_points,
 )
-from annotator.model.data import FORMAT, VERSION
+from annotator.model.trainset import TrainSetError, write_trainset
 
 __all__ = [
+    "BuiltSet",
     "ExportError",
     "ExportReport",
     "SampleSource",
@@ -39,7 +38,6 @@ __all__ = [
     "build_trainset",
     "collect_sources",
     "export_store",
-    "write_trainset",
 ]
 
 
@@ -79,6 +77,26 @@ class ExportReport:
         return s
 
 
+@dataclass
+class BuiltSet:
+    """The samples of :func:`build_trainset` (per-sample lists, see
+    :func:`annotator.model.trainset.write_trainset`), their crop spec and file attributes."""
+
+    samples: dict[str, list]
+    spec: CropSpec
+    attrs: dict
+
+    def __len__(self) -> int:
+        return len(self.samples["p0"])
+
+    def write(self, path: str | Path, label_source: str = "") -> Path:
+        """Write the training set to ``path`` atomically; ExportError when nothing or unwritable."""
+        try:
+            return write_trainset(path, self.samples, self.spec, {**self.attrs, "label_source": label_source})
+        except TrainSetError as exc:
+            raise ExportError(str(exc)) from exc
+
+
 def _unit_hash(text: str, seed: int) -> float:
     h = hashlib.sha256(f"{seed}:{text}".encode()).digest()
     return int.from_bytes(h[:8], "little") / 2.0**64
@@ -116,10 +134,13 @@ def assign_splits(groups: list[str], fractions: tuple[float, float, float] = (0.
     return out
 
 
-def build_trainset(sources: list[SampleSource], radius_m: float = DEFAULT_RADIUS_M,
-                   n_points: int = DEFAULT_N_POINTS, jitter_m: float = 0.03, sampling: str = "random",
-                   seed: int = 0, min_points: int = DEFAULT_MIN_POINTS) -> tuple[dict, list[str]]:
-    """Crop, centre and sample every source; returns (arrays for write_trainset, refusals)."""
+def build_trainset(sources: list[SampleSource], spec: CropSpec | None = None, jitter_m: float = 0.03,
+                   seed: int = 0, min_points: int = DEFAULT_MIN_POINTS) -> tuple["BuiltSet", list[str]]:
+    """Crop, centre and sample every source with ``spec`` (default :class:`CropSpec`); returns
+    (a :class:`BuiltSet`, refusals)."""
+    spec = CropSpec() if spec is None else spec
+    if not (np.isfinite(jitter_m) and jitter_m >= 0):
+        raise ExportError(f"--jitter must be a non-negative number of metres, got {jitter_m}")
     rng = np.random.default_rng(seed)
     cols: dict[str, list] = {k: [] for k in ("points", "p0", "nz", "offset", "crop_center", "frame_id", "roi",
                                              "group", "split", "n_in_sphere", "resampled", "pool")}
@@ -127,14 +148,14 @@ def build_trainset(sources: list[SampleSource], radius_m: float = DEFAULT_RADIUS
     for s in sources:
         what = f"frame {s.frame_id} roi {s.roi_id}"
         try:
-            crop = make_crop(s.points, s.crop_center, radius_m, n_points, rng, sampling, min_points, what)
+            crop = make_crop(s.points, s.crop_center, spec, rng, what, min_points)
         except CropError as exc:
             refused.append(str(exc))
             continue
         nz = np.asarray(s.nz, dtype=np.float64)
         nz = nz / np.linalg.norm(nz)
         c = crop.center
-        pool = sphere_points(s.points, c, radius_m + jitter_m) - c.astype(np.float32)
+        pool = sphere_points(s.points, c, spec.radius_m + jitter_m) - c.astype(np.float32)
         cols["points"].append(crop.points)
         cols["p0"].append(np.asarray(s.p0, dtype=np.float64) - crop.offset)
         cols["nz"].append(nz)
@@ -147,48 +168,7 @@ def build_trainset(sources: list[SampleSource], radius_m: float = DEFAULT_RADIUS
         cols["n_in_sphere"].append(crop.n_in_sphere)
         cols["resampled"].append(crop.resampled)
         cols["pool"].append(pool.astype(np.float32))
-    attrs = {"radius_m": float(radius_m), "n_points": int(n_points), "jitter_m": float(jitter_m),
-             "sampling": sampling, "seed": int(seed)}
-    return {"cols": cols, "attrs": attrs}, refused
-
-
-def write_trainset(path: str | Path, built: dict, label_source: str = "") -> None:
-    """Write the arrays of :func:`build_trainset` to ``path`` (atomically: temp file + rename)."""
-    import h5py
-
-    cols, attrs = built["cols"], built["attrs"]
-    n = len(cols["p0"])
-    if n == 0:
-        raise ExportError(f"{path}: nothing to write (no usable labelled samples)")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-    counts = np.array([len(p) for p in cols["pool"]], dtype=np.int64)
-    starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.int64)
-    s = h5py.string_dtype()
-    try:
-        with h5py.File(tmp, "w") as f:
-            f.attrs.update(attrs)
-            f.attrs["format"] = FORMAT
-            f.attrs["version"] = VERSION
-            f.attrs["label_source"] = label_source
-            f.attrs["mirror_axis"] = "x"
-            f.create_dataset("points", data=np.stack(cols["points"]).astype(np.float32), compression="gzip")
-            f["p0"] = np.stack(cols["p0"]).astype(np.float32)
-            f["nz"] = np.stack(cols["nz"]).astype(np.float32)
-            f["offset"] = np.stack(cols["offset"]).astype(np.float64)
-            f["crop_center"] = np.stack(cols["crop_center"]).astype(np.float64)
-            for key in ("frame_id", "roi", "group", "split"):
-                f.create_dataset(key, data=np.array(cols[key], dtype=object), dtype=s)
-            f["n_in_sphere"] = np.array(cols["n_in_sphere"], dtype=np.int32)
-            f["resampled"] = np.array(cols["resampled"], dtype=bool)
-            f.create_dataset("pool/points", data=np.concatenate(cols["pool"]).astype(np.float32), compression="gzip")
-            f["pool/start"] = starts
-            f["pool/count"] = counts
-        tmp.replace(path)
-    except OSError as exc:
-        tmp.unlink(missing_ok=True)
-        raise ExportError(f"{path}: cannot write the training set ({exc})") from exc
+    return BuiltSet(cols, spec, {"jitter_m": float(jitter_m), "seed": int(seed)}), refused
 
 
 def _mean_plane(p0s: list[np.ndarray], nzs: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
@@ -246,10 +226,9 @@ def collect_sources(store, labels: str = "demonstrations", annotator: str | None
         info = infos[f]
         if not info.has_cloud:
             continue
-        centers = {r.roi_id: r.center for r in store.rois(f)}
+        rois = {r.roi_id: r for r in store.rois(f)}
         frame = store.load_frame(f)
         pts = np.asarray(frame.points, dtype=np.float32).reshape(-1, 3)
-        frame_center = None  # the fallback crop centre, computed once per frame if needed
         if split:
             sp = split
         elif folds and folds > 1:
@@ -259,13 +238,7 @@ def collect_sources(store, labels: str = "demonstrations", annotator: str | None
         else:
             sp = auto[groups[f]]
         for roi, (p0, nz) in by_frame[f]:
-            c = centers.get(roi)
-            c = np.full(3, np.nan) if c is None else np.asarray(c, dtype=float)
-            if c.shape != (3,) or not np.all(np.isfinite(c)):
-                if frame_center is None:
-                    valid = np.all(np.isfinite(pts), axis=1)
-                    frame_center = bbox_center(pts[valid]) if valid.any() else np.full(3, np.nan)
-                c = frame_center
+            c = crop_center(pts, rois.get(roi))  # the ROI's centre, else the frame's fallback
             sources.append(SampleSource(f, roi, groups[f], sp, pts, c, p0, nz))
     return sources
 
@@ -273,19 +246,19 @@ def collect_sources(store, labels: str = "demonstrations", annotator: str | None
 def export_store(store_path: str | Path, out: str | Path, labels: str = "demonstrations",
                  annotator: str | None = None, round: int | None = None, mean_rounds: bool = False,
                  split: str = "", fractions: tuple[float, float, float] = (0.7, 0.15, 0.15),
-                 folds: int = 0, fold: int = 0, radius_m: float = DEFAULT_RADIUS_M,
-                 n_points: int = DEFAULT_N_POINTS, jitter_m: float = 0.03, sampling: str = "random",
+                 folds: int = 0, fold: int = 0, spec: CropSpec | None = None, jitter_m: float = 0.03,
                  seed: int = 0, min_points: int = DEFAULT_MIN_POINTS) -> ExportReport:
-    """Export a store's labelled ROIs to a training set; see :func:`collect_sources`."""
+    """Export a store's labelled ROIs to a training set cropped by ``spec`` (default
+    :class:`CropSpec`, recorded in the file); see :func:`collect_sources`."""
     from annotator.store import LabelStore
 
     with LabelStore(str(store_path), readonly=True) as store:
         sources = collect_sources(store, labels, annotator, round, mean_rounds, split, fractions,
                                   folds, fold, seed)
-    built, refused = build_trainset(sources, radius_m, n_points, jitter_m, sampling, seed, min_points)
+    built, refused = build_trainset(sources, spec, jitter_m, seed, min_points)
     src = labels if labels == "references" else f"demonstrations annotator={annotator} round={round} mean={mean_rounds}"
-    write_trainset(out, built, label_source=f"{Path(store_path).name}: {src}")
-    cols = built["cols"]
+    built.write(out, label_source=f"{Path(store_path).name}: {src}")
+    cols = built.samples
     per: dict[str, int] = {}
     for s in cols["split"]:
         per[s] = per.get(s, 0) + 1

@@ -268,11 +268,17 @@ class OrtPlaneNet:
 class EarPredictor:
     """Crop + centre + sample + forward for one ear of a frame; planes in the camera frame.
 
-    ``net``: a FusedPlaneNet or OrtPlaneNet. ``radius_m``/``n_points`` must match training.
+    ``net``: a FusedPlaneNet or OrtPlaneNet. ``spec``: the run's crop spec (what it was trained
+    on; :func:`annotator.model.predict.make_predictor` passes it). The crop is
+    :func:`annotator.model.crop.make_crop` on the pixel window the sphere can project into.
     """
 
-    def __init__(self, net, radius_m: float = 0.15, n_points: int = 1024, seed: int = 0) -> None:
-        self.net, self.radius, self.n = net, float(radius_m), int(n_points)
+    def __init__(self, net, spec=None, seed: int = 0) -> None:
+        from annotator.model.crop import CropSpec
+
+        self.net = net
+        self.spec = CropSpec() if spec is None else spec
+        self.radius, self.n = self.spec.radius_m, self.spec.n_points
         self.rng = np.random.default_rng(seed)
         self._pts = np.empty((self.n, 3), dtype=np.float32)
 
@@ -294,7 +300,7 @@ class EarPredictor:
         pts = frame.points
         intr = getattr(frame, "intrinsics", None)
         shape = getattr(frame, "shape", None)
-        if intr is None or shape is None:
+        if intr is None or shape is None or not np.all(np.isfinite(center)):
             return pts.reshape(-1, 3)
         z = center[2]
         if z - self.radius <= 0.05:
@@ -306,21 +312,19 @@ class EarPredictor:
             return pts[:0].reshape(-1, 3)
         return pts.reshape(h, w, 3)[v0:v1, u0:u1].reshape(-1, 3)
 
-    def crop(self, frame, center) -> tuple[np.ndarray, np.ndarray, bool]:
-        """(points (n,3) crop frame, offset (3,) camera frame, resampled)."""
-        from annotator.model.crop import DEFAULT_MIN_POINTS, CropError, bbox_center, sample_indices, sphere_points
+    def crop(self, frame, center, what: str = "crop") -> tuple[np.ndarray, np.ndarray, bool]:
+        """(points (n,3) crop frame, offset (3,) camera frame, resampled); CropError naming
+        ``what`` where the sphere holds too few valid points."""
+        from annotator.model.crop import make_crop
 
-        c = np.asarray(center, dtype=np.float64)
-        inside = sphere_points(self._window(frame, c), c, self.radius)
-        if len(inside) < DEFAULT_MIN_POINTS:
-            raise CropError(f"only {len(inside)} valid points within {self.radius:g} m of {np.round(c, 4).tolist()}")
-        off = bbox_center(inside)
-        idx, resampled = sample_indices(len(inside), self.n, self.rng)
-        np.subtract(inside[idx], off.astype(np.float32), out=self._pts)
-        return self._pts, off, resampled
+        c = np.asarray(center, dtype=np.float64).reshape(-1)
+        if c.shape != (3,):
+            c = np.full(3, np.nan)
+        crop = make_crop(self._window(frame, c), c, self.spec, self.rng, what, out=self._pts)
+        return crop.points, crop.offset, crop.resampled
 
-    def predict(self, frame, center) -> tuple[np.ndarray, np.ndarray, bool]:
+    def predict(self, frame, center, what: str = "crop") -> tuple[np.ndarray, np.ndarray, bool]:
         """(P0 (3,) camera frame m, unit nz (3,), resampled) for the ear around ``center``."""
-        pts, off, resampled = self.crop(frame, center)
+        pts, off, resampled = self.crop(frame, center, what)
         r = self.net.predict(pts)
         return r[:3] + off, r[3:], resampled

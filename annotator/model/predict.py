@@ -5,8 +5,10 @@ For each ROI: crop a sphere around its crop centre in the full frame, centre, sa
 stored as ``inference_ms``. The 6-DoF tool pose (P0 + quaternion w, x, y, z from nz and the
 robot-cell vector ``rob``, :func:`annotator.geometry.tool_pose`) comes with every result.
 
-Crop centres: ``demonstrations`` / ``references`` take the ROIs that carry such labels (the
-ROI's centre, or the frame's bounding-box centre where it has none, as in export);
+The crop is the run's (:func:`annotator.model.train.run_crop_spec`: the training set's radius,
+points and sampling). Crop centres: ``demonstrations`` / ``references`` take the ROIs that carry
+such labels (:func:`annotator.model.crop.crop_center`: the ROI's centre, or the frame's
+bounding-box centre where it has none, as in export);
 ``detections`` reads YOLO boxes (``class cx cy w h``, normalised to the image) for the organized
 frames and takes the 3D centre as the median of the valid points in the central part of the box
 (NaN pixels ignored; the window grows up to the whole box until it finds valid points).
@@ -37,15 +39,16 @@ class PoseResult:
     roi_id: str
     p0: np.ndarray
     nz: np.ndarray
-    position: np.ndarray
-    quaternion_wxyz: np.ndarray
+    position: np.ndarray | None
+    quaternion_wxyz: np.ndarray | None
     inference_ms: float
     crop_center: np.ndarray
     resampled: bool
 
     def as_dict(self) -> dict:
         return {"frame_id": self.frame_id, "roi_id": self.roi_id, "p0": self.p0.tolist(), "nz": self.nz.tolist(),
-                "position": self.position.tolist(), "quaternion_wxyz": self.quaternion_wxyz.tolist(),
+                "position": None if self.position is None else self.position.tolist(),
+                "quaternion_wxyz": None if self.quaternion_wxyz is None else self.quaternion_wxyz.tolist(),
                 "inference_ms": self.inference_ms, "crop_center": self.crop_center.tolist(),
                 "resampled": self.resampled}
 
@@ -107,10 +110,11 @@ def make_predictor(run: str | Path, backend: str = "torch", threads: int = 0, se
     """An EarPredictor for a run: ``torch`` (fused BN, preallocated) or ``onnx`` (ONNX Runtime;
     exports ``<run>/model.onnx`` first if missing)."""
     from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
-    from annotator.model.train import load_model
+    from annotator.model.train import checkpoint_crop_spec, load_model
 
     model, ck = load_model(run)
-    n, r = int(ck.get("n_points", 1024)), float(ck.get("radius_m", 0.15))
+    spec = checkpoint_crop_spec(ck, run)
+    n = spec.n_points
     if backend == "torch":
         net = FusedPlaneNet(model, n, threads)
     elif backend == "onnx":
@@ -120,7 +124,7 @@ def make_predictor(run: str | Path, backend: str = "torch", threads: int = 0, se
         net = OrtPlaneNet(path, threads)
     else:
         raise PredictError(f"unknown backend {backend!r} (torch or onnx)")
-    return EarPredictor(net, r, n, seed)
+    return EarPredictor(net, spec, seed)
 
 
 def _targets(store, roi_from: str, detections: str | Path | None) -> list[tuple[str, str, np.ndarray | None]]:
@@ -154,13 +158,18 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
     """Predict every target ROI of the store and write the predictions under ``model_id``."""
     from tqdm import tqdm
 
-    from annotator.geometry import DEFAULT_ROB, tool_pose
-    from annotator.model.crop import CropError, bbox_center
+    from annotator.geometry import DEFAULT_ROB, as_vec3, tool_pose
+    from annotator.model.crop import CropError, crop_center
     from annotator.store import LabelStore, PredictionIn
 
     if not model_id:
         raise PredictError("--model-id must not be empty")
-    rob = DEFAULT_ROB if rob is None else rob
+    try:
+        rob = as_vec3(DEFAULT_ROB if rob is None else rob, "--rob")
+    except ValueError as exc:
+        raise PredictError(str(exc)) from exc
+    if np.linalg.norm(rob) <= 1e-6:
+        raise PredictError(f"--rob must be a non-zero vector, got {rob.tolist()}")
     pred = make_predictor(run, backend)
     results: list[PoseResult] = []
     rows = []
@@ -178,16 +187,19 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
                     continue
                 if (fid, roi) not in existing:
                     store.add_roi(fid, roi, center=tuple(float(v) for v in c))
-            if c is None or not np.all(np.isfinite(c)):
-                c = bbox_center(frame.valid_points())
+            c = crop_center(frame, c)
             t0 = time.perf_counter()
             try:
-                p0, nz, resampled = pred.predict(frame, c)
+                p0, nz, resampled = pred.predict(frame, c, what=f"frame {fid} roi {roi}")
             except CropError as exc:
-                print(f"annotator: warning: frame {fid} roi {roi}: {exc}; skipped")
+                print(f"annotator: warning: {exc}; skipped")
                 continue
             ms = (time.perf_counter() - t0) * 1000.0
-            pos, quat = tool_pose(p0, nz, rob)
+            try:
+                pos, quat = tool_pose(p0, nz, rob)
+            except ValueError as exc:  # rob parallel to the predicted nz: the plane stands, no pose
+                print(f"annotator: warning: frame {fid} roi {roi}: no tool pose: {exc}")
+                pos, quat = None, None
             results.append(PoseResult(fid, roi, p0, nz, pos, quat, ms, np.asarray(c, float), resampled))
             rows.append(PredictionIn(frame_id=fid, roi_id=roi, p0=p0, nz=nz, inference_ms=ms,
                                      crop_center=tuple(float(v) for v in c)))

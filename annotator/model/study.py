@@ -11,34 +11,25 @@ __all__ = ["size_study", "subset_trainset"]
 
 
 def subset_trainset(src: str | Path, dst: str | Path, fraction: float, seed: int = 0) -> int:
-    """Copy a training set keeping ``fraction`` of the train split's groups (other splits whole).
+    """Copy a training set keeping ``fraction`` of the train split's groups (other splits whole),
+    written atomically through :mod:`annotator.model.trainset`.
 
     Returns the number of train samples kept. Whole groups are kept or dropped.
     """
-    import h5py
+    from annotator.model import trainset
 
-    with h5py.File(src, "r") as f:
-        split = np.array([s.decode() if isinstance(s, bytes) else s for s in f["split"][()]])
-        group = np.array([s.decode() if isinstance(s, bytes) else s for s in f["group"][()]])
-        train_groups = sorted(set(group[split == "train"]))
-        rng = np.random.default_rng(seed)
-        k = max(1, int(round(fraction * len(train_groups))))
-        keep_groups = set(rng.permutation(train_groups)[:k].tolist())
-        keep = np.flatnonzero((split != "train") | np.isin(group, list(keep_groups)))
-        start, count = f["pool/start"][()], f["pool/count"][()]
-        pool = f["pool/points"][()]
-        with h5py.File(dst, "w") as g:
-            g.attrs.update(dict(f.attrs))
-            for key in f:
-                if key == "pool":
-                    continue
-                g.create_dataset(key, data=f[key][()][keep], dtype=f[key].dtype)
-            parts = [pool[start[i]: start[i] + count[i]] for i in keep]
-            cnt = np.array([len(p) for p in parts], dtype=np.int64)
-            g["pool/points"] = np.concatenate(parts)
-            g["pool/count"] = cnt
-            g["pool/start"] = np.concatenate([[0], np.cumsum(cnt)[:-1]]).astype(np.int64)
-        return int(np.sum(split[keep] == "train"))
+    if not 0 < fraction <= 1:
+        raise trainset.TrainSetError(f"a subset fraction must be in (0, 1], got {fraction}")
+    arrays, _, _ = trainset.read_trainset(src)
+    split = np.asarray(arrays["split"]).astype(str)
+    group = np.asarray(arrays["group"]).astype(str)
+    train_groups = sorted(set(group[split == "train"]))
+    rng = np.random.default_rng(seed)
+    k = max(1, int(round(fraction * len(train_groups))))
+    keep_groups = set(rng.permutation(train_groups)[:k].tolist())
+    keep = np.flatnonzero((split != "train") | np.isin(group, list(keep_groups)))
+    trainset.subset_trainset(src, dst, keep)
+    return int(np.sum(split[keep] == "train"))
 
 
 def size_study(trainset: str | Path, out: str | Path, fractions=(0.125, 0.25, 0.5, 1.0), arch: str = "full",
@@ -62,8 +53,10 @@ def size_study(trainset: str | Path, out: str | Path, fractions=(0.125, 0.25, 0.
         train(sub, run, TrainConfig(arch=arch, epochs=epochs, seed=seed), overwrite=True)
         res = evaluate(run, sub, [eval_split])[eval_split]
         rows.append({"fraction": fr, "n_train": n, **res})
-    with open(out / "size_study.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+    from annotator.atomic import atomic_write
+
+    with atomic_write(out / "size_study.csv", "w", encoding="utf-8") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\r\n")
         w.writeheader()
         w.writerows(rows)
     fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.5))

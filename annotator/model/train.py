@@ -2,7 +2,16 @@
 
 A run directory holds ``last.pt`` (model, optimiser, epoch, history: what ``--resume`` needs),
 ``best.pt`` (the weights with the lowest validation loss; without a val split, the last
-epoch's), ``log.csv`` (one row per epoch), ``loss.png`` and ``config.json``.
+epoch's), ``log.csv`` (one row per epoch), ``loss.png`` and ``config.json``. The run inherits the
+training set's crop spec (:class:`annotator.model.crop.CropSpec`): ``config.json`` and every
+checkpoint store it as ``crop``, and prediction crops with it.
+
+Checkpoints hold tensors and plain data only (the configs as dicts) and are read with
+``torch.load(..., weights_only=True)``: a checkpoint that holds anything else (which could run
+code when unpickled) is refused with a TrainError.
+
+Progress: a tqdm bar on a terminal; where stderr is not a terminal (a log file, CI), one line
+per epoch instead.
 
 Distributed: started under ``torchrun`` (WORLD_SIZE > 1) the model is wrapped in
 DistributedDataParallel (``gloo`` on CPU, ``nccl`` on CUDA); each rank takes an interleaved
@@ -15,6 +24,7 @@ import csv
 import json
 import math
 import os
+import sys
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -23,7 +33,8 @@ import numpy as np
 
 from annotator.errors import AnnotatorError
 
-__all__ = ["TrainConfig", "TrainError", "train", "load_model", "plane_loss", "set_threads"]
+__all__ = ["TrainConfig", "TrainError", "train", "load_model", "load_checkpoint", "checkpoint_crop_spec",
+           "run_crop_spec", "plane_loss", "set_threads"]
 
 
 class TrainError(AnnotatorError):
@@ -48,12 +59,25 @@ class TrainConfig:
     jitter_m: float = 0.02
     mirror: bool = True
     resample: bool = True
-    rotate_deg: float = 0.0
-    ema: float = 0.0
     seed: int = 0
     device: str = "cpu"
     threads: int = 0
     init_from: str = ""
+
+    def validate(self) -> None:
+        """TrainError naming the first setting out of range (before anything is written)."""
+        checks = [("epochs", self.epochs >= 1, "at least 1"), ("batch_size", self.batch_size >= 1, "at least 1"),
+                  ("lr", math.isfinite(self.lr) and self.lr >= 0, "a non-negative number"),
+                  ("weight_decay", math.isfinite(self.weight_decay) and self.weight_decay >= 0,
+                   "a non-negative number"),
+                  ("warmup_epochs", self.warmup_epochs >= 0, "0 or more"),
+                  ("nz_weight", math.isfinite(self.nz_weight) and self.nz_weight >= 0, "a non-negative number"),
+                  ("jitter", math.isfinite(self.jitter_m) and self.jitter_m >= 0, "a non-negative number of metres"),
+                  ("threads", self.threads >= 0, "0 (automatic) or more")]
+        for name, ok, want in checks:
+            if not ok:
+                value = self.jitter_m if name == "jitter" else getattr(self, name)
+                raise TrainError(f"--{name.replace('_', '-')} must be {want}, got {value}")
 
     def net_dict(self, scale: float) -> dict:
         return {"arch": self.arch, "mlp": list(self.mlp), "fc": list(self.fc), "dropout": self.dropout, "scale": scale,
@@ -88,28 +112,84 @@ def _lr_factor(epoch: int, cfg: TrainConfig) -> float:
     return 0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * min(1.0, t)))
 
 
-def load_model(run: str | Path, which: str = "best", device: str = "cpu"):
-    """(PlaneNet in eval mode, checkpoint dict) from a run directory or a ``.pt`` file."""
+def load_checkpoint(path: str | Path, device: str = "cpu") -> dict:
+    """A checkpoint dict read with ``weights_only=True`` (tensors and plain data only: nothing in
+    the file can run code); TrainError naming the file where it is unreadable or holds more."""
+    import pickle
+
     import torch
 
-    from annotator.model.network import build_network
+    path = Path(path)
+    try:
+        ckpt = torch.load(path, map_location=device, weights_only=True)
+    except pickle.UnpicklingError as exc:
+        first = str(exc).strip().splitlines()[-1][:200] if str(exc).strip() else ""
+        raise TrainError(
+            f"{path}: refused: the checkpoint holds objects other than tensors and plain data, which could run "
+            f"code when loaded; only checkpoints written by `annotator train` are read ({first})") from exc
+    except Exception as exc:  # noqa: BLE001 - corrupt, truncated or foreign file
+        raise TrainError(f"{path}: cannot read the checkpoint ({type(exc).__name__}: {exc})") from exc
+    if not isinstance(ckpt, dict) or "net" not in ckpt or "model" not in ckpt:
+        raise TrainError(f"{path}: not an annotator checkpoint (no 'net' and 'model' entries)")
+    return ckpt
 
-    run = Path(run)
+
+def _checkpoint_path(run: Path, which: str = "best") -> Path:
     path = run if run.suffix == ".pt" else run / f"{which}.pt"
     if not path.is_file() and which == "best" and run.is_dir():
         path = run / "last.pt"
     if not path.is_file():
         raise TrainError(f"{path}: no checkpoint (train a model with `annotator train` first)")
+    return path
+
+
+def load_model(run: str | Path, which: str = "best", device: str = "cpu"):
+    """(PlaneNet in eval mode, checkpoint dict) from a run directory or a ``.pt`` file."""
+    from annotator.model.network import build_network
+
+    path = _checkpoint_path(Path(run), which)
+    ckpt = load_checkpoint(path, device)
     try:
-        ckpt = torch.load(path, map_location=device, weights_only=False)
-    except Exception as exc:  # noqa: BLE001 - corrupt or foreign file
-        raise TrainError(f"{path}: cannot read the checkpoint ({exc})") from exc
-    if not isinstance(ckpt, dict) or "net" not in ckpt or "model" not in ckpt:
-        raise TrainError(f"{path}: not an annotator checkpoint")
-    model = build_network(ckpt["net"])
-    model.load_state_dict(ckpt["model"])
+        model = build_network(ckpt["net"])
+        model.load_state_dict(ckpt["model"])
+    except (TypeError, ValueError, RuntimeError, KeyError) as exc:
+        raise TrainError(f"{path}: the checkpoint's network does not load ({exc})") from exc
     model.to(device).eval()
     return model, ckpt
+
+
+def checkpoint_crop_spec(ckpt: dict, where: str | Path = "checkpoint"):
+    """The CropSpec a checkpoint was trained with (runs older than the ``crop`` entry: its
+    ``radius_m`` / ``n_points``, random sampling)."""
+    from annotator.model.crop import DEFAULT_N_POINTS, DEFAULT_RADIUS_M, CropError, CropSpec
+
+    d = ckpt.get("crop") or {"radius_m": ckpt.get("radius_m", DEFAULT_RADIUS_M),
+                             "n_points": ckpt.get("n_points", DEFAULT_N_POINTS)}
+    try:
+        return CropSpec.from_dict(d, where=str(where))
+    except CropError as exc:
+        raise TrainError(str(exc)) from exc
+
+
+def run_crop_spec(run: str | Path):
+    """The CropSpec of a trained run (directory: its config.json, no weights read; ``.pt``: the
+    checkpoint)."""
+    from annotator.model.crop import CropError, CropSpec
+
+    run = Path(run)
+    cfg = run / "config.json"
+    if run.is_dir() and cfg.is_file():
+        try:
+            crop = json.loads(cfg.read_text()).get("crop")
+        except (OSError, ValueError, AttributeError) as exc:
+            raise TrainError(f"{cfg}: unreadable run config ({exc})") from exc
+        if crop is not None:
+            try:
+                return CropSpec.from_dict(crop, where=str(cfg))
+            except CropError as exc:
+                raise TrainError(str(exc)) from exc
+    path = _checkpoint_path(run)
+    return checkpoint_crop_spec(load_checkpoint(path), path)
 
 
 def _check_same_network(theirs, ours, what: str) -> None:
@@ -179,10 +259,15 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     from annotator.model.network import NetConfig, build_network
 
     cfg = cfg or TrainConfig()
+    cfg.validate()
     world = int(os.environ.get("WORLD_SIZE", "1"))
     rank = int(os.environ.get("RANK", "0"))
     distributed = world > 1
     device = cfg.device
+    try:
+        torch.device(device)
+    except (RuntimeError, TypeError) as exc:
+        raise TrainError(f"--device {device!r} is not a torch device (cpu, cuda or cuda:N)") from exc
     if device.startswith("cuda"):
         if not torch.cuda.is_available():
             raise TrainError("--device cuda asked for, but torch sees no CUDA device")
@@ -213,7 +298,10 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     if rank == 0:
         if last_path.exists() and not (resume or overwrite):
             raise TrainError(f"{out} already holds a run; pass --resume to continue it or --overwrite")
-        out.mkdir(parents=True, exist_ok=True)
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise TrainError(f"{out}: cannot create the run directory ({exc})") from exc
     if cfg.init_from:
         init, _ = load_model(cfg.init_from, device=device)
         _check_same_network(init.config, model.config, f"--init-from {cfg.init_from}")
@@ -221,47 +309,44 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start, history, best_val = 0, [], math.inf
     if resume and last_path.exists():
-        ck = torch.load(last_path, map_location=device, weights_only=False)
+        ck = load_checkpoint(last_path, device)
         _check_same_network(NetConfig.from_dict(ck["net"]), model.config, f"--resume {out}")
-        model.load_state_dict(ck.get("raw_model", ck["model"]))
+        model.load_state_dict(ck["model"])
         opt.load_state_dict(ck["optimizer"])
         start, history, best_val = ck["epoch"] + 1, ck["history"], ck["best_val"]
-    import copy
-
-    ema_model = copy.deepcopy(model) if cfg.ema > 0 else None
-    if ema_model is not None and resume and last_path.exists() and "ema_model" in ck:
-        ema_model.load_state_dict(ck["ema_model"])
     ddp = model
     if distributed:
         from torch.nn.parallel import DistributedDataParallel
 
         ddp = DistributedDataParallel(model, device_ids=[device] if device.startswith("cuda") else None)
-    aug = Augment(jitter_m=min(cfg.jitter_m, ts.jitter_m), mirror=cfg.mirror, resample=cfg.resample,
-                  rotate_deg=cfg.rotate_deg)
-    if not (aug.jitter_m > 0 or aug.mirror or aug.resample or aug.rotate_deg > 0):
+    aug = Augment(jitter_m=min(cfg.jitter_m, ts.jitter_m), mirror=cfg.mirror, resample=cfg.resample)
+    if not (aug.jitter_m > 0 or aug.mirror or aug.resample):
         aug = None  # no augmentation: train on the exported fixed samples
     per_rank = max(2, cfg.batch_size // world)
+    crop = ts.spec.as_dict()  # the run inherits the set's crop spec
     meta = {"config": {**asdict(cfg), "mlp": list(cfg.mlp), "fc": list(cfg.fc)}, "trainset": str(trainset),
-            "n_train": int(len(tr)), "n_val": int(len(va)), "world_size": world}
+            "crop": crop, "n_train": int(len(tr)), "n_val": int(len(va)), "world_size": world}
     if rank == 0:
-        (out / "config.json").write_text(json.dumps(meta, indent=2))
+        from annotator.atomic import atomic_write
+
+        with atomic_write(out / "config.json", "w", encoding="utf-8") as fh:
+            fh.write(json.dumps(meta, indent=2))
         if start == 0:
             with open(out / "log.csv", "w", newline="") as fh:
                 csv.writer(fh).writerow(LOG_FIELDS)
 
     def save(path: Path, epoch: int, full: bool) -> None:
-        shown = ema_model if ema_model is not None else model
-        d = {"model": shown.state_dict(), "net": net, "epoch": epoch, "meta": meta,
+        d = {"model": model.state_dict(), "net": net, "epoch": epoch, "meta": meta, "crop": crop,
              "radius_m": ts.radius_m, "n_points": ts.n_points}
         if full:
             d.update(optimizer=opt.state_dict(), history=history, best_val=best_val)
-            if ema_model is not None:
-                d.update(raw_model=model.state_dict(), ema_model=ema_model.state_dict())
         tmp = path.with_name(path.name + ".tmp")
         torch.save(d, tmp)
         tmp.replace(path)
 
-    bar = tqdm(range(start, cfg.epochs), desc="train", unit="epoch", disable=not progress or rank != 0,
+    show = progress and rank == 0
+    lines = show and not sys.stderr.isatty()  # a log file or CI: one line per epoch, no bar
+    bar = tqdm(range(start, cfg.epochs), desc="train", unit="epoch", disable=not show or lines,
                initial=start, total=cfg.epochs)
     model.train()
     for epoch in bar:
@@ -285,19 +370,12 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
-            if ema_model is not None:
-                with torch.no_grad():
-                    for e, p in zip(ema_model.state_dict().values(), model.state_dict().values()):
-                        if e.dtype.is_floating_point:
-                            e.mul_(cfg.ema).add_(p.detach(), alpha=1 - cfg.ema)
-                        else:
-                            e.copy_(p)
             tot += float(loss.detach()) * len(mine)
             cnt += len(mine)
         train_loss = tot / max(cnt, 1)
         if rank == 0:
             if len(va):
-                vl, vp, vang = _evaluate_loss(ema_model if ema_model is not None else model, ts, va, cfg, scale, device)
+                vl, vp, vang = _evaluate_loss(model, ts, va, cfg, scale, device)
             else:
                 vl, vp, vang = math.nan, math.nan, math.nan
             row = {"epoch": epoch, "train_loss": train_loss, "val_loss": vl, "val_position_mae_m": vp,
@@ -312,7 +390,11 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
             post = {"loss": f"{train_loss:.4f}"}
             if len(va):
                 post.update(val=f"{vl:.4f}", pos=f"{vp * 1000:.1f}mm", ang=f"{vang:.1f}°")
-            bar.set_postfix(post)
+            if lines:
+                print(f"train epoch {epoch + 1}/{cfg.epochs}: " + " ".join(f"{k} {v}" for k, v in post.items())
+                      + f" ({row['seconds']:.1f} s)", file=sys.stderr, flush=True)
+            else:
+                bar.set_postfix(post)
     if rank == 0:
         if not len(va):
             save(out / "best.pt", cfg.epochs - 1, full=False)
@@ -322,8 +404,7 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
         dist.barrier()
     secs = [h["seconds"] for h in history]
     with torch.no_grad():
-        final = ema_model if ema_model is not None else model
-        checksum = float(sum(p.double().sum() for p in final.parameters()))
+        checksum = float(sum(p.double().sum() for p in model.parameters()))
     return {"param_checksum": checksum, "out": str(out), "epochs": cfg.epochs, "n_train": int(len(tr)), "n_val": int(len(va)),
             "best_val_loss": best_val, "seconds_per_epoch": float(np.mean(secs)) if secs else math.nan,
             "seconds_total": float(np.sum(secs)) if secs else 0.0}

@@ -1,4 +1,4 @@
-"""Toy organized frames with ear-like patches and known cutting planes, for tests and benchmarks.
+"""Toy organized frames with ear-like patches and known cutting planes (test and benchmark data).
 
 Not a substitute for the synthetic generator (``annotator synth``): each "ear" is a tilted,
 curved elliptical patch in front of a background wall, and its cutting plane is tied to the
