@@ -112,8 +112,8 @@ def test_agreement_cli_json_and_text(store_path: Path, tmp_path: Path, capsys) -
     lines = [ln.split() for ln in text.splitlines() if ln.strip()[:2] in ("f3", "f4")]
     assert [ln[0] for ln in lines] == ["f4", "f3"]  # worst first
     assert float(lines[0][3]) == pytest.approx(20.0) and float(lines[0][4]) == pytest.approx(11.0)
-    default_hist = store_path.with_name("S_agreement_annotator-alice_round-1_vs_annotator-alice_round-2_test.png")
-    assert default_hist.is_file()
+    assert "histogram" not in text
+    assert not list(store_path.parent.glob("*agreement*.png")) and not list(Path.cwd().glob("*agreement*.png"))  # none unasked
 
     # model against reference through the same command
     main(["agreement", str(store_path), "--a", "reference", "--b", "model=m1", "--json", "--hist", str(hist)])

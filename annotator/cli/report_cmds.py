@@ -55,7 +55,8 @@ def agreement(
     """Compare two label sets of a store, paired by (frame, ROI): inter-rater or model error.
 
     Prints n, position error mean (std) in metres and angle error mean (std) in degrees as the
-    paper does ("0.009 (0.004) m, 5.380 (2.587)°"), the worst pairs, and writes a histogram PNG.
+    paper does ("0.009 (0.004) m, 5.380 (2.587)°") and the worst pairs; with --hist FILE.png it
+    also draws the error histograms there (nothing is written unless asked).
 
     Args:
         store: The label store (.h5); opened read-only.
@@ -65,7 +66,7 @@ def agreement(
         b: Second label set, same forms as --a.
         split: Only frames of this split (train, val, test, ...).
         json: Print only {"n", "position_mae_m", "position_std_m", "angle_mae_deg", "angle_std_deg"}.
-        hist: Where to write the histogram PNG (default: beside the store, named after the sets).
+        hist: Write the error histograms to this PNG (default: no file).
         worst: How many worst pairs to list (ranked by position/mean + angle/mean).
     """
     from annotator.compare import compare
@@ -76,13 +77,12 @@ def agreement(
         comp = compare(s, sel_a, sel_b, split=split)
     if comp.n == 0:
         raise AnnotatorError(f"{store}: no (frame, ROI) is labelled in both {comp.a} and {comp.b}")
-    if hist is None:
-        suffix = f"_{split}" if split else ""
-        hist = Path(store).with_name(f"{Path(store).stem}_agreement_{comp.a.slug}_vs_{comp.b.slug}{suffix}.png")
-    save_histogram(comp, hist, title=f"{comp.a} vs {comp.b}" + (f" ({split})" if split else ""))
+    if hist is not None:
+        save_histogram(comp, hist, title=f"{comp.a} vs {comp.b}" + (f" ({split})" if split else ""))
     if json:
         print(_json.dumps(comp.summary.as_dict()))
-        print(f"histogram: {hist}", file=sys.stderr)
+        if hist is not None:
+            print(f"histogram: {hist}", file=sys.stderr)
         return 0
     print(f"{comp.a} vs {comp.b}" + (f", split {split}" if split else ""))
     print(f"n = {comp.n}  ({comp.only_a} unpaired in {comp.a}, {comp.only_b} unpaired in {comp.b})")
@@ -96,7 +96,8 @@ def agreement(
             r = comp.row(i)
             print(f"  {r['frame_id']:<16} {r['roi_id']:<8} {r['split']:<6} "
                   f"{r['position_m'] * 1000:9.1f} {r['angle_deg']:9.2f}")
-    print(f"histogram: {hist}")
+    if hist is not None:
+        print(f"histogram: {hist}")
     return 0
 
 
