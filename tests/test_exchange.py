@@ -295,7 +295,7 @@ def test_a_failed_paper_export_changes_nothing_in_out(tmp_path: Path) -> None:
     with cloud.open("r+b") as fh:
         fh.truncate(200)
     with LabelStore(store, readonly=True) as s:
-        with pytest.raises(StoreError, match="cannot read the frame cloud"):
+        with pytest.raises(StoreError, match="run1_kinect_points_2"):  # names the damaged file
             export_paper(s, out)
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
 
@@ -314,3 +314,13 @@ def test_paper_export_refuses_mixed_sources_with_the_table(tmp_path: Path, capsy
     with LabelStore(store, readonly=True) as s:
         bob = export_paper(s, tmp_path / "bob", annotator="bob")
     assert bob.n_samples == 1 and bob.notes == ["planes-only: no cloud (planes-only sample)"]
+
+
+def test_rob_parallel_to_nz_gives_a_pose_error_and_a_bad_rob_a_clear_error(tmp_path: Path, capsys) -> None:
+    store, _ = _bag_store(tmp_path)  # every nz is (0, 0, 1)
+    with LabelStore(store, readonly=True) as s:
+        rows = label_rows(s, rob=(0.0, 0.0, 2.0))
+    assert len(rows) == 3 and all(r["position"] is None and "parallel" in r["pose_error"] for r in rows)
+    assert main(["export-labels", str(store), "--rob", "0", "0", "0"]) == 2
+    captured = capsys.readouterr()
+    assert "rob" in captured.err and captured.out == ""

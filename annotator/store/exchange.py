@@ -565,13 +565,15 @@ def _conflict_table(rows: list[dict]) -> str:
 
 
 def _pose_fields(p0: np.ndarray, nz: np.ndarray, rob: Sequence[float]) -> dict:
-    from annotator.geometry import tool_pose
+    """The tool pose of one label; where ``rob`` is parallel to nz (roll undefined, see
+    annotator.geometry) no pose but the reason, as ``pose_error``."""
+    from annotator.geometry import RollUndefinedError, tool_pose
 
     if not (np.all(np.isfinite(p0)) and np.all(np.isfinite(nz))):
         return {"position": None, "quaternion_wxyz": None}
     try:
         pos, quat = tool_pose(p0, nz, rob)
-    except ValueError as exc:
+    except RollUndefinedError as exc:
         return {"position": None, "quaternion_wxyz": None, "pose_error": str(exc)}
     return {"position": pos.tolist(), "quaternion_wxyz": quat.tolist()}
 
@@ -587,7 +589,11 @@ def label_rows(
 ) -> list[dict]:
     """Rows (dicts) of an open store's latest demonstrations (every version with
     ``all_versions``, deleted included), or of ``model_id``'s predictions, each with the 6-DoF
-    tool pose (position = P0 m, quaternion w x y z from nz and the cell vector ``rob``)."""
+    tool pose (position = P0 m, quaternion w x y z from nz and the cell vector ``rob``). A
+    malformed ``rob`` raises GeometryError before any row."""
+    from annotator.geometry import roll_defined
+
+    roll_defined(np.array([0.0, 0.0, 1.0]), rob)  # validates rob (finite, non-zero)
     rows = []
     if model_id is not None:
         if model_id not in store.model_ids():
