@@ -324,3 +324,21 @@ def test_rob_parallel_to_nz_gives_a_pose_error_and_a_bad_rob_a_clear_error(tmp_p
     assert main(["export-labels", str(store), "--rob", "0", "0", "0"]) == 2
     captured = capsys.readouterr()
     assert "rob" in captured.err and captured.out == ""
+
+
+def test_a_non_utf8_file_name_is_refused_and_the_batch_goes_on(tmp_path: Path, capsys) -> None:
+    """A file name that is not UTF-8 cannot be a frame id: that file is refused with a reason
+    (bytes shown escaped), the files after it are imported and the summary printed."""
+    from annotator.clouds import write_ply
+
+    frame = Frame(points=np.random.default_rng(0).normal(size=(20, 3)).astype(np.float32))
+    good = write_ply(tmp_path / "a.ply", frame)
+    bad = Path(os.fsdecode(os.fsencode(str(tmp_path)) + b"/b\xff.ply"))
+    bad.write_bytes(good.read_bytes())
+    last = write_ply(tmp_path / "c.ply", Frame(points=frame.points + 1))
+    store = tmp_path / "S.h5"
+    assert main(["import", str(good), str(bad), str(last), "--store", str(store)]) == 1
+    out = capsys.readouterr().out
+    assert "imported 2 files: 2 frames" in out and "b\\xff.ply" in out and "UTF-8" in out
+    with LabelStore(store, readonly=True) as s:
+        assert s.frame_ids() == ["a", "c"]

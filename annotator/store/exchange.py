@@ -47,6 +47,9 @@ __all__ = [
     "label_rows",
     "provenance_kind",
     "read_plane_rows",
+    "roi_center",
+    "rows_text",
+    "safe_names",
     "select_labels",
     "write_rows",
 ]
@@ -59,7 +62,7 @@ FRAME_IDS_FILE = "frame_ids.json"
 
 def _show(path: object) -> str:
     """A path as printable text (a non-UTF-8 file name shows its bytes escaped, never raises)."""
-    return str(path).encode("utf-8", "backslashreplace").decode("utf-8")
+    return os.fsencode(str(path)).decode("utf-8", "backslashreplace")
 
 
 # ---------------------------------------------------------------- reports
@@ -293,7 +296,8 @@ def import_clouds(
             except AnnotatorError as exc:
                 rep.refused.append((path, str(exc)))
             except UnicodeError as exc:
-                rep.refused.append((path, f"file name or frame id is not valid UTF-8 ({exc.reason})"))
+                rep.refused.append((path, f"the name is not valid UTF-8 ({exc.reason}), so it cannot be a frame id: "
+                                          "rename the file"))
     finally:
         lazy.close()
     rep.created = lazy.created and lazy.wrote
@@ -468,7 +472,7 @@ class Selection:
 
     def table(self, keys: Optional[Iterable[_Key]] = None) -> str:
         """:meth:`counts` as an aligned text table (plus the excluded model labels)."""
-        text = format_table(self.counts(keys), "samples")
+        text = _format_table(self.counts(keys), "samples")
         if self.excluded:
             text += (f"\n(left out: {len(self.excluded)} accepted model predictions (provenance model:*); "
                      f"--include-models uses them)")
@@ -483,7 +487,7 @@ def _count(demos: Iterable) -> list[dict]:
     return [{"annotator": a, "round": r, "kind": kind, "samples": c} for (a, r, kind), c in sorted(n.items())]
 
 
-def format_table(rows: list[dict], count: str = "samples") -> str:
+def _format_table(rows: list[dict], count: str = "samples") -> str:
     head = ("annotator", "round", "provenance kind", count)
     body = [(str(r["annotator"]), str(r["round"]), str(r["kind"]), str(r[count])) for r in rows]
     w = [max(len(x[i]) for x in [head, *body]) for i in range(4)]
@@ -676,6 +680,7 @@ def write_rows(rows: list[dict], out: PathLike, format: Literal["json", "csv"] =
 
 
 def rows_text(rows: list[dict], format: Literal["json", "csv"] = "json") -> str:
+    """:func:`label_rows` rows as JSON (indented, one object per row) or CSV text."""
     return json.dumps(rows, indent=1) + "\n" if format == "json" else csv_text(rows)
 
 
