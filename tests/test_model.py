@@ -218,3 +218,65 @@ def test_window_holds_every_sphere_point_off_the_optical_axis(uc, vc, z):
     full = sphere_points(frame.points, c, 0.15)
     np.testing.assert_array_equal(sphere_points(pred._window(frame, c), c, 0.15), full)
     assert len(full) > 1000
+
+
+def test_crop_spec_validates_and_round_trips():
+    spec = CropSpec(0.12, 256, "fps")
+    assert CropSpec.from_dict(spec.as_dict()) == spec
+    assert CropSpec.from_dict({"radius_m": 0.15, "n_points": 1024}) == CropSpec()  # older sets: random
+    assert CropSpec().radius_m == 0.15
+    for bad, msg in [(dict(radius_m=0.0), "crop radius must be a positive"),
+                     (dict(radius_m=float("nan")), "crop radius must be a positive"),
+                     (dict(n_points=0), "points per crop must be a positive"),
+                     (dict(n_points=1.5), "points per crop must be a positive whole number"),
+                     (dict(sampling="grid"), "unknown sampling 'grid'")]:
+        with pytest.raises(CropError, match=msg):
+            CropSpec(**bad)
+    with pytest.raises(CropError, match="t.h5: missing 'n_points'"):
+        CropSpec.from_dict({"radius_m": 0.1}, where="t.h5")
+
+
+def test_crop_center_is_the_rois_else_the_frames_bounding_box_centre():
+    from annotator.clouds.frame import Frame
+    from annotator.model.crop import crop_center
+    from annotator.store.records import Roi
+
+    pts = np.array([[0.0, 0.0, 1.0], [0.2, -0.1, 1.4], [np.nan, np.nan, np.nan], [0.1, 0.3, 1.2]], np.float32)
+    frame = Frame(points=pts)
+    np.testing.assert_allclose(crop_center(frame, Roi("f", "r", np.array([0.1, 0.2, 0.3]))), [0.1, 0.2, 0.3])
+    np.testing.assert_allclose(crop_center(frame, [0.1, 0.2, 0.3]), [0.1, 0.2, 0.3])
+    fallback = [0.1, 0.1, 1.2]  # bounding box of the finite points, NaN rows ignored
+    for roi in (None, Roi("f", "r", np.full(3, np.nan)), [np.nan, 0.0, 1.0]):
+        np.testing.assert_allclose(crop_center(frame, roi), fallback, atol=1e-7)
+    np.testing.assert_allclose(crop_center(pts), fallback, atol=1e-7)  # plain points work too
+    assert np.all(np.isnan(crop_center(np.full((4, 3), np.nan, np.float32))))
+    with pytest.raises(CropError, match="crop centre is not 3 finite numbers"):
+        make_crop(pts, crop_center(np.full((4, 3), np.nan, np.float32)))
+
+
+def test_trainset_writes_are_atomic_and_subsets_keep_the_spec(tmp_path):
+    from annotator.model.trainset import TrainSetError, read_crop_spec, subset_trainset, write_trainset
+
+    built, _ = build_trainset(_sources(2), CropSpec(0.14, 64))
+    path = tmp_path / "t.h5"
+    built.write(path, label_source="toy")
+    before = path.read_bytes()
+    bad = dict(built.samples, points=built.samples["points"][:-1] + [np.zeros((3, 3), np.float32)])
+    with pytest.raises(ValueError):  # ragged points: refused mid-write
+        write_trainset(path, bad, built.spec)
+    assert path.read_bytes() == before and [p.name for p in tmp_path.iterdir()] == ["t.h5"]
+    with pytest.raises(TrainSetError, match="cannot write the training set"):
+        write_trainset(tmp_path / "t.h5" / "inside.h5", built.samples, built.spec)
+    sub = tmp_path / "s.h5"
+    subset_trainset(path, sub, np.array([3, 1]))
+    a, b = load_trainset(path), load_trainset(sub)
+    assert read_crop_spec(sub) == CropSpec(0.14, 64) == b.spec
+    np.testing.assert_array_equal(b.points, a.points[[3, 1]])
+    np.testing.assert_array_equal(b.frame_id, a.frame_id[[3, 1]])
+    for k, i in enumerate([3, 1]):
+        np.testing.assert_array_equal(b.pool_points[b.pool_start[k]: b.pool_start[k] + b.pool_count[k]],
+                                      a.pool_points[a.pool_start[i]: a.pool_start[i] + a.pool_count[i]])
+    import h5py
+
+    with h5py.File(sub) as f:
+        assert f.attrs["label_source"] == "toy" and f.attrs["jitter_m"] == 0.03

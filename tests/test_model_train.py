@@ -11,6 +11,7 @@ import pytest
 import torch
 
 from annotator.cli import main
+from annotator.errors import AnnotatorError
 from annotator.geometry import compare_planes, summarize_errors, tool_pose
 from annotator.model.data import load_trainset
 from annotator.model.evaluate import evaluate
@@ -233,3 +234,149 @@ def test_study_size_trains_on_growing_subsets(tmp_path, capsys):
     n_train = [int(r.split(",")[1]) for r in csv_rows[1:]]
     assert n_train == [4, 8]  # whole animals (2 ears each): half of 4 train animals, then all
     assert (tmp_path / "study" / "size_study.png").stat().st_size > 1000
+
+
+class _RunsCode:
+    """Unpickling this runs a shell command (what a crafted checkpoint would do)."""
+
+    def __init__(self, cmd: str) -> None:
+        self.cmd = cmd
+
+    def __reduce__(self):
+        return (os.system, (self.cmd,))
+
+
+def test_a_crafted_checkpoint_runs_no_code_and_is_refused_clearly(tmp_path, capsys):
+    ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
+    run = tmp_path / "run"
+    train(ts_path, run, TrainConfig(**TINY, epochs=1, batch_size=4), progress=False)
+    good = torch.load(run / "best.pt", weights_only=True)  # what train writes loads as plain data
+    marker = tmp_path / "pwned"
+    evil = dict(good, meta={"x": _RunsCode(f"touch {marker}")})
+    torch.save(evil, run / "best.pt")
+    store = tmp_path / "S.h5"
+    make_store(store, n_groups=1, views=1)
+    for argv in (["evaluate", str(run), str(ts_path)], ["predict", str(run), str(store), "--model-id", "m"],
+                 ["export-onnx", str(run)]):
+        capsys.readouterr()
+        assert main(argv) == 2, argv
+        err = capsys.readouterr().err
+        assert "best.pt: refused: the checkpoint holds objects other than tensors and plain data" in err, err
+        assert "Traceback" not in err
+        assert not marker.exists(), f"{argv[0]} ran the checkpoint's code"
+    with LabelStore(store, readonly=True) as s:
+        assert s.model_ids() == []
+    # a truncated checkpoint: a clear error naming the file, no traceback
+    (run / "best.pt").write_bytes(b"PK\x03\x04 not a checkpoint")
+    assert main(["evaluate", str(run), str(ts_path)]) == 2
+    assert "best.pt: cannot read the checkpoint" in capsys.readouterr().err
+
+
+def test_train_off_a_terminal_writes_one_line_per_epoch(tmp_path):
+    """`annotator train` into a log file (stderr not a TTY): one line per epoch, no tqdm bar."""
+    import subprocess
+    import sys
+
+    ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
+    log = tmp_path / "train.log"
+    with open(log, "w") as fh:
+        r = subprocess.run([sys.executable, "-m", "annotator", "train", str(ts_path), "--out", str(tmp_path / "run"),
+                            "--epochs", "4", "--batch-size", "4", "--width", "32", "--fc", "32", "16"],
+                           stderr=fh, stdout=subprocess.PIPE, text=True, timeout=300)
+    assert r.returncode == 0, log.read_text()
+    text = log.read_text()
+    assert "\r" not in text
+    lines = [ln for ln in text.splitlines() if ln.startswith("train epoch")]
+    assert [ln.split(":")[0] for ln in lines] == [f"train epoch {k}/4" for k in range(1, 5)], text
+    assert all(" loss " in ln for ln in lines)
+    assert "trained 4 epochs" in r.stdout
+
+
+def test_the_run_inherits_the_training_sets_crop_spec(tmp_path):
+    from annotator.model.crop import crop_spec_of
+    from annotator.model.predict import make_predictor
+
+    store = tmp_path / "S.h5"
+    make_store(store, n_groups=2, views=1)
+    ts = tmp_path / "t.h5"
+    assert main(["export", str(store), "--out", str(ts), "--round", "1", "--radius", "0.12", "--points", "96",
+                 "--sampling", "fps"]) == 0
+    spec = CropSpec(0.12, 96, "fps")
+    assert crop_spec_of(ts) == spec
+    t = load_trainset(ts)
+    assert t.spec == spec and t.points.shape[1] == 96
+    run = tmp_path / "run"
+    train(ts, run, TrainConfig(**TINY, epochs=1, batch_size=4), progress=False)
+    assert json.loads((run / "config.json").read_text())["crop"] == spec.as_dict()
+    assert crop_spec_of(run) == spec and crop_spec_of(run / "best.pt") == spec
+    pred = make_predictor(run)
+    assert pred.spec == spec and pred.radius == 0.12 and pred.n == 96
+    # the network's input scale is the set's radius too
+    model, _ = load_model(run)
+    assert model.config.scale == 0.12
+    # where the run has no config.json, the checkpoint says it
+    (run / "config.json").unlink()
+    assert crop_spec_of(run) == spec
+    with pytest.raises(AnnotatorError, match=r"nothing\.h5: no such training-set file"):
+        crop_spec_of(tmp_path / "nothing.h5")
+
+
+def test_bad_input_to_the_model_commands_is_a_clear_error(tmp_path, capsys):
+    store = tmp_path / "S.h5"
+    make_store(store, n_groups=2, views=1)
+    ts = tmp_path / "t.h5"
+    assert main(["export", str(store), "--out", str(ts), "--round", "1", "--points", "64"]) == 0
+    run = tmp_path / "run"
+    assert main(["train", str(ts), "--out", str(run), "--epochs", "1", "--batch-size", "4", "--width", "32",
+                 "--fc", "32", "16"]) == 0
+    cases = [
+        (["export", str(store), "--out", str(tmp_path / "x.h5"), "--radius", "0"], "crop radius must be a positive"),
+        (["export", str(store), "--out", str(tmp_path / "x.h5"), "--points", "0"], "points per crop must be a positive"),
+        (["export", str(store), "--out", str(tmp_path / "x.h5"), "--jitter", "-1"], "--jitter must be a non-negative"),
+        (["train", str(ts), "--out", str(tmp_path / "r2"), "--lr", "-1"], "--lr must be a non-negative number, got -1"),
+        (["train", str(ts), "--out", str(tmp_path / "r2"), "--epochs", "0"], "--epochs must be at least 1"),
+        (["train", str(ts), "--out", str(tmp_path / "r2"), "--device", "toaster"], "--device 'toaster' is not a torch"),
+        (["train", str(ts), "--out", str(ts)], "cannot create the run directory"),
+        (["train", str(store), "--out", str(tmp_path / "r2")], "not an annotator training set"),
+        (["evaluate", str(run), str(ts), "--split", "nope"], "no split 'nope'"),
+        (["evaluate", str(run), str(ts), "--tta", "-1"], "--tta must be 0 or more"),
+        (["predict", str(run), str(store), "--model-id", "m", "--rob", "0", "0", "0"], "--rob must be a non-zero vector"),
+        (["predict", str(run), str(store), "--model-id", "m", "--rob", "nan", "0", "1"], "--rob must be finite"),
+        (["study-size", str(ts), "--out", str(tmp_path / "st"), "--fractions", "0", "--epochs", "1"],
+         "fraction must be in (0, 1]"),
+    ]
+    for argv, msg in cases:
+        capsys.readouterr()
+        assert main(argv) == 2, argv
+        err = capsys.readouterr().err
+        assert msg in err and "Traceback" not in err, (argv, err)
+    assert not (tmp_path / "x.h5").exists() and not (tmp_path / "r2" / "last.pt").exists()
+    with LabelStore(store, readonly=True) as s:
+        assert s.model_ids() == []
+
+
+def test_predict_with_rob_parallel_to_a_predicted_normal_keeps_the_plane_without_a_pose(tmp_path, capsys):
+    """The one policy: a tool pose needs rob not parallel to nz; where it is, the plane is still
+    predicted and stored, the pose is left out (None) with a warning naming frame and ROI."""
+    store = tmp_path / "S.h5"
+    make_store(store, n_groups=2, views=1)
+    ts = tmp_path / "t.h5"
+    export_store(store, ts, spec=CropSpec(n_points=64), round=1)
+    run = tmp_path / "run"
+    train(ts, run, TrainConfig(**TINY, epochs=1, batch_size=4), progress=False)
+    first = tmp_path / "first.json"
+    assert main(["predict", str(run), str(store), "--model-id", "a", "--poses", str(first)]) == 0
+    rows = json.loads(first.read_text())
+    nz = rows[0]["nz"]
+    capsys.readouterr()
+    out = tmp_path / "second.json"
+    assert main(["predict", str(run), str(store), "--model-id", "b", "--poses", str(out),
+                 "--rob", *[repr(v) for v in nz]]) == 0  # same seed: the same planes again
+    printed = capsys.readouterr()
+    rows2 = json.loads(out.read_text())
+    assert len(rows2) == len(rows)
+    assert rows2[0]["nz"] == nz and rows2[0]["position"] is None and rows2[0]["quaternion_wxyz"] is None
+    assert f"frame {rows[0]['frame_id']} roi {rows[0]['roi_id']}: no tool pose" in printed.out
+    assert all(r["quaternion_wxyz"] is not None for r in rows2[1:])
+    with LabelStore(store, readonly=True) as s:
+        assert len(s.predictions("b")) == len(rows)

@@ -103,12 +103,19 @@ def write_trainset(path: str | Path, samples: dict, spec: CropSpec, attrs: dict 
             f["pool/count"] = counts
         commit_tmp(tmp, path)
     except OSError as exc:
-        tmp.unlink(missing_ok=True)
+        _discard(tmp)
         raise TrainSetError(f"{path}: cannot write the training set ({exc})") from exc
     except BaseException:
-        tmp.unlink(missing_ok=True)
+        _discard(tmp)
         raise
     return path
+
+
+def _discard(tmp: Path) -> None:
+    try:
+        tmp.unlink(missing_ok=True)
+    except OSError:  # e.g. its directory is not one: there is nothing to remove
+        pass
 
 
 def _str(ds) -> np.ndarray:
