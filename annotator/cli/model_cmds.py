@@ -21,6 +21,7 @@ def export(
     annotator: Optional[str] = None,
     round: Optional[int] = None,
     mean_rounds: bool = False,
+    include_models: bool = False,
     split: str = "",
     val_fraction: float = 0.15,
     test_fraction: float = 0.15,
@@ -40,7 +41,11 @@ def export(
         labels: Demonstrations (status ok) or the generator's reference planes.
         annotator: Only this annotator's demonstrations.
         round: Only this round's demonstrations.
-        mean_rounds: Average the latest planes of every annotator/round that labelled a ROI.
+        mean_rounds: Average the latest planes of every annotator/round that labelled a ROI
+            (without it, --annotator/--round must leave one label per ROI: the refusal shows who
+            labelled what).
+        include_models: Also train on model predictions a reviewer accepted unchanged
+            (provenance model:ID; a person's correction of one counts as human either way).
         split: Put every sample in this one named split (a held-out set from another source).
         val_fraction: Fraction of groups (animals) for val, where the store sets no split.
         test_fraction: Fraction of groups for test, where the store sets no split.
@@ -58,7 +63,7 @@ def export(
     spec = CropSpec(radius, points, sampling)
     rep = export_store(store, out, labels, annotator, round, mean_rounds, split,
                        (1.0 - val_fraction - test_fraction, val_fraction, test_fraction), folds, fold,
-                       spec=spec, jitter_m=jitter, seed=seed)
+                       spec=spec, jitter_m=jitter, seed=seed, include_models=include_models)
     print(rep)
     return 0
 

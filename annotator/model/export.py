@@ -13,6 +13,7 @@ group is its own group), so both ears and both camera views of an animal land in
 from __future__ import annotations
 
 import hashlib
+import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -28,6 +29,7 @@ from annotator.model.crop import (
     sphere_points,
 )
 from annotator.model.trainset import TrainSetError, write_trainset
+from annotator.store.exchange import Selection, select_labels
 
 __all__ = [
     "BuiltSet",
@@ -68,12 +70,15 @@ class ExportReport:
     per_split: dict[str, int]
     n_resampled: int
     refused: list[str] = field(default_factory=list)
+    sources: str = ""  # the table of samples per (annotator, round, provenance kind)
 
     def __str__(self) -> str:
         parts = ", ".join(f"{k} {v}" for k, v in self.per_split.items())
         s = f"wrote {self.n_samples} samples to {self.path} ({parts}); {self.n_resampled} resampled with replacement"
         if self.refused:
             s += f"; refused {len(self.refused)}: " + "; ".join(self.refused[:5])
+        if self.sources:
+            s += "\nlabels used (samples per annotator, round, provenance kind):\n" + self.sources
         return s
 
 
@@ -171,23 +176,18 @@ def build_trainset(sources: list[SampleSource], spec: CropSpec | None = None, ji
     return BuiltSet(cols, spec, {"jitter_m": float(jitter_m), "seed": int(seed)}), refused
 
 
-def _mean_plane(p0s: list[np.ndarray], nzs: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-    p = np.mean(np.stack(p0s), axis=0)
-    n = np.stack(nzs)
-    n = n / np.linalg.norm(n, axis=1, keepdims=True)
-    m = n.sum(axis=0)
-    return p, m / np.linalg.norm(m)
-
-
 def collect_sources(store, labels: str = "demonstrations", annotator: str | None = None,
                     round: int | None = None, mean_rounds: bool = False, split: str = "",
                     fractions: tuple[float, float, float] = (0.7, 0.15, 0.15), folds: int = 0,
-                    fold: int = 0, seed: int = 0, use_store_splits: bool = True) -> list[SampleSource]:
+                    fold: int = 0, seed: int = 0, use_store_splits: bool = True,
+                    include_models: bool = False, selection: Selection | None = None) -> list[SampleSource]:
     """The labelled ROIs of an open LabelStore as SampleSources, with leakage-free splits.
 
-    ``labels``: ``demonstrations`` (status ok; ``annotator``/``round`` filter; where several
-    annotators or rounds labelled the same ROI, their latest versions are averaged if
-    ``mean_rounds`` else the last one is used) or ``references`` (generator ground truth).
+    ``labels``: ``demonstrations`` (status ok, chosen by
+    :func:`annotator.store.exchange.select_labels` (or ``selection``): ``annotator``/``round``
+    filter; where several annotators or rounds labelled one ROI, ``mean_rounds`` averages them,
+    else it refuses with the table of who labelled what; accepted model predictions only with
+    ``include_models``) or ``references`` (generator ground truth).
     Splits: ``split`` if given (every sample); else with ``folds`` the CV fold; else the store's
     frame split where set (``use_store_splits``) and ``fractions`` by group elsewhere.
     """
@@ -196,23 +196,18 @@ def collect_sources(store, labels: str = "demonstrations", annotator: str | None
         for r in store.references():
             planes[(r.frame_id, r.roi_id)] = (np.asarray(r.p0, float), np.asarray(r.nz, float))
     elif labels == "demonstrations":
-        grouped: dict[tuple[str, str], list] = {}
-        for d in store.demonstrations(annotator=annotator, round=round, latest=True):
-            if d.status != "ok":
-                continue
-            grouped.setdefault((d.frame_id, d.roi_id), []).append(d)
-        for key, ds in grouped.items():
-            if mean_rounds and len(ds) > 1:
-                planes[key] = _mean_plane([np.asarray(d.p0, float) for d in ds], [np.asarray(d.nz, float) for d in ds])
-            else:
-                d = sorted(ds, key=lambda d: str(d.created_at))[-1]
-                planes[key] = (np.asarray(d.p0, float), np.asarray(d.nz, float))
+        if selection is None:
+            selection = select_labels(store, annotator=annotator, round=round, mean_rounds=mean_rounds,
+                                      include_models=include_models)
+        planes = dict(selection.planes)
     else:
         raise ExportError(f"unknown label source {labels!r} (demonstrations or references)")
     if not planes:
         who = f" by annotator {annotator!r}" if annotator else ""
         rnd = f" in round {round}" if round is not None else ""
-        raise ExportError(f"{store.path if hasattr(store, 'path') else 'store'}: no {labels}{who}{rnd} to export")
+        left = (f" ({len(selection.excluded)} accepted model predictions left out; --include-models uses them)"
+                if selection is not None and selection.excluded else "")
+        raise ExportError(f"{store.path if hasattr(store, 'path') else 'store'}: no {labels}{who}{rnd} to export{left}")
 
     by_frame: dict[str, list[tuple[str, tuple[np.ndarray, np.ndarray]]]] = {}
     for (f, roi), plane in sorted(planes.items()):
@@ -247,19 +242,29 @@ def export_store(store_path: str | Path, out: str | Path, labels: str = "demonst
                  annotator: str | None = None, round: int | None = None, mean_rounds: bool = False,
                  split: str = "", fractions: tuple[float, float, float] = (0.7, 0.15, 0.15),
                  folds: int = 0, fold: int = 0, spec: CropSpec | None = None, jitter_m: float = 0.03,
-                 seed: int = 0, min_points: int = DEFAULT_MIN_POINTS) -> ExportReport:
+                 seed: int = 0, min_points: int = DEFAULT_MIN_POINTS, include_models: bool = False) -> ExportReport:
     """Export a store's labelled ROIs to a training set cropped by ``spec`` (default
-    :class:`CropSpec`, recorded in the file); see :func:`collect_sources`."""
+    :class:`CropSpec`, recorded in the file); see :func:`collect_sources`. The samples per
+    (annotator, round, provenance kind) go into the file attribute ``label_counts`` (JSON) and
+    the report."""
     from annotator.store import LabelStore
 
     with LabelStore(str(store_path), readonly=True) as store:
+        sel = None if labels == "references" else select_labels(
+            store, annotator=annotator, round=round, mean_rounds=mean_rounds, include_models=include_models)
         sources = collect_sources(store, labels, annotator, round, mean_rounds, split, fractions,
-                                  folds, fold, seed)
+                                  folds, fold, seed, selection=sel)
     built, refused = build_trainset(sources, spec, jitter_m, seed, min_points)
-    src = labels if labels == "references" else f"demonstrations annotator={annotator} round={round} mean={mean_rounds}"
+    src = labels if labels == "references" else (f"demonstrations annotator={annotator} round={round} "
+                                                 f"mean={mean_rounds} include_models={include_models}")
+    written = list(zip(built.samples["frame_id"], built.samples["roi"]))
+    counts = sel.counts(written) if sel is not None else [
+        {"annotator": "", "round": 0, "kind": "reference", "samples": len(written)}]
+    built.attrs["label_counts"] = json.dumps(counts)
     built.write(out, label_source=f"{Path(store_path).name}: {src}")
     cols = built.samples
     per: dict[str, int] = {}
     for s in cols["split"]:
         per[s] = per.get(s, 0) + 1
-    return ExportReport(str(out), len(cols["p0"]), per, int(np.sum(cols["resampled"])), refused)
+    return ExportReport(str(out), len(cols["p0"]), per, int(np.sum(cols["resampled"])), refused,
+                        sel.table(written) if sel is not None else "")
