@@ -342,3 +342,45 @@ def test_a_non_utf8_file_name_is_refused_and_the_batch_goes_on(tmp_path: Path, c
     assert "imported 2 files: 2 frames" in out and "b\\xff.ply" in out and "UTF-8" in out
     with LabelStore(store, readonly=True) as s:
         assert s.frame_ids() == ["a", "c"]
+
+
+def test_annotator_export_never_mixes_label_sources(shared_data: Path, tmp_path: Path, capsys) -> None:
+    """The issue's scenario through `annotator export`: the default refuses with the table of who
+    labelled what; --annotator expert trains on the expert's planes only; the model's accepted
+    prediction never enters by default; every export prints and stores its source counts."""
+    import h5py
+
+    path = tmp_path / "S.h5"
+    fids = _mixed_store(shared_data, path)
+    ts = tmp_path / "train.h5"
+    assert main(["export", str(path), "--out", str(ts), "--points", "64"]) == 2
+    err = capsys.readouterr().err
+    assert "--annotator" in err and "expert" in err and "bob" in err and "model corrected" in err
+    assert not ts.exists()
+
+    assert main(["export", str(path), "--out", str(ts), "--points", "64", "--annotator", "expert"]) == 0
+    out = capsys.readouterr().out
+    assert "wrote 4 samples" in out and "expert" in out and "import" in out
+    with h5py.File(ts, "r") as f:
+        assert json.loads(f.attrs["label_counts"]) == [{"annotator": "expert", "round": 1, "kind": "import", "samples": 4}]
+        assert sorted(x.decode() for x in f["frame_id"][()]) == sorted(fids)
+        p0 = f["p0"][()] + f["offset"][()]
+        frame_ids = [x.decode() for x in f["frame_id"][()]]
+    with LabelStore(path, readonly=True) as s:
+        for fid, p in zip(frame_ids, p0):
+            np.testing.assert_allclose(p, s.demonstrations(annotator="expert", frame_id=fid)[0].p0, atol=1e-6)
+
+    assert main(["export", str(path), "--out", str(ts), "--points", "64", "--annotator", "reviewer"]) == 0
+    out = capsys.readouterr().out
+    assert "wrote 1 samples" in out and "left out: 1 accepted model predictions" in out
+    with h5py.File(ts, "r") as f:
+        assert [x.decode() for x in f["frame_id"][()]] == [fids[3]]  # the correction, not the model's plane
+        assert json.loads(f.attrs["label_counts"])[0]["kind"] == "model corrected"
+    assert main(["export", str(path), "--out", str(ts), "--points", "64", "--annotator", "reviewer",
+                 "--include-models"]) == 0
+    assert "wrote 2 samples" in capsys.readouterr().out
+
+    assert main(["export", str(path), "--out", str(ts), "--points", "64", "--mean-rounds"]) == 0
+    with h5py.File(ts, "r") as f:
+        counts = {(c["annotator"], c["kind"]): c["samples"] for c in json.loads(f.attrs["label_counts"])}
+    assert counts == {("bob", "annotator serve"): 2, ("expert", "import"): 4, ("reviewer", "model corrected"): 1}
