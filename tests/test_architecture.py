@@ -1,0 +1,217 @@
+"""The shape of the code (docs/architecture.md): every module sits in a room, imports point down
+only, the store and clouds never import upward, the apps never import each other, the CLI uses
+public APIs only, private modules stay in their package, the lower rooms import without viser,
+and modules keep to their size limits.
+
+Imports are read with ``ast`` from every ``annotator/**/*.py``, function-local ones included (a
+lazy import is still a dependency). Known violations that another change is removing right now
+are marked xfail (not strict) with who removes them; the rest must pass.
+"""
+
+from __future__ import annotations
+
+import ast
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+PKG = REPO / "annotator"
+
+#: Room of each top-level name under annotator/ (docs/architecture.md, "The rooms").
+ROOM_OF = {
+    "errors": "base", "atomic": "base", "_version": "base", "geometry": "base",
+    "clouds": "clouds", "store": "store", "synth": "synth",
+    "compare": "compare", "figures": "compare", "report": "compare",
+    "model": "model", "app": "app", "cli": "cli",
+    "_viser_client": "support", "assets": "support",
+}
+#: Which rooms each room may import (itself included). The package root may import anything.
+MAY_IMPORT = {
+    "base": {"base"},
+    "clouds": {"base", "clouds"},
+    "store": {"base", "clouds", "store"},
+    "synth": {"base", "clouds", "store", "synth"},
+    "compare": {"base", "clouds", "store", "compare"},
+    "model": {"base", "clouds", "store", "compare", "model"},
+    "app": {"base", "clouds", "store", "compare", "model", "app"},
+    "cli": {"base", "clouds", "store", "synth", "compare", "model", "app", "cli", "root"},
+    "support": {"support"},
+}
+#: The front ends inside app/: none imports another; the app's shared modules import none.
+APPS = ("annotator.app.labeling", "annotator.app.review", "annotator.app.vr")
+
+#: Import-rule violations being removed by another change (module -> who and how).
+KNOWN_IMPORT_VIOLATIONS: dict[str, str] = {}
+#: Modules over their size limit that another change is splitting (module path -> who).
+KNOWN_TOO_LONG = {
+    "annotator/app/review.py": "lead (issue 12: review on the shared shell and plane editor)",
+    "annotator/app/session.py": "lead (issue 12: the labeling session, being written)",
+    "annotator/app/_security.py": "lead (issue 12)",
+}
+LIMIT_LINES = 500
+CLI_LIMIT_LINES = 300
+
+
+def module_name(path: Path) -> str:
+    parts = list(path.relative_to(REPO).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+def all_modules() -> dict[str, Path]:
+    return {module_name(p): p for p in sorted(PKG.rglob("*.py")) if "__pycache__" not in p.parts
+            and not any(part.startswith(".") or part == "node_modules" for part in p.relative_to(REPO).parts)}
+
+
+MODULES = all_modules()
+
+
+def room(mod: str) -> str:
+    parts = mod.split(".")
+    if mod in ("annotator", "annotator.__main__"):
+        return "root"
+    return ROOM_OF.get(parts[1], "unknown")
+
+
+def app_of(mod: str) -> str | None:
+    return next((a for a in APPS if mod == a or mod.startswith(a + ".")), None)
+
+
+@dataclass(frozen=True)
+class Import:
+    line: int
+    module: str        # the module imported (a known module, or the package a name comes from)
+    name: str | None   # the name taken from it (``from module import name``), if not a module
+
+
+def imports_of(mod: str, path: Path, text: str | None = None) -> list[Import]:
+    """Every import of annotator code in ``path`` (module ``mod``; ``text``: its source, default
+    read from ``path``), relative ones resolved."""
+    text = path.read_text(encoding="utf-8") if text is None else text
+    tree = ast.parse(text, filename=str(path))
+    package = mod if path.name == "__init__.py" else mod.rpartition(".")[0]
+    out: list[Import] = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out += [Import(node.lineno, a.name, None) for a in node.names if a.name.split(".")[0] == "annotator"]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                anchor = package.split(".")
+                anchor = anchor[: len(anchor) - (node.level - 1)]
+                base = ".".join(anchor + ([base] if base else []))
+            if base.split(".")[0] != "annotator":
+                continue
+            for a in node.names:
+                sub = f"{base}.{a.name}"
+                out.append(Import(node.lineno, sub, None) if sub in MODULES else Import(node.lineno, base, a.name))
+    return out
+
+
+def _private(part: str) -> bool:
+    return part.startswith("_") and not (part.startswith("__") and part.endswith("__"))
+
+
+def violations(mod: str, path: Path, text: str | None = None) -> list[str]:
+    """The rule violations of module ``mod`` at ``path`` (source ``text``, default read), one
+    line each: file:line, what it imports and which rule that breaks."""
+    src_room = room(mod)
+    found = []
+    for imp in imports_of(mod, path, text):
+        where = f"{path.relative_to(REPO)}:{imp.line} imports {imp.module}" + (f".{imp.name}" if imp.name else "")
+        dst_room = room(imp.module)
+        if dst_room == "unknown":
+            found.append(f"{where}: {imp.module} is in no room (add it to docs/architecture.md and ROOM_OF)")
+            continue
+        if src_room != "root" and dst_room not in MAY_IMPORT[src_room]:
+            found.append(f"{where}: room {src_room} may not import room {dst_room}")
+        src_app, dst_app = app_of(mod), app_of(imp.module)
+        if dst_app is not None and src_app != dst_app and src_room == "app":
+            found.append(f"{where}: {'app ' + src_app if src_app else 'a shared app module'} imports the app {dst_app}")
+        parts = imp.module.split(".")
+        for i, part in enumerate(parts):
+            if _private(part):
+                home = ".".join(parts[:i])
+                if not (mod == home or mod.startswith(home + ".")):
+                    found.append(f"{where}: {'.'.join(parts[:i + 1])} is private to {home}")
+                elif src_room == "cli" and home != "annotator.cli":
+                    found.append(f"{where}: the CLI uses public modules only")
+                break
+        if imp.name and _private(imp.name):
+            home = imp.module if (REPO / imp.module.replace(".", "/") / "__init__.py").exists() \
+                else imp.module.rpartition(".")[0]
+            if src_room == "cli" or not (mod == home or mod.startswith(home + ".")):
+                found.append(f"{where}: {imp.name} is a private name of {imp.module}")
+    return found
+
+
+def _import_params():
+    for mod, path in MODULES.items():
+        marks = []
+        if mod in KNOWN_IMPORT_VIOLATIONS:
+            marks.append(pytest.mark.xfail(reason=KNOWN_IMPORT_VIOLATIONS[mod], strict=False))
+        yield pytest.param(mod, path, id=mod, marks=marks)
+
+
+@pytest.mark.parametrize("mod,path", list(_import_params()))
+def test_imports_follow_the_room_rules(mod: str, path: Path) -> None:
+    assert room(mod) != "unknown", f"{mod} is in no room: add it to docs/architecture.md and ROOM_OF"
+    bad = violations(mod, path)
+    assert not bad, "\n".join(bad)
+
+
+def test_the_checker_catches_forbidden_imports() -> None:
+    """The rules bite: a store module importing the model, the package root or a private
+    clouds module, an app importing another app, a shared app module importing an app, the CLI
+    using a private name, each reported; a clouds module using its own private module is fine."""
+    cases = {
+        "annotator.store.bad": ("from annotator.model import crop\nfrom annotator import __version__\n"
+                                "from annotator.clouds._common import x\n",
+                                ["room store may not import room model", "room store may not import room root",
+                                 "annotator.clouds._common is private to annotator.clouds"]),
+        "annotator.app.review": ("from annotator.app.labeling import browser_url\n",
+                                 ["app annotator.app.review imports the app annotator.app.labeling"]),
+        "annotator.app.shell": ("from . import labeling\n", ["a shared app module imports the app annotator.app.labeling"]),
+        "annotator.cli.bad": ("def f():\n    from annotator.store.layout import _helper\n",
+                              ["_helper is a private name of annotator.store.layout"]),
+        "annotator.clouds.ok": ("from annotator.errors import CloudReadError\nfrom ._common import y\n", []),
+    }
+    for mod, (code, expected) in cases.items():
+        path = REPO / Path(*mod.split(".")).with_suffix(".py")
+        got = violations(mod, path, code)
+        assert len(got) == len(expected), (mod, got)
+        for e in expected:
+            assert any(e in g for g in got), (mod, e, got)
+
+
+def test_lower_rooms_import_without_viser() -> None:
+    """What scripts and the model use loads no viser (nor torch or matplotlib, which their
+    rooms import lazily)."""
+    mods = ["annotator.store", "annotator.clouds", "annotator.geometry", "annotator.compare",
+            "annotator.figures", "annotator.report", "annotator.synth", "annotator.model.export"]
+    code = ("import sys\n" + "".join(f"import {m}\n" for m in mods)
+            + "print(sorted(m for m in ('viser', 'torch', 'matplotlib') if m in sys.modules))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=REPO)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "[]"
+
+
+def _size_params():
+    for mod, path in MODULES.items():
+        rel = path.relative_to(REPO).as_posix()
+        if rel.startswith("annotator/store/"):
+            continue
+        limit = CLI_LIMIT_LINES if rel.startswith("annotator/cli/") else LIMIT_LINES
+        marks = [pytest.mark.xfail(reason=KNOWN_TOO_LONG[rel], strict=False)] if rel in KNOWN_TOO_LONG else []
+        yield pytest.param(path, limit, id=rel, marks=marks)
+
+
+@pytest.mark.parametrize("path,limit", list(_size_params()))
+def test_module_size_limits(path: Path, limit: int) -> None:
+    n = len(path.read_text(encoding="utf-8").splitlines())
+    assert n <= limit, f"{path.relative_to(REPO)}: {n} lines (limit {limit}): split it by concept"
