@@ -86,13 +86,13 @@ def app_factory():
         return app
 
     def connect(app: LabelingApp) -> ViserTestClient:
-        n = len(app.sessions)
+        n = len(app.clients)
         c = ViserTestClient(app.port)
         clients.append(c)
         c.wait_for(lambda: c.node("/cloud") and c.command_by_label("Save"), what="first frame drawn")
-        eventually(lambda: len(app.sessions) > n, what="session")
+        eventually(lambda: len(app.clients) > n, what="session")
         c.wait_for(lambda: "### Frame" in status_text(c) and "labeled" in status_text(c), what="status panel")
-        for sess in list(app.sessions.values()):
+        for sess in list(app.clients.values()):
             sess.wait_idle()
         return c
 
@@ -104,7 +104,7 @@ def app_factory():
 
 
 def session_of(app: LabelingApp, k: int = 0):
-    return app.sessions[sorted(app.sessions)[k]]
+    return app.clients[sorted(app.clients)[k]]
 
 
 def status_text(c: ViserTestClient) -> str:
@@ -189,29 +189,6 @@ def test_last_of_many_rapid_updates_wins(store, app_factory):
     c.hotkey("Save")
     d = eventually(lambda: [x for x in labels(path, frame_id=ids[0]) if x.roi_id == "ear_left"], what="label")[0]
     np.testing.assert_array_equal(d.p0, np.array(positions[-1]))
-
-
-def test_reordered_gizmo_updates_keep_the_newest_pose(store, app_factory):
-    """Updates stamped in arrival order but applied out of order (as viser's thread pool may)."""
-    path, ids = store
-    start, connect = app_factory
-    app = start(path, "alice", 1)
-    c = connect(app)
-    sess = session_of(app)
-    sess.wait_idle()
-    tickets = [sess.poses.ticket() for _ in range(40)]
-    poses = [GizmoPose((0.01 * i, 0.0, 0.95), (1.0, 0.0, 0.0, 0.0)) for i in range(40)]
-    newest = poses[-1]
-    order = list(range(40))[::-1]  # newest first, oldest last
-    threads = [threading.Thread(target=sess.gizmo_update, args=(tickets[i], "tool", poses[i])) for i in order]
-    for t in threads:
-        t.start()
-        t.join()
-    sess.wait_idle()
-    assert sess.poses.get("tool") == newest
-    c.hotkey("Save")
-    d = eventually(lambda: [x for x in labels(path, frame_id=ids[0]) if x.roi_id == "ear_left"], what="label")[0]
-    np.testing.assert_array_equal(d.p0, np.array(newest.position))
 
 
 def test_click_puts_tool_on_nearest_cloud_point(store, app_factory):
@@ -351,7 +328,7 @@ def test_round_two_never_receives_round_one_or_other_annotators_labels(store, ap
                 secret[(fid, roi)] = (p0, nz)
     start, connect = app_factory
     app = start(path, "alice", 2, seed=7)
-    assert app.order == frame_order(ids, 2, 7) and app.order != ids
+    assert app.workspace.order == frame_order(ids, 2, 7) and app.workspace.order != ids
     c = connect(app)
     assert "0 of 4 labeled" in status_text(c)  # nobody's labels count but alice's in round 2
     for _ in range(len(ids) - 1):
@@ -626,34 +603,6 @@ def test_closing_the_browser_autosaves(store, app_factory):
     d = eventually(lambda: labels(path, annotator="alice"), what="autosave on disconnect")[0]
     np.testing.assert_array_equal(d.p0, [0.0777, 0.0111, 0.9])
     assert (d.frame_id, d.status) == (ids[0], "ok")
-
-
-def test_camera_presets_and_close_up_follow_the_roi(store, app_factory):
-    path, ids = store
-    start, connect = app_factory
-    app = start(path, "alice", 1)
-    c = connect(app)
-
-    def last(kind: str):
-        msgs = [m for m in c.messages_since(0) if m["type"] == kind]
-        return np.asarray(msgs[-1][kind.removeprefix("SetCamera").removesuffix("Message").replace("LookAt", "look_at").replace("UpDirection", "up_direction").replace("Position", "position").replace("Fov", "fov")]) if msgs else None
-
-    c.hotkey("Right view")
-    c.wait_for(lambda: last("SetCameraPositionMessage") is not None and last("SetCameraPositionMessage")[0] > 0.3, what="right view from +x")
-    c.hotkey("Left view")
-    c.wait_for(lambda: last("SetCameraPositionMessage")[0] < -0.3, what="left view from -x")
-    # The sensor view: camera at the origin, looking down +z (image y down: the client's up).
-    c.hotkey("Sensor view")
-    c.wait_for(lambda: np.array_equal(last("SetCameraPositionMessage"), [0, 0, 0]), what="sensor view")
-    la = last("SetCameraLookAtMessage")
-    assert la[0] == 0 and la[1] == 0 and la[2] > 0.5
-    np.testing.assert_array_equal(session_of(app).client.camera.up_direction, [0, -1, 0])
-    # Next frame: the close-up looks at the selected ROI's tool (its centre: unlabeled).
-    c.hotkey("Next frame")
-    c.wait_for(lambda: "Frame 2 / 4" in status_text(c), what="frame 2")
-    c.wait_for(lambda: np.allclose(last("SetCameraLookAtMessage"), (-0.05, 0.0, 0.92)), what="close-up on ear_left")
-    pos = last("SetCameraPositionMessage")
-    assert abs(np.linalg.norm(np.array([-0.05, 0.0, 0.92]) - pos) - 0.5) < 1e-9
 
 
 def test_save_and_next_walks_ears_then_frames(store, app_factory):

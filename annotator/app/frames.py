@@ -30,6 +30,8 @@ class PreparedFrame:
     rgb: np.ndarray | None
     centroid: np.ndarray
     _depth: list = field(default_factory=list, repr=False)
+    _spacing: list = field(default_factory=list, repr=False)
+    _bounds: list = field(default_factory=list, repr=False)
 
     @classmethod
     def of(cls, frame_id: str, frame: Any) -> "PreparedFrame":
@@ -40,7 +42,26 @@ class PreparedFrame:
         centroid = pts.mean(axis=0).astype(np.float64) if len(pts) else np.array([0.0, 0.0, 1.0])
         prep = cls(frame_id, pts, rgb, centroid)
         prep.colors("rgb")  # a cloud without RGB is drawn by depth: colour it here, off the draw path
+        prep.spacing, prep.bounds  # likewise (the prefetch thread pays, not the frame switch)
         return prep
+
+    @property
+    def spacing(self) -> float:
+        """The cloud's median point spacing (m): the median distance from a sample of points to
+        their nearest neighbour (computed once)."""
+        if not self._spacing:
+            self._spacing.append(median_spacing(self.points))
+        return self._spacing[0]
+
+    @property
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lo, hi) (3,) m: the box of the finite points (the sensor origin where there are none)."""
+        if not self._bounds:
+            if len(self.points):
+                self._bounds.append((self.points.min(axis=0).astype(np.float64), self.points.max(axis=0).astype(np.float64)))
+            else:
+                self._bounds.append((np.zeros(3), np.zeros(3)))
+        return self._bounds[0]
 
     def colors(self, mode: str) -> np.ndarray:
         """(M,3) uint8: the RGB (``mode="rgb"``, by depth where the cloud has none) or by depth."""
@@ -49,6 +70,58 @@ class PreparedFrame:
                 self._depth.append(scene_draw.depth_colors(self.points))
             return self._depth[0]
         return self.rgb
+
+
+def _nn_dist2(queries: np.ndarray, qidx: np.ndarray | None, cands: np.ndarray) -> np.ndarray:
+    """Squared distance from each query (Q,3) to its nearest candidate (brute force), skipping
+    the query itself (its index ``qidx`` into ``cands``)."""
+    d2 = ((cands[None, :, :] - queries[:, None, :]) ** 2).sum(axis=2)
+    if qidx is not None:
+        d2[np.arange(len(queries)), qidx] = np.inf
+    return d2.min(axis=1)
+
+
+def median_spacing(points: np.ndarray, samples: int = 128, seed: int = 0) -> float:
+    """Median nearest-neighbour distance (m) of ``samples`` points drawn from ``points`` (N,3);
+    5 mm for a cloud of fewer than two points.
+
+    The neighbours are searched in a voxel grid sized from a first guess on a 4,096-point
+    subset (on a surface the spacing scales with one over the square root of the density), so
+    a 512x424 frame costs tens of milliseconds, not a brute-force pass over every point.
+    """
+    pts = np.asarray(points, dtype=np.float64)
+    n = len(pts)
+    if n < 2:
+        return 0.005
+    rng = np.random.default_rng(seed)
+    sub = pts[rng.choice(n, size=min(n, 4096), replace=False)]
+    k = min(samples, len(sub))
+    guess = float(np.sqrt(np.median(_nn_dist2(sub[:k], np.arange(k), sub)))) * np.sqrt(len(sub) / n)
+    if n <= 4096:
+        spacing = guess
+    else:
+        h = max(4.0 * guess, 1e-5)
+        lo = pts.min(axis=0)
+        cells = np.floor((pts - lo) / h).astype(np.int64) + 1
+        dims = cells.max(axis=0) + 2
+        keys = (cells[:, 0] * dims[1] + cells[:, 1]) * dims[2] + cells[:, 2]
+        order = np.argsort(keys, kind="stable")
+        skeys = keys[order]
+        qi = rng.choice(n, size=min(samples, n), replace=False)
+        off = np.stack(np.meshgrid([-1, 0, 1], [-1, 0, 1], [-1, 0, 1], indexing="ij"), -1).reshape(-1, 3)
+        nb = cells[qi][:, None, :] + off[None]
+        nkeys = (nb[..., 0] * dims[1] + nb[..., 1]) * dims[2] + nb[..., 2]
+        left = np.searchsorted(skeys, nkeys, side="left")
+        right = np.searchsorted(skeys, nkeys, side="right")
+        best = np.full(len(qi), np.inf)
+        for j, i in enumerate(qi):
+            idx = np.concatenate([order[a:b] for a, b in zip(left[j], right[j]) if b > a])
+            idx = idx[idx != i]
+            if len(idx):
+                best[j] = float(((pts[idx] - pts[i]) ** 2).sum(axis=1).min())
+        finite = best[np.isfinite(best)]
+        spacing = float(np.sqrt(np.median(finite))) if len(finite) else guess
+    return spacing if np.isfinite(spacing) and spacing > 0 else 0.005
 
 
 class FrameCache:

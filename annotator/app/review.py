@@ -38,7 +38,7 @@ from annotator.compare import (
     split_order,
 )
 from annotator.app.frames import FrameCache
-from annotator.app.labeling import browser_url, warn_if_exposed
+from annotator.app.shell import browser_url, warn_if_exposed
 from annotator.app.scene import draw_cloud, draw_plane, draw_tool, scissor_glb_bytes
 from annotator.errors import AnnotatorError
 from annotator.geometry import DEFAULT_ROB, CuttingPlane, matrix_to_quaternion, quaternion_to_matrix, tool_rotation

@@ -28,7 +28,8 @@ def serve(
         port: TCP port (0 picks a free one).
         seed: Seed of the frame shuffle in rounds 2 and later.
     """
-    from annotator.app.labeling import LabelingApp, warn_if_exposed
+    from annotator.app.labeling import LabelingApp
+    from annotator.app.shell import serve_until_stopped, warn_if_exposed
 
     warn_if_exposed(host)
     app = LabelingApp(store, annotator, round, host=host, port=port, seed=seed)
@@ -38,14 +39,8 @@ def serve(
         f"{' (blind, shuffled)' if app.round >= 2 else ''}: {done} of {total} frames labeled",
         flush=True,
     )
-    print(f"annotator: open {app.url()} in a browser (Ctrl+C to stop)", flush=True)
-    try:
-        app.server.sleep_forever()
-    except KeyboardInterrupt:
-        pass
-    finally:
-        app.stop()
+    print(f"annotator: open {app.url()} in a browser (Ctrl+C to stop; unsaved edits are saved)", flush=True)
+    serve_until_stopped(app.server, app.stop)
     return 0
-
 
 COMMANDS: dict[str, Callable] = {"serve": serve}

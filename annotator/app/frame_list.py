@@ -1,0 +1,90 @@
+"""The frame list panel of the labeling app: index, frame id and per-ROI status, filtered by
+status, one page at a time; a row's button opens that frame."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from annotator.app.shell import on_event
+
+__all__ = ["FrameList", "FILTERS"]
+
+#: filter label -> the ROI statuses a frame must have one of (None: every frame).
+FILTERS: dict[str, tuple[str, ...] | None] = {
+    "all": None,
+    "unlabeled": ("unlabeled",),
+    "unsure": ("unsure",),
+    "skip": ("skip",),
+    "ok": ("ok",),
+    "unsure or skip": ("unsure", "skip"),
+}
+PAGE = 10
+
+
+class FrameList:
+    """Rows of ``desk``'s frames for its annotator (``desk``: a DesktopClient)."""
+
+    def __init__(self, desk: Any, gui: Any) -> None:
+        self.desk = desk
+        self.gui = gui
+        self.page = 0
+        self.buttons: list[Any] = []
+        self._shown: tuple | None = None
+        with gui.add_folder("Frame list", expand_by_default=False) as folder:
+            self.folder = folder
+            self.filter = gui.add_dropdown("Show", options=tuple(FILTERS), initial_value="all",
+                                           hint="which frames to list; U goes to the next frame of this filter (all: unlabeled)")
+            self.filter.on_update(on_event(desk.worker, self._refilter))
+            self.summary = gui.add_markdown("")
+            self.b_prev = gui.add_button("◀ page")
+            self.b_prev.on_click(on_event(desk.worker, self.turn, -1))
+            self.b_next = gui.add_button("page ▶")
+            self.b_next.on_click(on_event(desk.worker, self.turn, 1))
+
+    def seek_statuses(self) -> tuple[str, ...]:
+        """The statuses U looks for: the filter's, or unlabeled for "all"."""
+        return FILTERS.get(str(self.filter.value)) or ("unlabeled",)
+
+    def rows(self) -> list[tuple[int, str, dict[str, str]]]:
+        want = FILTERS.get(str(self.filter.value))
+        rows = self.desk.app.workspace.frame_rows(self.desk.annotator)
+        if want is None:
+            return rows
+        return [r for r in rows if (not r[2] and "unlabeled" in want) or any(s in want for s in r[2].values())]
+
+    def _refilter(self) -> None:
+        self.page = 0
+        self.refresh(force=True)
+
+    def turn(self, step: int) -> None:
+        self.page += step
+        self.refresh(force=True)
+
+    def refresh(self, force: bool = False) -> None:
+        rows = self.rows()
+        pages = max(1, -(-len(rows) // PAGE))
+        self.page = max(0, min(self.page, pages - 1))
+        page_rows = rows[self.page * PAGE : (self.page + 1) * PAGE]
+        current = self.desk.state.index if self.desk.state is not None else -1
+        labels = []
+        for i, fid, st in page_rows:
+            status = ", ".join(f"{r}: {s}" for r, s in st.items()) or "no ROI"
+            labels.append(f"{'▶ ' if i == current else ''}#{i + 1} {fid} · {status}")
+        key = (tuple(labels), self.page, pages, len(rows))
+        if key == self._shown and not force:
+            return
+        self._shown = key
+        self.summary.content = f"{len(rows)} frames · page {self.page + 1} / {pages}"
+        with self.folder:
+            for b in self.buttons:
+                b.remove()
+            self.buttons = []
+            for (i, _fid, _st), label in zip(page_rows, labels):
+                b = self.gui.add_button(label[:120], order=self.b_next.order + 1 + len(self.buttons))
+                b.on_click(on_event(self.desk.worker, self._open, i))
+                self.buttons.append(b)
+        self.b_prev.disabled = self.page == 0
+        self.b_next.disabled = self.page >= pages - 1
+
+    def _open(self, index: int) -> None:
+        self.desk.do(self.desk.session.open, index)

@@ -1,0 +1,787 @@
+"""The labeling rules, free of any UI: one :class:`LabelingWorkspace` per server process, one
+:class:`LabelingSession` per browser or headset.
+
+A front end (the viser desktop app, the WebXR page) only draws :class:`SessionState` and turns
+its events into session calls; every rule about what is saved lives here:
+
+- A label is written only for an ROI the labeler **placed** (a click on the cloud) or **moved**
+  (the tool dragged or grabbed) in this session, or explicitly marked skip / unsure. Saving an
+  untouched ROI writes nothing and says so (``state.messages``).
+- A click counts only when its ray passes within :data:`CLICK_SPACINGS` median point spacings
+  of a cloud point; otherwise nothing moves and the message says how far the nearest point was.
+- Unsaved edits (placed or moved, not yet saved) are autosaved as status ok when the labeler
+  switches frames, when the session closes (browser gone, server stopped); untouched ROIs never.
+- Undo / redo step through this session's edits of a frame one at a time: a placement, one drag
+  (consecutive moves until :meth:`LabelingSession.end_move`), a save (undone by appending the
+  previous version to the store's append-only history).
+- Blindness: a session reads only its own annotator's labels of its own round; rounds >= 2 show
+  the frames in a seeded shuffle (:func:`frame_order`).
+
+Positions are metres in the frame's camera frame; nz is a unit vector. Calls on one session are
+not thread-safe (a front end serialises them); the workspace serialises store access.
+"""
+
+from __future__ import annotations
+
+import collections
+import threading
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any, Iterable
+
+import numpy as np
+
+from annotator.app.frames import FrameCache, PreparedFrame
+from annotator.app.tool import nearest_point_on_ray, roi_center_near
+from annotator.errors import AnnotatorError, StoreError
+
+__all__ = [
+    "CLICK_SPACINGS",
+    "DECIDED",
+    "LabelingSession",
+    "LabelingWorkspace",
+    "Message",
+    "RoiView",
+    "SessionState",
+    "frame_order",
+]
+
+DECIDED = ("ok", "unsure", "skip")
+#: A click ray must pass within this many median point spacings of a cloud point to count.
+CLICK_SPACINGS = 3.0
+#: Tool poses further than this (m) from the cloud's bounding box are refused as malformed.
+MAX_TOOL_DISTANCE_M = 2.0
+MAX_COMMENT = 2000
+MAX_NAME = 64
+PROVENANCE = "annotator serve"
+
+
+def frame_order(frame_ids: list[str], round: int, seed: int) -> list[str]:
+    """Round 1: the store's order. Round >= 2: a shuffle seeded by ``seed`` and the round, so a
+    second pass does not replay the first one's sequence."""
+    ids = list(frame_ids)
+    if round <= 1:
+        return ids
+    rng = np.random.default_rng([int(seed), int(round)])
+    return [ids[i] for i in rng.permutation(len(ids))]
+
+
+def check_annotator(name: str) -> str:
+    name = str(name).strip()
+    if not name:
+        raise AnnotatorError("annotator name must not be empty")
+    if len(name) > MAX_NAME:
+        raise AnnotatorError(f"annotator name is {len(name)} characters long; at most {MAX_NAME}")
+    return name
+
+
+@dataclass(frozen=True)
+class Message:
+    """What a call has to say: ``level`` "info", "warning" or "error"."""
+
+    level: str
+    text: str
+
+
+@dataclass(frozen=True)
+class RoiView:
+    """One ROI as drawn: ``center`` (3,) m; ``status`` the saved one (None = unlabeled);
+    ``p0`` / ``nz`` the working plane (None where nobody placed one)."""
+
+    roi_id: str
+    center: np.ndarray
+    status: str | None
+    dirty: bool
+    comment: str
+    p0: np.ndarray | None
+    nz: np.ndarray | None
+
+
+@dataclass(frozen=True)
+class SessionState:
+    """Everything a front end draws. ``tool_p0`` / ``tool_nz``: where the tool is (None when the
+    frame has no ROI); ``tool_placed`` False while it shows a starting pose nobody placed."""
+
+    annotator: str
+    round: int
+    index: int
+    n_frames: int
+    frame_id: str
+    frame: PreparedFrame
+    rois: tuple[RoiView, ...]
+    selected: str | None
+    tool_p0: np.ndarray | None
+    tool_nz: np.ndarray | None
+    tool_placed: bool
+    dirty: bool
+    adding_roi: bool
+    outside_crop: bool
+    crop_radius_m: float
+    crop_center: np.ndarray | None
+    done: int
+    total: int
+    can_undo: bool
+    can_redo: bool
+    messages: tuple[Message, ...]
+    version: int
+
+    def roi(self, roi_id: str) -> RoiView | None:
+        return next((r for r in self.rois if r.roi_id == roi_id), None)
+
+    @property
+    def labeled(self) -> bool:
+        """Every ROI of the frame has a saved decision."""
+        return bool(self.rois) and all(r.status in DECIDED for r in self.rois)
+
+
+@dataclass
+class _Working:
+    """The labeler's current plane for one ROI. ``placed``: it holds a plane a person gave
+    (saved with one, or placed / moved in this session); ``dirty``: not saved yet."""
+
+    p0: np.ndarray
+    nz: np.ndarray
+    placed: bool = False
+    dirty: bool = False
+    status: str | None = None
+    comment: str = ""
+
+    def copy(self) -> "_Working":
+        return replace(self, p0=self.p0.copy(), nz=self.nz.copy())
+
+
+@dataclass
+class _Edit:
+    """One undo step on a frame: an unsaved edit (``before``/``after`` working planes) or a
+    save (``previous``: the store's version before it, ``written``: the version it wrote)."""
+
+    kind: str  # "edit" or "save"
+    roi_id: str
+    before: _Working | None = None
+    after: _Working | None = None
+    previous: Any = None
+    written: Any = None
+    extra: dict = field(default_factory=dict)
+
+
+class LabelingWorkspace(FrameCache):
+    """The store side shared by every session of one server: the store and its lock, the frame
+    order, the ROI index and per-annotator label indices, and the frame cache.
+
+    ``crop_radius_m`` is the crop radius drawn and checked (the training set's; 0.15 m default).
+    """
+
+    def __init__(
+        self,
+        store_path: str | Path,
+        *,
+        round: int = 1,
+        seed: int = 0,
+        crop_radius_m: float = 0.15,
+        cache_frames: int = 8,
+        prefetch: bool = True,
+    ) -> None:
+        from annotator.store import LabelStore
+
+        if int(round) < 1:
+            raise AnnotatorError(f"--round must be >= 1, got {round}")
+        self.store_path = Path(store_path)
+        if not self.store_path.exists():
+            raise AnnotatorError(f"{self.store_path}: no such store (create one with `annotator import` or `make sample`)")
+        self.round = int(round)
+        self.seed = int(seed)
+        self.crop_radius_m = float(crop_radius_m)
+        self.lock = threading.RLock()  # every store access
+        self.store = LabelStore(self.store_path)
+        try:
+            with self.lock:
+                ids = [fid for fid in self.store.frame_ids() if self.store.frame_info(fid).has_cloud]
+                self._rois: dict[str, dict[str, np.ndarray]] = {}
+                self._labels: dict[str, dict[str, dict[str, Any]]] = {}
+                self._reindex()
+            if not ids:
+                raise AnnotatorError(f"{self.store_path}: no frame with a point cloud to label")
+            self.order = frame_order(ids, self.round, self.seed)
+            self.index_of = {fid: i for i, fid in enumerate(self.order)}
+            FrameCache.__init__(self, cache_frames, prefetch=prefetch, thread_name="annotator-prefetch")
+        except BaseException:
+            self.store.close()
+            raise
+        self.closed = False
+
+    def open_session(self, annotator: str, *, source: str = "desktop") -> "LabelingSession":
+        """A new session labeling as ``annotator``; ``source`` names the front end in the
+        labels' provenance ("annotator serve" for the desktop, "annotator serve (vr)" ...)."""
+        return LabelingSession(self, annotator, source=source)
+
+    # ---- the store's state (shared by all sessions) -----------------------------------------
+    def _reindex(self) -> None:
+        rois: dict[str, dict[str, np.ndarray]] = collections.defaultdict(dict)
+        for roi in self.store.rois():
+            rois[roi.frame_id][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
+        self._rois = rois
+        self._labels = {}
+
+    def refresh(self) -> None:
+        """Pick up what other processes (another ``serve`` on this store) wrote."""
+        with self.lock:
+            if self.store.refresh():
+                self._reindex()
+
+    def _labels_of(self, annotator: str) -> dict[str, dict[str, Any]]:
+        """frame -> roi -> latest demonstration (any status) of ``annotator`` in this round only:
+        nothing of another annotator or round is ever read into a session."""
+        index = self._labels.get(annotator)
+        if index is None:
+            index = collections.defaultdict(dict)
+            for d in self.store.demonstrations(annotator=annotator, round=self.round, latest=True, include_deleted=True):
+                index[d.frame_id][d.roi_id] = d
+            self._labels[annotator] = index
+        return index
+
+    def rois(self, fid: str) -> dict[str, np.ndarray]:
+        with self.lock:
+            return dict(self._rois.get(fid, {}))
+
+    def label(self, fid: str, roi_id: str, annotator: str) -> Any | None:
+        """The latest label of ``annotator`` in this round (maybe status deleted), or None."""
+        with self.lock:
+            return self._labels_of(annotator).get(fid, {}).get(roi_id)
+
+    def statuses(self, fid: str, annotator: str) -> dict[str, str]:
+        """roi -> "ok" / "unsure" / "skip" / "unlabeled" for ``annotator`` this round."""
+        with self.lock:
+            labels = self._labels_of(annotator).get(fid, {})
+            out = {}
+            for r in self._rois.get(fid, {}):
+                d = labels.get(r)
+                out[r] = d.status if d is not None and d.status in DECIDED else "unlabeled"
+            return out
+
+    def is_labeled(self, fid: str, annotator: str) -> bool:
+        """Every ROI of the frame has a decision (ok / unsure / skip) by ``annotator``."""
+        st = self.statuses(fid, annotator)
+        return bool(st) and all(s != "unlabeled" for s in st.values())
+
+    def progress(self, annotator: str) -> tuple[int, int]:
+        """(frames labeled, frames) for ``annotator`` in this round."""
+        with self.lock:
+            return sum(self.is_labeled(f, annotator) for f in self.order), len(self.order)
+
+    def frame_rows(self, annotator: str) -> list[tuple[int, str, dict[str, str]]]:
+        """The frame list: (index, frame id, roi -> status) in the session order."""
+        with self.lock:
+            return [(i, fid, self.statuses(fid, annotator)) for i, fid in enumerate(self.order)]
+
+    def write(
+        self, fid: str, roi_id: str, p0: Any, nz: Any, status: str, comment: str, provenance: str, annotator: str
+    ) -> Any:
+        """Append a demonstration (durable on return) and index it."""
+        with self.lock:
+            demo = self.store.add_demonstration(
+                fid, roi_id,
+                None if p0 is None else np.asarray(p0, dtype=np.float64),
+                None if nz is None else np.asarray(nz, dtype=np.float64),
+                annotator=annotator, round=self.round, status=status, comment=comment, provenance=provenance,
+            )
+            self._labels_of(annotator)[fid][roi_id] = demo
+            return demo
+
+    def add_roi(self, fid: str, center: np.ndarray) -> str:
+        with self.lock:
+            existing = set(self._rois.get(fid, {})) | {r.roi_id for r in self.store.rois(fid)}
+            k = 1
+            while f"roi{k}" in existing:
+                k += 1
+            roi = self.store.add_roi(fid, f"roi{k}", center=tuple(float(c) for c in center))
+            self._rois[fid][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
+            return roi.roi_id
+
+    def delete_empty_roi(self, fid: str, roi_id: str) -> bool:
+        """Remove an ROI without live labels (the store refuses otherwise: then False)."""
+        with self.lock:
+            try:
+                self.store.delete_roi(fid, roi_id)
+            except StoreError:
+                return False
+            self._rois[fid].pop(roi_id, None)
+            for index in self._labels.values():
+                index.get(fid, {}).pop(roi_id, None)
+            return True
+
+    def history(self, fid: str, roi_id: str, annotator: str) -> list[Any]:
+        with self.lock:
+            return list(self.store.history(fid, roi_id, annotator, self.round))
+
+    def _read_frame(self, fid: str) -> Any:
+        with self.lock:
+            return self.store.load_frame(fid)
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        self.closed = True
+        self._stop_prefetch()
+        with self.lock:
+            self.store.close()
+
+
+class LabelingSession:
+    """One labeler's state on a workspace: the open frame, its ROIs' working planes, the
+    selection, undo / redo. Every public call returns the new :class:`SessionState`."""
+
+    def __init__(self, workspace: LabelingWorkspace, annotator: str, *, source: str = "desktop") -> None:
+        self.ws = workspace
+        self.annotator = check_annotator(annotator)
+        self.source = source
+        self.provenance = PROVENANCE if source == "desktop" else f"{PROVENANCE} ({source})"
+        self.index = -1
+        self.frame_id: str | None = None
+        self.frame: PreparedFrame | None = None
+        self.working: dict[str, _Working] = {}
+        self.selected: str | None = None
+        self.adding_roi = False
+        self._undo: dict[str, list[_Edit]] = collections.defaultdict(list)
+        self._redo: dict[str, list[_Edit]] = collections.defaultdict(list)
+        self._moving = False
+        self._messages: list[Message] = []
+        self._version = 0
+        self._state: SessionState | None = None
+        self.closed = False
+
+    # ---- state ------------------------------------------------------------------------------
+    @property
+    def state(self) -> SessionState:
+        if self._state is None:
+            raise AnnotatorError("no frame open: call open() first")
+        return self._state
+
+    def _say(self, text: str, level: str = "info") -> None:
+        self._messages.append(Message(level, text))
+
+    def _publish(self) -> SessionState:
+        assert self.frame is not None and self.frame_id is not None
+        self._version += 1
+        rois = tuple(
+            RoiView(
+                rid, self.ws.rois(self.frame_id).get(rid, np.zeros(3)), w.status, w.dirty, w.comment,
+                w.p0.copy() if w.placed else None, w.nz.copy() if w.placed else None,
+            )
+            for rid, w in self.working.items()
+        )
+        w = self.working.get(self.selected) if self.selected else None
+        center = self.ws.rois(self.frame_id).get(self.selected) if self.selected else None
+        outside = bool(
+            w is not None and center is not None and w.placed
+            and float(np.linalg.norm(w.p0 - center)) > self.ws.crop_radius_m
+        )
+        if outside and not any("crop sphere" in m.text for m in self._messages):
+            self._say(
+                f"P0 is {np.linalg.norm(w.p0 - center) * 1000:.0f} mm from the ROI centre, outside the "
+                f"{self.ws.crop_radius_m:.2f} m crop sphere the model sees", "warning",
+            )
+        done, total = self.ws.progress(self.annotator)
+        self._state = SessionState(
+            annotator=self.annotator, round=self.ws.round, index=self.index, n_frames=len(self.ws.order),
+            frame_id=self.frame_id, frame=self.frame, rois=rois, selected=self.selected,
+            tool_p0=None if w is None else w.p0.copy(), tool_nz=None if w is None else w.nz.copy(),
+            tool_placed=bool(w is not None and w.placed), dirty=any(x.dirty for x in self.working.values()),
+            adding_roi=self.adding_roi, outside_crop=outside, crop_radius_m=self.ws.crop_radius_m,
+            crop_center=None if center is None else np.asarray(center).copy(), done=done, total=total,
+            can_undo=bool(self._undo.get(self.frame_id)), can_redo=bool(self._redo.get(self.frame_id)),
+            messages=tuple(self._messages), version=self._version,
+        )
+        self._messages = []
+        return self._state
+
+    def _require_frame(self) -> None:
+        if self.frame is None:
+            raise AnnotatorError("no frame open: call open() first")
+
+    # ---- frames -------------------------------------------------------------------------------
+    def first_index(self) -> int:
+        """The first frame not fully labeled by this annotator (0 if all are)."""
+        return next((i for i, f in enumerate(self.ws.order) if not self.ws.is_labeled(f, self.annotator)), 0)
+
+    def open(self, index: int) -> SessionState:
+        """Open frame ``index`` of the order, autosaving the current one first."""
+        if self.frame_id is not None:
+            self._autosave()
+        self.ws.refresh()
+        n = len(self.ws.order)
+        index = max(0, min(int(index), n - 1))
+        fid = self.ws.order[index]
+        self.frame = self.ws.prepared(fid)
+        self.index, self.frame_id = index, fid
+        self.working = {rid: self._from_store(rid, c) for rid, c in self.ws.rois(fid).items()}
+        self.selected = next((r for r, w in self.working.items() if w.status not in DECIDED), next(iter(self.working), None))
+        self.adding_roi = False
+        self._moving = False
+        if not self.working:
+            self._say("this frame has no ROI yet: click an ear on the cloud to add one")
+        if index + 1 < n:
+            self.ws.prefetch(self.ws.order[index + 1])
+        return self._publish()
+
+    def next_frame(self) -> SessionState:
+        return self.open(min(self.index + 1, len(self.ws.order) - 1))
+
+    def prev_frame(self) -> SessionState:
+        return self.open(max(self.index - 1, 0))
+
+    def next_unlabeled(self, statuses: Iterable[str] = ("unlabeled",)) -> SessionState:
+        """The next frame (after this one, wrapping) with an ROI whose status is in
+        ``statuses`` ("unlabeled", "unsure", "skip", "ok"); a frame without ROIs counts as
+        unlabeled. Autosaves first."""
+        want = set(statuses)
+        self._autosave()
+        n = len(self.ws.order)
+        for step in range(1, n + 1):
+            i = (self.index + step) % n
+            st = self.ws.statuses(self.ws.order[i], self.annotator)
+            if (not st and "unlabeled" in want) or any(s in want for s in st.values()):
+                return self.open(i)
+        what = " or ".join(sorted(want))
+        self._say(f"no frame with an ROI {what} left for {self.annotator} in round {self.ws.round}")
+        return self._publish()
+
+    def _from_store(self, roi_id: str, center: np.ndarray) -> _Working:
+        d = self.ws.label(self.frame_id, roi_id, self.annotator)
+        if d is not None and d.status != "deleted":
+            if d.has_plane:
+                return _Working(np.array(d.p0, dtype=np.float64), np.array(d.nz, dtype=np.float64), True, False, d.status, d.comment)
+            return _Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center), False, False, d.status, d.comment)
+        return _Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
+
+    def _default_nz(self, center: np.ndarray) -> np.ndarray:
+        """A starting normal for an unlabelled ROI: from the cloud centroid out through the ROI
+        (an ear sticks out of the head, and its cut plane faces roughly that way)."""
+        assert self.frame is not None
+        v = np.asarray(center, dtype=np.float64) - self.frame.centroid
+        n = float(np.linalg.norm(v))
+        return v / n if n > 1e-3 else np.array([0.0, 0.0, -1.0])
+
+    # ---- placing and moving -------------------------------------------------------------------
+    def click(self, origin: Any, direction: Any) -> SessionState:
+        """A click ray (camera position, direction; metres, camera frame). On the cloud: adds an
+        ROI there when "add ROI" is armed or the frame has none, else puts the selected ROI's P0
+        on the clicked point. Off the cloud: nothing moves."""
+        self._require_frame()
+        assert self.frame is not None
+        self.end_move()
+        try:
+            o = np.asarray(origin, dtype=np.float64).reshape(3)
+            d = np.asarray(direction, dtype=np.float64).reshape(3)
+        except (TypeError, ValueError):
+            self._say("ignored a malformed click (ray not 3 numbers)", "error")
+            return self._publish()
+        if not (np.all(np.isfinite(o)) and np.all(np.isfinite(d))) or not np.linalg.norm(d) > 0:
+            self._say("ignored a malformed click (ray not finite)", "error")
+            return self._publish()
+        hit = self._pick(o, d)
+        if hit is None:
+            return self._publish()
+        point = self.frame.points[hit].astype(np.float64)
+        if self.adding_roi or not self.working:
+            self.adding_roi = False
+            center = roi_center_near(self.frame.points, point)
+            roi_id = self.ws.add_roi(self.frame_id, center)
+            self.working[roi_id] = _Working(point.copy(), self._default_nz(center), True, True)
+            self._undo[self.frame_id].append(_Edit("edit", roi_id, None, self.working[roi_id].copy(), extra={"new_roi": True}))
+            self._redo[self.frame_id].clear()
+            self.selected = roi_id
+            self._say(f"added {roi_id}; P0 on the clicked point")
+            return self._publish()
+        if self.selected is None:
+            self._say("select an ROI first")
+            return self._publish()
+        w = self.working[self.selected]
+        self._edit(self.selected, point, w.nz)
+        return self._publish()
+
+    def _pick(self, o: np.ndarray, d: np.ndarray) -> int | None:
+        """The clicked cloud point, or None (with a message) when the ray passes no point
+        within CLICK_SPACINGS median spacings."""
+        assert self.frame is not None
+        i = nearest_point_on_ray(self.frame.points, o, d)
+        if i is None:
+            self._say("no cloud point in front of the camera there: nothing moved", "warning")
+            return None
+        p = self.frame.points[i].astype(np.float64) - o
+        u = d / np.linalg.norm(d)
+        miss = float(np.linalg.norm(p - (p @ u) * u))
+        tol = CLICK_SPACINGS * self.frame.spacing
+        if miss > tol:
+            self._say(
+                f"the click missed the cloud (nearest point {miss * 1000:.0f} mm from the ray, more than "
+                f"{CLICK_SPACINGS:g} point spacings = {tol * 1000:.1f} mm): nothing moved", "warning",
+            )
+            return None
+        return i
+
+    def move_tool(self, p0: Any, nz: Any) -> SessionState:
+        """The labeler moved the tool (a gizmo drag, a VR grab) to (p0, nz). Consecutive moves
+        are one undo step until :meth:`end_move`."""
+        self._require_frame()
+        if self.selected is None:
+            self._say("no ROI on this frame: click an ear to add one", "warning")
+            return self._publish()
+        try:
+            p = np.asarray(p0, dtype=np.float64).reshape(3)
+            n = np.asarray(nz, dtype=np.float64).reshape(3)
+        except (TypeError, ValueError):
+            self._say("ignored a malformed tool pose (not 3 numbers each)", "error")
+            return self._publish()
+        norm = float(np.linalg.norm(n)) if np.all(np.isfinite(n)) else 0.0
+        if not np.all(np.isfinite(p)) or not norm > 1e-9:
+            self._say("ignored a malformed tool pose (not finite)", "error")
+            return self._publish()
+        assert self.frame is not None
+        lo, hi = self.frame.bounds
+        if np.any(p < lo - MAX_TOOL_DISTANCE_M) or np.any(p > hi + MAX_TOOL_DISTANCE_M):
+            self._say(f"ignored a tool pose more than {MAX_TOOL_DISTANCE_M:g} m from the cloud", "error")
+            return self._publish()
+        w = self.working[self.selected]
+        n = n / norm
+        if np.allclose(p, w.p0, atol=1e-9) and np.allclose(n, w.nz, atol=1e-9):
+            return self._publish()  # an echo of where the tool already is
+        self._edit(self.selected, p, n, coalesce=self._moving)
+        self._moving = True
+        return self._publish()
+
+    def end_move(self) -> None:
+        """A drag or grab ended: the next move starts a new undo step."""
+        self._moving = False
+
+    def _edit(self, roi_id: str, p0: np.ndarray, nz: np.ndarray, coalesce: bool = False) -> None:
+        assert self.frame_id is not None
+        w = self.working[roi_id]
+        stack = self._undo[self.frame_id]
+        if coalesce and stack and stack[-1].kind == "edit" and stack[-1].roi_id == roi_id:
+            entry = stack[-1]
+        else:
+            entry = _Edit("edit", roi_id, w.copy())
+            stack.append(entry)
+        w.p0, w.nz, w.placed, w.dirty = np.array(p0, dtype=np.float64), np.array(nz, dtype=np.float64), True, True
+        entry.after = w.copy()
+        self._redo[self.frame_id].clear()
+
+    def set_comment(self, text: str) -> SessionState:
+        """The comment of the selected ROI (saved with its next save or mark). On an ROI that
+        is saved, a changed comment is an unsaved change."""
+        self._require_frame()
+        text = str(text)
+        if len(text) > MAX_COMMENT:
+            self._say(f"comment cut to {MAX_COMMENT} characters", "warning")
+            text = text[:MAX_COMMENT]
+        if self.selected is not None:
+            w = self.working[self.selected]
+            if text != w.comment:
+                w.comment = text
+                saved = self.ws.label(self.frame_id, self.selected, self.annotator)
+                if w.placed and saved is not None and saved.status in DECIDED and text != saved.comment:
+                    w.dirty = True
+        return self._publish()
+
+    # ---- saving -------------------------------------------------------------------------------
+    def _write(self, roi_id: str, status: str, *, planeless: bool = False) -> Any:
+        assert self.frame_id is not None
+        w = self.working[roi_id]
+        previous = self.ws.label(self.frame_id, roi_id, self.annotator)
+        p0, nz = (None, None) if planeless else (w.p0, w.nz)
+        demo = self.ws.write(self.frame_id, roi_id, p0, nz, status, w.comment, self.provenance, self.annotator)
+        self._undo[self.frame_id].append(_Edit("save", roi_id, w.copy(), None, previous, demo))
+        self._redo[self.frame_id].clear()
+        w.dirty, w.status = False, status
+        return demo
+
+    def _autosave(self) -> list[str]:
+        """Save every unsaved edit of the frame as ok; returns the ROIs saved."""
+        self.end_move()
+        saved = [r for r, w in self.working.items() if w.dirty and w.placed]
+        for r in saved:
+            self._write(r, "ok")
+        return saved
+
+    def save(self) -> SessionState:
+        """Save the frame's unsaved edits (status ok). An ROI nobody placed or moved is never
+        saved; the message says so."""
+        self._require_frame()
+        saved = self._autosave()
+        if saved:
+            self._say(f"saved {', '.join(saved)}")
+        elif not self.working:
+            self._say("nothing to save: this frame has no ROI yet (click an ear to add one)", "warning")
+        else:
+            w = self.working.get(self.selected) if self.selected else None
+            if w is not None and w.status in DECIDED:
+                self._say(f"nothing to save: {self.selected} is saved ({w.status}) and unchanged")
+            else:
+                self._say(
+                    f"nothing saved: place the tool first (click the ear or drag the tool) on {self.selected}", "warning"
+                )
+        return self._publish()
+
+    def save_and_next(self) -> SessionState:
+        """Save; then select the frame's next ROI without a decision, or, with none left, open
+        the next frame not fully labeled. Stays put when nothing could be saved."""
+        st = self.save()
+        w = self.working.get(self.selected) if self.selected else None
+        if w is None or w.status not in DECIDED:
+            return st
+        ids = list(self.working)
+        i = ids.index(self.selected)
+        todo = [r for r in ids[i + 1 :] + ids[:i] if self.working[r].status not in DECIDED]
+        if todo:
+            self.selected = todo[0]
+            return self._publish()
+        return self.next_unlabeled()
+
+    def mark(self, status: str, comment: str | None = None) -> SessionState:
+        """Save the selected ROI as ``skip`` (needs no plane) or ``unsure`` (needs a plane the
+        labeler placed), with ``comment`` (default: the ROI's comment)."""
+        self._require_frame()
+        if status not in ("skip", "unsure"):
+            raise AnnotatorError(f"mark: status must be 'skip' or 'unsure', got {status!r}")
+        self.end_move()
+        if self.selected is None:
+            self._say("no ROI selected: add or select an ROI first", "warning")
+            return self._publish()
+        w = self.working[self.selected]
+        if comment is not None:
+            w.comment = str(comment)[:MAX_COMMENT]
+        if status == "unsure" and not w.placed:
+            self._say(f"not marked unsure: place the tool first on {self.selected} (or mark it skip)", "warning")
+            return self._publish()
+        self._write(self.selected, status, planeless=not w.placed)
+        self._say(f"{self.selected} marked {status}")
+        return self._publish()
+
+    def delete_label(self) -> SessionState:
+        """Delete this annotator's label of the selected ROI (undoable); an ROI nobody has
+        labelled is removed from the frame."""
+        self._require_frame()
+        self.end_move()
+        if self.selected is None:
+            return self._publish()
+        rid = self.selected
+        current = self.ws.label(self.frame_id, rid, self.annotator)
+        if current is not None and current.status != "deleted":
+            self._write(rid, "deleted", planeless=True)
+            center = self.ws.rois(self.frame_id)[rid]
+            self.working[rid] = _Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
+            self._say(f"deleted your label of {rid} (Z undoes)")
+        elif self.ws.delete_empty_roi(self.frame_id, rid):
+            del self.working[rid]
+            self._undo[self.frame_id] = [e for e in self._undo[self.frame_id] if e.roi_id != rid]
+            self.selected = next(iter(self.working), None)
+            self._say(f"removed the empty ROI {rid}")
+        else:
+            self._say(f"not deleted: {rid} has labels by others or in another state; nothing changed", "warning")
+        return self._publish()
+
+    # ---- undo / redo --------------------------------------------------------------------------
+    def undo(self) -> SessionState:
+        """Step back one action on this frame (an edit, a drag, or a save)."""
+        self._require_frame()
+        self.end_move()
+        stack = self._undo[self.frame_id]
+        if not stack:
+            self._say("nothing to undo on this frame")
+            return self._publish()
+        e = stack.pop()
+        if e.kind == "edit":
+            if e.before is None:  # a new ROI: drop its placement, keep the ROI (others may see it)
+                center = self.ws.rois(self.frame_id)[e.roi_id]
+                self.working[e.roi_id] = _Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
+            else:
+                self.working[e.roi_id] = e.before.copy()
+        else:
+            self._restore_version(e.roi_id, e.previous)
+            self.working[e.roi_id] = self._from_store(e.roi_id, self.ws.rois(self.frame_id)[e.roi_id])
+        self._redo[self.frame_id].append(e)
+        self.selected = e.roi_id if e.roi_id in self.working else self.selected
+        self._say(f"undid {'the edit' if e.kind == 'edit' else 'the save'} of {e.roi_id}")
+        return self._publish()
+
+    def redo(self) -> SessionState:
+        self._require_frame()
+        self.end_move()
+        stack = self._redo[self.frame_id]
+        if not stack:
+            self._say("nothing to redo on this frame")
+            return self._publish()
+        e = stack.pop()
+        if e.kind == "edit":
+            self.working[e.roi_id] = e.after.copy()
+        else:
+            d = e.written
+            p0 = d.p0 if d.has_plane else None
+            nz = d.nz if d.has_plane else None
+            e.previous = self.ws.label(self.frame_id, e.roi_id, self.annotator)
+            e.written = self.ws.write(self.frame_id, e.roi_id, p0, nz, d.status, d.comment, f"{self.provenance}: redo", self.annotator)
+            self.working[e.roi_id] = self._from_store(e.roi_id, self.ws.rois(self.frame_id)[e.roi_id])
+        self._undo[self.frame_id].append(e)
+        self.selected = e.roi_id
+        self._say(f"redid {'the edit' if e.kind == 'edit' else 'the save'} of {e.roi_id}")
+        return self._publish()
+
+    def _restore_version(self, roi_id: str, previous: Any) -> None:
+        """Make ``previous`` (a Demonstration or None) the latest version again."""
+        fid = self.frame_id
+        current = self.ws.label(fid, roi_id, self.annotator)
+        prov = f"{self.provenance}: undo"
+        if previous is None or previous.status == "deleted":
+            if current is not None and current.status != "deleted":
+                self.ws.write(fid, roi_id, None, None, "deleted", "", prov, self.annotator)
+        else:
+            p0 = previous.p0 if previous.has_plane else None
+            nz = previous.nz if previous.has_plane else None
+            self.ws.write(fid, roi_id, p0, nz, previous.status, previous.comment, prov, self.annotator)
+
+    # ---- ROIs ---------------------------------------------------------------------------------
+    def arm_add_roi(self) -> SessionState:
+        """The next click on the cloud adds an ROI (an ear) there."""
+        self._require_frame()
+        self.adding_roi = True
+        self._say("click the cloud to place the new ROI")
+        return self._publish()
+
+    def select_roi(self, roi_id: str) -> SessionState:
+        self._require_frame()
+        self.end_move()
+        if roi_id in self.working:
+            self.selected = roi_id
+        else:
+            self._say(f"no ROI {roi_id!r} on this frame", "warning")
+        return self._publish()
+
+    def next_roi(self) -> SessionState:
+        ids = list(self.working)
+        if ids:
+            i = (ids.index(self.selected) + 1) % len(ids) if self.selected in ids else 0
+            return self.select_roi(ids[i])
+        return self._publish()
+
+    def set_annotator(self, name: str) -> SessionState:
+        """Label as ``name`` from now on (autosaving under the previous name); only ``name``'s
+        labels of this round are shown from then on."""
+        name = check_annotator(name)
+        if name != self.annotator:
+            self._autosave()
+            self.annotator = name
+            self._undo.clear()
+            self._redo.clear()
+            self.frame_id = None  # nothing left to autosave
+            st = self.open(max(self.index, 0))
+            self._say(f"labeling as {name!r}, round {self.ws.round}")
+            return self._publish() if st else st
+        return self._publish()
+
+    def close(self) -> None:
+        """The labeler left (browser closed, server stopping): autosave, then release."""
+        if self.closed:
+            return
+        self.closed = True
+        if self.frame_id is not None:
+            self._autosave()

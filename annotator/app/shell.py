@@ -1,0 +1,229 @@
+"""What the labeling and the review app share around viser: the server, its URL and warning,
+serving until SIGINT or SIGTERM, one ordered worker per browser, and a hook into viser's HTTP
+handling.
+
+HTTP hooks. viser serves its page and its websocket from one ``websockets`` server and offers
+no hook into that server's ``process_request``. :func:`make_server` wraps it while viser starts,
+so the apps can answer some requests themselves before viser does: a small script in the page
+(:data:`PAGE_SCRIPT`: Escape leaves a text box, and the click that leaves it does not reach the
+scene), and the checks and endpoints other modules register (:class:`HttpHook`).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import http
+import inspect
+import signal
+import sys
+import threading
+from concurrent.futures import Future, ThreadPoolExecutor
+from pathlib import Path
+from typing import Any, Callable, Protocol, Sequence
+
+from annotator.errors import AnnotatorError
+
+__all__ = [
+    "LOOPBACK_HOSTS",
+    "ClientWorker",
+    "HttpHook",
+    "browser_url",
+    "make_server",
+    "serve_until_stopped",
+    "warn_if_exposed",
+]
+
+LOOPBACK_HOSTS = ("127.0.0.1", "localhost", "::1")
+STATIC = Path(__file__).resolve().parent / "static"
+#: Served at this path and loaded by viser's page (see the module docstring).
+PAGE_SCRIPT = "/annotator/page.js"
+
+
+def warn_if_exposed(host: str) -> None:
+    """Print a warning on stderr when ``host`` is not loopback: viser has no authentication."""
+    if host not in LOOPBACK_HOSTS:
+        print(
+            f"annotator: warning: binding {host}: viser has no authentication, so anyone who can "
+            "reach this port can read the clouds and write labels under any name. Use a trusted "
+            "network or an SSH tunnel (ssh -L 8080:localhost:8080 ...) instead.",
+            file=sys.stderr,
+        )
+
+
+def browser_url(host: str, port: int) -> str:
+    """The URL a browser on this machine opens for a server bound to ``host:port``: a wildcard
+    bind (0.0.0.0, ::) is reached through loopback, and IPv6 literals get brackets."""
+    host = {"0.0.0.0": "127.0.0.1", "": "127.0.0.1", "::": "::1", "[::]": "::1"}.get(host, host)
+    host = host.strip("[]")
+    return f"http://[{host}]:{port}" if ":" in host else f"http://{host}:{port}"
+
+
+class HttpHook(Protocol):
+    """``hook(connection, request)`` -> a ``websockets`` Response to answer with, or None to
+    pass the request on (to the next hook, then to viser). It runs for websocket handshakes
+    too (``request.headers["Upgrade"] == "websocket"``)."""
+
+    def __call__(self, connection: Any, request: Any) -> Any: ...
+
+
+def _page_hook(connection: Any, request: Any) -> Any:
+    """viser's index.html with our page script, and the script itself."""
+    from websockets.datastructures import Headers
+    from websockets.http11 import Response
+
+    if request.headers.get("Upgrade") == "websocket":
+        return None
+    path = request.path.partition("?")[0]
+    if path == PAGE_SCRIPT:
+        body = (STATIC / "page.js").read_bytes()
+        return Response(http.HTTPStatus.OK, "OK", Headers({"Content-Type": "application/javascript", "Content-Length": str(len(body))}), body)
+    if path in ("/", "/index.html"):
+        import viser
+
+        index = Path(viser.__file__).resolve().parent / "client" / "build" / "index.html"
+        html = index.read_bytes()
+        tag = f'<script src="{PAGE_SCRIPT}"></script>'.encode()
+        html = html.replace(b"</head>", tag + b"</head>", 1) if b"</head>" in html else tag + html
+        headers = Headers({"Content-Type": "text/html; charset=utf-8", "Content-Length": str(len(html)), "Cache-Control": "no-store"})
+        return Response(http.HTTPStatus.OK, "OK", headers, html)
+    return None
+
+
+_SERVE_LOCK = threading.Lock()
+
+
+def make_server(host: str, port: int, *, verbose: bool = False, hooks: Sequence[HttpHook] = ()) -> Any:
+    """A started ``viser.ViserServer`` on ``host:port`` (0 = a free port) whose HTTP requests
+    pass through ``hooks``, then the page hook, before viser answers them."""
+    import viser
+    import websockets.asyncio.server as ws_server
+
+    chain = [*hooks, _page_hook]
+    original = ws_server.serve
+
+    def serve(handler: Any, *args: Any, process_request: Any = None, **kw: Any) -> Any:
+        async def hooked(connection: Any, request: Any) -> Any:
+            for hook in chain:
+                response = hook(connection, request)
+                if inspect.isawaitable(response):
+                    response = await response
+                if response is not None:
+                    return response
+            if process_request is None:
+                return None
+            response = process_request(connection, request)
+            return await response if inspect.isawaitable(response) else response
+
+        return original(handler, *args, process_request=hooked, **kw)
+
+    with _SERVE_LOCK:  # the patch lives only while viser's thread starts its server
+        ws_server.serve = serve
+        try:
+            server = viser.ViserServer(host=host, port=port, verbose=verbose)
+        except OSError as exc:
+            raise AnnotatorError(f"cannot bind {host}:{port}: {exc.strerror or exc}") from exc
+        finally:
+            ws_server.serve = original
+    return server
+
+
+def serve_until_stopped(server: Any, stop: Callable[[], None]) -> None:
+    """Block until SIGINT (Ctrl+C) or SIGTERM (``kill``, ``docker stop``, systemd), then call
+    ``stop`` (the apps autosave there). Call from the main thread."""
+
+    def on_term(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, on_term)
+    try:
+        server.sleep_forever()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)  # a second TERM must not cut the autosave short
+        try:
+            stop()
+        finally:
+            signal.signal(signal.SIGTERM, previous)
+
+
+class ClientWorker:
+    """One browser's actions, run one at a time on their own thread in the order they were
+    submitted (viser runs callbacks on a thread pool, so two events of one browser could
+    otherwise run out of order). Errors are shown to that browser, not raised."""
+
+    def __init__(self, client: Any, name: str) -> None:
+        self.client = client
+        self.executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix=name)
+        self.closed = False
+        self.disconnected = False
+        self._lock = threading.RLock()
+
+    def submit(self, fn: Callable[..., Any], *args: Any, always: bool = False) -> Future:
+        """Run ``fn(*args)`` after everything submitted before it. Once the browser has gone,
+        only ``always`` work (the autosave) still runs."""
+        if self.closed:
+            fut: Future = Future()
+            fut.set_result(None)
+            return fut
+        try:
+            return self.executor.submit(self._guarded, fn, always, *args)
+        except RuntimeError:  # shut down meanwhile
+            fut = Future()
+            fut.set_result(None)
+            return fut
+
+    def _guarded(self, fn: Callable[..., Any], always: bool, *args: Any) -> Any:
+        if self.closed or (self.disconnected and not always):
+            return None
+        try:
+            with self._lock:
+                return fn(*args)
+        except AnnotatorError as exc:
+            self.notify("Error", str(exc), color="red")
+        except Exception as exc:  # keep the session alive; report it to the user and the console
+            if self.closed:
+                return None
+            import traceback
+
+            traceback.print_exc()
+            self.notify("Internal error", f"{type(exc).__name__}: {exc}", color="red")
+        return None
+
+    def wait_idle(self, timeout: float = 10.0) -> None:
+        """Block until every queued action has run (tests, benchmarks)."""
+        self.submit(lambda: None).result(timeout=timeout)
+
+    def notify(self, title: str, body: str, color: str = "blue") -> None:
+        try:
+            self.client.add_notification(title, body, auto_close_seconds=4.0, color=color)
+        except Exception:
+            pass
+
+    def end(self, final: Callable[[], Any] | None = None, timeout: float = 10.0) -> None:
+        """The browser went away or the server stops: skip queued GUI work, run ``final``
+        (the autosave) after what is running now, then shut down."""
+        self.disconnected = True
+        if final is not None:
+            try:
+                self.submit(final, always=True).result(timeout=timeout)
+            except Exception:
+                pass
+        self.closed = True
+        self.executor.shutdown(wait=False, cancel_futures=True)
+
+
+def on_event(worker: ClientWorker, fn: Callable[..., Any], *args: Any) -> Callable[[Any], Any]:
+    """A viser callback (a coroutine, so it runs on viser's event loop in message order) that
+    queues ``fn(*args)`` on ``worker``; events the server itself caused (client_id None) are
+    ignored."""
+
+    async def callback(event: Any) -> None:
+        if getattr(event, "client_id", 0) is not None:
+            worker.submit(fn, *args)
+
+    return callback
+
+
+def run_coroutine(loop: asyncio.AbstractEventLoop, coro: Any) -> Any:  # pragma: no cover - helper for hooks
+    return asyncio.run_coroutine_threadsafe(coro, loop).result()

@@ -1,0 +1,97 @@
+"""Camera views that frame what a labeler works on, free of viser.
+
+Every view looks at a sphere (a cloud's robust bounding sphere, or an ROI's crop sphere) so that
+it fills most of the part of the browser window that the control panel leaves free, and is
+centred there. Camera-frame conventions (Kinect): x right, y down, z forward; the sensor looks
+along +z, so "from the sensor's side" means looking along +z with y down. Lengths in metres,
+angles in radians.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["KINECT_VFOV", "PANEL_FRACTION", "View", "cloud_sphere", "fit_sphere", "side_view"]
+
+#: Vertical field of view of the Kinect V2 depth camera (424 rows, fy = 365.5 px).
+KINECT_VFOV = float(2.0 * np.arctan(212.0 / 365.5))
+#: The fraction of the window's width, on the right, that viser's control panel covers.
+PANEL_FRACTION = 0.25
+#: The sphere's angular radius as a fraction of the free half-extent.
+FILL = 0.8
+
+SENSOR_FORWARD = np.array([0.0, 0.0, 1.0])
+SENSOR_UP = np.array([0.0, -1.0, 0.0])
+
+
+@dataclass(frozen=True)
+class View:
+    """A camera: ``position`` and ``look_at`` (3,) m, ``up`` (3,) unit, vertical ``fov`` rad."""
+
+    position: np.ndarray
+    look_at: np.ndarray
+    up: np.ndarray
+    fov: float
+
+
+def cloud_sphere(points: np.ndarray) -> tuple[np.ndarray, float]:
+    """A robust bounding sphere of a cloud (N,3) m: the centre and half-diagonal of the box
+    between the 2nd and 98th percentile of each axis, so flying pixels don't set the view."""
+    pts = np.asarray(points, dtype=np.float64)
+    if len(pts) == 0:
+        return np.array([0.0, 0.0, 1.0]), 0.5
+    lo, hi = np.percentile(pts, [2.0, 98.0], axis=0)
+    return (lo + hi) / 2.0, max(float(np.linalg.norm(hi - lo)) / 2.0, 0.01)
+
+
+def fit_sphere(
+    center: np.ndarray,
+    radius: float,
+    *,
+    forward: np.ndarray = SENSOR_FORWARD,
+    up: np.ndarray = SENSOR_UP,
+    fov: float = KINECT_VFOV,
+    aspect: float = 16.0 / 9.0,
+    panel_fraction: float = PANEL_FRACTION,
+) -> View:
+    """Look along ``forward`` at the sphere (``center``, ``radius``) so that it fills
+    :data:`FILL` of the free part of the view (the window less the panel on the right) and sits
+    in its middle. The camera looks parallel to ``forward``; its look-at point (the orbit pivot)
+    lies on the view axis at the sphere's depth."""
+    c = np.asarray(center, dtype=np.float64).reshape(3)
+    f = np.asarray(forward, dtype=np.float64).reshape(3)
+    f = f / np.linalg.norm(f)
+    u = np.asarray(up, dtype=np.float64).reshape(3)
+    u = u - (u @ f) * f
+    u = u / np.linalg.norm(u)
+    right = np.cross(f, u)
+    free = 1.0 - float(panel_fraction)
+    t_v = float(np.tan(fov / 2.0))
+    t_h = t_v * float(aspect)
+    half = min(t_v, t_h * free)  # the free region's half extent, as a tangent
+    d = float(radius) / float(np.sin(np.arctan(FILL * half)))
+    x_c = free - 1.0  # the free region's centre in normalised device x (the panel is at +1)
+    position = c - f * d - right * (x_c * d * t_h)
+    return View(position, position + f * d, u, float(fov))
+
+
+def side_view(center: np.ndarray, radius: float, side: str, **kw: float) -> View:
+    """From the cloud's left (``side="left"``: camera at -x looking +x) or right, y down."""
+    forward = np.array([1.0, 0.0, 0.0]) if side == "left" else np.array([-1.0, 0.0, 0.0])
+    return fit_sphere(center, radius, forward=forward, **kw)
+
+
+def project(view: View, point: np.ndarray, aspect: float) -> tuple[float, float]:
+    """Normalised device coordinates (x right, y up, each -1..1 across the window) of ``point``
+    in ``view``: for tests and for checking a view frames what it should."""
+    f = view.look_at - view.position
+    f = f / np.linalg.norm(f)
+    u = view.up - (view.up @ f) * f
+    u = u / np.linalg.norm(u)
+    right = np.cross(f, u)
+    rel = np.asarray(point, dtype=np.float64) - view.position
+    depth = rel @ f
+    t_v = np.tan(view.fov / 2.0)
+    return float((rel @ right) / (depth * t_v * aspect)), float((rel @ u) / (depth * t_v))
