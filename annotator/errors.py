@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-__all__ = ["AnnotatorError", "CloudReadError", "StoreError", "StoreLockedError", "SchemaError"]
+__all__ = ["AnnotatorError", "CloudReadError", "StoreError", "StoreLockedError", "SchemaError", "StoreDamagedError"]
 
 
 class AnnotatorError(Exception):
@@ -28,3 +28,16 @@ class StoreLockedError(StoreError):
 
 class SchemaError(StoreError):
     """The store file has a schema version this code cannot open."""
+
+
+class StoreDamagedError(StoreError):
+    """A store file failed its checksum or a journal record is damaged. Nothing was changed.
+
+    ``path``: the damaged file; ``recovery``: what to run (e.g. ``annotator recover S.h5``), or
+    "" when only a backup can help. The message says both.
+    """
+
+    def __init__(self, message: str, path: object = "", recovery: str = "") -> None:
+        self.path = str(path)
+        self.recovery = recovery
+        super().__init__(message)

@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 
 from annotator.clouds import KINECT_V2, Frame, depth_to_points
-from annotator.errors import SchemaError, StoreError
+from annotator.errors import SchemaError, StoreDamagedError, StoreError
 from annotator.geometry import CuttingPlane
-from annotator.store import SCHEMA_VERSION, LabelStore, PredictionIn
+from annotator.store import SCHEMA_VERSION, LabelStore, PredictionIn, recover_store
 
 
 def organized_frame(seed: int = 0, h: int = 424, w: int = 512, colors: bool = True, mm: bool = False) -> Frame:
@@ -315,6 +315,8 @@ def test_readonly_needs_an_existing_store_and_writes_nothing(tmp_path: Path) -> 
 
 
 def test_torn_and_corrupt_journal_lines(store_path: Path) -> None:
+    """A corrupt record is reported and never checkpointed away: readers warn and list it, writers
+    refuse until ``recover_store`` (which keeps a copy of the journal and says what it skipped)."""
     fid = small_store(store_path)
     with LabelStore(store_path) as s:
         s.checkpoint()
@@ -323,23 +325,67 @@ def test_torn_and_corrupt_journal_lines(store_path: Path) -> None:
         s._journal_records = 0  # leave the journal as a crash would
     journal = store_path.with_name("S.h5.journal")
     lines = journal.read_bytes().split(b"\n")
-    # corrupt the first record's payload (CRC no longer matches) and add a torn last line
+    # corrupt the first record's payload (CRC no longer matches; 3 bits, beyond repair) and add a torn last line
     bad = lines[1].replace(b'"comment":"a"', b'"comment":"X"')
-    journal.write_bytes(b"\n".join([lines[0], bad, lines[2], b""]) + lines[2][:40])
-    with pytest.warns(RuntimeWarning, match="corrupt journal line"):
+    damaged = b"\n".join([lines[0], bad, lines[2], b""]) + lines[2][:40]
+    journal.write_bytes(damaged)
+    with pytest.warns(RuntimeWarning, match="corrupt journal line") as rec:
         ro = LabelStore(store_path, readonly=True)
+    assert any("incomplete last record" in str(w.message) for w in rec)
     assert [d.comment for d in ro.history(fid, "roi0", "ann", 1)] == ["b"]
-    size = journal.stat().st_size
-    with pytest.warns(RuntimeWarning):
-        s = LabelStore(store_path)
-    s.add_demonstration(fid, "roi0", (0, 0, 3), (0, 0, 1), "ann", 1, comment="c")  # truncates the torn tail first
-    assert journal.stat().st_size < size + 300
-    assert ro.refresh() is True  # reads on from where it stopped (past the corrupt line)
-    assert [d.comment for d in ro.history(fid, "roi0", "ann", 1)] == ["b", "c"]
-    s.close()
+    assert len(ro.problems) == 2 and "damaged record at byte" in ro.problems[0]
     ro.close()
-    with LabelStore(store_path, readonly=True) as again:  # after the checkpoint on close: clean
+    with pytest.warns(RuntimeWarning), pytest.raises(StoreDamagedError, match=r"S\.h5\.journal: 1 damaged .*annotator recover"):
+        LabelStore(store_path)
+    assert journal.read_bytes() == damaged  # refused: nothing rewritten
+    report = recover_store(store_path)
+    assert len(report.skipped) == 2 and "could not be repaired" in report.skipped[0] and "incomplete" in report.skipped[1]
+    kept = [k for k in report.kept if k.startswith("S.h5.journal.damaged-")]
+    assert kept and store_path.with_name(kept[0]).read_bytes() == damaged
+    with LabelStore(store_path) as s:
+        assert not s.problems
+        s.add_demonstration(fid, "roi0", (0, 0, 3), (0, 0, 1), "ann", 1, comment="c")
+    with LabelStore(store_path, readonly=True) as again:
         assert [d.comment for d in again.history(fid, "roi0", "ann", 1)] == ["b", "c"]
+
+
+def test_torn_tail_is_copied_before_a_writer_truncates_it(store_path: Path) -> None:
+    fid = small_store(store_path)
+    with LabelStore(store_path) as s:
+        s.checkpoint()
+        s.add_demonstration(fid, "roi0", (0, 0, 1), (0, 0, 1), "ann", 1, comment="a")
+        s._journal_records = 0
+    journal = store_path.with_name("S.h5.journal")
+    good = journal.read_bytes()
+    journal.write_bytes(good + b"0123abcd {\"k\":\"demo\",\"fr")  # a write cut short
+    with pytest.warns(RuntimeWarning, match="incomplete last record"):
+        s = LabelStore(store_path)
+    with pytest.warns(RuntimeWarning, match=r"copy is kept as S\.h5\.journal\.torn-"):
+        s.add_demonstration(fid, "roi0", (0, 0, 2), (0, 0, 1), "ann", 1, comment="b")
+    s.close()
+    torn = list(store_path.parent.glob("S.h5.journal.torn-*"))
+    assert len(torn) == 1 and torn[0].read_bytes() == b"0123abcd {\"k\":\"demo\",\"fr"
+    with LabelStore(store_path, readonly=True) as r:
+        assert [d.comment for d in r.history(fid, "roi0", "ann", 1)] == ["a", "b"]
+
+
+def test_a_record_that_lost_its_newline_is_kept(store_path: Path) -> None:
+    fid = small_store(store_path)
+    with LabelStore(store_path) as s:
+        s.checkpoint()
+        s.add_demonstration(fid, "roi0", (0, 0, 1), (0, 0, 1), "ann", 1, comment="a")
+        s._journal_records = 0
+    journal = store_path.with_name("S.h5.journal")
+    journal.write_bytes(journal.read_bytes()[:-1])
+    with pytest.warns(RuntimeWarning, match="incomplete last record"):
+        ro = LabelStore(store_path, readonly=True)
+    assert ro.history(fid, "roi0", "ann", 1) == [] and ro.problems
+    ro.close()
+    with pytest.warns(RuntimeWarning):
+        with LabelStore(store_path) as s:
+            s.add_demonstration(fid, "roi0", (0, 0, 2), (0, 0, 1), "ann", 1, comment="b")
+    with LabelStore(store_path, readonly=True) as r:
+        assert [d.comment for d in r.history(fid, "roi0", "ann", 1)] == ["a", "b"]
 
 
 def test_crash_between_checkpoint_rename_and_new_journal(store_path: Path) -> None:
@@ -383,6 +429,13 @@ def test_damaged_cloud_file_is_a_store_error_naming_it(store_path: Path) -> None
     with LabelStore(store_path) as s:
         s.add_frame(organized_frame(5, h=8, w=8), "f")
         cloud = next(s.paths.frames.iterdir())
+        good = cloud.read_bytes()
+        with h5py.File(cloud, "r+") as f:  # an edit behind the store's back fails the checksum
+            del f.attrs["encoding"]
+        with pytest.raises(StoreDamagedError, match=rf"{cloud.name}: the frame cloud file is damaged \(checksum mismatch\).*re-import"):
+            s.load_frame("f")
+        cloud.write_bytes(good[512:])  # the same file without its checksum header (as written before checksums)
+        assert np.array_equal(s.load_frame("f").points, organized_frame(5, h=8, w=8).points, equal_nan=True)
         with h5py.File(cloud, "r+") as f:
             del f.attrs["encoding"]
         with pytest.raises(StoreError, match=rf"{cloud.name}.*encoding"):

@@ -1,10 +1,13 @@
 """The append-only journal ``S.h5.journal``: one self-checking record per line.
 
 Line format: ``<crc32 of the JSON bytes, 8 lowercase hex> <JSON>\\n`` (UTF-8). The first line is
-a header record ``{"k": "header", "gen": <id>, "schema": <version>}``; the generation id ties
-the journal to the checkpoint that expects it (see :mod:`annotator.store.layout`). A last line
-without its newline (a write cut short by a crash) is ignored, and the next writer truncates it
-away before appending. Writers append with one ``write`` and ``fsync`` before returning.
+a header record ``{"k": "header", "gen": <id>, "schema": <version>, "prev": <id>}``; the
+generation id ties the journal to the checkpoint that expects it (see
+:mod:`annotator.store.layout`), ``prev`` names the journal generation before it (recovery checks
+the chain; absent in journals written before it existed). A last line without its newline (a
+write cut short by a crash) is not a record; the store's writer keeps a copy of it before it
+truncates it away. A complete line that fails its checksum is reported, never dropped quietly:
+see :class:`annotator.store.LabelStore`. Writers append with one ``write`` and ``fsync``.
 """
 
 from __future__ import annotations
@@ -13,14 +16,14 @@ import json
 import os
 import warnings
 import zlib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from annotator.atomic import fsync_path
-from annotator.errors import SchemaError, StoreError
+from annotator.errors import SchemaError, StoreDamagedError, StoreError
 from annotator.store.layout import SCHEMA_VERSION
 
-__all__ = ["JournalRead", "encode_line", "decode_line", "read_journal", "append_lines", "create_journal"]
+__all__ = ["JournalRead", "encode_line", "decode_line", "repair_line", "read_journal", "append_lines", "create_journal"]
 
 
 def encode_line(record: dict) -> bytes:
@@ -46,6 +49,30 @@ def decode_line(line: bytes) -> dict | None:
     return rec if isinstance(rec, dict) else None
 
 
+#: Longest line :func:`repair_line` tries (8 x length checksum tests).
+MAX_REPAIR_BYTES = 16384
+
+
+def repair_line(line: bytes) -> tuple[dict, int] | None:
+    """Undo a single flipped bit: (record, bit index) when exactly one single-bit change of
+    ``line`` (without its newline) passes the checksum and parses; else None. CRC-32 has a Hamming
+    distance of at least 4 at these lengths, so a single-bit error has exactly one correction."""
+    if len(line) > MAX_REPAIR_BYTES:
+        return None
+    found = None
+    buf = bytearray(line)
+    for i in range(len(buf) * 8):
+        buf[i >> 3] ^= 1 << (i & 7)
+        if buf[i >> 3] != 0x0A:  # a flip that makes a newline would have split the line
+            rec = decode_line(bytes(buf))
+            if rec is not None:
+                if found is not None:
+                    return None
+                found = (rec, i)
+        buf[i >> 3] ^= 1 << (i & 7)
+    return found
+
+
 @dataclass
 class JournalRead:
     """What one read of the journal found."""
@@ -57,6 +84,8 @@ class JournalRead:
     end: int  # byte offset just after the last complete line read
     size: int  # file size at the time of reading (> end: a torn tail)
     ident: tuple[int, int] | None  # (st_dev, st_ino) of the file read
+    damaged: list[tuple[int, int]] = field(default_factory=list)  # (offset, length) of complete lines that fail their check
+    prev_gen: str | None = None  # the header's "prev" (None: not recorded)
 
 
 def _ident(st: os.stat_result) -> tuple[int, int]:
@@ -96,9 +125,11 @@ def read_journal(path: Path, start: int = 0, expect_ident: tuple[int, int] | Non
     finally:
         os.close(fd)
     gen: str | None = None
+    prev_gen: str | None = None
     header_end = 0
     records: list[dict] = []
     offsets: list[int] = []
+    damaged: list[tuple[int, int]] = []
     pos = 0
     last_nl = data.rfind(b"\n")
     complete = data[: last_nl + 1] if last_nl >= 0 else b""
@@ -107,13 +138,19 @@ def read_journal(path: Path, start: int = 0, expect_ident: tuple[int, int] | Non
         pos += len(line) + 1
         rec = decode_line(line)
         if rec is None:
-            warnings.warn(f"{path}: skipping a corrupt journal line at byte {line_start}", RuntimeWarning, stacklevel=2)
+            if line_start == 0 and not _looks_like_journal(line):
+                raise StoreError(f"{path}: not an annotator journal (no header line); move it aside to open the store")
+            damaged.append((line_start, len(line) + 1))
+            warnings.warn(f"{path}: skipping a corrupt journal line at byte {line_start} ({len(line) + 1} bytes): "
+                          "its record is not applied", RuntimeWarning, stacklevel=2)
             continue
         if rec.get("k") == "header":
             if line_start != 0:
+                damaged.append((line_start, len(line) + 1))
                 warnings.warn(f"{path}: ignoring a stray header at byte {line_start}", RuntimeWarning, stacklevel=2)
                 continue
             gen = str(rec.get("gen"))
+            prev_gen = None if rec.get("prev") is None else str(rec.get("prev"))
             header_end = pos
             schema = rec.get("schema")
             _check_schema(path, schema)
@@ -121,8 +158,16 @@ def read_journal(path: Path, start: int = 0, expect_ident: tuple[int, int] | Non
         records.append(rec)
         offsets.append(line_start)
     if start == 0 and gen is None and complete:
+        if damaged and damaged[0][0] == 0:
+            raise StoreDamagedError(f"{path}: the journal's header line is damaged", path)
         raise StoreError(f"{path}: not an annotator journal (no header line); move it aside to open the store")
-    return JournalRead(gen, header_end, records, offsets, start + len(complete), size, _ident(st))
+    return JournalRead(gen, header_end, records, offsets, start + len(complete), size, _ident(st), damaged, prev_gen)
+
+
+def _looks_like_journal(line: bytes) -> bool:
+    """A first line that is a damaged journal header rather than some other file: 8 hex-ish
+    characters and a space, or the header's JSON."""
+    return (len(line) > 9 and line[8:9] == b" ") or b'"header"' in line or b'"gen"' in line
 
 
 def _check_schema(path: Path, schema: object) -> None:
@@ -134,10 +179,14 @@ def _check_schema(path: Path, schema: object) -> None:
         )
 
 
-def create_journal(path: Path, gen: str, schema: int) -> tuple[int, tuple[int, int]]:
-    """Atomically (re)create the journal with only its header. Returns (header_end, identity)."""
+def create_journal(path: Path, gen: str, schema: int, prev_gen: str | None = None) -> tuple[int, tuple[int, int]]:
+    """Atomically (re)create the journal with only its header (``prev_gen``: the generation of the
+    journal it follows, "" for none). Returns (header_end, identity)."""
     tmp = path.with_name(path.name + ".tmp")
-    line = encode_line({"k": "header", "gen": gen, "schema": schema})
+    header = {"k": "header", "gen": gen, "schema": schema}
+    if prev_gen is not None:
+        header["prev"] = prev_gen
+    line = encode_line(header)
     fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
     try:
         os.write(fd, line)

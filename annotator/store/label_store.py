@@ -23,9 +23,9 @@ from typing import Iterable, Iterator
 
 from annotator.atomic import commit_tmp, fsync_path
 from annotator.clouds.frame import Frame
-from annotator.errors import AnnotatorError, StoreError
+from annotator.errors import AnnotatorError, StoreDamagedError, StoreError
 from annotator.geometry import CuttingPlane
-from annotator.store.journal import append_lines, create_journal, encode_line, read_journal
+from annotator.store.journal import append_lines, create_journal, decode_line, encode_line, read_journal
 from annotator.store.layout import (
     SCHEMA_VERSION,
     StorePaths,
@@ -56,6 +56,7 @@ from annotator.store.records import (
     demo_to_dict,
     pred_to_dict,
 )
+from annotator._version import __version__
 from annotator.store.state import StoreState
 
 __all__ = ["LabelStore", "DEFAULT_CHECKPOINT_EVERY"]
@@ -73,8 +74,6 @@ def _label_ident(path: Path) -> tuple[int, int, int, int] | None:
 
 
 def _tool_version() -> str:
-    from annotator import __version__
-
     return __version__
 
 
@@ -111,6 +110,8 @@ class LabelStore:
         self._journal_gen: str | None = None
         self._journal_end = 0
         self._journal_records = 0
+        self._journal_damage: list[tuple[int, int]] = []  # (offset, length) of journal lines not applied
+        self._problems: list[str] = []
         if self.readonly:
             if not self.path.exists():
                 raise StoreError(f"{self.path}: no such store")
@@ -121,6 +122,7 @@ class LabelStore:
             try:
                 if self.path.exists() and self.paths.journal.exists():
                     self._load_full()  # no lock needed to read: a long writer elsewhere does not block opening
+                    self._refuse_if_damaged()
                 if self._journal_id is None or self._meta.get("migrated_from") is not None:
                     with self._write():  # create, migrate or start the journal
                         pass
@@ -151,7 +153,7 @@ class LabelStore:
                 if not self.readonly and self._journal_records > 0:
                     try:
                         self.checkpoint()
-                    except AnnotatorError as exc:  # the journal already holds everything
+                    except (AnnotatorError, OSError) as exc:  # the journal already holds everything
                         warnings.warn(f"{self.path}: checkpoint on close skipped: {exc}", RuntimeWarning, stacklevel=2)
             finally:
                 self._closed = True
@@ -171,8 +173,16 @@ class LabelStore:
             before = _label_ident(p.label)
             if before is None:
                 raise StoreError(f"{p.label}: the label file is missing")
-            state, meta = read_checkpoint(p.label)
-            jr = read_journal(p.journal, 0)
+            try:
+                state, meta = read_checkpoint(p.label)
+            except StoreDamagedError as exc:
+                raise StoreDamagedError(f"{exc}. Nothing was changed. {self._recovery_hint()}", p.label,
+                                        self._recovery_command()) from exc
+            try:
+                jr = read_journal(p.journal, 0)
+            except StoreDamagedError as exc:
+                raise StoreDamagedError(f"{exc}. Nothing was changed. {self._recovery_hint(journal=True)}", p.journal,
+                                        self._recovery_command()) from exc
             if _label_ident(p.label) != before:
                 continue
             if jr.gen is None:
@@ -199,6 +209,10 @@ class LabelStore:
             self._journal_gen = jr.gen
             self._journal_end = jr.end
             self._journal_records = len(records)
+            self._journal_damage = list(jr.damaged)
+            self._problems = [f"{p.journal}: a damaged record at byte {o} ({n} bytes) was not applied"
+                              for o, n in jr.damaged]
+            self._check_tail(jr)
             return
         raise StoreError(f"{p.label}: the store kept changing while it was being read")
 
@@ -222,6 +236,9 @@ class LabelStore:
             self._state.apply(rec)
         self._journal_end = jr.end
         self._journal_records += len(jr.records)
+        if jr.damaged:
+            self._journal_damage += jr.damaged
+            self._problems += [f"{p.journal}: a damaged record at byte {o} ({n} bytes) was not applied" for o, n in jr.damaged]
         return bool(jr.records)
 
     def refresh(self) -> bool:
@@ -233,6 +250,112 @@ class LabelStore:
             self._check_open()
             return self._refresh_nolock()
 
+    @property
+    def problems(self) -> tuple[str, ...]:
+        """What the last read found wrong and did not apply (damaged journal records, an
+        incomplete last record); empty for a healthy store. Each one was also warned about."""
+        with self._mutex:
+            return tuple(self._problems)
+
+    def _recovery_command(self) -> str:
+        return f"annotator recover {self.path}"
+
+    def _recovery_hint(self, journal: bool = False) -> str:
+        p = self.paths
+        cmd = self._recovery_command()
+        if journal:
+            return (f"Run {cmd} (Python: annotator.store.recover_store): it undoes single flipped bits, lists every "
+                    "record it cannot repair, and keeps a copy of the damaged journal")
+        if p.prev.exists():
+            return (f"Recover it from the previous checkpoint {p.prev.name} and the journal with: {cmd} "
+                    "(Python: annotator.store.recover_store); the damaged file is kept")
+        return (f"No previous checkpoint ({p.prev.name}) is kept for it: restore {p.label.name} from a backup "
+                f"({cmd} says what it can rebuild)")
+
+    def _refuse_if_damaged(self) -> None:
+        """Writers stop at a damaged journal: a checkpoint would rewrite it without the damaged
+        records. Readers get the warnings and ``problems``."""
+        if self._journal_damage:
+            where = ", ".join(f"byte {o}" for o, _ in self._journal_damage[:5])
+            more = f" and {len(self._journal_damage) - 5} more" if len(self._journal_damage) > 5 else ""
+            raise StoreDamagedError(
+                f"{self.paths.journal}: {len(self._journal_damage)} damaged journal record(s) (at {where}{more}) cannot "
+                f"be applied, so the store will not write (a checkpoint would drop them). It still opens read-only. "
+                f"{self._recovery_hint(journal=True)}", self.paths.journal, self._recovery_command())
+
+    def _writer_active(self) -> bool:
+        """Whether another process holds the write lock now (a reader's view; never creates the lock file)."""
+        import fcntl
+
+        try:
+            fd = os.open(self.paths.lock, os.O_RDONLY)
+        except OSError:
+            return False
+        try:
+            fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+            fcntl.flock(fd, fcntl.LOCK_UN)
+            return False
+        except BlockingIOError:
+            return True
+        finally:
+            os.close(fd)
+
+    def _check_tail(self, jr) -> None:
+        """Report an incomplete last journal line that is not a write in progress (no writer holds
+        the lock and the file did not grow). Under our own lock the writer handles it instead."""
+        if jr.size <= jr.end or (self._lock is not None and self._lock.held):
+            return
+        if self._writer_active():
+            return
+        try:
+            if os.stat(self.paths.journal).st_size != jr.size:
+                return
+        except FileNotFoundError:
+            return
+        msg = (f"{self.paths.journal}: an incomplete last record ({jr.size - jr.end} bytes at byte {jr.end}) is not "
+               "applied: a write cut short by a crash (never acknowledged), or damage; the next writer keeps a copy")
+        self._problems.append(msg)
+        warnings.warn(msg, RuntimeWarning, stacklevel=4)
+
+    def _settle_tail_locked(self) -> None:
+        """Under the write lock: the journal's bytes past the last complete line are a crashed
+        write (or damage). A complete record missing only its newline is kept (the newline is
+        added); anything else is copied to ``S.h5.journal.torn-OFFSET`` and reported before the
+        next append truncates it."""
+        p = self.paths
+        try:
+            size = os.stat(p.journal).st_size
+        except FileNotFoundError:
+            return
+        if size <= self._journal_end or self._journal_id is None:
+            return
+        with open(p.journal, "rb") as fh:
+            fh.seek(self._journal_end)
+            tail = fh.read(size - self._journal_end)
+        if b"\n" in tail:  # a writer got further than our last read: read on first
+            return
+        rec = decode_line(tail)
+        if rec is not None and rec.get("k") != "header":
+            self._journal_end = append_lines(p.journal, b"\n", self._journal_id, truncate_to=None)
+            self._state.apply(rec)
+            self._journal_records += 1
+            warnings.warn(f"{p.journal}: the last record had lost its newline; kept it and added the newline",
+                          RuntimeWarning, stacklevel=4)
+            return
+        if len(tail) > 1 and decode_line(tail[:-1]) is not None:  # the newline itself was damaged
+            self._journal_damage.append((self._journal_end, len(tail)))
+            self._problems.append(f"{p.journal}: the last record's newline is damaged (byte {size - 1})")
+            return
+        copy = p.journal.with_name(f"{p.journal.name}.torn-{self._journal_end}")
+        with open(copy, "wb") as fh:
+            fh.write(tail)
+            fh.flush()
+            os.fsync(fh.fileno())
+        fsync_path(copy.parent)
+        warnings.warn(f"{p.journal}: dropped an incomplete last record ({len(tail)} bytes at byte {self._journal_end}: "
+                      f"a write cut short by a crash, never acknowledged, or damage); a copy is kept as {copy.name}",
+                      RuntimeWarning, stacklevel=4)
+
     def _sync_locked(self) -> None:
         """Under the write lock: create, catch up, migrate, and make sure the journal exists."""
         p = self.paths
@@ -243,6 +366,8 @@ class LabelStore:
             self._load_full()
         else:
             self._refresh_nolock()
+            self._settle_tail_locked()
+        self._refuse_if_damaged()
         if self._meta.get("migrated_from") is not None:
             old = self._meta["migrated_from"]
             backup = p.label.with_name(f"{p.label.name}.v{old}.bak")
@@ -252,7 +377,8 @@ class LabelStore:
                           RuntimeWarning, stacklevel=3)
             self._checkpoint_locked()
         if self._journal_id is None:
-            self._journal_end, self._journal_id = create_journal(p.journal, self._meta["journal_next_gen"], SCHEMA_VERSION)
+            self._journal_end, self._journal_id = create_journal(p.journal, self._meta["journal_next_gen"], SCHEMA_VERSION,
+                                                                 self._meta.get("journal_gen") or "")
             self._journal_gen = self._meta["journal_next_gen"]
 
     # ------------------------------------------------------------------ write transactions
@@ -352,11 +478,25 @@ class LabelStore:
             self._checkpoint_locked()
 
     def _checkpoint_locked(self) -> None:
+        """Write the label file and start a fresh journal. Refused over a damaged journal. A
+        failure (a full disk) leaves the label file and the journal as they were: the journal
+        stays authoritative, nothing is lost, and StoreError says so."""
         p = self.paths
+        self._refuse_if_damaged()
         meta = {"schema_version": SCHEMA_VERSION, "journal_gen": self._journal_gen or "",
                 "journal_offset": self._journal_end, "journal_next_gen": new_gen(), "migrated_from": None}
-        write_checkpoint(p, self._state, meta["journal_gen"], meta["journal_offset"], meta["journal_next_gen"])
-        self._journal_end, self._journal_id = create_journal(p.journal, meta["journal_next_gen"], SCHEMA_VERSION)
+        try:
+            write_checkpoint(p, self._state, meta["journal_gen"], meta["journal_offset"], meta["journal_next_gen"])
+        except OSError as exc:
+            raise StoreError(f"{p.label}: checkpoint not written ({exc.strerror or exc}); the journal keeps every "
+                             "record and stays authoritative, nothing is lost") from exc
+        try:
+            self._journal_end, self._journal_id = create_journal(p.journal, meta["journal_next_gen"], SCHEMA_VERSION,
+                                                                 meta["journal_gen"])
+        except OSError as exc:  # the new label file holds everything; the old journal still chains to it
+            self._label_id = None  # reload on the next access
+            raise StoreError(f"{p.journal}: checkpoint written but a fresh journal could not be started "
+                             f"({exc.strerror or exc}); the old journal stays in use, nothing is lost") from exc
         self._journal_gen = meta["journal_next_gen"]
         self._label_id = _label_ident(p.label)
         self._meta = meta  # what the label file now says (read_checkpoint would give the same)
@@ -405,9 +545,13 @@ class LabelStore:
             })
             return fid
 
-    def _copy_frame(self, src: "LabelStore", frame_id: str) -> None:
-        """Copy a frame (its cloud file byte for byte) from another store (merge)."""
-        rec = dict(src._frame(frame_id))
+    def copy_frame_from(self, src: "LabelStore", frame_id: str) -> None:
+        """Copy frame ``frame_id`` of store ``src`` as it is: its record and its cloud file byte for
+        byte (verified first). Used by merge; StoreError if the id is already here."""
+        with src._mutex:
+            rec = dict(src._frame(frame_id))
+        if rec["has_cloud"]:
+            read_cloud(src.paths.frames / rec["cloud_file"])  # never copy a damaged cloud
         with self._write():
             if frame_id in self._state.frames:
                 raise StoreError(f"frame_id {frame_id!r} is already in the store")
@@ -559,8 +703,11 @@ class LabelStore:
             self._emit(rec)
             return self._state.demos[-1] if self._state.demos[-1].uid == rec["uid"] else demo_from_dict(rec)
 
-    def _import_demonstration(self, d: Demonstration) -> bool:
-        """Add an existing version as is (merge/import); False if its uid is already present."""
+    _copy_frame = copy_frame_from  # the old private name
+
+    def import_demonstration(self, d: Demonstration) -> bool:
+        """Add an existing version as it is, uid and times kept (merge/import); False if its uid
+        is already present. StoreError for an unknown frame or ROI."""
         with self._write():
             if d.uid in self._state.demo_uids:
                 return False
@@ -568,11 +715,14 @@ class LabelStore:
             self._emit(demo_to_dict(d))
             return True
 
-    def _import_prediction(self, p: Prediction) -> None:
-        """Add an existing prediction as is (merge), keeping its created_at."""
+    def import_prediction(self, p: Prediction) -> None:
+        """Add an existing prediction as it is (merge), keeping its created_at."""
         with self._write():
             self._roi(p.frame_id, p.roi_id)
             self._emit(pred_to_dict(p))
+
+    _import_demonstration = import_demonstration  # the old private names
+    _import_prediction = import_prediction
 
     def _latest_iter(self) -> Iterable[Demonstration]:
         s = self._state

@@ -8,8 +8,14 @@ Files of a store at ``S.h5``::
     S.h5.lock       write lock (flock), holds the last writer's PID
     S.frames/       one immutable HDF5 file per frame cloud
 
+    S.h5.prev       the previous checkpoint (a hard link kept when a checkpoint replaces S.h5)
+    S.h5.journal.prev  the journal that followed S.h5.prev (its records are in S.h5)
+
 Every file is written to a ``.tmp`` sibling, fsynced, renamed into place, and the directory is
-fsynced, so a crash leaves either the old or the new version, never a torn one.
+fsynced, so a crash leaves either the old or the new version, never a torn one. Every HDF5 file
+is built in memory and written with a checksum header (:mod:`annotator.store.integrity`), so
+HDF5 itself never writes to disk (a full disk is a clean OSError) and damage is found before
+h5py parses anything.
 """
 
 from __future__ import annotations
@@ -18,21 +24,28 @@ import hashlib
 import json
 import os
 import re
+import shutil
 import uuid
+import warnings
+from contextlib import contextmanager
 from pathlib import Path
+from typing import Iterator
 
 import h5py
 import numpy as np
 
-from annotator.atomic import commit_tmp
+from annotator.atomic import fsync_path
 from annotator.clouds.camera import CameraIntrinsics, depth_to_points
 from annotator.clouds.frame import Frame
-from annotator.errors import SchemaError, StoreError
+from annotator.errors import SchemaError, StoreDamagedError, StoreError
+from annotator.store.integrity import frame_image, read_verified, write_file
 from annotator.store.records import Demonstration, pred_to_dict
 from annotator.store.state import StoreState
 
 __all__ = [
     "SCHEMA_VERSION",
+    "checkpoint_bytes",
+    "keep_previous",
     "FORMAT_NAME",
     "StorePaths",
     "write_checkpoint",
@@ -58,6 +71,8 @@ class StorePaths:
         self.journal = self.label.with_name(self.label.name + ".journal")
         self.lock = self.label.with_name(self.label.name + ".lock")
         self.tmp = self.label.with_name(self.label.name + ".tmp")
+        self.prev = self.label.with_name(self.label.name + ".prev")
+        self.journal_prev = self.journal.with_name(self.journal.name + ".prev")
         stem = self.label.stem if self.label.suffix.lower() in (".h5", ".hdf5") else self.label.name
         self.frames = self.label.with_name(stem + ".frames")
 
@@ -120,15 +135,16 @@ def _write_table(f: h5py.File, name: str, columns: list[tuple[str, str]], rows: 
             raise AssertionError(kind)
 
 
-def _read_table(f: h5py.File, name: str, columns: list[tuple[str, str]]) -> list[dict]:
+def _read_table(f: h5py.File, name: str, columns: list[tuple[str, str]], where: object = None) -> list[dict]:
+    where = f.filename if where is None else where
     if name not in f:
-        raise SchemaError(f"{f.filename}: missing group /{name}")
+        raise SchemaError(f"{where}: missing group /{name}")
     g = f[name]
     n = int(g.attrs.get("n_rows", 0))
     cols: dict[str, list] = {}
     for col, kind in columns:
         if col not in g:
-            raise SchemaError(f"{f.filename}: missing dataset /{name}/{col}")
+            raise SchemaError(f"{where}: missing dataset /{name}/{col}")
         ds = g[col]
         if kind in ("str", "json"):
             vals = ds.asstr()[()].tolist() if n else []
@@ -146,25 +162,26 @@ def _read_table(f: h5py.File, name: str, columns: list[tuple[str, str]]) -> list
         else:
             vals = [int(v) for v in ds[()]]
         if len(vals) != n:
-            raise SchemaError(f"{f.filename}: /{name}/{col} has {len(vals)} rows, expected {n}")
+            raise SchemaError(f"{where}: /{name}/{col} has {len(vals)} rows, expected {n}")
         cols[col] = vals
     return [{c: cols[c][i] for c, _ in columns} for i in range(n)]
 
 
-def _read_demos(f: h5py.File) -> list[Demonstration]:
+def _read_demos(f: h5py.File, where: object = None) -> list[Demonstration]:
     """The demonstrations table, column-wise (fast path of _read_table for the biggest table)."""
+    where = f.filename if where is None else where
     if "demonstrations" not in f:
-        raise SchemaError(f"{f.filename}: missing group /demonstrations")
+        raise SchemaError(f"{where}: missing group /demonstrations")
     g = f["demonstrations"]
     n = int(g.attrs.get("n_rows", 0))
     cols = {}
     for col, kind in DEMO_COLUMNS:
         if col not in g:
-            raise SchemaError(f"{f.filename}: missing dataset /demonstrations/{col}")
+            raise SchemaError(f"{where}: missing dataset /demonstrations/{col}")
         ds = g[col]
         cols[col] = (ds.asstr()[()].tolist() if n else []) if kind == "str" else ds[()]
         if len(cols[col]) != n:
-            raise SchemaError(f"{f.filename}: /demonstrations/{col} has {len(cols[col])} rows, expected {n}")
+            raise SchemaError(f"{where}: /demonstrations/{col} has {len(cols[col])} rows, expected {n}")
     p0 = np.ascontiguousarray(cols["p0"], dtype=np.float64).reshape(-1, 3)
     nz = np.ascontiguousarray(cols["nz"], dtype=np.float64).reshape(-1, 3)
     p0.setflags(write=False)
@@ -179,16 +196,65 @@ def _read_demos(f: h5py.File) -> list[Demonstration]:
     ]
 
 
-def write_checkpoint(paths: StorePaths, state: StoreState, journal_gen: str, journal_offset: int, next_gen: str) -> None:
-    """Write the whole state as the label file, atomically (tmp + fsync + rename + dir fsync).
+@contextmanager
+def _memory_file() -> Iterator[h5py.File]:
+    """A new HDF5 file that lives only in memory (HDF5 never touches the disk)."""
+    f = h5py.File(f"annotator-{uuid.uuid4().hex}.h5", "w", driver="core", backing_store=False,
+                  libver=("earliest", "v110"))
+    try:
+        yield f
+    finally:
+        f.close()
 
-    ``journal_gen``/``journal_offset``: the journal generation and byte offset this checkpoint
-    already contains; ``next_gen``: the generation of the fresh journal that follows it.
-    """
-    from annotator import __version__
 
-    tmp = paths.tmp
-    with h5py.File(tmp, "w", libver=("earliest", "v110")) as f:
+def _image(f: h5py.File) -> bytes:
+    f.flush()
+    return bytes(f.id.get_file_image())
+
+
+def _open_image(image: bytes) -> h5py.File:
+    return h5py.File(h5py.h5f.open_file_image(image), "r")
+
+
+def _link_replace(src: Path, dst: Path) -> None:
+    """Make ``dst`` a hard link to ``src`` (a copy where links are not supported), atomically."""
+    tmp = dst.with_name(dst.name + ".tmp")
+    try:
+        tmp.unlink()
+    except FileNotFoundError:
+        pass
+    try:
+        os.link(src, tmp)
+    except OSError:
+        shutil.copyfile(src, tmp)
+        fsync_path(tmp)
+    os.replace(tmp, dst)
+
+
+def keep_previous(paths: StorePaths) -> bool:
+    """Keep the current label file and its journal as ``S.h5.prev`` / ``S.h5.journal.prev`` (hard
+    links), if the label file verifies. Returns whether it was kept. Called before a checkpoint
+    replaces the label file; the journal is linked second so that the kept pair always chains
+    (see docs/store.md, "Recovery")."""
+    if not paths.label.exists():
+        return False
+    try:
+        read_verified(paths.label, "label file")
+    except (StoreError, OSError) as exc:
+        warnings.warn(f"{paths.label}: not kept as the previous checkpoint: {exc}", RuntimeWarning, stacklevel=3)
+        return False
+    _link_replace(paths.label, paths.prev)
+    if paths.journal.exists():
+        _link_replace(paths.journal, paths.journal_prev)
+    fsync_path(paths.label.parent)
+    return True
+
+
+def checkpoint_bytes(paths: StorePaths, state: StoreState, journal_gen: str, journal_offset: int, next_gen: str) -> bytes:
+    """The label file's bytes (checksum header + HDF5 image) for ``state``."""
+    from annotator._version import __version__
+
+    with _memory_file() as f:
         f.attrs["format"] = FORMAT_NAME
         f.attrs["schema_version"] = SCHEMA_VERSION
         f.attrs["tool_version"] = __version__
@@ -217,64 +283,100 @@ def write_checkpoint(paths: StorePaths, state: StoreState, journal_gen: str, jou
         _write_table(f, "predictions", PRED_COLUMNS, [
             pred_to_dict(p) for by_roi in state.preds.values() for p in by_roi.values()
         ])
-    commit_tmp(tmp, paths.label)
+        return frame_image(_image(f))
+
+
+def write_checkpoint(paths: StorePaths, state: StoreState, journal_gen: str, journal_offset: int, next_gen: str,
+                     *, keep_prev: bool = True) -> None:
+    """Write the whole state as the label file, atomically (tmp + fsync + rename + dir fsync),
+    keeping the one it replaces as ``S.h5.prev`` (``keep_prev``).
+
+    ``journal_gen``/``journal_offset``: the journal generation and byte offset this checkpoint
+    already contains; ``next_gen``: the generation of the fresh journal that follows it. A full
+    disk raises OSError with the label file untouched and no temporary file left.
+    """
+    data = checkpoint_bytes(paths, state, journal_gen, journal_offset, next_gen)
+    write_file(paths.tmp, data)
+    if keep_prev:
+        keep_previous(paths)
+    os.replace(paths.tmp, paths.label)
+    fsync_path(paths.label.parent)
+
+
+_PARSE_ERRORS = (KeyError, ValueError, TypeError, AttributeError, IndexError, OverflowError, OSError, RuntimeError)
 
 
 def read_checkpoint(path: Path) -> tuple[StoreState, dict]:
     """Read a label file -> (state, meta). meta: schema_version, journal_gen, journal_offset,
-    journal_next_gen, migrated_from (None or the old version). Raises SchemaError for files
-    this code cannot read."""
+    journal_next_gen, migrated_from (None or the old version), checksummed (bool). Raises
+    StoreDamagedError for a file that fails its checksum (before h5py parses it), SchemaError
+    for files this code cannot read."""
     try:
-        f = h5py.File(path, "r")
-    except OSError as exc:
+        image, verified = read_verified(Path(path), "label file")
+    except FileNotFoundError as exc:
+        raise StoreError(f"{path}: the label file is missing") from exc
+    try:
+        f = _open_image(image)
+    except _PARSE_ERRORS as exc:
         raise SchemaError(f"{path}: not a readable HDF5 file ({exc})") from exc
-    with f:
-        if "schema_version" not in f.attrs:
-            raise SchemaError(f"{path}: not an annotator label store (no schema_version attribute)")
-        raw = f.attrs["schema_version"]
-        try:
-            version = int(raw)
-            if version != raw:
-                raise ValueError
-        except (TypeError, ValueError):
-            raise SchemaError(f"{path}: unknown schema version {raw!r}") from None
-        if version > SCHEMA_VERSION:
-            raise SchemaError(
-                f"{path}: schema version {version} is newer than this annotator reads (up to "
-                f"{SCHEMA_VERSION}); upgrade annotator to open it"
-            )
-        if version == 0:
-            from annotator.store.migrate import read_v0
+    try:
+        with f:
+            state, meta = _read_checkpoint_file(f, path)
+    except (SchemaError, StoreDamagedError):
+        raise
+    except (StoreError, *_PARSE_ERRORS) as exc:  # only a file without checksum gets here
+        raise SchemaError(f"{path}: damaged or unreadable label file ({type(exc).__name__}: {exc})") from exc
+    meta["checksummed"] = verified
+    return state, meta
 
-            state = read_v0(f)
-            return state, {"schema_version": 0, "journal_gen": "", "journal_offset": 0,
-                           "journal_next_gen": "", "migrated_from": 0}
-        if version < 0:
-            raise SchemaError(f"{path}: unknown schema version {version}")
-        if f.attrs.get("format") != FORMAT_NAME:
-            raise SchemaError(f"{path}: format attribute is {f.attrs.get('format')!r}, expected {FORMAT_NAME!r}")
-        state = StoreState()
-        for rec in _read_table(f, "frames", FRAME_COLUMNS):
-            rec["k"] = "frame"
-            state.apply(rec)
-        for rec in _read_table(f, "rois", ROI_COLUMNS):
-            rec["k"] = "roi"
-            state.apply(rec)
-        for rec in _read_table(f, "references", REF_COLUMNS):
-            rec["k"] = "ref"
-            state.apply(rec)
-        for d in _read_demos(f):
-            state.add_demo(d)
-        for rec in _read_table(f, "predictions", PRED_COLUMNS):
-            rec["k"] = "pred"
-            state.apply(rec)
-        meta = {
-            "schema_version": version,
-            "journal_gen": str(f.attrs.get("journal_gen", "")),
-            "journal_offset": int(f.attrs.get("journal_offset", 0)),
-            "journal_next_gen": str(f.attrs.get("journal_next_gen", "")),
-            "migrated_from": None,
-        }
+
+def _read_checkpoint_file(f: h5py.File, path: Path) -> tuple[StoreState, dict]:
+    if "schema_version" not in f.attrs:
+        raise SchemaError(f"{path}: not an annotator label store (no schema_version attribute)")
+    raw = f.attrs["schema_version"]
+    try:
+        version = int(raw)
+        if version != raw:
+            raise ValueError
+    except (TypeError, ValueError):
+        raise SchemaError(f"{path}: unknown schema version {raw!r}") from None
+    if version > SCHEMA_VERSION:
+        raise SchemaError(
+            f"{path}: schema version {version} is newer than this annotator reads (up to "
+            f"{SCHEMA_VERSION}); upgrade annotator to open it"
+        )
+    if version == 0:
+        from annotator.store.migrate import read_v0
+
+        state = read_v0(f, str(path))
+        return state, {"schema_version": 0, "journal_gen": "", "journal_offset": 0,
+                       "journal_next_gen": "", "migrated_from": 0}
+    if version < 0:
+        raise SchemaError(f"{path}: unknown schema version {version}")
+    if f.attrs.get("format") != FORMAT_NAME:
+        raise SchemaError(f"{path}: format attribute is {f.attrs.get('format')!r}, expected {FORMAT_NAME!r}")
+    state = StoreState()
+    for rec in _read_table(f, "frames", FRAME_COLUMNS, path):
+        rec["k"] = "frame"
+        state.apply(rec)
+    for rec in _read_table(f, "rois", ROI_COLUMNS, path):
+        rec["k"] = "roi"
+        state.apply(rec)
+    for rec in _read_table(f, "references", REF_COLUMNS, path):
+        rec["k"] = "ref"
+        state.apply(rec)
+    for d in _read_demos(f, path):
+        state.add_demo(d)
+    for rec in _read_table(f, "predictions", PRED_COLUMNS, path):
+        rec["k"] = "pred"
+        state.apply(rec)
+    meta = {
+        "schema_version": version,
+        "journal_gen": str(f.attrs.get("journal_gen", "")),
+        "journal_offset": int(f.attrs.get("journal_offset", 0)),
+        "journal_next_gen": str(f.attrs.get("journal_next_gen", "")),
+        "migrated_from": None,
+    }
     return state, meta
 
 
@@ -325,11 +427,11 @@ def _z_from_u16(d16: np.ndarray, scale: np.float32) -> np.ndarray:
 
 
 def write_cloud(path: Path, frame: Frame, frame_id: str) -> str:
-    """Write one frame's cloud file atomically; returns the encoding used."""
+    """Write one frame's cloud file atomically, with its checksum; returns the encoding used."""
     encoding, data = choose_encoding(frame)
     tmp = path.with_name(path.name + ".tmp")
     n = len(frame.points)
-    with h5py.File(tmp, "w", libver=("earliest", "v110")) as f:
+    with _memory_file() as f:
         f.attrs["format"] = "annotator-frame"
         f.attrs["schema_version"] = SCHEMA_VERSION
         f.attrs["frame_id"] = frame_id
@@ -352,15 +454,26 @@ def write_cloud(path: Path, frame: Frame, frame_id: str) -> str:
             f.create_dataset("colors", data=frame.colors, chunks=(rows, 3) if n else None, **(_GZIP if n else {}))
         if frame.extrinsics is not None:
             f.create_dataset("extrinsics", data=frame.extrinsics)
-    commit_tmp(tmp, path)
+        blob = frame_image(_image(f))
+    write_file(tmp, blob)
+    os.replace(tmp, path)
+    fsync_path(path.parent)
     return encoding
 
 
 def read_cloud(path: Path) -> Frame:
-    """Read a frame cloud file back into a Frame (points bit-exact on finite values)."""
+    """Read a frame cloud file back into a Frame (points bit-exact on finite values); its
+    checksum is verified first (StoreDamagedError naming the file when it fails)."""
     try:
-        f = h5py.File(path, "r")
-    except OSError as exc:
+        image, _ = read_verified(Path(path), "frame cloud file")
+    except FileNotFoundError as exc:
+        raise StoreError(f"{path}: the frame cloud file is missing") from exc
+    except StoreDamagedError as exc:
+        raise StoreDamagedError(f"{exc}; the store cannot rebuild a cloud: re-import the frame from its source "
+                                "or restore the file from a backup", path) from exc
+    try:
+        f = _open_image(image)
+    except _PARSE_ERRORS as exc:
         raise StoreError(f"{path}: cannot read the frame cloud ({exc})") from exc
     with f:
         try:

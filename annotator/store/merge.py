@@ -11,19 +11,28 @@ disagreement is listed in the report:
 - ``roi`` / ``reference`` / ``frame``: the same id with different content; the first input's is kept
   (a frame whose cloud differs refuses the merge: labels on it would point at the wrong cloud).
 - ``prediction``: the same model, frame and ROI predicted differently; the newer is kept.
+
+The merged store is built in a temporary directory beside ``out`` and moved into place only when
+it is complete (frames directory first, the label file last, which cannot clobber anything): a
+killed merge leaves no ``out`` behind, only a ``.OUT.merge-*`` directory the next merge removes.
 """
 
 from __future__ import annotations
 
+import errno
 import json
 import os
+import shutil
+import uuid
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from annotator.atomic import fsync_path
 from annotator.errors import StoreError
 from annotator.store.label_store import LabelStore
+from annotator.store.layout import StorePaths
 from annotator.store.records import Demonstration
 
 __all__ = ["Conflict", "MergeReport", "merge_stores"]
@@ -84,6 +93,7 @@ def merge_stores(inputs: list[str | os.PathLike], out: str | os.PathLike) -> Mer
     if len(inputs) < 1:
         raise StoreError("merge needs at least one input store")
     out_path = Path(out)
+    _remove_leftovers(out_path)
     if out_path.exists():
         raise StoreError(f"{out_path}: already exists; merge writes a new store")
     names = [str(p) for p in inputs]
@@ -95,18 +105,18 @@ def merge_stores(inputs: list[str | os.PathLike], out: str | os.PathLike) -> Mer
         # ---- plan everything first (refusals happen before anything is written)
         frames: dict[str, tuple[int, dict]] = {}
         for i, s in enumerate(stores):
-            for fid in s.frame_ids():
-                rec = s._state.frames[fid]
+            for rec in s.frame_infos():
+                fid = rec.frame_id
                 if fid not in frames:
                     frames[fid] = (i, rec)
                     continue
                 j, first = frames[fid]
-                if (first["has_cloud"], first["digest"]) != (rec["has_cloud"], rec["digest"]):
+                if (first.has_cloud, first.digest) != (rec.has_cloud, rec.digest):
                     raise StoreError(
                         f"frame {fid!r} has a different cloud in {names[j]} and {names[i]}; cannot merge "
                         "(rename the frame in one of them)"
                     )
-                diff = [k for k in ("source", "group", "split", "camera_id", "metadata") if first.get(k) != rec.get(k)]
+                diff = [k for k in ("source", "group", "split", "camera_id", "metadata") if getattr(first, k) != getattr(rec, k)]
                 if diff:
                     report.conflicts.append(Conflict("frame", (fid,), f"{', '.join(diff)} differ",
                                                      (names[j], names[i]), names[j]))
@@ -176,39 +186,95 @@ def merge_stores(inputs: list[str | os.PathLike], out: str | os.PathLike) -> Mer
                     elif key not in table:
                         table[key] = (i, p)
 
-        # ---- write
-        with LabelStore(out_path) as dst:
-            with dst.batch():
-                for fid, (i, _) in frames.items():
-                    dst._copy_frame(stores[i], fid)
-                for (fid, rid), (_, r) in rois.items():
-                    dst.add_roi(fid, rid, r.center)
-                for (fid, rid), (_, r) in refs.items():
-                    dst.add_reference(fid, rid, r.plane)
-                for fid, rid in orphan_rois:
-                    dst.add_roi(fid, rid)
-                for d in ordered:
-                    dst._import_demonstration(d)
-                for fid, rid in orphan_rois:
-                    try:
-                        dst.delete_roi(fid, rid)
-                    except StoreError as exc:
-                        report.conflicts.append(Conflict("roi", (fid, rid), f"deleted in its input but labelled: {exc}",
-                                                         tuple(names), "the ROI (centre unknown: origin)"))
-                for m, table in preds.items():
-                    for (_, p) in table.values():
-                        dst._import_prediction(p)
-            dst.checkpoint()
-            report.frames = len(dst.frame_ids())
-            report.rois = len(dst.rois())
-            report.references = len(dst.references())
-            report.demonstration_versions = len(dst.demonstrations(latest=False, include_deleted=True))
-            report.labels = len(dst.demonstrations())
-            report.predictions = sum(len(dst.predictions(m)) for m in dst.model_ids())
+        # ---- write, into a temporary store beside out
+        tmp_dir = out_path.absolute().parent / f".{out_path.name}.merge-{os.getpid()}-{uuid.uuid4().hex[:8]}"
+        tmp_dir.mkdir()
+        tmp_out = tmp_dir / out_path.name
+        try:
+            _write_merged(tmp_out, stores, frames, rois, refs, orphan_rois, ordered, preds, names, report)
+            _publish(tmp_out, out_path)
+        finally:
+            shutil.rmtree(tmp_dir, ignore_errors=True)
     finally:
         for s in stores:
             s.close()
     return report
+
+
+def _write_merged(tmp_out: Path, stores, frames, rois, refs, orphan_rois, ordered, preds, names, report) -> None:
+    with LabelStore(tmp_out) as dst:
+        with dst.batch():
+            for fid, (i, _) in frames.items():
+                dst.copy_frame_from(stores[i], fid)
+            for (fid, rid), (_, r) in rois.items():
+                dst.add_roi(fid, rid, r.center)
+            for (fid, rid), (_, r) in refs.items():
+                dst.add_reference(fid, rid, r.plane)
+            for fid, rid in orphan_rois:
+                dst.add_roi(fid, rid)
+            for d in ordered:
+                dst.import_demonstration(d)
+            for fid, rid in orphan_rois:
+                try:
+                    dst.delete_roi(fid, rid)
+                except StoreError as exc:
+                    report.conflicts.append(Conflict("roi", (fid, rid), f"deleted in its input but labelled: {exc}",
+                                                     tuple(names), "the ROI (centre unknown: origin)"))
+            for m, table in preds.items():
+                for (_, p) in table.values():
+                    dst.import_prediction(p)
+        dst.checkpoint()
+        report.frames = len(dst.frame_ids())
+        report.rois = len(dst.rois())
+        report.references = len(dst.references())
+        report.demonstration_versions = len(dst.demonstrations(latest=False, include_deleted=True))
+        report.labels = len(dst.demonstrations())
+        report.predictions = sum(len(dst.predictions(m)) for m in dst.model_ids())
+
+
+def _remove_leftovers(out: Path) -> None:
+    """Temporary directories of merges into ``out`` that were killed (their PID is gone), and a
+    frames directory that such a merge moved into place without its label file."""
+    parent = out.absolute().parent
+    for d in parent.glob(f".{out.name}.merge-*"):
+        try:
+            pid = int(d.name.rsplit("-", 2)[-2])
+            os.kill(pid, 0)
+            continue  # that merge is still running
+        except (ValueError, IndexError):
+            continue
+        except ProcessLookupError:
+            pass
+        except PermissionError:
+            continue
+        shutil.rmtree(d, ignore_errors=True)
+    frames = StorePaths(out).frames
+    if not out.exists() and (frames / _INCOMPLETE).exists():
+        shutil.rmtree(frames, ignore_errors=True)
+
+
+_INCOMPLETE = ".merge-incomplete"
+
+
+def _publish(tmp_out: Path, out: Path) -> None:
+    """Move the finished store at ``tmp_out`` to ``out``: frames first (marked incomplete until
+    the label file is in place), then the label file by a link that fails rather than clobber."""
+    src, dst = StorePaths(tmp_out), StorePaths(out)
+    if src.frames.is_dir():
+        (src.frames / _INCOMPLETE).touch()
+        if dst.frames.exists():
+            raise StoreError(f"{dst.frames}: already exists; merge writes a new store")
+        os.rename(src.frames, dst.frames)
+    try:
+        os.link(src.label, dst.label)  # never replaces an existing file
+    except FileExistsError:
+        raise StoreError(f"{out}: appeared while merging; merge writes a new store") from None
+    except OSError as exc:
+        if exc.errno not in (errno.EPERM, errno.EXDEV, errno.ENOTSUP, errno.EOPNOTSUPP):
+            raise
+        os.rename(src.label, dst.label)
+    fsync_path(dst.label.parent)
+    (dst.frames / _INCOMPLETE).unlink(missing_ok=True)
 
 
 def write_report(report: MergeReport, path: str | os.PathLike) -> None:

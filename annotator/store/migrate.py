@@ -25,8 +25,8 @@ from annotator.store.state import StoreState
 __all__ = ["read_v0"]
 
 
-def read_v0(f: h5py.File) -> StoreState:
-    name = f.filename
+def read_v0(f: h5py.File, name: str | None = None) -> StoreState:
+    name = f.filename if name is None else name
     for ds in ("frame_ids", "labels"):
         if ds not in f:
             raise SchemaError(f"{name}: schema 0 file without /{ds}; cannot migrate it")
