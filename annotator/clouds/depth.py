@@ -136,7 +136,7 @@ def read_depth_png(path: str | Path, intrinsics: IntrinsicsLike = None, color: C
             intr = KINECT_V2
         else:
             raise CloudReadError(
-                path, f"{w}x{h} depth image and no intrinsics: pass intrinsics= or put "
+                path, f"{w}x{h} depth image and no intrinsics: give them with --intrinsics FILE.json or put "
                 f"{path.stem}.intrinsics.json beside it (Kinect V2 defaults fit 512x424 only)"
             )
     else:
