@@ -139,13 +139,17 @@ def assign_splits(groups: list[str], fractions: tuple[float, float, float] = (0.
     return out
 
 
+def _check_jitter(jitter_m: float) -> None:
+    if not (np.isfinite(jitter_m) and jitter_m >= 0):
+        raise ExportError(f"--jitter must be a non-negative number of metres, got {jitter_m}")
+
+
 def build_trainset(sources: list[SampleSource], spec: CropSpec | None = None, jitter_m: float = 0.03,
                    seed: int = 0, min_points: int = DEFAULT_MIN_POINTS) -> tuple["BuiltSet", list[str]]:
     """Crop, centre and sample every source with ``spec`` (default :class:`CropSpec`); returns
     (a :class:`BuiltSet`, refusals)."""
     spec = CropSpec() if spec is None else spec
-    if not (np.isfinite(jitter_m) and jitter_m >= 0):
-        raise ExportError(f"--jitter must be a non-negative number of metres, got {jitter_m}")
+    _check_jitter(jitter_m)
     rng = np.random.default_rng(seed)
     cols: dict[str, list] = {k: [] for k in ("points", "p0", "nz", "offset", "crop_center", "frame_id", "roi",
                                              "group", "split", "n_in_sphere", "resampled", "pool")}
@@ -249,6 +253,7 @@ def export_store(store_path: str | Path, out: str | Path, labels: str = "demonst
     the report."""
     from annotator.store import LabelStore
 
+    _check_jitter(jitter_m)  # bad settings first, before the labels are chosen
     with LabelStore(str(store_path), readonly=True) as store:
         sel = None if labels == "references" else select_labels(
             store, annotator=annotator, round=round, mean_rounds=mean_rounds, include_models=include_models)
