@@ -21,6 +21,7 @@ import http
 import ipaddress
 import json
 import logging
+import secrets
 import ssl
 import struct
 import threading
@@ -303,12 +304,12 @@ class VRFrontEnd:
                 raise AnnotatorError(f"allow_origins {o!r}: expected scheme://host[:port]")
             origins.add(key)
         g = self._viser_guard
-        return ServerGuard(
-            host=self.host, port=int(self.port), origins=frozenset(origins),
-            tokens=dict(g.tokens) if g is not None else {},
-            token_required=bool(g.token_required) if g is not None else self.host not in LOOPBACK_NAMES,
-            log=self.rejects,
-        )
+        tokens = dict(g.tokens) if g is not None else {}
+        required = bool(g.token_required) if g is not None else self.host not in LOOPBACK_NAMES
+        if required and not tokens:  # a network bind on its own: make a token, as secure_server does
+            tokens[secrets.token_urlsafe(24)] = None
+        return ServerGuard(host=self.host, port=int(self.port), origins=frozenset(origins),
+                           tokens=tokens, token_required=required, log=self.rejects)
 
     # ---- HTTP ------------------------------------------------------------------------------
     def _load_files(self) -> None:

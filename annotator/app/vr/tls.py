@@ -71,20 +71,19 @@ def _reusable(cert_path: Path, key_path: Path, hosts: tuple[str, ...]) -> bool:
 
 def self_signed_certificate(
     directory: Path | str | None = None,
-    hosts: tuple[str, ...] | list[str] = DEFAULT_HOSTS,
+    hosts: tuple[str, ...] | list[str] = (),
     *,
     days: int = 825,
     force: bool = False,
 ) -> tuple[Path, Path]:
     """(certificate path, key path), PEM, in ``directory`` (default :func:`default_cert_dir`).
 
-    ``hosts``: DNS names and IP addresses the certificate is valid for (its subject alternative
-    names; add the machine's LAN address for a headset on Wi-Fi). A valid existing pair covering
-    ``hosts`` is reused unless ``force``. ``days``: validity (825 is the most browsers accept).
+    The certificate is valid for localhost, 127.0.0.1 and ::1 and the extra ``hosts`` (DNS names
+    or IP addresses, e.g. the machine's LAN address for a headset on Wi-Fi): its subject
+    alternative names. A valid existing pair covering them is reused unless ``force``.
+    ``days``: validity (825 is the most browsers accept).
     """
-    hosts = tuple(dict.fromkeys(str(h) for h in hosts if str(h)))
-    if not hosts:
-        raise AnnotatorError("self_signed_certificate: no host name given")
+    hosts = tuple(dict.fromkeys([*DEFAULT_HOSTS, *(str(h).strip("[]") for h in hosts if str(h))]))
     d = Path(directory) if directory is not None else default_cert_dir()
     cert_path, key_path = d / CERT_NAME, d / KEY_NAME
     if not force and _reusable(cert_path, key_path, hosts):

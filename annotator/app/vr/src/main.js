@@ -10,7 +10,7 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
 const GRAB_RADIUS = 0.12; // m (world): a grip squeezed this close to P0 grabs the tool
 const VIEW_POINT = new THREE.Vector3(0, 1.3, -0.7); // where the cloud's centroid is placed
-const POINT_SIZE = 0.004; // m, about the Kinect's pixel spacing at 1.5 m
+const POINT_SIZE = 0.003; // m, about the Kinect's pixel spacing at 1.5 m
 // Camera frame -> three.js (y up, z back): half a turn about x.
 const CAM_TO_THREE = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(1, 0, 0), Math.PI);
 const Z = new THREE.Vector3(0, 0, 1);
@@ -77,7 +77,7 @@ panelCanvas.height = 360;
 const panelTex = new THREE.CanvasTexture(panelCanvas);
 panelTex.colorSpace = THREE.SRGBColorSpace;
 const panel = new THREE.Mesh(new THREE.PlaneGeometry(0.48, 0.27), new THREE.MeshBasicMaterial({ map: panelTex, transparent: true }));
-panel.position.set(-0.5, 1.45, -0.75);
+panel.position.set(-0.38, 1.68, -0.8);
 panel.lookAt(0, 1.5, 0);
 scene.add(panel);
 
@@ -202,7 +202,7 @@ function panelLines() {
     [`Frame ${state.index + 1} / ${state.n_frames}   ${state.frame_id}`, '#fff'],
     [`${state.annotator} · round ${state.round} · done ${state.done} / ${state.total}`, '#bbb'],
     [roi ? `ROI ${roi.roi_id}: ${roi.status ?? 'not labeled'}` : 'no ROI on this frame', '#fff'],
-    [state.dirty ? 'unsaved' : 'saved', state.dirty ? '#f0c040' : '#70d070'],
+    [state.dirty ? 'unsaved changes' : 'no unsaved changes', state.dirty ? '#f0c040' : '#70d070'],
   ];
   if (state.outside_crop) lines.push(['P0 is outside the crop sphere', '#ffa000']);
   for (const m of state.messages) lines.push([m.text, { info: '#9cf', warning: '#fc6', error: '#f77' }[m.level] || '#ddd']);
@@ -252,7 +252,7 @@ function endGrab(grip) {
   if (toolGrab && toolGrab.grip === grip) {
     toolGrab = null;
     const nz = Z.clone().applyQuaternion(tool.quaternion).normalize();
-    send('move_tool', { p0: tool.position.toArray(), nz: nz.toArray() });
+    send('move_tool', { p0: tool.position.toArray(), nz: nz.toArray(), end: true });
   } else if (worldGrabs.delete(grip)) anchorWorldGrabs();
 }
 

@@ -1,0 +1,264 @@
+"""The VR server without a browser: a real store, the real server on a free port, websocket
+clients speaking its protocol (JSON ops in, binary cloud + JSON state out), the Origin/Host/token
+gate, autosave on disconnect, the self-signed certificate and https, and that the committed page
+bundle is what its source builds to."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import ssl
+import subprocess
+import urllib.error
+import urllib.request
+from pathlib import Path
+
+import numpy as np
+import pytest
+from websockets.exceptions import InvalidStatus
+from websockets.sync.client import connect
+
+from annotator.app.session import LabelingWorkspace
+from annotator.app.vr.server import STATIC_DIR, VRFrontEnd, decode_cloud, encode_cloud
+from annotator.app.vr.tls import self_signed_certificate, server_ssl_context
+from annotator.store import LabelStore
+
+REPO = Path(__file__).resolve().parent.parent
+SAMPLE = REPO / "datasets" / "sample" / "sample.h5"
+
+
+def _store(path: Path, n: int = 2) -> list[str]:
+    with LabelStore(path) as out, LabelStore(SAMPLE, readonly=True) as src:
+        ids = src.frame_ids()[:n]
+        for fid in ids:
+            out.add_frame(src.load_frame(fid), frame_id=fid)
+            for roi in src.rois(fid):
+                out.add_roi(fid, roi.roi_id, center=tuple(roi.center))
+    return ids
+
+
+@pytest.fixture
+def served(tmp_path):
+    path = tmp_path / "s.h5"
+    ids = _store(path)
+    ws = LabelingWorkspace(path)
+    vr = VRFrontEnd(ws, "alice").start()
+    yield ws, vr, ids
+    vr.stop()
+    ws.close()
+
+
+def _client(vr: VRFrontEnd, **kw):
+    return connect(f"ws://127.0.0.1:{vr.port}/ws", max_size=None, open_timeout=10, **kw)
+
+
+def _recv_state(c) -> dict:
+    while True:
+        m = c.recv(timeout=20)
+        if isinstance(m, str):
+            return json.loads(m)
+
+
+def test_cloud_message_roundtrip():
+    rng = np.random.default_rng(0)
+    pts = rng.normal(size=(1001, 3)).astype(np.float32)
+    rgb = rng.integers(0, 256, size=(1001, 3), dtype=np.uint8)
+    data = encode_cloud(pts, rgb, 7)
+    assert len(data) == 12 + 15 * 1001
+    p, c, seq = decode_cloud(data)
+    np.testing.assert_array_equal(p, pts)
+    np.testing.assert_array_equal(c, rgb)
+    assert seq == 7
+    with pytest.raises(ValueError, match="colours"):
+        encode_cloud(pts, rgb[:5], 1)
+    with pytest.raises(ValueError, match="does not hold"):
+        decode_cloud(data[:-1])
+
+
+def test_protocol_label_save_next_and_errors(served):
+    ws, vr, ids = served
+    with _client(vr) as c:
+        cloud = c.recv(timeout=20)
+        pts, rgb, seq = decode_cloud(cloud)
+        prep = ws.prepared(ids[0])
+        np.testing.assert_array_equal(pts, prep.points)
+        np.testing.assert_array_equal(rgb, prep.colors("rgb"))
+        st = json.loads(c.recv(timeout=20))
+        assert st["type"] == "state" and st["cloud_seq"] == seq == 1
+        assert st["frame_id"] == ids[0] and st["annotator"] == "alice" and st["n_frames"] == len(ids)
+        roi = st["selected"]
+
+        # saving an untouched ROI writes nothing, and the page is told why
+        c.send(json.dumps({"op": "save"}))
+        st = _recv_state(c)
+        assert any("place the tool first" in m["text"] for m in st["messages"])
+        with ws.lock:
+            assert ws.store.latest(ids[0], roi, "alice", 1) is None
+
+        p0 = np.asarray(st["tool_p0"]) + [0.01, 0.0, -0.005]
+        nz = np.array([0.0, -0.6, -0.8])
+        c.send(json.dumps({"op": "move_tool", "p0": p0.tolist(), "nz": nz.tolist(), "end": True}))
+        st = _recv_state(c)
+        assert st["dirty"] and st["tool_placed"]
+        c.send(json.dumps({"op": "save"}))
+        st = _recv_state(c)
+        with ws.lock:
+            d = ws.store.latest(ids[0], roi, "alice", 1)
+        assert d.status == "ok" and d.provenance == "annotator serve (vr)"
+        np.testing.assert_allclose(d.p0, p0, atol=1e-12)
+        np.testing.assert_allclose(d.nz, nz, atol=1e-12)
+
+        # malformed messages get an error naming the field; the connection stays usable
+        for bad, what in [
+            ("not json", "Expecting value"),
+            (json.dumps([1, 2]), '"op"'),
+            (json.dumps({"op": "rm -rf"}), "unknown op"),
+            (json.dumps({"op": "move_tool", "p0": [0, 0], "nz": [0, 0, 1]}), "'p0'"),
+            (json.dumps({"op": "move_tool", "p0": [0, 0, 1e9], "nz": [0, 0, 1]}), "'p0'"),
+            (json.dumps({"op": "open", "index": "3"}), "'index'"),
+            (json.dumps({"op": "mark", "status": "ok"}), "'status'"),
+        ]:
+            c.send(bad)
+            err = json.loads(c.recv(timeout=20))
+            assert err["type"] == "error" and what in err["text"], (bad, err)
+        c.send(b"\x00\x01")
+        assert "binary" in json.loads(c.recv(timeout=20))["text"]
+
+        # next frame: a new cloud first, then the state
+        c.send(json.dumps({"op": "next"}))
+        m = c.recv(timeout=20)
+        assert isinstance(m, bytes) and decode_cloud(m)[2] == 2
+        st = json.loads(c.recv(timeout=20))
+        assert st["index"] == 1 and st["cloud_seq"] == 2 and st["frame_id"] == ids[1]
+        # an op that stays on the frame sends no cloud again
+        c.send(json.dumps({"op": "state"}))
+        assert isinstance(c.recv(timeout=20), str)
+
+
+def test_disconnect_autosaves(served):
+    ws, vr, ids = served
+    with _client(vr) as c:
+        st = _recv_state(c)
+        roi = st["selected"]
+        p0 = (np.asarray(st["tool_p0"]) + [0.0, 0.02, 0.0]).tolist()
+        c.send(json.dumps({"op": "move_tool", "p0": p0, "nz": st["tool_nz"]}))
+        assert _recv_state(c)["dirty"]
+    # the handler closes the session (autosave) once it sees the close
+    import time
+
+    deadline = time.monotonic() + 10
+    d = None
+    while time.monotonic() < deadline and d is None:
+        with ws.lock:
+            d = ws.store.latest(ids[0], roi, "alice", 1)
+        time.sleep(0.05)
+    assert d is not None and d.status == "ok"
+    np.testing.assert_allclose(d.p0, p0, atol=1e-12)
+
+
+def test_only_own_origin_and_loopback_host(served):
+    ws, vr, ids = served
+    for origin in ("http://evil.example", f"http://127.0.0.1:{vr.port + 1}", f"https://127.0.0.1:{vr.port}"):
+        with pytest.raises(InvalidStatus) as e:
+            _client(vr, origin=origin).close()
+        assert e.value.response.status_code == 403
+    for origin in (f"http://127.0.0.1:{vr.port}", f"http://localhost:{vr.port}"):
+        with _client(vr, origin=origin) as c:
+            assert isinstance(c.recv(timeout=20), bytes)
+    # DNS rebinding: a page of evil.example resolving to 127.0.0.1 asks with its own Host
+    req = urllib.request.Request(vr.url(), headers={"Host": f"evil.example:{vr.port}"})
+    with pytest.raises(urllib.error.HTTPError) as e:
+        urllib.request.urlopen(req, timeout=10)
+    assert e.value.code == 403
+    # the page and the mesh are served; nothing else is
+    with urllib.request.urlopen(vr.url(), timeout=10) as r:
+        assert b"vr.js" in r.read() and "default-src 'self'" in r.headers["Content-Security-Policy"]
+    with urllib.request.urlopen(vr.url() + "scissors.glb", timeout=10) as r:
+        assert r.read()[:4] == b"glTF"
+    for bad in ("../server.py", "static/vr.js", "nope"):
+        with pytest.raises(urllib.error.HTTPError) as e:
+            urllib.request.urlopen(vr.url() + bad, timeout=10)
+        assert e.value.code == 404
+
+
+def test_network_bind_needs_a_token(tmp_path):
+    path = tmp_path / "t.h5"
+    _store(path, 1)
+    ws = LabelingWorkspace(path)
+    vr = VRFrontEnd(ws, "alice", host="0.0.0.0").start()
+    try:
+        assert vr.guard.token_required
+        url = vr.url()
+        assert "?token=" in url
+        with pytest.raises(urllib.error.HTTPError) as e:
+            urllib.request.urlopen(f"http://127.0.0.1:{vr.port}/", timeout=10)
+        assert e.value.code == 403
+        with pytest.raises(InvalidStatus):
+            _client(vr).close()
+        token = url.split("?token=", 1)[1]
+        with connect(f"ws://127.0.0.1:{vr.port}/ws?token={token}", max_size=None) as c:
+            assert isinstance(c.recv(timeout=20), bytes)
+    finally:
+        vr.stop()
+        ws.close()
+
+
+def test_self_signed_certificate_and_https(tmp_path):
+    x509 = pytest.importorskip("cryptography.x509", reason="cryptography is not installed")
+    cert, key = self_signed_certificate(tmp_path / "tls", hosts=("192.168.1.20",))
+    assert (key.stat().st_mode & 0o777) == 0o600
+    c = x509.load_pem_x509_certificate(cert.read_bytes())
+    san = c.extensions.get_extension_for_class(x509.SubjectAlternativeName).value
+    assert "localhost" in san.get_values_for_type(x509.DNSName)
+    assert {str(a) for a in san.get_values_for_type(x509.IPAddress)} == {"127.0.0.1", "::1", "192.168.1.20"}
+    # reused while valid and covering the hosts; remade for a new host
+    again = self_signed_certificate(tmp_path / "tls")
+    assert again[0].read_bytes() == cert.read_bytes()
+    first = cert.read_bytes()
+    self_signed_certificate(tmp_path / "tls", hosts=("quest.lan",))
+    assert cert.read_bytes() != first
+    c2 = x509.load_pem_x509_certificate(cert.read_bytes())
+    assert "quest.lan" in c2.extensions.get_extension_for_class(x509.SubjectAlternativeName).value.get_values_for_type(x509.DNSName)
+
+    path = tmp_path / "h.h5"
+    ids = _store(path, 1)
+    ws = LabelingWorkspace(path)
+    vr = VRFrontEnd(ws, "alice", ssl_context=server_ssl_context(cert, key)).start()
+    try:
+        assert vr.url().startswith("https://")
+        client_ctx = ssl.create_default_context(cafile=str(cert))
+        with urllib.request.urlopen(vr.url(), context=client_ctx, timeout=10) as r:
+            assert b"vr.js" in r.read()
+        with connect(f"wss://localhost:{vr.port}/ws", ssl=client_ctx, max_size=None,
+                     origin=f"https://localhost:{vr.port}") as c:
+            pts, _, _ = decode_cloud(c.recv(timeout=20))
+            assert len(pts) == len(ws.prepared(ids[0]).points)
+        # a client that does not trust the certificate is refused by TLS
+        with pytest.raises(urllib.error.URLError):
+            urllib.request.urlopen(vr.url(), context=ssl.create_default_context(), timeout=10)
+    finally:
+        vr.stop()
+        ws.close()
+
+
+def test_bad_certificate_is_a_clear_error(tmp_path):
+    from annotator.errors import AnnotatorError
+
+    (tmp_path / "c.pem").write_text("not a certificate")
+    (tmp_path / "k.pem").write_text("not a key")
+    with pytest.raises(AnnotatorError, match="cannot load the TLS certificate"):
+        server_ssl_context(tmp_path / "c.pem", tmp_path / "k.pem")
+
+
+def test_committed_bundle_is_built_from_source(tmp_path):
+    """static/vr.js is what `make vr` builds from src/main.js with the pinned packages."""
+    esbuild = REPO / "node_modules" / ".bin" / "esbuild"
+    if not esbuild.exists():
+        if shutil.which("node") is None:
+            pytest.skip("node is missing: cannot rebuild the VR page to compare")
+        pytest.fail(f"{esbuild} is missing: run `npm ci` in the repository (make test does)")
+    out = tmp_path / "vr.js"
+    cmd = json.loads((REPO / "package.json").read_text())["scripts"]["build"].split()
+    cmd = [str(esbuild)] + [a if not a.startswith("--outfile=") else f"--outfile={out}" for a in cmd[1:]]
+    subprocess.run(cmd, cwd=REPO, check=True, capture_output=True, timeout=120)
+    assert out.read_bytes() == (STATIC_DIR / "vr.js").read_bytes(), "static/vr.js is stale: run `make vr` and commit it"
