@@ -1,0 +1,245 @@
+"""The labeling session's rules, without a browser or a websocket (annotator.app.session).
+
+Every test runs a real LabelingWorkspace over a real HDF5 store and checks what the store holds.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from annotator.app.frames import median_spacing
+from annotator.app.session import LabelingWorkspace
+from annotator.app.views import cloud_sphere, fit_sphere, project, PANEL_FRACTION
+from annotator.store import LabelStore
+from test_app_labeling import bump_frame, make_store
+
+
+@pytest.fixture
+def ws(tmp_path: Path):
+    path = tmp_path / "labels.h5"
+    ids = make_store(path)
+    w = LabelingWorkspace(path, prefetch=False)
+    yield w, ids
+    w.close()
+
+
+def demos(ws: LabelingWorkspace, **kw) -> list:
+    with ws.lock:
+        return ws.store.demonstrations(**kw)
+
+
+def on_bump(fid_index: int = 0) -> np.ndarray:
+    """A cloud point on the bump of frame ``fid_index`` (pixel row 24, column 40)."""
+    f = bump_frame(fid_index)
+    return f.points[f.pixel_index(24, 40)].astype(np.float64)
+
+
+def test_the_session_module_needs_no_viser():
+    code = "import sys, annotator.app.session, annotator.app.views; assert 'viser' not in sys.modules"
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_saving_an_untouched_roi_writes_nothing_and_says_so(ws):
+    w, ids = ws
+    s = w.open_session("alice")
+    st = s.open(0)
+    assert st.selected == "ear_left" and not st.tool_placed
+    st = s.save()
+    assert demos(w) == []
+    assert any("place the tool first" in m.text for m in st.messages)
+    st = s.save_and_next()
+    assert demos(w) == [] and st.index == 0 and st.selected == "ear_left"
+    s.next_frame()
+    s.close()
+    assert demos(w) == []  # neither the frame switch nor the close autosaved anything
+
+
+def test_a_click_off_the_cloud_moves_nothing(ws):
+    w, ids = ws
+    s = w.open_session("alice")
+    st0 = s.open(0)
+    # A ray to the side of the 64x48 bump frame (0.64 m wide at z = 1): far from every point.
+    st = s.click((0.0, 0.0, 0.0), (2.0, 0.0, 1.0))
+    assert any("missed the cloud" in m.text for m in st.messages)
+    np.testing.assert_array_equal(st.tool_p0, st0.tool_p0)
+    assert not st.dirty and not st.tool_placed
+    s.save()
+    s.close()
+    assert demos(w) == []
+
+
+def test_a_click_on_the_cloud_places_p0_and_close_saves_it(ws):
+    w, ids = ws
+    s = w.open_session("alice")
+    s.open(0)
+    target = on_bump(0)
+    st = s.click((0.0, 0.0, 0.0), target + [0.0004, 0.0, 0.0])
+    np.testing.assert_allclose(st.tool_p0, target, atol=1e-7)
+    assert st.dirty and st.tool_placed
+    s.close()  # the browser went away: autosaved as ok
+    (d,) = demos(w)
+    assert (d.roi_id, d.status, d.annotator, d.round) == ("ear_left", "ok", "alice", 1)
+    np.testing.assert_allclose(d.p0, target, atol=1e-7)
+
+
+def test_the_click_tolerance_is_a_few_point_spacings(ws):
+    w, ids = ws
+    s = w.open_session("alice")
+    st = s.open(0)
+    spacing = st.frame.spacing
+    assert 0.009 < spacing < 0.011  # the bump frame's 1 cm grid
+    edge = st.frame.points[np.argmax(st.frame.points[:, 0])].astype(np.float64)
+    near = edge + [2.0 * spacing, 0.0, 0.0]  # two spacings beyond the last column: counts
+    far = edge + [4.0 * spacing, 0.0, 0.0]  # four: does not
+    assert s.click((near[0], near[1], 0.0), (0.0, 0.0, 1.0)).tool_placed
+    st = s.undo()
+    assert not st.tool_placed
+    assert not s.click((far[0], far[1], 0.0), (0.0, 0.0, 1.0)).tool_placed
+
+
+def test_undo_and_redo_step_one_edit_at_a_time(ws):
+    w, ids = ws
+    s = w.open_session("alice")
+    s.open(0)
+    nz = np.array([0.0, 0.0, -1.0])
+    s.move_tool((0.01, 0.0, 0.9), nz)
+    s.move_tool((0.02, 0.0, 0.9), nz)  # the same drag: one undo step
+    s.end_move()
+    s.move_tool((0.05, 0.0, 0.9), nz)
+    s.end_move()
+    st = s.undo()
+    np.testing.assert_array_equal(st.tool_p0, [0.02, 0.0, 0.9])
+    st = s.undo()
+    assert not st.tool_placed and not st.dirty  # back to the untouched start
+    st = s.redo()
+    np.testing.assert_array_equal(st.tool_p0, [0.02, 0.0, 0.9])
+    st = s.redo()
+    np.testing.assert_array_equal(st.tool_p0, [0.05, 0.0, 0.9])
+    assert any("nothing to redo" in m.text for m in s.redo().messages)
+    s.save()
+    assert len(demos(w)) == 1
+    st = s.undo()  # undoes the save: the label is deleted (a new version), the edit stays undoable
+    assert demos(w) == [] and st.rois[0].status is None
+    st = s.redo()
+    (d,) = demos(w)
+    np.testing.assert_array_equal(d.p0, [0.05, 0.0, 0.9])
+
+
+def test_skip_needs_no_placement_but_unsure_does(ws):
+    w, ids = ws
+    s = w.open_session("alice")
+    s.open(0)
+    st = s.mark("unsure", "hidden behind the head")
+    assert demos(w) == [] and any("place the tool first" in m.text for m in st.messages)
+    s.mark("skip", "no ear")
+    (d,) = demos(w)
+    assert d.status == "skip" and d.comment == "no ear" and not d.has_plane
+    s.select_roi("ear_right")
+    s.move_tool((0.05, 0.0, 0.9), (0.0, 0.0, -1.0))
+    s.mark("unsure", "ear folded")
+    got = {x.roi_id: x for x in demos(w)}
+    assert got["ear_right"].status == "unsure" and got["ear_right"].has_plane
+
+
+def test_next_unlabeled_finds_unsure_and_skipped_rois(ws):
+    w, ids = ws
+    s = w.open_session("alice")
+    s.open(1)
+    s.mark("skip")
+    s.select_roi("ear_right")
+    s.move_tool((0.05, 0.0, 0.9), (0.0, 0.0, -1.0))
+    s.mark("unsure")
+    s.open(0)
+    assert s.next_unlabeled().index == 2  # frame 1 is decided: not "unlabeled"
+    assert s.next_unlabeled(("unsure",)).index == 1
+    rows = {fid: st for _, fid, st in w.frame_rows("alice")}
+    assert rows[ids[1]] == {"ear_left": "skip", "ear_right": "unsure"}
+    assert rows[ids[0]] == {"ear_left": "unlabeled", "ear_right": "unlabeled"}
+
+
+def test_p0_outside_the_crop_sphere_is_flagged(ws):
+    w, ids = ws
+    s = w.open_session("alice")
+    s.open(0)
+    st = s.move_tool((-0.05, 0.0, 0.92 + 0.1), (0.0, 0.0, -1.0))
+    assert not st.outside_crop
+    st = s.move_tool((-0.05, 0.0, 0.92 + 0.16), (0.0, 0.0, -1.0))
+    assert st.outside_crop and any("crop sphere" in m.text for m in st.messages)
+
+
+def test_malformed_tool_poses_are_refused(ws):
+    w, ids = ws
+    s = w.open_session("alice")
+    s.open(0)
+    for p0, nz in (((1e308, -1e308, 1e308), (0, 0, 1)), ((0.1,), (0, 0, 1)), ((np.nan, 0, 0), (0, 0, 1)),
+                   ((0, 0, 0.9), (0, 0, 0)), (("a", None, 1), (0, 0, 1)), ((0.0, 0.0, 50.0), (0, 0, 1))):
+        st = s.move_tool(p0, nz)
+        assert not st.tool_placed and st.messages and st.messages[0].level == "error", (p0, nz)
+    s.close()
+    assert demos(w) == []
+
+
+def test_round_two_reads_only_its_own_labels(tmp_path: Path):
+    path = tmp_path / "r.h5"
+    ids = make_store(path, n_frames=3)
+    with LabelStore(path) as store:
+        store.add_demonstration(ids[0], "ear_left", (0.01, 0.0, 0.9), (0, 0, -1), annotator="alice", round=1)
+        store.add_demonstration(ids[0], "ear_left", (0.02, 0.0, 0.9), (0, 0, -1), annotator="bob", round=2)
+    w = LabelingWorkspace(path, round=2, seed=3, prefetch=False)
+    try:
+        s = w.open_session("alice")
+        st = s.open(w.index_of[ids[0]])
+        assert all(r.status is None and r.p0 is None for r in st.rois)
+        assert st.done == 0
+    finally:
+        w.close()
+
+
+def test_median_spacing_matches_a_brute_force_search(shared_data: Path):
+    from annotator.clouds import read_path
+
+    frame = read_path(shared_data / "kinect_frames" / "office1.pcd")[0].frame
+    pts = frame.points[frame.valid].astype(np.float64)
+    rng = np.random.default_rng(0)
+    rng.choice(len(pts), size=4096, replace=False)  # the same draws median_spacing makes first
+    qi = rng.choice(len(pts), size=128, replace=False)
+    exact = []
+    for i in qi:
+        d2 = ((pts - pts[i]) ** 2).sum(axis=1)
+        d2[i] = np.inf
+        exact.append(d2.min())
+    assert median_spacing(pts) == pytest.approx(float(np.sqrt(np.median(exact))), rel=1e-9)
+
+
+@pytest.mark.parametrize("aspect", [16 / 9, 4 / 3])
+def test_the_fit_view_frames_the_sphere_in_the_free_part_of_the_view(aspect):
+    center, radius = np.array([0.01, -0.02, 0.03]), 0.15
+    view = fit_sphere(center, radius, aspect=aspect)
+    assert view.position[2] < center[2] - radius  # from the sensor's side, outside the sphere
+    x, y = project(view, center, aspect)
+    free_left, free_right = -1.0, 1.0 - 2.0 * PANEL_FRACTION
+    assert x == pytest.approx((free_left + free_right) / 2.0) and y == pytest.approx(0.0)
+    # The sphere's rim stays inside the free part and fills most of it.
+    edge_x, _ = project(view, center + [radius, 0.0, 0.0], aspect)
+    edge_y = project(view, center + [0.0, radius, 0.0], aspect)[1]
+    half_w = (free_right - free_left) / 2.0
+    assert 0.6 < max((edge_x - x) / half_w, abs(edge_y)) < 1.0
+
+
+def test_real_ear_crops_open_in_a_view_outside_the_cloud(shared_data: Path):
+    """Finding 1: the old first view put the camera at (0,0,0), inside crops centred near it."""
+    from annotator.clouds import read_path
+
+    for ply in sorted((shared_data / "real_ears").glob("*.ply"))[:5]:
+        pts = read_path(ply)[0].frame.points.astype(np.float64)
+        center, radius = cloud_sphere(pts)
+        view = fit_sphere(center, radius)
+        nearest = float(np.min(np.linalg.norm(pts - view.position, axis=1)))
+        assert nearest > 0.2, f"{ply.name}: the camera is {nearest * 1000:.0f} mm from the cloud"
+        x, y = np.array([project(view, p, 16 / 9) for p in pts]).T
+        assert np.mean((np.abs(x - (-0.25)) < 0.75) & (np.abs(y) < 1.0)) > 0.95  # the cloud is in view
