@@ -10,7 +10,7 @@ DEMO_STORE := .demo/sample.h5
 PORT ?= 8080
 ANNOTATOR ?= demo
 
-.PHONY: install demo test bench chromium sample clean
+.PHONY: install demo test bench chromium sample clean vr
 
 $(STAMP): pyproject.toml Makefile
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -35,7 +35,17 @@ chromium:
 	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null) \
 	  || echo "WARNING: could not install chromium; browser tests will skip"; }
 
-test: $(STAMP) chromium
+# The VR page's npm packages (three, esbuild; iwer for the emulated-headset tests), from package-lock.json.
+NPM_STAMP := node_modules/.installed
+$(NPM_STAMP): package.json package-lock.json
+	@if command -v npm >/dev/null 2>&1; then npm ci --no-audit --no-fund --loglevel=error && touch $(NPM_STAMP); \
+	else echo "WARNING: npm is missing; the VR browser tests will skip"; fi
+
+# Rebuild the VR page (annotator/app/vr/static/vr.js, committed) from annotator/app/vr/src/.
+vr: $(NPM_STAMP)
+	npm run --silent build
+
+test: $(STAMP) chromium $(NPM_STAMP)
 	# pytest exits 5 when it collected no test: that is a failure here.
 	$(BIN)/python -m pytest -q; rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "no tests were collected"; exit 1; fi; exit $$rc
