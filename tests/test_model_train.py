@@ -376,6 +376,7 @@ def test_predict_with_rob_parallel_to_a_predicted_normal_keeps_the_plane_without
     rows2 = json.loads(out.read_text())
     assert len(rows2) == len(rows)
     assert rows2[0]["nz"] == nz and rows2[0]["position"] is None and rows2[0]["quaternion_wxyz"] is None
+    assert "parallel" in rows2[0]["pose_error"] and all("pose_error" not in r for r in rows2[1:])
     assert f"frame {rows[0]['frame_id']} roi {rows[0]['roi_id']}: no tool pose" in printed.out
     assert all(r["quaternion_wxyz"] is not None for r in rows2[1:])
     with LabelStore(store, readonly=True) as s:

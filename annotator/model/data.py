@@ -82,8 +82,10 @@ class TrainSet:
         return np.flatnonzero(self.split == split)
 
     def splits(self) -> list[str]:
-        order = {"train": 0, "val": 1, "test": 2}
-        return sorted(set(self.split.tolist()), key=lambda s: (order.get(s, 3), s))
+        """The split names present, in the one table order (:func:`annotator.compare.split_order`)."""
+        from annotator.compare import split_order
+
+        return split_order(self.split.tolist())
 
     def labels(self, idx: np.ndarray) -> np.ndarray:
         """(k, 6) ``[P0 crop frame, nz]`` float32."""

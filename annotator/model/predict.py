@@ -3,7 +3,10 @@
 For each ROI: crop a sphere around its crop centre in the full frame, centre, sample, forward
 (one ear, batch 1), map P0 back to the camera frame; the per-ear wall time of those steps is
 stored as ``inference_ms``. The 6-DoF tool pose (P0 + quaternion w, x, y, z from nz and the
-robot-cell vector ``rob``, :func:`annotator.geometry.tool_pose`) comes with every result.
+robot-cell vector ``rob``, :func:`annotator.geometry.tool_pose`) comes with every result; where
+``rob`` is parallel to the predicted nz the pose is undefined and, by the one policy
+(:mod:`annotator.geometry`), the plane is still stored and the result carries a null pose and the
+reason as ``pose_error`` (a warning names the frame and ROI).
 
 The crop is the run's (:func:`annotator.model.train.run_crop_spec`: the training set's radius,
 points and sampling). Crop centres: ``demonstrations`` / ``references`` take the ROIs that carry
@@ -44,13 +47,14 @@ class PoseResult:
     inference_ms: float
     crop_center: np.ndarray
     resampled: bool
+    pose_error: str | None = None
 
     def as_dict(self) -> dict:
         return {"frame_id": self.frame_id, "roi_id": self.roi_id, "p0": self.p0.tolist(), "nz": self.nz.tolist(),
                 "position": None if self.position is None else self.position.tolist(),
                 "quaternion_wxyz": None if self.quaternion_wxyz is None else self.quaternion_wxyz.tolist(),
                 "inference_ms": self.inference_ms, "crop_center": self.crop_center.tolist(),
-                "resampled": self.resampled}
+                "resampled": self.resampled, **({"pose_error": self.pose_error} if self.pose_error else {})}
 
 
 def read_yolo(path: str | Path, frame_ids: list[str]) -> dict[str, list[tuple[int, float, float, float, float]]]:
@@ -158,16 +162,13 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
     """Predict every target ROI of the store and write the predictions under ``model_id``."""
     from tqdm import tqdm
 
-    from annotator.geometry import DEFAULT_ROB, as_vec3, tool_pose
+    from annotator.geometry import DEFAULT_ROB, RollUndefinedError, as_vec3, tool_pose
     from annotator.model.crop import CropError, crop_center
     from annotator.store import LabelStore, PredictionIn
 
     if not model_id:
         raise PredictError("--model-id must not be empty")
-    try:
-        rob = as_vec3(DEFAULT_ROB if rob is None else rob, "--rob")
-    except ValueError as exc:
-        raise PredictError(str(exc)) from exc
+    rob = as_vec3(DEFAULT_ROB if rob is None else rob, "--rob")  # GeometryError, an AnnotatorError
     if np.linalg.norm(rob) <= 1e-6:
         raise PredictError(f"--rob must be a non-zero vector, got {rob.tolist()}")
     pred = make_predictor(run, backend)
@@ -195,12 +196,13 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
                 print(f"annotator: warning: {exc}; skipped")
                 continue
             ms = (time.perf_counter() - t0) * 1000.0
+            pos = quat = why = None
             try:
                 pos, quat = tool_pose(p0, nz, rob)
-            except ValueError as exc:  # rob parallel to the predicted nz: the plane stands, no pose
-                print(f"annotator: warning: frame {fid} roi {roi}: no tool pose: {exc}")
-                pos, quat = None, None
-            results.append(PoseResult(fid, roi, p0, nz, pos, quat, ms, np.asarray(c, float), resampled))
+            except RollUndefinedError as exc:  # the geometry policy: the plane stands, no pose
+                why = str(exc)
+                print(f"annotator: warning: frame {fid} roi {roi}: no tool pose: {why}")
+            results.append(PoseResult(fid, roi, p0, nz, pos, quat, ms, np.asarray(c, float), resampled, why))
             rows.append(PredictionIn(frame_id=fid, roi_id=roi, p0=p0, nz=nz, inference_ms=ms,
                                      crop_center=tuple(float(v) for v in c)))
         if not rows:
