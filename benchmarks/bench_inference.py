@@ -5,8 +5,9 @@
 The network is the trained default architecture of ``--run`` (default: the fold-0 run of
 benchmarks/cv_real_ears.py when present; otherwise the default architecture with its initial
 weights, which costs the same arithmetic). The frame is the tests' toy Kinect V2 frame
-(tests/toy_frames.py: 512x424, two ear patches); the crop is the run's crop spec. Prints the median and p90 over ``--repeats`` calls after a warm-up; exits 1 when
-the median exceeds ``--target-ms`` (10 ms).
+(tests/toy_frames.py: 512x424, two ear patches); the crop is the run's crop spec. Prints the
+median and p90 over ``--repeats`` calls after a warm-up; exits 1 when the median exceeds
+``--target-ms`` (10 ms).
 """
 
 from __future__ import annotations
