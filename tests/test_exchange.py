@@ -78,8 +78,7 @@ def test_import_clouds_into_an_open_store(shared_data: Path, tmp_path: Path) -> 
 
 
 def test_refused_depth_png_import_creates_no_store_and_names_the_flag(shared_data: Path, tmp_path: Path, capsys) -> None:
-    """A 640x480 depth PNG without intrinsics is refused; the refusal names the CLI flag and no
-    empty store is left behind. An existing store is never removed by a refused import."""
+    """A 640x480 depth PNG without intrinsics is refused and no empty store is left behind. An existing store is never removed by a refused import."""
     png = shared_data / "kinect_frames" / "tum_depth.png"
     store = tmp_path / "K.h5"
     assert main(["import", str(png), "--store", str(store)]) == 1
@@ -102,7 +101,6 @@ def test_refused_depth_png_import_creates_no_store_and_names_the_flag(shared_dat
         assert s.frame_ids() == ["kept"]
 
 
-@pytest.mark.xfail(reason="needs annotator/clouds/depth.py to name --intrinsics (requested from the lead)", strict=False)
 def test_depth_png_refusal_names_the_cli_flag(shared_data: Path, tmp_path: Path, capsys) -> None:
     png = shared_data / "kinect_frames" / "tum_depth.png"
     assert main(["import", str(png), "--store", str(tmp_path / "K.h5")]) == 1
@@ -384,3 +382,13 @@ def test_annotator_export_never_mixes_label_sources(shared_data: Path, tmp_path:
     with h5py.File(ts, "r") as f:
         counts = {(c["annotator"], c["kind"]): c["samples"] for c in json.loads(f.attrs["label_counts"])}
     assert counts == {("bob", "annotator serve"): 2, ("expert", "import"): 4, ("reviewer", "model corrected"): 1}
+
+
+def test_import_into_a_missing_directory_is_one_clear_error(tmp_path: Path, capsys) -> None:
+    frame = Frame(points=np.zeros((5, 3), np.float32))
+    from annotator.clouds import write_ply
+
+    ply = write_ply(tmp_path / "a.ply", frame)
+    assert main(["import", str(ply), "--store", str(tmp_path / "no" / "S.h5")]) == 2
+    err = capsys.readouterr().err
+    assert "does not exist" in err and str(tmp_path / "no") in err

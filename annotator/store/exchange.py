@@ -155,6 +155,8 @@ class _LazyStore:
         self._before: set[str] = set()
         if self.store is None and self.path.exists():
             self.store = LabelStore(self.path)
+        elif self.store is None and not self.path.absolute().parent.is_dir():
+            raise StoreError(f"{self.path}: directory {self.path.absolute().parent} does not exist")
 
     def get(self):
         from annotator.store import LabelStore
@@ -545,7 +547,8 @@ def select_labels(
             f"{getattr(store, 'path', 'store')}: {len(clash)} of {len(grouped)} ROIs were labelled by several "
             f"annotators/rounds (e.g. {fid}/{rid}: {who}) and nothing says which to use: choose with "
             f"--annotator NAME and/or --round K, or average them with --mean-rounds. Who labelled what:\n"
-            + _conflict_table(rows),
+            + _conflict_table(rows)
+            + (f"\n(left out: {len(excluded)} accepted model predictions (provenance model:*))" if excluded else ""),
             rows,
         )
     planes = {}
@@ -656,9 +659,14 @@ def csv_text(rows: list[dict]) -> str:
 
 
 def _umask_mode() -> int:
-    """The mode a plain ``open(..., 'w')`` gives a new file: 0o666 less the umask (0644 usually)."""
-    mask = os.umask(0)
-    os.umask(mask)
+    """The mode a plain ``open(..., 'w')`` gives a new file: 0o666 less the umask (0644 usually).
+    Read from /proc where it can be (setting the umask to read it is not thread-safe)."""
+    try:
+        with open("/proc/self/status", encoding="ascii") as fh:
+            mask = next(int(ln.split()[1], 8) for ln in fh if ln.startswith("Umask:"))
+    except (OSError, StopIteration, ValueError, IndexError):
+        mask = os.umask(0)
+        os.umask(mask)
     return 0o666 & ~mask
 
 
@@ -741,7 +749,9 @@ def export_paper(store, out: PathLike, *, annotator: Optional[str] = None, round
     frame id (ids such as ``bag/topic/0`` are no file names). All files are built in a
     temporary folder inside ``out`` and moved in only when every sample was written, with the
     umask's mode; a failed export changes nothing in ``out``. Labels of several annotators or
-    rounds on one ROI raise :class:`LabelConflictError` (choose with ``annotator``/``round``)."""
+    rounds on one ROI raise :class:`LabelConflictError` (choose with ``annotator``/``round``).
+    Every latest demonstration counts, a reviewer's accepted model prediction included (the
+    layout records no provenance)."""
     from annotator.atomic import fsync_path
     from annotator.clouds import write_paper_sample
 
