@@ -114,10 +114,6 @@ class SummaryTable:
                          f"{s.position_text(position_digits)} m, {s.angle_text()}°")
         return "\n".join(lines)
 
-    def summaries(self) -> dict[str, ErrorSummary]:
-        """split (as printed) -> summary, for a one-comparison table."""
-        return {r.split: r.summary for r in self.rows}
-
 
 def _comparison_rows(name: str, comp: Comparison, total: bool | None) -> list[SummaryRow]:
     parts = comp.by_split()

@@ -19,7 +19,6 @@ from typing import Any
 
 from annotator.compare import Comparison, Selector, compare_model, default_against, split_name
 from annotator.figures import SummaryTable, html_table, markdown_table, save_histogram, summary_table
-from annotator.geometry import ErrorSummary
 
 # default_against / compare_model moved to annotator.compare; importable from here until the
 # review app switches (then drop them from this import and __all__).
@@ -36,13 +35,6 @@ class Report:
     histograms: Path
     comparison: Comparison
     by_split: dict[str, Comparison]
-
-    @property
-    def summaries(self) -> dict[str, ErrorSummary]:
-        """split -> summary, plus ``"all"``."""
-        out = {s: c.summary for s, c in self.by_split.items()}
-        out["all"] = self.comparison.summary
-        return out
 
     @property
     def table(self) -> SummaryTable:
