@@ -344,6 +344,10 @@ def test_bad_input_to_the_model_commands_is_a_clear_error(tmp_path, capsys):
         (["predict", str(run), str(store), "--model-id", "m", "--rob", "nan", "0", "1"], "--rob must be finite"),
         (["study-size", str(ts), "--out", str(tmp_path / "st"), "--fractions", "0", "--epochs", "1"],
          "fraction must be in (0, 1]"),
+        (["predict", str(run), str(tmp_path / "nostore.h5"), "--model-id", "m"], "nostore.h5: no such store"),
+        (["export-onnx", str(run), "--out", str(ts / "m.onnx")], "cannot write the ONNX file"),
+        (["train", str(ts), "--out", str(tmp_path / "r2"), "--init-from", str(ts)],
+         "t.h5: not a run directory or a .pt checkpoint"),
     ]
     for argv, msg in cases:
         capsys.readouterr()
@@ -351,6 +355,7 @@ def test_bad_input_to_the_model_commands_is_a_clear_error(tmp_path, capsys):
         err = capsys.readouterr().err
         assert msg in err and "Traceback" not in err, (argv, err)
     assert not (tmp_path / "x.h5").exists() and not (tmp_path / "r2" / "last.pt").exists()
+    assert not list(tmp_path.glob("nostore*"))  # predict made no store
     with LabelStore(store, readonly=True) as s:
         assert s.model_ids() == []
 

@@ -18,7 +18,13 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["FusedPlaneNet", "OrtPlaneNet", "EarPredictor", "export_onnx", "fuse_affine"]
+from annotator.errors import AnnotatorError
+
+__all__ = ["FusedPlaneNet", "OrtPlaneNet", "EarPredictor", "InferenceError", "export_onnx", "fuse_affine"]
+
+
+class InferenceError(AnnotatorError):
+    """An inference file cannot be written or read (ONNX export / ONNX Runtime session)."""
 
 
 def fuse_affine(layer, bn=None) -> tuple[np.ndarray, np.ndarray]:
@@ -232,11 +238,14 @@ def export_onnx(model, path: str | Path, n_points: int = 1024) -> Path:
     import torch
 
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     mod = FusedPlaneNet(model, n_points).as_module()
     x = torch.zeros(1, n_points, 3)
-    torch.onnx.export(mod, (x,), str(path), input_names=["points"], output_names=["plane"],
-                      opset_version=17, dynamo=False)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        torch.onnx.export(mod, (x,), str(path), input_names=["points"], output_names=["plane"],
+                          opset_version=17, dynamo=False)
+    except OSError as exc:
+        raise InferenceError(f"{path}: cannot write the ONNX file ({exc})") from exc
     return path
 
 

@@ -168,6 +168,8 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
 
     if not model_id:
         raise PredictError("--model-id must not be empty")
+    if not Path(store_path).exists():  # predict writes into an existing store, never a new one
+        raise PredictError(f"{store_path}: no such store")
     rob = as_vec3(DEFAULT_ROB if rob is None else rob, "--rob")  # GeometryError, an AnnotatorError
     if np.linalg.norm(rob) <= 1e-6:
         raise PredictError(f"--rob must be a non-zero vector, got {rob.tolist()}")

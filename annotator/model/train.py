@@ -135,6 +135,8 @@ def load_checkpoint(path: str | Path, device: str = "cpu") -> dict:
 
 
 def _checkpoint_path(run: Path, which: str = "best") -> Path:
+    if run.is_file() and run.suffix != ".pt":
+        raise TrainError(f"{run}: not a run directory or a .pt checkpoint")
     path = run if run.suffix == ".pt" else run / f"{which}.pt"
     if not path.is_file() and which == "best" and run.is_dir():
         path = run / "last.pt"
