@@ -111,7 +111,9 @@ def test_installed_wheel_serves_the_sample_with_the_scissor_mesh(installed: Path
             shutil.copy2(extra, tmp_path / extra.name)
     shutil.copytree(SAMPLE.with_name("sample.frames"), tmp_path / "sample.frames")
     port = _free_port()
-    proc = subprocess.Popen([sys.executable, "-m", "annotator", "serve", str(store), "--annotator", "wheel",
+    script = installed / "bin" / "annotator"  # the console script the wheel declares
+    assert script.is_file()
+    proc = subprocess.Popen([str(script), "serve", str(store), "--annotator", "wheel",
                              "--port", str(port)], cwd=tmp_path, env=_env(installed),
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:
