@@ -25,7 +25,8 @@ from annotator._viser_client import ViserTestClient, eventually
 REPO = Path(__file__).resolve().parent.parent
 SAMPLE = REPO / "datasets" / "sample" / "sample.h5"
 
-# Both tests together: 3.7 s on the shared 2-core machine (no build isolation), so not marked slow.
+# Both tests together: 4-18 s on the shared 2-core machine (no build isolation), so marked slow.
+pytestmark = pytest.mark.slow
 
 
 def _source_files() -> list[str]:
