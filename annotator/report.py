@@ -17,12 +17,10 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
-from annotator.compare import Comparison, Selector, compare_model, default_against, split_name
+from annotator.compare import Comparison, Selector, compare_model, split_name
 from annotator.figures import SummaryTable, html_table, markdown_table, save_histogram, summary_table
 
-# default_against / compare_model moved to annotator.compare; importable from here until the
-# review app switches (then drop them from this import and __all__).
-__all__ = ["Report", "build_report", "compare_model", "default_against"]
+__all__ = ["Report", "build_report"]
 
 
 @dataclass(frozen=True)
@@ -64,7 +62,8 @@ def build_report(
     title: str | None = None,
     histogram_path: "str | Path | None" = None,
 ) -> Report:
-    """Compare ``model=model_id`` with ``against`` (default :func:`default_against`) and write
+    """Compare ``model=model_id`` with ``against`` (default
+    :func:`annotator.compare.default_against`) and write
     the report into ``out_dir`` (created). ``histogram_path`` overrides where the PNG goes."""
     comp = compare_model(store, model_id, against)
     by_split = comp.by_split()
