@@ -444,9 +444,19 @@ class DesktopClient:
         ``left`` / ``right``: the same from -x / +x. Centred in the view the panel leaves free."""
         if self.state is None:
             return
+        st = self.state
         center, radius = self._target()
-        kw = dict(fov=views.KINECT_VFOV, aspect=self._aspect())
-        view = views.fit_sphere(center, radius, **kw) if which == "sensor" else views.side_view(center, radius, which, **kw)
+        try:
+            width = float(self.client.camera.image_width)
+        except Exception:
+            width = 0.0
+        kw = dict(fov=views.KINECT_VFOV, aspect=self._aspect(), panel_fraction=views.panel_fraction(width))
+        if which != "sensor":
+            view = views.side_view(center, radius, which, **kw)
+        elif st.crop_center is not None:
+            view = views.fit_sphere(center, radius, **kw)
+        else:
+            view = views.fit_cloud(st.frame.points, **kw)
         self.apply_view(view)
 
     def apply_view(self, view: views.View) -> None:

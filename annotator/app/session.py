@@ -417,8 +417,6 @@ class LabelingSession:
         self.selected = next((r for r, w in self.working.items() if w.status not in DECIDED), next(iter(self.working), None))
         self.adding_roi = False
         self._moving = False
-        if not self.working:
-            self._say("this frame has no ROI yet: click an ear on the cloud to add one")
         if index + 1 < n:
             self.ws.prefetch(self.ws.order[index + 1])
         return self._publish()

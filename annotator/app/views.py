@@ -13,12 +13,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["KINECT_VFOV", "PANEL_FRACTION", "View", "cloud_sphere", "fit_sphere", "side_view"]
+__all__ = ["KINECT_VFOV", "PANEL_FRACTION", "View", "cloud_sphere", "fit_cloud", "fit_sphere", "panel_fraction", "side_view"]
 
 #: Vertical field of view of the Kinect V2 depth camera (424 rows, fy = 365.5 px).
 KINECT_VFOV = float(2.0 * np.arctan(212.0 / 365.5))
-#: The fraction of the window's width, on the right, that viser's control panel covers.
-PANEL_FRACTION = 0.25
+#: Width (CSS px, with its margin) of viser's control panel at control_width="large", on the right.
+PANEL_WIDTH_PX = 400
+#: The fraction of the window's width that panel covers when the width is unknown (1280 px).
+PANEL_FRACTION = PANEL_WIDTH_PX / 1280
 #: The sphere's angular radius as a fraction of the free half-extent.
 FILL = 0.8
 
@@ -34,6 +36,13 @@ class View:
     look_at: np.ndarray
     up: np.ndarray
     fov: float
+
+
+def panel_fraction(image_width_px: float) -> float:
+    """The fraction of a ``image_width_px`` wide view that the control panel covers (at most
+    half; :data:`PANEL_FRACTION` when the width is not known yet)."""
+    w = float(image_width_px)
+    return min(0.5, PANEL_WIDTH_PX / w) if np.isfinite(w) and w > 0 else PANEL_FRACTION
 
 
 def cloud_sphere(points: np.ndarray) -> tuple[np.ndarray, float]:
@@ -75,6 +84,45 @@ def fit_sphere(
     x_c = free - 1.0  # the free region's centre in normalised device x (the panel is at +1)
     position = c - f * d - right * (x_c * d * t_h)
     return View(position, position + f * d, u, float(fov))
+
+
+def _basis(forward: np.ndarray, up: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    f = np.asarray(forward, dtype=np.float64).reshape(3)
+    f = f / np.linalg.norm(f)
+    u = np.asarray(up, dtype=np.float64).reshape(3)
+    u = u - (u @ f) * f
+    u = u / np.linalg.norm(u)
+    return np.cross(f, u), u, f
+
+
+def fit_cloud(
+    points: np.ndarray,
+    *,
+    forward: np.ndarray = SENSOR_FORWARD,
+    up: np.ndarray = SENSOR_UP,
+    fov: float = KINECT_VFOV,
+    aspect: float = 16.0 / 9.0,
+    panel_fraction: float = PANEL_FRACTION,
+) -> View:
+    """Look along ``forward`` at a cloud (N,3) m so that the box between the 2nd and 98th
+    percentile of its points (in the view's axes; flying pixels don't set the view) fills
+    :data:`FILL` of the free part of the view at its front face, centred there. A flat scene
+    (a room, a head from the front) fills the view, which its bounding sphere would not."""
+    pts = np.asarray(points, dtype=np.float64)
+    if len(pts) == 0:
+        return fit_sphere(np.array([0.0, 0.0, 1.0]), 0.5, forward=forward, up=up, fov=fov, aspect=aspect, panel_fraction=panel_fraction)
+    right, u, f = _basis(forward, up)
+    local = pts @ np.stack([right, u, f], axis=1)
+    lo, hi = np.percentile(local, [2.0, 98.0], axis=0)
+    half_w, half_h = max((hi[0] - lo[0]) / 2.0, 0.005), max((hi[1] - lo[1]) / 2.0, 0.005)
+    free = 1.0 - float(panel_fraction)
+    t_v = float(np.tan(fov / 2.0))
+    t_h = t_v * float(aspect)
+    d = max(half_w / (FILL * t_h * free), half_h / (FILL * t_v))
+    x_c = free - 1.0
+    cx, cy = (lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0
+    position = right * (cx - x_c * d * t_h) + u * cy + f * (lo[2] - d)
+    return View(position, position + f * (d + (hi[2] - lo[2]) / 2.0), u, float(fov))
 
 
 def side_view(center: np.ndarray, radius: float, side: str, **kw: float) -> View:
