@@ -112,9 +112,10 @@ class Page:
         return self.page.wait_for_function(fn, arg=arg, timeout=timeout)
 
     def frames(self, n: int = 4) -> None:
-        """Let the page render ``n`` more frames (poses and buttons are read once per frame)."""
-        k = self.js("() => window.annotatorVR.framesRendered")
-        self.wait("(k) => window.annotatorVR.framesRendered > k", k + n)
+        """Let the page run ``n`` more animation frames (in VR, poses and buttons are read once
+        per frame)."""
+        k = self.js("() => window.annotatorVR.ticks")
+        self.wait("(k) => window.annotatorVR.ticks > k", k + n)
 
     @property
     def state(self) -> dict:

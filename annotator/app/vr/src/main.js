@@ -38,6 +38,11 @@ camera.position.set(0.25, 1.55, 0.1);
 const orbit = new OrbitControls(camera, renderer.domElement);
 orbit.target.copy(VIEW_POINT);
 orbit.update();
+// Outside VR the view is drawn only when something changed (a software-rendered page would
+// otherwise spend the CPU on redrawing a still picture); in VR every frame is drawn.
+let needsRender = true;
+const redraw = () => { needsRender = true; };
+orbit.addEventListener('change', redraw);
 
 const world = new THREE.Group(); // what the free hand moves, turns and scales
 scene.add(world);
@@ -68,7 +73,7 @@ const disc = new THREE.Mesh(
 const dot = new THREE.Mesh(new THREE.SphereGeometry(0.004, 16, 12), new THREE.MeshBasicMaterial({ color: 0xe62828 }));
 const arrow = new THREE.ArrowHelper(Z, new THREE.Vector3(), 0.06, 0x28c83c, 0.015, 0.008);
 tool.add(disc, dot, arrow);
-new GLTFLoader().load('scissors.glb', (gltf) => { tool.add(gltf.scene); setToolLook(); });
+new GLTFLoader().load('scissors.glb', (gltf) => { tool.add(gltf.scene); setToolLook(); redraw(); });
 
 // ---- the status panel (a canvas texture, floating to the left of the cloud) -------------------
 const panelCanvas = document.createElement('canvas');
@@ -148,6 +153,7 @@ function showCloud(buf) {
   pointsGeom.setAttribute('position', new THREE.BufferAttribute(pos, 3));
   pointsGeom.setAttribute('color', new THREE.BufferAttribute(col, 3));
   pointsGeom.computeBoundingSphere();
+  redraw();
   window.annotatorVR.cloudsReceived += 1;
 }
 
@@ -223,6 +229,7 @@ function drawPanel() {
   g.fillStyle = '#889';
   g.fillText('trigger save · A/X next/prev · B unsure · Y next unlabeled · stick undo', 18, panelCanvas.height - 14);
   panelTex.needsUpdate = true;
+  redraw();
   document.getElementById('info').textContent = lines.map(([t]) => t).join('\n');
 }
 
@@ -320,7 +327,7 @@ async function setupEnterButton() {
       const session = await navigator.xr.requestSession('immersive-vr', { optionalFeatures: ['local-floor', 'bounded-floor'] });
       await renderer.xr.setSession(session);
       enterBtn.textContent = 'Exit VR';
-      session.addEventListener('end', () => { enterBtn.textContent = 'Enter VR'; toolGrab = null; worldGrabs.clear(); });
+      session.addEventListener('end', () => { enterBtn.textContent = 'Enter VR'; toolGrab = null; worldGrabs.clear(); redraw(); });
     } catch (e) { why.textContent = `could not enter VR: ${e.message}`; }
   };
 }
@@ -330,21 +337,27 @@ window.addEventListener('resize', () => {
   camera.aspect = window.innerWidth / window.innerHeight;
   camera.updateProjectionMatrix();
   renderer.setSize(window.innerWidth, window.innerHeight);
+  redraw();
 });
 
 renderer.setAnimationLoop(() => {
+  window.annotatorVR.ticks += 1;
+  const xr = renderer.xr.isPresenting;
+  orbit.enabled = !xr;
+  if (!xr && !needsRender) return;
+  needsRender = false;
   scene.updateMatrixWorld(true);
-  if (renderer.xr.isPresenting) {
+  if (xr) {
     pollButtons();
     updateGrabs();
-    orbit.enabled = false;
-  } else orbit.enabled = true;
+  }
   renderer.render(scene, camera);
   window.annotatorVR.framesRendered += 1;
 });
 
 // Read-only view of the page for tests and debugging.
 window.annotatorVR = {
+  ticks: 0, // animation-loop turns
   framesRendered: 0,
   cloudsReceived: 0,
   get state() { return state; },
