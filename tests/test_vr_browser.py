@@ -262,7 +262,46 @@ def test_vr_label_with_emulated_quest(tmp_path: Path, artifacts_dir: Path):
                 p.wait("(n) => window.annotatorVR.cloudsReceived > n", clouds)
                 assert p.state["frame_id"] == ids[1]
                 roi2 = p.state["selected"]
-                # Move the tool on frame 2, then X (previous frame) without saving: autosaved.
+                np.testing.assert_allclose(_m4(p.js("() => window.annotatorVR.worldMatrix()")), np.eye(4), atol=1e-12)
+
+                # The left grip away from the tool moves and turns the world, rigidly.
+                w0 = _m4(p.js("() => window.annotatorVR.worldMatrix()"))
+                c, q0 = p.controller("left")
+                p.button("left", "squeeze", 1.0)
+                assert not p.js("() => window.annotatorVR.grabbingTool")
+                d, turn = np.array([0.1, 0.05, -0.08]), 25.0
+                half = math.radians(turn) / 2
+                p.set_controller("left", c + d, _quat_mul((0.0, math.sin(half), 0.0, math.cos(half)), q0))
+                p.button("left", "squeeze", 0.0)
+                m = np.eye(4)
+                m[:3, :3] = _rot_y(turn)
+                m[:3, 3] = c + d - _rot_y(turn) @ c
+                np.testing.assert_allclose(_m4(p.js("() => window.annotatorVR.worldMatrix()")), m @ w0, atol=1e-5)
+                # Both grips (away from the tool) scale it about their midpoint.
+                w1 = _m4(p.js("() => window.annotatorVR.worldMatrix()"))
+                left, right = np.array([-0.2, 1.2, -0.1]), np.array([0.2, 1.2, -0.1])
+                p.set_controller("left", left)
+                p.set_controller("right", right)
+                g0 = [_m4(p.js("(h) => window.annotatorVR.gripMatrixWorld(h)", h))[:3, 3] for h in ("left", "right")]
+                p.button("left", "squeeze", 1.0)
+                p.button("right", "squeeze", 1.0)
+                assert not p.js("() => window.annotatorVR.grabbingTool")
+                p.set_controller("left", left - [0.1, 0, 0])
+                p.set_controller("right", right + [0.1, 0, 0])
+                g1 = [_m4(p.js("(h) => window.annotatorVR.gripMatrixWorld(h)", h))[:3, 3] for h in ("left", "right")]
+                p.button("left", "squeeze", 0.0)
+                p.button("right", "squeeze", 0.0)
+                # (the grip points are IWER's controller poses plus its grip offset)
+                scale = np.linalg.norm(g1[1] - g1[0]) / np.linalg.norm(g0[1] - g0[0])
+                mid0, mid1 = (g0[0] + g0[1]) / 2, (g1[0] + g1[1]) / 2
+                assert scale > 1.3
+                s = np.eye(4)
+                s[:3, :3] *= scale
+                s[:3, 3] = mid1 - scale * mid0
+                np.testing.assert_allclose(_m4(p.js("() => window.annotatorVR.worldMatrix()")), s @ w1, atol=1e-5)
+
+                # In the moved and scaled world, move the tool on frame 2; the label is still in
+                # the camera frame. Then X (previous frame) without saving: autosaved.
                 p2, nz2 = p.grab_and_move("right", (-0.02, 0.02, 0.0), -20.0)
                 p.wait("() => window.annotatorVR.state.dirty")
                 assert _latest(ws, ids[1], roi2, ANNOTATOR, 1) is None
@@ -321,6 +360,22 @@ def test_vr_round2_page_receives_no_round1_label(tmp_path: Path):
                 for q in planted:
                     for x in q:
                         assert repr(float(x)) not in text
+
+                # The other buttons, and the session's messages on the panel.
+                p.press("right", "trigger")  # nothing placed yet
+                p.wait("() => document.getElementById('info').textContent.includes('place the tool first')")
+                fid, roi = p.state["frame_id"], p.state["selected"]
+                p.grab_and_move("right", (0.01, 0.0, 0.02), 10.0)
+                p.press("right", "b-button")  # B: unsure
+                p.wait("(r) => window.annotatorVR.state.rois.find(x => x.roi_id === r).status === 'unsure'", roi)
+                d = _latest(ws, fid, roi, ANNOTATOR, 2)
+                assert d.status == "unsure" and d.round == 2 and "vr" in d.provenance
+                p.press("right", "thumbstick")  # undo the save
+                p.wait("(r) => window.annotatorVR.state.rois.find(x => x.roi_id === r).status === null", roi)
+                assert _latest(ws, fid, roi, ANNOTATOR, 2).status == "deleted"
+                p.press("left", "y-button")  # Y: next unlabeled frame
+                p.wait("(f) => window.annotatorVR.state.frame_id !== f", fid)
+                assert not p.errors, p.errors
                 _only_own_server(p, vr.url())
             finally:
                 browser.close()

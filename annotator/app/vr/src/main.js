@@ -368,6 +368,7 @@ window.annotatorVR = {
   get sent() { return sent.slice(); },
   toolMatrixWorld: () => tool.matrixWorld.toArray(),
   cloudMatrixWorld: () => cloud.matrixWorld.toArray(),
+  worldMatrix: () => world.matrixWorld.toArray(),
   gripMatrixWorld: (hand) => {
     const g = grips.find((x) => x.userData.source && x.userData.source.handedness === hand);
     return g ? g.matrixWorld.toArray() : null;
