@@ -74,7 +74,7 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
             page.goto(app.url())
             page.get_by_text("Connected").first.wait_for(timeout=30_000)
             page.get_by_text("Frame 1 / 2").first.wait_for(timeout=30_000)
-            sess = wait(lambda: next(iter(app.sessions.values()), None), what="session")
+            sess = wait(lambda: next(iter(app.clients.values()), None), what="browser")
             sess.wait_idle()
             canvas = page.locator("canvas").first
             box = wait(lambda: canvas.bounding_box(), what="canvas")
@@ -85,9 +85,9 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
 
             # Click on the cloud: aim at a real cloud point ~60 px from the tool, up-left first
             # (the gizmo's handles sit right and below it, and it keeps clicks for itself).
-            frame = sess.frame
+            frame = sess.state.frame
             cam = sess.client.camera
-            tool_u, tool_v = project(cam, sess.tool_plane()[0], box["width"], box["height"])
+            tool_u, tool_v = project(cam, sess.editor.plane()[0], box["width"], box["height"])
             sub = frame.points[::3]
             uv = np.array([project(cam, p, box["width"], box["height"]) for p in sub])
             for angle in (225.0, 270.0, 180.0, 135.0, 315.0, 90.0):
@@ -98,21 +98,21 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
                 assert 0 < u < box["width"] and 0 < v < box["height"], "the cloud is not in view"
                 page.mouse.click(box["x"] + u, box["y"] + v)
                 try:
-                    wait(lambda: sess.last_click is not None, timeout=3.0, what="the click to reach the server")
+                    wait(lambda: sess.state.tool_placed, timeout=3.0, what="the click to reach the server")
                     break
                 except AssertionError:
                     continue
-            assert sess.last_click is not None, "no click on the cloud reached the server"
+            assert sess.state.tool_placed, "no click on the cloud reached the server"
             sess.wait_idle()
-            assert sess.working[sess.selected].dirty
-            clicked = sess.working[sess.selected].p0.copy()
+            assert sess.state.dirty
+            clicked = sess.state.tool_p0.copy()
             assert np.linalg.norm(clicked - target) < 0.02, f"click landed at {clicked}, aimed at {target}"
             assert np.any(np.all(frame.points == clicked.astype(np.float32), axis=1)), "P0 is not a cloud point"
             time.sleep(0.5)
             page.screenshot(path=str(artifacts_dir / "browser_label_1_clicked.png"))
 
             # Drag a handle of the translation gizmo (its x arrow) to the right.
-            p_before, n_before = sess.tool_plane()
+            p_before, n_before = sess.editor.plane()
             start = project(cam, p_before + np.array([0.07 * 0.12 / 0.1, 0.0, 0.0]) * 1.0, box["width"], box["height"])
             origin = project(cam, p_before, box["width"], box["height"])
             grabbed = False
@@ -127,17 +127,17 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
                 page.mouse.up()
                 time.sleep(0.4)
                 sess.wait_idle()
-                p_now, n_now = sess.tool_plane()
+                p_now, n_now = sess.editor.plane()
                 if not (np.array_equal(p_now, p_before) and np.array_equal(n_now, n_before)):
                     grabbed = True
                     break
             assert grabbed, "no gizmo handle was dragged"
-            dragged_p0, dragged_nz = sess.tool_plane()
+            dragged_p0, dragged_nz = sess.state.tool_p0, sess.state.tool_nz
             page.screenshot(path=str(artifacts_dir / "browser_label_2_dragged.png"))
 
             # Save with the hotkey (focus on the 3D view, not a text box).
             page.keyboard.press("Enter")
-            saved = wait(lambda: [d for d in _labels(path, ids[0]) if d.roi_id == sess.selected], what="saved label")
+            saved = wait(lambda: [d for d in _labels(path, ids[0]) if d.roi_id == sess.state.selected], what="saved label")
             d = saved[0]
             np.testing.assert_array_equal(d.p0, dragged_p0)
             np.testing.assert_allclose(d.nz, dragged_nz, atol=1e-12)
@@ -152,14 +152,35 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
             # Next frame with its hotkey.
             page.keyboard.press("n")
             page.get_by_text("Frame 2 / 2").first.wait_for(timeout=20_000)
-            wait(lambda: sess.frame_id == ids[1], what="server on frame 2")
+            wait(lambda: sess.state.frame_id == ids[1], what="server on frame 2")
             page.screenshot(path=str(artifacts_dir / "browser_label_3_next.png"))
+
+            # A comment and K from the keyboard alone: type in the box, Escape leaves it (K is
+            # a hotkey again, not a letter), and the click that leaves a box never moves P0.
+            tool_before = sess.state.tool_p0.copy()
+            # viser's <label for=uuid> names no input id: take the input beside the label.
+            box_input = page.locator("label", has_text="Comment").first.locator("xpath=ancestor::*[.//input][1]//input")
+            box_input.click()
+            page.keyboard.type("ear folded k")
+            page.keyboard.press("Escape")
+            page.keyboard.press("k")
+            skipped = wait(lambda: _labels(path, ids[1]), what="skip saved")
+            assert (skipped[0].status, skipped[0].comment) == ("skip", "ear folded k")
+            box_input.click()
+            page.keyboard.type(" twice")
+            cloud_uv = [project(cam, p, box["width"], box["height"]) for p in sess.state.frame.points[::50]]
+            u, v = next((u, v) for u, v in cloud_uv if 50 < u < box["width"] - 450 and 50 < v < box["height"] - 50)
+            page.mouse.click(box["x"] + u, box["y"] + v)  # leaves the box only
+            time.sleep(1.0)
+            sess.wait_idle()
+            np.testing.assert_array_equal(sess.state.tool_p0, tool_before)
+            page.keyboard.press("i")  # the hotkeys work again after that click
             browser.close()
     finally:
         app.stop()
-    # Frame 1 keeps exactly the one saved version; nothing was written to frame 2.
+    # Frame 1 keeps exactly the one saved version; frame 2 only the explicit skip.
     assert len(_labels(path, ids[0])) == 1
-    assert _labels(path, ids[1]) == []
+    assert [d.status for d in _labels(path, ids[1])] == ["skip"]
     assert shot.stat().st_size > 10_000
     shutil.copyfile(shot, artifacts_dir / "annotator_latest.png")
 

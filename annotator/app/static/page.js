@@ -3,12 +3,17 @@
 //   Enter in a one-line text box does the same, after viser has its value.
 // - The click that leaves a text box only leaves it: it never reaches the scene, so it cannot
 //   move the tool.
+// - viser sends a text box's value at most every 50 ms: a hotkey pressed right after leaving
+//   the box waits HOLD_MS, so the command reaches the server after the box's last value.
 (() => {
   "use strict";
   const isText = (el) =>
     !!el && (el.tagName === "TEXTAREA" || el.isContentEditable ||
       (el.tagName === "INPUT" && !["button", "checkbox", "radio", "range", "submit"].includes(el.type)));
+  const HOLD_MS = 120;
+  let heldUntil = 0;
   const leave = () => {
+    heldUntil = performance.now() + HOLD_MS;
     const el = document.activeElement;
     if (isText(el)) el.blur();
     const canvas = document.querySelector("canvas");
@@ -18,7 +23,21 @@
     }
   };
   window.addEventListener("keydown", (e) => {
-    if (!isText(e.target)) return;
+    if (!isText(e.target)) {
+      const wait = heldUntil - performance.now();
+      if (wait > 0 && !e.annotatorReplay) {
+        e.preventDefault();
+        e.stopPropagation();
+        const init = { key: e.key, code: e.code, ctrlKey: e.ctrlKey, shiftKey: e.shiftKey, altKey: e.altKey,
+                       metaKey: e.metaKey, repeat: e.repeat, bubbles: true, cancelable: true };
+        setTimeout(() => {
+          const again = new KeyboardEvent("keydown", init);
+          again.annotatorReplay = true;
+          (document.activeElement || document.body).dispatchEvent(again);
+        }, wait);
+      }
+      return;
+    }
     const oneLine = e.target.tagName === "INPUT";
     if (e.key === "Escape" || (e.key === "Enter" && oneLine && !e.isComposing)) {
       e.preventDefault();
