@@ -4,12 +4,14 @@ extra comparisons, accept/correct, on a real HDF5 store."""
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from annotator.app.review import ReviewData, ReviewView
+from annotator.app._security import md_code, md_text
+from annotator.app.review_data import ReviewData, ReviewView
 from annotator.compare import SelectorError
 from annotator.geometry import compare_planes
 from annotator.store import LabelStore, PredictionIn
@@ -133,7 +135,8 @@ def test_extra_comparisons_rounds_and_models(review_store) -> None:
         e = err[smp.frame_id] / 1000
         assert r2_pos == pytest.approx(math.hypot(e, 0.002)) and r2_ang == pytest.approx(err[smp.frame_id])
     md = data.summary_markdown()
-    assert "| annotator=alice,round=1 vs annotator=alice,round=2 | all | 13 | 0.002 (0.000) | 0.000 (0.000) |" in md
+    name = md_text("annotator=alice,round=1 vs annotator=alice,round=2")
+    assert f"| {name} | all | 13 | 0.002 (0.000) | 0.000 (0.000) |" in md
     table = ReviewView(data).table_html()
     assert table.count("<tr") == 1 + 13 and "round=2/model=m1 mm" in table
 
@@ -164,3 +167,54 @@ def test_accept_and_correct_write_demonstrations_with_provenance(review_store) -
     np.testing.assert_allclose(c.p0, corrected_p0)
     np.testing.assert_allclose(c.nz, corrected_nz)
     assert worst.reviewed == "accepted" and second.reviewed == "corrected"
+
+
+def test_samples_without_a_split_are_named_and_kept_apart(tmp_path: Path) -> None:
+    """Imported data often has no split: the table, the info panel and the summary say
+    "(no split)" (not "-"), those samples stay out of the train/test rows, and the summary says
+    why their errors may mix training and held-out frames."""
+    path = tmp_path / "mixed.h5"
+    with LabelStore(path) as s:
+        preds = []
+        for k, split in enumerate(["train", "test", "", "", ""]):
+            fid = s.add_cloudless_frame(f"f{k}", split=split)
+            p0, nz = np.array([0.0, 0.0, 0.8]), np.array([0.0, 0.0, 1.0])
+            s.add_roi(fid, "ear", center=tuple(p0))
+            s.add_demonstration(fid, "ear", p0, nz, annotator="alice", round=1)
+            preds.append(PredictionIn(fid, "ear", p0 + [0.001 * (k + 1), 0, 0], nz, 1.0, p0))
+        s.add_predictions("m1", preds)
+        data = ReviewData(s, "m1", "alice/1")
+    view = ReviewView(data)
+    table = view.table_html(page_size=20)
+    cells = re.findall(r"<td[^>]*>([^<]*)</td>", table)
+    assert cells.count("(no split)") == 3 and "-" not in cells
+    view.set_filter(split="(no split)")
+    assert sorted(data.samples[i].frame_id for i in view.rows) == ["f2", "f3", "f4"]
+    assert "no split" in view.info_markdown() and "train or held-out is unknown" in view.info_markdown()
+    md = data.summary_markdown()
+    rows = {line.split("|")[2].strip(): line for line in md.splitlines() if line.startswith("| ") and "---" not in line}
+    assert rows["train"].split("|")[3].strip() == "1" and rows["test"].split("|")[3].strip() == "1"
+    assert rows[md_text("(no split)")].split("|")[3].strip() == "3"
+    assert "3 of 5 samples are on frames without a split" in md and "mix frames the model was trained on" in md
+
+
+def test_store_text_is_escaped_in_the_panel_and_the_table(tmp_path: Path) -> None:
+    """Frame / ROI ids, annotator names and comments come from the store (an import, another
+    user): markup in them is shown as text, never rendered."""
+    path = tmp_path / "evil.h5"
+    evil = '<img src=x onerror="alert(1)">'
+    with LabelStore(path) as s:
+        fid = s.add_cloudless_frame(f"f{evil}", split="train")
+        roi = "ear`|**b**"
+        p0, nz = np.array([0.0, 0.0, 0.8]), np.array([0.0, 0.0, 1.0])
+        s.add_roi(fid, roi, center=tuple(p0))
+        s.add_demonstration(fid, roi, p0, nz, annotator="[x](http://e.vil)", round=1, comment=f"see {evil}", status="unsure")
+        s.add_predictions("m1", [PredictionIn(fid, roi, p0 + [0.002, 0, 0], nz, 1.0, p0)])
+        data = ReviewData(s, "m1", "[x](http://e.vil)/1")
+    view = ReviewView(data)
+    table, info, md = view.table_html(), view.info_markdown(), data.summary_markdown()
+    assert "<img" not in table and "&lt;img src=x onerror=&quot;alert(1)&quot;&gt;" in table
+    for text in (info, md):  # markdown: every "<", "[", "]" of the store's text is backslash-escaped
+        assert not re.search(r"(?<!\\)<img", text) and not re.search(r"(?<!\\)\]\(", text), text
+    assert md_text(f"f{evil}") in info and md_text(f"see {evil}") in info and "unsure" in info
+    assert md_code(roi) in info  # the ROI id is a code span: shown literally, not bold

@@ -14,9 +14,12 @@ import pytest
 from test_review import build_review_store
 from viser_client import ViserTestClient, eventually
 
-from annotator.app.review import ReviewApp, ReviewData
+from annotator.app import views
+from annotator.app._security import md_text
+from annotator.app.review import HOTKEYS, ReviewApp, ReviewData, ReviewView, sample_sphere
+from annotator.app.tool import gimbal_quaternions
 from annotator.clouds.frame import Frame
-from annotator.geometry import compare_planes, quaternion_to_matrix, tool_pose
+from annotator.geometry import DEFAULT_ROB, compare_planes, quaternion_to_matrix, tool_pose
 from annotator.store import LabelStore, PredictionIn
 
 pytestmark = pytest.mark.timeout(60)
@@ -196,17 +199,38 @@ def test_accept_and_correct_from_the_browser(app) -> None:
     second = sorted(err, key=err.get)[-2]
     wait_shown(client, second)
     client.click_button("Correct: drag the tool")
-    client.wait_for(lambda: client.node("/sample/gizmo"), what="the correction gizmo")
+    tool = client.wait_for(lambda: (n := client.node("/correct")) and n.get("position") is not None and n, what="the correction tool")
+    pred = ui.view.sample.predicted
+    np.testing.assert_allclose(tool["position"], pred.p0, atol=1e-9)  # the tool starts at the prediction
+    # Save before any drag: nothing is written, the panel says why
+    client.click_button("Save correction")
+    client.wait_for(lambda: any("not moved" in m for m in client.markdown()), what="the refusal")
+    assert saved(second) is None
+    # the plane editor's chain: /correct moves P0, /correct/rx and /correct/rx/ry tilt nz
     pos = (0.123, -0.01, 0.81)
-    wxyz = (np.cos(0.2), np.sin(0.2), 0.0, 0.0)  # 0.4 rad about x
-    client.drag("/sample/gizmo", position=pos, wxyz=wxyz)
-    eventually(lambda: ui.gizmo_pose is not None and np.allclose(ui.gizmo_pose[0], pos), what="gizmo pose")
+    nz = np.array([0.0, -np.sin(0.4), np.cos(0.4)])  # 0.4 rad about x
+    q_rx, q_ry = gimbal_quaternions(nz)
+    client.drag("/correct", position=pos)
+    client.drag("/correct/rx", wxyz=tuple(q_rx))
+    client.drag("/correct/rx/ry", wxyz=tuple(q_ry))
+    eventually(lambda: ui.correction is not None and np.allclose(ui.correction[1], nz, atol=1e-9), what="the dragged pose")
     client.click_button("Save correction")
     c = eventually(lambda: saved(second), what="corrected label")
     assert c.provenance == "model:m1 corrected"
     np.testing.assert_allclose(c.p0, pos, atol=1e-9)
-    np.testing.assert_allclose(c.nz, quaternion_to_matrix(np.array(wxyz))[:, 2], atol=1e-9)
+    np.testing.assert_allclose(c.nz, nz, atol=1e-9)
     client.wait_for(lambda: "corrected" in info(client), what="reviewed marker")
+    # the saved correction is drawn (green), in the cloud's camera frame, and the tool is put away
+    dot = client.wait_for(lambda: client.node("/sample/corrected/p0"), what="the corrected plane")
+    np.testing.assert_allclose(dot["position"], pos, atol=1e-6)
+    arrow = client.node("/sample/corrected/nz")["props"]["points"].reshape(-1, 3)
+    np.testing.assert_allclose((arrow[1] - arrow[0]) / np.linalg.norm(arrow[1] - arrow[0]), nz, atol=1e-6)
+    eventually(lambda: ui.editor.visible is False, what="the tool put away")
+    # back on this sample later, the correction is still drawn
+    client.set_value("Step", "next ▶")
+    client.wait_for(lambda: client.node("/sample/corrected/p0") is None, what="no correction on the next sample")
+    client.set_value("Step", "◀ prev")
+    client.wait_for(lambda: client.node("/sample/corrected/p0"), what="the correction again")
 
 
 def test_cloud_frame_is_drawn_and_removed(app) -> None:
@@ -251,12 +275,11 @@ def test_review_command_serves_the_store(tmp_path: Path) -> None:
             fid, pos_mm, ang = shown(client)
             assert fid == max(err, key=err.get)
             # the second round is shown beside the model: round 2 vs model and round 1 vs round 2
-            assert "annotator=alice,round=1 vs annotator=alice,round=2: 2.0 mm, 0.00°" in info(client)
-    finally:
+            assert f"{md_text('annotator=alice,round=1 vs annotator=alice,round=2')}: 2.0 mm, 0.00°" in info(client)
         proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
+        assert proc.wait(timeout=20) == 0
+    finally:
+        if proc.poll() is None:
             os.kill(proc.pid, signal.SIGKILL)
 
 
@@ -279,3 +302,208 @@ def test_one_render_per_step(app) -> None:
         assert len(renders) == 1, renders
         assert ui.view.position + 1 == int(ui.row_number.value)
     assert before != 1 and ui.view.position == 0  # worst first: back to row 1
+
+
+def test_hotkeys_are_commands_listed_in_the_panel_and_a_burst_applies_in_order(app) -> None:
+    """Every hotkey is a viser command with its key, listed in the Hotkeys panel; a burst of
+    jump / step hotkeys sent back to back lands in the order sent (one render each)."""
+    app_, client, ui, _, err, _ = app
+    for label, key, modifier, _desc in HOTKEYS:
+        uuid = client.wait_for(lambda: client.command_by_label(label), what=f"command {label}")
+        props = client.commands[uuid]
+        assert props["hotkey"] == key and props.get("modifier") == modifier, (label, props)
+    listed = next(m for m in client.markdown() if "| Key | Action |" in m)
+    for label, key, modifier, _desc in HOTKEYS:
+        assert label in listed
+    assert "| Shift+X | Worst first" in listed and "| Enter | Save correction" in listed
+    wait_shown(client, max(err, key=err.get))
+    burst = ["Worst", "Worst", "Best", "Median", "Next sample", "Next sample", "Previous sample", "Worst", "Worst first"]
+    # the same calls on a fresh view give the rows the app must go through
+    replay = ReviewView(app_.data)
+    calls = {"Worst": lambda: replay.jump("worst"), "Best": lambda: replay.jump("best"),
+             "Median": lambda: replay.jump("median"), "Next sample": lambda: replay.step(1),
+             "Previous sample": lambda: replay.step(-1), "Worst first": replay.worst_first}
+    expected = [calls[label]().frame_id for label in burst]
+    assert len(set(expected)) > 4  # the burst goes through different samples
+    shown_rows: list[str] = []
+    original = ui.render
+
+    def recording() -> None:
+        original()
+        shown_rows.append(ui.view.sample.frame_id)
+
+    ui.render = recording
+    for _ in range(3):
+        shown_rows.clear()
+        for label in burst:
+            client.hotkey(label)
+        eventually(lambda: len(shown_rows) >= len(burst), what="one render per hotkey")
+        ui.wait_idle()
+        assert shown_rows == expected
+
+
+def test_accept_and_correct_hotkeys(app) -> None:
+    _, client, ui, path, err, _ = app
+    worst = max(err, key=err.get)
+    wait_shown(client, worst)
+    client.hotkey("Accept prediction")
+
+    def saved(fid):
+        with LabelStore(path, readonly=True) as s:
+            return next((d for d in s.demonstrations(annotator="rita", round=2) if d.frame_id == fid), None)
+
+    assert eventually(lambda: saved(worst), what="accepted label").provenance == "model:m1"
+    client.hotkey("Next sample")
+    second = sorted(err, key=err.get)[-2]
+    wait_shown(client, second)
+    client.hotkey("Correct")
+    client.wait_for(lambda: client.node("/correct"), what="the correction tool")
+    eventually(lambda: ui.editor.visible, what="the tool shown")
+    client.drag("/correct", position=(0.2, 0.0, 0.8))
+    eventually(lambda: ui.correction is not None, what="the dragged pose")
+    client.hotkey("Cancel correction")
+    eventually(lambda: not ui.editor.visible, what="the tool put away")
+    client.hotkey("Save correction")  # nothing to save after a cancel
+    client.wait_for(lambda: any("first" in m and "Not done" in m for m in client.markdown()), what="the refusal")
+    assert saved(second) is None
+    client.hotkey("Correct")
+    eventually(lambda: ui.editor.visible, what="the tool shown again")
+    client.drag("/correct", position=(0.21, 0.0, 0.8))
+    eventually(lambda: ui.correction is not None and np.isclose(ui.correction[0][0], 0.21), what="the new pose")
+    client.hotkey("Save correction")
+    c = eventually(lambda: saved(second), what="the corrected label")
+    assert c.provenance == "model:m1 corrected"
+    np.testing.assert_allclose(c.p0, (0.21, 0.0, 0.8), atol=1e-9)
+    # H hides the correction tool's scissor mesh only
+    client.hotkey("Correct")
+    eventually(lambda: ui.editor.visible, what="the tool shown")
+    assert ui.editor.mesh_shown
+    client.hotkey("Toggle scissors")
+    eventually(lambda: not ui.editor.mesh_shown, what="scissors hidden")
+    client.wait_for(lambda: client.gui_value("Correction tool's scissors (H)") is False, what="the checkbox follows")
+    assert ui.editor.visible  # the plane, dot and arrow stay
+
+
+def _camera(client: ViserTestClient) -> tuple[np.ndarray, np.ndarray]:
+    """The last camera position and look-at the server sent this client."""
+    pos = [m for m in client.received if m["type"] == "SetCameraPositionMessage"]
+    look = [m for m in client.received if m["type"] == "SetCameraLookAtMessage"]
+    return np.asarray(pos[-1]["position"]), np.asarray(look[-1]["look_at"])
+
+
+def test_first_view_fits_the_sample_in_the_clouds_camera_frame(app) -> None:
+    """No world rotation: the sample's nodes sit at camera-frame coordinates under an identity
+    /sample frame, and each sample's first view is views.fit_sphere of it (sensor side, y down),
+    with both P0s inside the part of the view the panel leaves free."""
+    _, client, ui, path, err, cloud_fid = app
+    client.set_value("Frame contains", "cloud")
+    wait_shown(client, cloud_fid)
+    s = ui.view.sample
+    root = client.wait_for(lambda: client.node("/sample"), what="the sample frame")
+    assert np.allclose(root.get("wxyz", (1.0, 0.0, 0.0, 0.0)), (1.0, 0.0, 0.0, 0.0))
+    assert np.allclose(root.get("position", (0.0, 0.0, 0.0)), 0.0)
+    np.testing.assert_allclose(client.node("/sample/demo/p0")["position"], s.demonstrated.p0, atol=1e-6)
+    cloud = client.wait_for(lambda: client.node("/sample/cloud"), what="the cloud")
+    with LabelStore(path, readonly=True) as st:
+        f = st.load_frame(cloud_fid)
+    np.testing.assert_allclose(cloud["props"]["points"].reshape(-1, 3), f.points[f.valid], atol=1e-6)  # as stored
+    center, radius = sample_sphere(s)
+    want = views.fit_sphere(center, radius, aspect=1280 / 720)
+    pos, look = client.wait_for(lambda: (c := _camera(client)) and np.allclose(c[0], want.position, atol=1e-6) and c,
+                                what="the fitted camera")
+    np.testing.assert_allclose(look, want.look_at, atol=1e-6)
+    assert want.position[2] < center[2]  # on the sensor's side, looking along +z
+    for p in (s.demonstrated.p0, s.predicted.p0):
+        x, y = views.project(want, p, 1280 / 720)
+        assert -1.0 < x < 1.0 - 2 * views.PANEL_FRACTION and -1.0 < y < 1.0
+    # key 2: the same sample from its left
+    client.hotkey("Left view")
+    left = views.side_view(center, radius, "left", aspect=1280 / 720)
+    client.wait_for(lambda: np.allclose(_camera(client)[0], left.position, atol=1e-6), what="the left view")
+
+
+def test_point_size_follows_the_cloud_and_the_slider(app) -> None:
+    _, client, ui, path, err, cloud_fid = app
+    client.set_value("Frame contains", "cloud")
+    wait_shown(client, cloud_fid)
+    cloud = client.wait_for(lambda: client.node("/sample/cloud"), what="the cloud")
+    spacing = ui.app.prepared(cloud_fid).spacing
+    assert cloud["props"]["point_size"] == pytest.approx(np.clip(spacing, 0.0005, 0.02))
+    client.set_value("Point size (mm)", 6.5)
+    client.wait_for(lambda: client.node("/sample/cloud")["props"]["point_size"] == pytest.approx(0.0065),
+                    what="the new point size")
+
+
+def test_scissor_mesh_where_rob_is_parallel_to_nz(tmp_path: Path) -> None:
+    """A prediction whose nz is parallel to the robot-cell vector has no tool pose; the review
+    draws the mesh there with geometry.drawing_rotation (z = nz, roll from camera x)."""
+    path = tmp_path / "rob.h5"
+    nz = -np.asarray(DEFAULT_ROB, float)
+    with LabelStore(path) as s:
+        fid = s.add_cloudless_frame("f1", split="test")
+        s.add_roi(fid, "ear", center=(0.0, 0.0, 0.8))
+        s.add_demonstration(fid, "ear", np.array([0.0, 0.0, 0.8]), np.array([0.0, 0.0, 1.0]), annotator="alice", round=1)
+        s.add_predictions("m1", [PredictionIn(fid, "ear", np.array([0.0, 0.0, 0.8]), nz, 1.0, np.zeros(3))])
+    with LabelStore(path) as store:
+        app_ = ReviewApp(ReviewData(store, "m1", "alice/1"), port=0)
+        try:
+            with ViserTestClient(app_.port) as client:
+                client.set_value("Scissor mesh at", "predicted")
+                def along_nz():
+                    n = client.node("/sample/tool")
+                    if n and "wxyz" in n and np.allclose(quaternion_to_matrix(np.asarray(n["wxyz"]))[:, 2], nz, atol=1e-9):
+                        return n
+                    return None
+
+                rot = quaternion_to_matrix(np.asarray(client.wait_for(along_nz, what="the mesh along nz")["wxyz"]))
+                x = np.cross(nz, (1.0, 0.0, 0.0))
+                np.testing.assert_allclose(rot[:, 0], x / np.linalg.norm(x), atol=1e-9)
+        finally:
+            app_.stop()
+
+
+def _labels_of(path: Path, annotator: str) -> list:
+    with LabelStore(path, readonly=True) as s:
+        return s.demonstrations(annotator=annotator)
+
+
+def _serve(path: Path, *args: str) -> tuple["subprocess.Popen", str]:
+    import subprocess
+
+    exe = Path(sys.executable).with_name("annotator")
+    proc = subprocess.Popen([str(exe), "review", str(path), "--model", "m1", "--against", "alice/1", *args],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    line, deadline = "", time.monotonic() + 30
+    while "open http" not in line and time.monotonic() < deadline:
+        line = proc.stdout.readline()
+        assert line or proc.poll() is None, "annotator review exited early"
+    return proc, line
+
+
+@pytest.mark.parametrize("host,url_host", [("::1", "[::1]"), ("0.0.0.0", "127.0.0.1")])
+def test_printed_url_reaches_the_server_and_sigterm_stops_it(tmp_path: Path, host: str, url_host: str) -> None:
+    """`annotator review --host ::1` / `--host 0.0.0.0` print a URL a browser on this machine
+    can open (brackets for IPv6, loopback for a wildcard bind); SIGTERM (kill, docker stop)
+    stops the server like Ctrl+C: exit status 0, the store closed intact."""
+    import signal
+    import socket
+
+    path = tmp_path / "cli.h5"
+    build_review_store(path)
+    fam = socket.AF_INET6 if ":" in host else socket.AF_INET
+    with socket.socket(fam) as sock:
+        sock.bind((host, 0))
+        port = sock.getsockname()[1]
+    proc, line = _serve(path, "--host", host, "--port", str(port), "--annotator", "rita")
+    try:
+        m = re.search(r"open (http://\S+)", line)
+        assert m and m.group(1) == f"http://{url_host}:{port}", line
+        with ViserTestClient(port, host=url_host) as client:
+            client.hotkey("Accept prediction")
+            eventually(lambda: _labels_of(path, "rita"), what="the accepted label")
+        proc.send_signal(signal.SIGTERM)
+        assert proc.wait(timeout=20) == 0, proc.stdout.read()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert len(_labels_of(path, "rita")) == 1

@@ -1,430 +1,140 @@
-"""Review mode: a model's predicted planes against demonstrated ones, in the browser.
+"""The review app: a model's predicted planes against demonstrated ones, in the browser.
 
-Two layers:
+A viser front end on :mod:`annotator.app.review_data` (what is shown and saved, free of viser)
+and the shared app pieces: :mod:`annotator.app.shell` (server, URL, SIGINT/SIGTERM, the
+per-browser ordered worker), :class:`annotator.app.editor.PlaneEditor` (the correction tool)
+and :mod:`annotator.app.views` (camera fits). One :class:`ReviewApp` per process; each browser
+gets a :class:`ReviewClient` with its own :class:`~annotator.app.review_data.ReviewView`.
 
-- :class:`ReviewData` and :class:`ReviewView` are plain Python (no viser): the samples of one
-  comparison (:func:`annotator.compare.compare`, demonstrations = ``a``, model = ``b``), extra
-  comparisons shown beside it (a second round, other models), filtering, sorting,
-  best/median/worst (paper Fig. 13), stepping worst first, and accept/correct, which save a new
-  demonstration by the reviewer with provenance ``model:ID`` / ``model:ID corrected``.
-- :class:`ReviewApp` is a thin viser layer over them, one :class:`ReviewView` per browser.
-
-Geometry is in the camera frame of each sample (metres). The 3D view draws the sample relative
-to its demonstrated P0, rotated so the camera's "up" (-y) is viser's +z.
+Everything is drawn in the camera frame of the sample's cloud (metres, y down), the display
+frame the labeling app uses too. Ordering: every callback is a coroutine on viser's event loop
+that reads the event's value there and queues the work on the browser's
+:class:`~annotator.app.shell.ClientWorker`, so clicks, hotkeys and drags apply in the order sent.
 """
 
 from __future__ import annotations
 
-import html
 import threading
 import time
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
-from annotator.compare import (
-    Comparison,
-    Label,
-    Selector,
-    SelectorError,
-    compare,
-    figure_to_rgb,
-    histogram_figure,
-    parse_selector,
-    split_order,
-)
+from annotator.app import scene as scene_draw
+from annotator.app import views
+from annotator.app._security import md_text
+from annotator.app.editor import PlaneEditor
 from annotator.app.frames import FrameCache
-from annotator.app.shell import browser_url, warn_if_exposed
-from annotator.app.scene import draw_cloud, draw_plane, draw_tool, scissor_glb_bytes
+from annotator.app.review_data import DISC_RADIUS_M, NO_SPLIT, SORTS, ReviewData, ReviewSample, ReviewView, sample_sphere
+from annotator.app.shell import ClientWorker, browser_url, make_server, serve_until_stopped, warn_if_exposed
 from annotator.errors import AnnotatorError
-from annotator.geometry import DEFAULT_ROB, CuttingPlane, matrix_to_quaternion, quaternion_to_matrix, tool_rotation
+from annotator.geometry import angle_errors_deg, drawing_rotation, matrix_to_quaternion
 
-__all__ = ["ReviewApp", "ReviewData", "ReviewSample", "ReviewView", "serve_review", "SORTS"]
+__all__ = ["HOTKEYS", "ReviewApp", "ReviewClient", "ReviewData", "ReviewSample", "ReviewView", "serve_review", "SORTS"]
 
-#: Table sort keys: combined score, position error, angle error, frame id.
-SORTS = ("score", "position", "angle", "frame")
-
-DEMO_COLOR = (40, 100, 230)   # demonstrated plane: blue
-PRED_COLOR = (230, 40, 40)    # predicted plane: red
-DISC_RADIUS_M = 0.06
+DEMO_COLOR = (40, 100, 230)       # demonstrated plane: blue
+PRED_COLOR = (230, 40, 40)        # predicted plane: red
+CORRECTED_COLOR = (30, 170, 60)   # the reviewer's saved correction: green
 ARROW_LENGTH_M = 0.08
 
-# camera frame (x right, y down, z forward) -> viser world (z up): rotation of -90 deg about x.
-_CAM_TO_WORLD = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
-_CAM_TO_WORLD_WXYZ = tuple(float(v) for v in matrix_to_quaternion(_CAM_TO_WORLD))
+#: (label, hotkey, modifier, description) of every command; listed in the panel and the docs.
+HOTKEYS: list[tuple[str, str, str | None, str]] = [
+    ("Next sample", "N", None, "next row of the table"),
+    ("Previous sample", "B", None, "previous row of the table"),
+    ("Worst", "X", None, "the next of the four worst samples (Fig. 13; repeat to cycle)"),
+    ("Median", "M", None, "the next of the four median samples"),
+    ("Best", "G", None, "the next of the four best samples"),
+    ("Worst first", "X", "shift", "sort by combined score, worst first, and go to row 1"),
+    ("Accept prediction", "P", None, "save the prediction as your label (provenance model:ID)"),
+    ("Correct", "T", None, "put the tool at the prediction: drag it, then Enter"),
+    ("Save correction", "enter", None, "save the dragged tool's plane (provenance model:ID corrected)"),
+    ("Cancel correction", "Z", None, "put the tool away without saving"),
+    ("Toggle scissors", "H", None, "hide / show the correction tool's scissor mesh (disc, dot and arrow stay)"),
+    ("Colour by depth", "C", None, "toggle RGB / depth colouring of the cloud"),
+    ("Sensor view", "1", None, "fit the sample from the sensor's side"),
+    ("Left view", "2", None, "the sample from its left (-x) side"),
+    ("Right view", "3", None, "the sample from its right (+x) side"),
+]
 
 
-@dataclass
-class ReviewSample:
-    """One reviewed (frame, ROI): the demonstrated and predicted planes and their errors."""
-
-    index: int
-    frame_id: str
-    roi_id: str
-    split: str
-    annotator: str
-    demonstrated: Label
-    predicted: Label
-    position_m: float
-    angle_deg: float
-    score: float
-    has_cloud: bool = False
-    #: errors of the same (frame, ROI) in the extra comparisons, by name: (position m, angle deg) or None
-    extra: dict[str, tuple[float, float] | None] = field(default_factory=dict)
-    #: "" | "accepted" | "corrected" (this session)
-    reviewed: str = ""
+def _key_text(key: str, modifier: str | None) -> str:
+    k = key.capitalize() if len(key) > 1 else key
+    return f"{modifier.capitalize()}+{k}" if modifier else k
 
 
-def _z_rotation(nz: np.ndarray) -> np.ndarray:
-    """A rotation whose z column is ``nz`` (roll from ``DEFAULT_ROB``, or x where parallel)."""
-    try:
-        return tool_rotation(nz, DEFAULT_ROB)
-    except ValueError:
-        return tool_rotation(nz, (1.0, 0.0, 0.0))
-
-
-class ReviewData:
-    """The shared, read-mostly state of a review: the samples and the comparisons.
-
-    ``store`` is an open :class:`annotator.store.LabelStore` (writable to accept/correct).
-    ``against``: one or two selectors (default: the report's default). The primary comparison is
-    ``against[0]`` vs ``model=model_id``; extras: ``against[1]`` vs the model, ``against[0]``
-    vs ``against[1]`` (human disagreement), and ``against[0]`` vs each of ``compare_models``.
-    """
-
-    def __init__(
-        self,
-        store: Any,
-        model_id: str,
-        against: "Sequence[str | Selector] | str | Selector | None" = None,
-        compare_models: Sequence[str] = (),
-        *,
-        reviewer: str = "reviewer",
-        round: int = 1,
-    ) -> None:
-        from annotator.report import compare_model, default_against
-
-        self.store = store
-        self.model_id = model_id
-        self.reviewer = reviewer
-        self.round = int(round)
-        if against is None or (not isinstance(against, (str, Selector)) and len(against) == 0):
-            sels = [default_against(store)]
-        elif isinstance(against, (str, Selector)):
-            sels = [parse_selector(against)]
-        else:
-            sels = [parse_selector(x) for x in against]
-        if len(sels) > 2:
-            raise SelectorError(f"review compares with one or two label sets, got {len(sels)}")
-        self.against = sels
-        self.primary = compare_model(store, model_id, sels[0])
-        self.model = self.primary.b
-        extras: list[tuple[str, Comparison]] = []
-        if len(sels) == 2:
-            extras.append((f"{sels[1]} vs {self.model}", compare(store, sels[1], self.model)))
-            extras.append((f"{sels[0]} vs {sels[1]}", compare(store, sels[0], sels[1])))
-        for m in compare_models:
-            extras.append((f"{sels[0]} vs model={m}", compare(store, sels[0], f"model={m}")))
-        self.extras = extras
-        self.lock = threading.Lock()
-        self._build_samples()
-
-    def _build_samples(self) -> None:
-        comp = self.primary
-        score = comp.score
-        lookups = []
-        for name, c in self.extras:
-            lookups.append((name, {(la.frame_id, la.roi_id): i for i, la in enumerate(c.a_labels)}, c))
-        has_cloud = {}
-        for fid in dict.fromkeys(comp.frame_ids):
-            has_cloud[fid] = bool(self.store.frame_info(fid).has_cloud)
-        samples = []
-        for i in range(comp.n):
-            a, b = comp.a_labels[i], comp.b_labels[i]
-            extra: dict[str, tuple[float, float] | None] = {}
-            for name, lookup, c in lookups:
-                j = lookup.get(a.key)  # paired rows share their (frame, ROI) key
-                extra[name] = None if j is None else (float(c.position_m[j]), float(c.angle_deg[j]))
-            samples.append(ReviewSample(
-                i, a.frame_id, a.roi_id, comp.splits[i], a.annotator or a.source, a, b,
-                float(comp.position_m[i]), float(comp.angle_deg[i]), float(score[i]),
-                has_cloud=has_cloud[a.frame_id], extra=extra,
-            ))
-        self.samples: list[ReviewSample] = samples
-        self.splits = split_order(comp.splits)
-        self.annotators = sorted({s.annotator for s in samples})
-
-    # --- summaries -----------------------------------------------------------------------
-
-    def comparisons(self) -> list[tuple[str, Comparison]]:
-        """(name, comparison) of the primary and every extra comparison."""
-        return [(f"{self.against[0]} vs {self.model}", self.primary), *self.extras]
-
-    def summary_markdown(self) -> str:
-        """Table-2 style summary per split of every comparison (Markdown)."""
-        lines = ["| comparison | split | n | position (m) | angle (°) |", "|---|---|---|---|---|"]
-        for name, comp in self.comparisons():
-            parts = comp.by_split()
-            if len(parts) > 1:
-                parts = {**parts, "all": comp}
-            for split, c in parts.items():
-                s = c.summary
-                lines.append(f"| {name} | {split or '-'} | {s.n} | {s.position_text()} | {s.angle_text()} |")
-        return "\n".join(lines)
-
-    def histogram_image(self, dpi: int = 70) -> np.ndarray:
-        """(H, W, 3) uint8: the primary comparison's error histograms per split (Fig. 12)."""
-        fig = histogram_figure(self.primary.by_split(), width_in=6.0, row_height_in=1.8, dpi=dpi)
-        return figure_to_rgb(fig)
-
-    # --- accept / correct --------------------------------------------------------------
-
-    def accept(self, index: int) -> Any:
-        """Save sample ``index``'s prediction as the reviewer's demonstration ("model:ID")."""
-        s = self.samples[index]
-        demo = self._save(s, s.predicted.p0, s.predicted.nz, f"model:{self.model_id}", "accepted in review")
-        s.reviewed = "accepted"
-        return demo
-
-    def correct(self, index: int, p0: Any, nz: Any) -> Any:
-        """Save a corrected plane (p0 m, nz, camera frame) for sample ``index`` ("model:ID corrected")."""
-        s = self.samples[index]
-        demo = self._save(s, p0, nz, f"model:{self.model_id} corrected", "corrected in review")
-        s.reviewed = "corrected"
-        return demo
-
-    def _save(self, s: ReviewSample, p0: Any, nz: Any, provenance: str, comment: str) -> Any:
-        try:
-            plane = CuttingPlane(p0, nz)
-        except ValueError as exc:
-            raise AnnotatorError(f"frame {s.frame_id} ROI {s.roi_id}: cannot save this plane: {exc}") from None
-        with self.lock:
-            return self.store.add_demonstration(
-                s.frame_id, s.roi_id, plane.p0, plane.nz, annotator=self.reviewer, round=self.round,
-                status="ok", comment=comment, provenance=provenance,
-            )
-
-
-class ReviewView:
-    """One reviewer's view over :class:`ReviewData`: filters, sort order, current sample.
-
-    ``rows`` is the visible sample indices in display order; ``current`` a sample index (or
-    None when the filter hides everything).
-    """
-
-    def __init__(self, data: ReviewData) -> None:
-        self.data = data
-        self.split: str | None = None
-        self.frame: str = ""
-        self.annotator: str | None = None
-        self.min_position_mm: float = 0.0
-        self.min_angle_deg: float = 0.0
-        self.sort: str = "score"
-        self.descending: bool = True
-        self.rows: list[int] = []
-        self.current: int | None = None
-        self._jump: dict[str, int] = {}
-        self.refresh()
-
-    # --- filtering and sorting -----------------------------------------------------------
-
-    def set_filter(
-        self,
-        split: str | None = ...,  # type: ignore[assignment]
-        frame: str | None = None,
-        annotator: str | None = ...,  # type: ignore[assignment]
-        min_position_mm: float | None = None,
-        min_angle_deg: float | None = None,
-    ) -> None:
-        """Change filters (None/"" for split/annotator = all); keeps the current sample if visible."""
-        if split is not ...:
-            self.split = split or None
-        if frame is not None:
-            self.frame = frame.strip()
-        if annotator is not ...:
-            self.annotator = annotator or None
-        if min_position_mm is not None:
-            self.min_position_mm = float(min_position_mm)
-        if min_angle_deg is not None:
-            self.min_angle_deg = float(min_angle_deg)
-        self.refresh()
-
-    def set_sort(self, key: str, descending: bool | None = None) -> None:
-        if key not in SORTS:
-            raise SelectorError(f"unknown sort {key!r} (use one of {', '.join(SORTS)})")
-        self.sort = key
-        if descending is not None:
-            self.descending = bool(descending)
-        self.refresh()
-
-    def refresh(self) -> None:
-        samples = self.data.samples
-        keep = [
-            s.index for s in samples
-            if (self.split is None or s.split == self.split)
-            and (not self.frame or self.frame in s.frame_id)
-            and (self.annotator is None or s.annotator == self.annotator)
-            and s.position_m * 1000.0 >= self.min_position_mm
-            and s.angle_deg >= self.min_angle_deg
-        ]
-        if self.sort == "frame":
-            keep.sort(key=lambda i: (samples[i].frame_id, samples[i].roi_id), reverse=self.descending)
-        else:
-            attr = {"score": "score", "position": "position_m", "angle": "angle_deg"}[self.sort]
-            keep.sort(key=lambda i: getattr(samples[i], attr), reverse=self.descending)
-        self.rows = keep
-        self._jump = {}
-        if self.current not in set(keep):
-            self.current = keep[0] if keep else None
-
-    # --- selection -----------------------------------------------------------------------
-
-    @property
-    def sample(self) -> ReviewSample | None:
-        return None if self.current is None else self.data.samples[self.current]
-
-    @property
-    def position(self) -> int | None:
-        """0-based position of the current sample in ``rows``."""
-        return None if self.current is None else self.rows.index(self.current)
-
-    def select(self, index: int) -> ReviewSample:
-        """Select sample ``index`` (it need not be visible under the filters)."""
-        if not 0 <= index < len(self.data.samples):
-            raise AnnotatorError(f"no sample {index} (0..{len(self.data.samples) - 1})")
-        self.current = int(index)
-        return self.data.samples[self.current]
-
-    def select_row(self, position: int) -> ReviewSample | None:
-        if not self.rows:
-            return None
-        return self.select(self.rows[max(0, min(len(self.rows) - 1, int(position)))])
-
-    def step(self, delta: int) -> ReviewSample | None:
-        """Move ``delta`` rows in display order (clamped)."""
-        if not self.rows:
-            return None
-        pos = self.position if self.current in self.rows else -1
-        return self.select_row((pos if pos is not None else 0) + delta)
-
-    def worst_first(self) -> ReviewSample | None:
-        """Sort by combined score, worst first, and select the worst; step with ``step(1)``."""
-        self.set_sort("score", descending=True)
-        return self.select_row(0)
-
-    def best_median_worst(self, k: int = 4) -> dict[str, list[int]]:
-        """Sample indices of the ``k`` best, median and worst *visible* samples (combined score)."""
-        if not self.rows:
-            return {"best": [], "median": [], "worst": []}
-        picks = self.data.primary.subset(self.rows).best_median_worst(k, key="score")
-        return {kind: [self.rows[j] for j in idx] for kind, idx in picks.items()}
-
-    def jump(self, kind: str, k: int = 4) -> ReviewSample | None:
-        """Select the next of the ``k`` best/median/worst (cycles through the four on repeats)."""
-        picks = self.best_median_worst(k).get(kind)
-        if picks is None:
-            raise AnnotatorError(f"unknown jump {kind!r} (best, median or worst)")
-        if not picks:
-            return None
-        j = self._jump.get(kind, -1) + 1
-        j %= len(picks)
-        self._jump = {kind: j}
-        return self.select(picks[j])
-
-    def jump_label(self) -> str:
-        if not self._jump:
-            return ""
-        kind, j = next(iter(self._jump.items()))
-        return f"{kind} {j + 1}"
-
-    # --- table -----------------------------------------------------------------------------
-
-    def page_rows(self, page_size: int = 15) -> tuple[int, list[int]]:
-        """(first row position, sample indices) of the table page holding the current sample."""
-        pos = self.position if self.current in self.rows else 0
-        pos = pos or 0
-        start = (pos // page_size) * page_size
-        return start, self.rows[start:start + page_size]
-
-    def table_html(self, page_size: int = 15) -> str:
-        """The sample table page around the current sample (HTML), current row highlighted."""
-        start, rows = self.page_rows(page_size)
-        samples = self.data.samples
-        extra_names = [n for n, _ in self.data.extras]
-        short = [n.replace(" vs ", "/") for n in extra_names]
-        head = ["#", "frame", "ROI", "split", "annotator", "pos mm", "ang °"]
-        head += [f"{s} mm" for s in short] + [f"{s} °" for s in short] + ["review"]
-        out = ['<div style="font-size:0.72em;overflow-x:auto"><table style="border-collapse:collapse;width:100%">',
-               "<tr>" + "".join(f'<th style="text-align:left;padding:1px 3px">{html.escape(h)}</th>' for h in head) + "</tr>"]
-        for r, i in enumerate(rows):
-            s = samples[i]
-            bg = "background:#ffe9a8;" if i == self.current else ""
-            cells = [str(start + r + 1), s.frame_id, s.roi_id, s.split or "-", s.annotator,
-                     f"{s.position_m * 1000:.1f}", f"{s.angle_deg:.2f}"]
-            ex = [s.extra.get(n) for n in extra_names]
-            cells += [("-" if e is None else f"{e[0] * 1000:.1f}") for e in ex]
-            cells += [("-" if e is None else f"{e[1]:.2f}") for e in ex]
-            cells.append(s.reviewed)
-            out.append(f'<tr style="{bg}">' + "".join(
-                f'<td style="padding:1px 3px">{html.escape(c)}</td>' for c in cells) + "</tr>")
-        out.append("</table>")
-        total = len(samples)
-        shown = len(self.rows)
-        out.append(f"<div>rows {start + 1 if rows else 0}–{start + len(rows)} of {shown}"
-                   + (f" (filtered from {total})" if shown != total else "") + "</div></div>")
-        return "".join(out)
-
-    def info_markdown(self) -> str:
-        """The current sample's ids and errors (mm, degrees), primary and extra comparisons."""
-        s = self.sample
-        if s is None:
-            return "**No sample matches the filters.**"
-        pos = self.position
-        lines = [
-            f"**{s.frame_id}** ROI `{s.roi_id}` · split {s.split or '-'} · {s.annotator}  ",
-            f"row {pos + 1 if pos is not None else '-'} of {len(self.rows)}"
-            + (f" · {self.jump_label()}" if self.jump_label() else ""),
-            "",
-            f"<span style='color:#2864e6'>■ demonstrated</span> {self.data.against[0]} · "
-            f"<span style='color:#e62828'>■ predicted</span> {self.data.model}",
-            "",
-            f"**position error {s.position_m * 1000:.1f} mm · angle error {s.angle_deg:.2f}°**",
-        ]
-        for name, e in s.extra.items():
-            if e is not None:
-                lines.append(f"- {name}: {e[0] * 1000:.1f} mm, {e[1]:.2f}°")
-        if not s.has_cloud:
-            lines.append("\n_No cloud for this frame: planes and numbers only._")
-        if s.reviewed:
-            lines.append(f"\n_{s.reviewed} by {self.data.reviewer}_")
-        return "\n".join(lines)
-
-
-# --- the viser layer -------------------------------------------------------------------------
-
-
-class _ClientUI:
-    """The GUI and scene of one browser tab."""
+class ReviewClient:
+    """One browser tab: its view over the data, GUI, scene nodes and ordered worker."""
 
     def __init__(self, app: "ReviewApp", client: Any) -> None:
         self.app = app
         self.client = client
         self.view = ReviewView(app.data)
+        self.worker = ClientWorker(client, f"review-client{client.client_id}")
         self.lock = threading.RLock()
-        self.gizmo_pose: tuple[np.ndarray, np.ndarray] | None = None  # (position, wxyz) in camera frame
-        self._cloud_frame: str | None = None
-        self.last_switch_ms = 0.0
         self.closed = False
-        self._correcting: int | None = None  # sample index whose correction gizmo is out
-        self.executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix=f"review-client{client.client_id}")
-        data = app.data
-        gui, scene = client.gui, client.scene
+        self.last_switch_ms = 0.0
+        self.color_mode = "rgb"
+        self.point_size: float | None = None  # None: follow each cloud's point spacing
+        self.planes: dict[str, Any] = {}
+        self.cloud, self._cloud_frame = None, None
+        self._viewed: int | None = None       # sample whose view was last fitted
+        self._correcting: int | None = None   # sample index whose correction tool is out
+        self.correction: tuple[np.ndarray, np.ndarray] | None = None  # the tool's pose once dragged
+        self._build_gui()
+        scene = client.scene
+        self.root = scene.add_frame("/sample", show_axes=False)  # identity: the cloud's camera frame
+        self.tool = scene_draw.draw_tool(scene, "/sample/tool") if app.has_scissor_mesh else None
+        if self.tool is not None:
+            self.tool.visible = False
+        self.editor = PlaneEditor(scene, "/correct", on_move=self._on_move, disc_radius=DISC_RADIUS_M,
+                                  atomic=client.atomic)
+        self.editor.set_style(placed=False)
+        self.editor.visible = False
+        self.submit(self._do, lambda: None)
 
-        gui.configure_theme(control_width="large")
+    # --- plumbing ---------------------------------------------------------------------------
+
+    def submit(self, fn: Callable[..., Any], *args: Any) -> Any:
+        return self.worker.submit(fn, *args)
+
+    def _event(self, fn: Callable[[Any], Any]) -> Callable[[Any], Any]:
+        """A viser callback queueing ``fn(value)`` with the value the event carried (read on
+        the event loop, in message order); events the server caused are ignored."""
+        async def callback(event: Any) -> None:
+            if event.client_id is not None:
+                self.submit(fn, getattr(event.target, "value", None))
+        return callback
+
+    def wait_idle(self, timeout: float = 10.0) -> None:
+        """Block until every queued action of this tab has run (tests, benchmarks)."""
+        self.worker.wait_idle(timeout)
+
+    def close(self) -> None:
+        with self.lock:
+            self.closed = True
+        self.worker.end()
+
+    def _do(self, fn: Callable[[], Any]) -> None:
+        """Run ``fn`` (a change of the view), then draw the result; refusals go to the panel."""
+        with self.lock:
+            if self.closed:  # a callback that raced the browser closing
+                return
+            try:
+                fn()
+            except AnnotatorError as exc:
+                self.review_status.content = f"**Not done:** {md_text(exc)}"
+            self.render()
+
+    def act(self, fn: Callable[[], Any]) -> Callable[..., None]:
+        return lambda *_: self._do(fn)  # a queued action that ignores the event's value
+
+    # --- GUI ------------------------------------------------------------------------------------
+
+    def _build_gui(self) -> None:
+        data, gui = self.app.data, self.client.gui
+        gui.configure_theme(control_width="large", dark_mode=False, show_share_button=False)
         self.info = gui.add_markdown("")
         with gui.add_folder("Navigate"):
             self.b_prev_next = gui.add_button_group("Step", ["◀ prev", "next ▶"])
@@ -434,107 +144,71 @@ class _ClientUI:
         with gui.add_folder("Table"):
             self.sort = gui.add_dropdown("Sort by", SORTS, initial_value="score")
             self.descending = gui.add_checkbox("Largest error first", initial_value=True)
-            self.f_split = gui.add_dropdown("Split", ["all", *[s or "(none)" for s in data.splits]], initial_value="all")
+            self.f_split = gui.add_dropdown("Split", ["all", *[s or NO_SPLIT for s in data.splits]], initial_value="all")
             self.f_annotator = gui.add_dropdown("Annotator", ["all", *data.annotators], initial_value="all")
             self.f_frame = gui.add_text("Frame contains", initial_value="")
             self.f_pos = gui.add_number("Min position (mm)", initial_value=0.0, min=0.0, step=0.5)
             self.f_ang = gui.add_number("Min angle (°)", initial_value=0.0, min=0.0, step=0.5)
             self.table = gui.add_html("")
         with gui.add_folder("Accept / correct"):
-            self.b_accept = gui.add_button("Accept prediction", hint=f"save it as {data.reviewer}'s demonstration")
-            self.b_correct = gui.add_button("Correct: drag the tool", hint="gizmo at the prediction")
-            self.b_save = gui.add_button("Save correction", disabled=True)
+            self.b_accept = gui.add_button("Accept prediction", hint=f"(P) save it as {data.reviewer}'s demonstration")
+            self.b_correct = gui.add_button("Correct: drag the tool", hint="(T) the tool at the prediction")
+            self.b_save = gui.add_button("Save correction", disabled=True, hint="(Enter) save the dragged plane")
+            self.b_cancel = gui.add_button("Cancel correction", disabled=True, hint="(Z)")
             self.review_status = gui.add_markdown("")
         with gui.add_folder("Display"):
             self.show_demo = gui.add_checkbox("Demonstrated (blue)", initial_value=True)
             self.show_pred = gui.add_checkbox("Predicted (red)", initial_value=True)
+            self.show_corrected = gui.add_checkbox("Your correction (green)", initial_value=True)
             self.tool_at = gui.add_dropdown("Scissor mesh at", ["none", "demonstrated", "predicted"], initial_value="none",
-                                            disabled=not app.has_scissor_mesh)
+                                            disabled=not self.app.has_scissor_mesh)
             self.show_cloud = gui.add_checkbox("Cloud", initial_value=True)
+            self.color_dropdown = gui.add_dropdown("Colour", ("RGB", "Depth"), initial_value="RGB")
+            self.size_slider = gui.add_slider("Point size (mm)", min=0.5, max=20.0, step=0.5, initial_value=2.5)
+            self.show_scissors = gui.add_checkbox("Correction tool's scissors (H)", initial_value=True)
+            self.follow = gui.add_checkbox("Frame each sample", initial_value=True,
+                                           hint="on every switch, fit the view as key 1 does")
         with gui.add_folder("Statistics", expand_by_default=False):
             gui.add_markdown(data.summary_markdown())
-            gui.add_image(app.histogram, label="errors per split (Fig. 12)", format="png")
+            gui.add_image(self.app.histogram, label="errors per split (Fig. 12)", format="png")
+        with gui.add_folder("Hotkeys", expand_by_default=False):
+            rows = "\n".join(f"| {_key_text(k, m)} | {label}: {desc} |" for label, k, m, desc in HOTKEYS)
+            gui.add_markdown("| Key | Action |\n|---|---|\n" + rows
+                             + "\n| Escape | leave a text box (back to the hotkeys) |"
+                             + "\n| Drag arrows | move the correction's P0; drag the rings to tilt nz |")
 
-        # scene: a parent frame holding the sample in its camera frame, centred on demo P0.
-        self.root = scene.add_frame("/sample", show_axes=False, wxyz=_CAM_TO_WORLD_WXYZ)
-        self.planes: dict[str, Any] = {}
-        self.tool = None
-        if app.has_scissor_mesh:
-            self.tool = draw_tool(scene, "/sample/tool")
-            self.tool.visible = False
-        self.gizmo = None
-        self.cloud = None
-
-        # Ordering: viser runs synchronous callbacks on a thread pool, where two quick clicks may
-        # run in either order. These callbacks are coroutines (run on viser's event loop in
-        # websocket-message order) that only queue the work on this tab's single worker thread.
-        def queued(fn: Any, browser_only: bool = False) -> Any:
-            async def cb(event: Any) -> None:
-                # viser also runs input callbacks, with client_id None, when the server sets a
-                # value (render sets the Row box): those would render a second time.
-                if not (browser_only and event.client_id is None):
-                    # the value now, in message order: the handle may hold a later one by the
-                    # time the worker runs this
-                    self._queue(fn, event.target.value)
-            return cb
-
-        self.b_prev_next.on_click(queued(lambda v: self._do(lambda: self.view.step(-1 if "prev" in v else 1))))
-        self.b_jump.on_click(queued(lambda v: self._do(lambda: self.view.jump(v))))
-        self.b_worst_first.on_click(queued(lambda _: self._do(self._worst_first)))
-        self.row_number.on_update(queued(lambda v: self._do(lambda: self.view.select_row(int(v) - 1)), browser_only=True))
+        self.b_prev_next.on_click(self._event(lambda v: self._do(lambda: self.view.step(-1 if "prev" in v else 1))))
+        self.b_jump.on_click(self._event(lambda v: self._do(lambda: self.view.jump(v))))
+        self.b_worst_first.on_click(self._event(self.act(self._worst_first)))
+        self.row_number.on_update(self._event(lambda v: self._do(lambda: self.view.select_row(int(v) - 1))))
         for h in (self.sort, self.descending, self.f_split, self.f_annotator, self.f_frame, self.f_pos, self.f_ang):
-            h.on_update(queued(lambda _: self._do(self._apply_filters), browser_only=True))
-        for h in (self.show_demo, self.show_pred, self.tool_at, self.show_cloud):
-            h.on_update(queued(lambda _: self._do(lambda: None), browser_only=True))
-        self.b_accept.on_click(queued(lambda _: self._action(self.accept)))
-        self.b_correct.on_click(queued(lambda _: self._do(self.start_correction)))
-        self.b_save.on_click(queued(lambda _: self._action(self.save_correction)))
-        self.render()
+            h.on_update(self._event(self.act(self._apply_filters)))
+        for h in (self.show_demo, self.show_pred, self.show_corrected, self.tool_at, self.show_cloud):
+            h.on_update(self._event(self.act(lambda: None)))
+        self.color_dropdown.on_update(self._event(lambda v: self._do(lambda: self.set_color_mode("depth" if v == "Depth" else "rgb"))))
+        self.size_slider.on_update(self._event(lambda v: self._do(lambda: self.set_point_size(float(v) / 1000.0))))
+        self.show_scissors.on_update(self._event(lambda v: self.editor.show_mesh(bool(v))))
+        self.b_accept.on_click(self._event(self.act(self.accept)))
+        self.b_correct.on_click(self._event(self.act(self.start_correction)))
+        self.b_save.on_click(self._event(self.act(self.save_correction)))
+        self.b_cancel.on_click(self._event(self.act(self.cancel_correction)))
+        actions: dict[str, Callable[[], Any]] = {
+            "Next sample": lambda: self.view.step(1), "Previous sample": lambda: self.view.step(-1),
+            "Worst": lambda: self.view.jump("worst"), "Median": lambda: self.view.jump("median"),
+            "Best": lambda: self.view.jump("best"), "Worst first": self._worst_first,
+            "Accept prediction": self.accept, "Correct": self.start_correction,
+            "Save correction": self.save_correction, "Cancel correction": self.cancel_correction,
+            "Toggle scissors": self.toggle_scissors, "Colour by depth": self.toggle_color,
+            "Sensor view": lambda: self.camera_preset("sensor"), "Left view": lambda: self.camera_preset("left"),
+            "Right view": lambda: self.camera_preset("right"),
+        }
+        self.commands = {}
+        for label, key, modifier, desc in HOTKEYS:
+            cmd = gui.add_command(label, description=desc, hotkey=key, modifier=modifier)
+            cmd.on_trigger(self._event(self.act(actions[label])))
+            self.commands[label] = cmd
 
-    # --- actions --------------------------------------------------------------------------
-
-    def _queue(self, fn: Any, *args: Any) -> None:
-        """Run ``fn(*args)`` on this tab's worker thread, after everything queued before it."""
-        if not self.closed:
-            try:
-                self.executor.submit(self._guarded, fn, *args)
-            except RuntimeError:  # shut down by a disconnect racing this event
-                pass
-
-    @staticmethod
-    def _guarded(fn: Any, *args: Any) -> None:
-        try:
-            fn(*args)
-        except Exception:  # keep the tab's worker alive; show it on the console
-            import traceback
-
-            traceback.print_exc()
-
-    def wait_idle(self, timeout: float = 10.0) -> None:
-        """Block until every queued action of this tab has run (tests, benchmarks)."""
-        self.executor.submit(lambda: None).result(timeout=timeout)
-
-    def close(self) -> None:
-        with self.lock:
-            self.closed = True
-        self.executor.shutdown(wait=False, cancel_futures=True)
-
-    def _do(self, fn: Any) -> None:
-        with self.lock:
-            if self.closed:  # a callback that raced the browser closing
-                return
-            fn()
-            self.render()
-
-    def _action(self, fn: Any) -> None:
-        with self.lock:
-            if self.closed:
-                return
-            try:
-                fn()
-            except AnnotatorError as exc:
-                self.review_status.content = f"**Not saved:** {html.escape(str(exc))}"
-            self.render()
+    # --- actions --------------------------------------------------------------------------------
 
     def _worst_first(self) -> None:
         self.sort.value = "score"
@@ -544,7 +218,7 @@ class _ClientUI:
     def _apply_filters(self) -> None:
         split = self.f_split.value
         self.view.set_filter(
-            split=None if split == "all" else ("" if split == "(none)" else split),
+            split=None if split == "all" else split,
             frame=self.f_frame.value,
             annotator=None if self.f_annotator.value == "all" else self.f_annotator.value,
             min_position_mm=float(self.f_pos.value or 0.0),
@@ -557,7 +231,8 @@ class _ClientUI:
         if s is None:
             return None
         demo = self.app.data.accept(s.index)
-        self.review_status.content = f"Saved the prediction as {demo.annotator}'s round-{demo.round} label ({demo.provenance})."
+        self.review_status.content = (f"Saved the prediction as {md_text(demo.annotator)}'s round-{demo.round} "
+                                      f"label ({md_text(demo.provenance)}).")
         self._end_correction()
         return demo
 
@@ -565,86 +240,147 @@ class _ClientUI:
         s = self.view.sample
         if s is None:
             return
-        rot = _z_rotation(s.predicted.nz)
-        wxyz = matrix_to_quaternion(rot)
-        if self.gizmo is None:
-            self.gizmo = self.client.scene.add_transform_controls(
-                "/sample/gizmo", scale=0.1, position=tuple(s.predicted.p0), wxyz=tuple(wxyz))
+        self.editor.place(s.predicted.p0, s.predicted.nz)
+        self.editor.visible = True
+        self._correcting, self.correction = s.index, None
+        self.b_save.disabled = self.b_cancel.disabled = False
+        self.review_status.content = "Drag the tool to the right cut, then **Save correction** (Enter)."
 
-            @self.gizmo.on_update
-            def _(event: Any) -> None:
-                with self.lock:
-                    self.gizmo_pose = (np.asarray(self.gizmo.position, np.float64), np.asarray(self.gizmo.wxyz, np.float64))
-        else:
-            self.gizmo.position = tuple(s.predicted.p0)
-            self.gizmo.wxyz = tuple(wxyz)
-            self.gizmo.visible = True
-        self.gizmo_pose = (np.asarray(s.predicted.p0, np.float64), np.asarray(wxyz, np.float64))
-        self._correcting = s.index
-        self.b_save.disabled = False
-        self.review_status.content = "Drag the gizmo to the right cut, then **Save correction**."
+    def _on_move(self, p0: np.ndarray, nz: np.ndarray, phase: str) -> None:
+        """A drag of the correction tool (on viser's event loop, in message order)."""
+        self.submit(self._moved, np.asarray(p0, np.float64), np.asarray(nz, np.float64))
+
+    def _moved(self, p0: np.ndarray, nz: np.ndarray) -> None:
+        with self.lock:
+            s = self.view.sample
+            if self._correcting is None or s is None or s.index != self._correcting:
+                return
+            self.correction = (p0, nz)
+            d = float(np.linalg.norm(p0 - s.predicted.p0)) * 1000.0
+            a = float(angle_errors_deg(nz[None], np.asarray(s.predicted.nz, np.float64)[None])[0])
+            self.review_status.content = (f"**● unsaved correction**: {d:.1f} mm, {a:.2f}° from the prediction. "
+                                          "**Save correction** (Enter) or cancel (Z).")
 
     def save_correction(self) -> Any:
-        if self.gizmo_pose is None or self._correcting is None:
-            raise AnnotatorError("press 'Correct: drag the tool' first")
-        # The handle holds the last pose received (viser applies updates in message order on its
-        # event loop; only the callbacks run out of order on the thread pool).
-        pos = np.asarray(self.gizmo.position, np.float64)
-        nz = quaternion_to_matrix(np.asarray(self.gizmo.wxyz, np.float64))[:, 2]
-        demo = self.app.data.correct(self._correcting, pos, nz)
-        self.review_status.content = (f"Saved the corrected plane as {demo.annotator}'s round-{demo.round} label "
-                                      f"({demo.provenance}).")
+        if self._correcting is None:
+            raise AnnotatorError("press 'Correct: drag the tool' (T) first")
+        if self.correction is None:
+            raise AnnotatorError("the tool was not moved: drag it to the right cut, or accept the prediction as it is (P)")
+        p0, nz = self.correction
+        demo = self.app.data.correct(self._correcting, p0, nz)
+        self.review_status.content = (f"Saved the corrected plane (green) as {md_text(demo.annotator)}'s "
+                                      f"round-{demo.round} label ({md_text(demo.provenance)}).")
         self._end_correction()
         return demo
 
-    def _end_correction(self) -> None:
-        self._correcting = None
-        self.gizmo_pose = None
-        self.b_save.disabled = True
-        if self.gizmo is not None:
-            self.gizmo.visible = False
+    def cancel_correction(self) -> None:
+        if self._correcting is not None:
+            self._end_correction()
+            self.review_status.content = "Correction cancelled: nothing saved."
 
-    # --- drawing ----------------------------------------------------------------------------
+    def _end_correction(self) -> None:
+        self._correcting, self.correction = None, None
+        self.b_save.disabled = self.b_cancel.disabled = True
+        self.editor.visible = False
+
+    def toggle_scissors(self) -> None:
+        self.editor.show_mesh(not self.editor.mesh_shown)
+        self.show_scissors.value = self.editor.mesh_shown
+
+    def set_color_mode(self, mode: str) -> None:
+        self.color_mode = mode
+        self.color_dropdown.value = "Depth" if mode == "depth" else "RGB"
+        if self.cloud is not None and self._cloud_frame is not None:
+            self.cloud.colors = self.app.prepared(self._cloud_frame).colors(mode)
+
+    def toggle_color(self) -> None:
+        self.set_color_mode("rgb" if self.color_mode == "depth" else "depth")
+
+    def set_point_size(self, size_m: float) -> None:
+        if self._cloud_frame is not None and self.point_size is None:
+            auto = self._auto_size(self.app.prepared(self._cloud_frame))
+            if abs(size_m - round(auto * 2000) / 2000.0) < 1e-9:
+                return  # the slider echoing the automatic size
+        self.point_size = float(size_m)
+        if self.cloud is not None:
+            self.cloud.point_size = self.point_size
+
+    @staticmethod
+    def _auto_size(frame: Any) -> float:  # the cloud's median point spacing, 0.5..20 mm
+        return float(np.clip(frame.spacing, 0.0005, 0.02))
+
+    # --- camera ---------------------------------------------------------------------------------
+
+    def _aspect(self) -> float:
+        aspect = float(getattr(self.client.camera, "aspect", 0.0) or 0.0)
+        return aspect if np.isfinite(aspect) and aspect > 0.1 else 16.0 / 9.0
+
+    def camera_preset(self, which: str) -> views.View | None:
+        """``sensor``: fit the sample from the sensor's side; ``left`` / ``right``: from -x / +x;
+        centred in the part of the view the panel leaves free."""
+        s = self.view.sample
+        if s is None:
+            return None
+        center, radius = sample_sphere(s)
+        kw = dict(fov=views.KINECT_VFOV, aspect=self._aspect())
+        view = views.fit_sphere(center, radius, **kw) if which == "sensor" else views.side_view(center, radius, which, **kw)
+        cam = self.client.camera
+        with self.client.atomic():
+            cam.up_direction = tuple(float(v) for v in view.up)
+            cam.fov = view.fov
+            cam.position = tuple(float(v) for v in view.position)  # before look_at: its setter drags look_at along
+            cam.look_at = tuple(float(v) for v in view.look_at)
+        self.last_view = view
+        return view
+
+    # --- drawing --------------------------------------------------------------------------------
 
     def render(self) -> None:
-        """Push the current sample to this client: scene nodes, info, table."""
+        """Push the current sample to this client: scene nodes, info, table, camera."""
         t0 = time.perf_counter()
         view = self.view
         s = view.sample
         if self._correcting is not None and (s is None or s.index != self._correcting):
             self._end_correction()
-            self.review_status.content = "Correction dropped (another sample was selected)."
+            self.review_status.content = "Correction dropped (another sample was selected): nothing saved."
         self.info.content = view.info_markdown()
         self.table.content = view.table_html()
         if view.position is not None and int(self.row_number.value) != view.position + 1:
             self.row_number.value = view.position + 1
-        self.b_accept.disabled = s is None
-        self.b_correct.disabled = s is None
+        self.b_accept.disabled = self.b_correct.disabled = s is None
         if s is None:
             self.root.visible = False
             self.last_switch_ms = (time.perf_counter() - t0) * 1000
             return
         self.root.visible = True
-        # world = R_cw (cam - demo_p0); the rotation R_cw was set with the node
-        self.root.position = tuple(-_CAM_TO_WORLD @ np.asarray(s.demonstrated.p0, np.float64))
-        for kind, lab, shown, color in (("demo", s.demonstrated, self.show_demo.value, DEMO_COLOR),
-                                        ("pred", s.predicted, self.show_pred.value, PRED_COLOR)):
-            old = self.planes.pop(kind, None)
-            if shown:  # same node names: viser replaces the old nodes
-                self.planes[kind] = draw_plane(self.client.scene, f"/sample/{kind}", lab.p0, lab.nz, color=color,
-                                               point_color=color, radius=DISC_RADIUS_M, arrow_length=ARROW_LENGTH_M)
-            elif old is not None:
-                old.remove()
-        if self.tool is not None:
-            at = self.tool_at.value
-            if at == "none":
-                self.tool.visible = False
-            else:
-                lab = s.demonstrated if at == "demonstrated" else s.predicted
-                self.tool.position = tuple(float(v) for v in lab.p0)
-                self.tool.wxyz = tuple(float(v) for v in matrix_to_quaternion(_z_rotation(lab.nz)))
-                self.tool.visible = True
-        self._render_cloud(s)
+        corrected = s.corrected
+        with self.client.atomic():
+            for kind, plane, shown, color in (
+                ("demo", (s.demonstrated.p0, s.demonstrated.nz), self.show_demo.value, DEMO_COLOR),
+                ("pred", (s.predicted.p0, s.predicted.nz), self.show_pred.value, PRED_COLOR),
+                ("corrected", corrected, self.show_corrected.value and corrected is not None, CORRECTED_COLOR),
+            ):
+                old = self.planes.pop(kind, None)
+                if shown:  # same node names: viser replaces the old nodes
+                    self.planes[kind] = scene_draw.draw_plane(
+                        self.client.scene, f"/sample/{kind}", plane[0], plane[1], color=color, point_color=color,
+                        radius=DISC_RADIUS_M, arrow_length=ARROW_LENGTH_M)
+                elif old is not None:
+                    old.remove()
+            if self.tool is not None:
+                at = self.tool_at.value
+                if at == "none":
+                    self.tool.visible = False
+                else:
+                    lab = s.demonstrated if at == "demonstrated" else s.predicted
+                    self.tool.position = tuple(float(v) for v in lab.p0)
+                    self.tool.wxyz = tuple(float(v) for v in matrix_to_quaternion(drawing_rotation(lab.nz)))
+                    self.tool.visible = True
+            self._render_cloud(s)
+        if s.index != self._viewed:
+            self._viewed = s.index
+            if self.follow.value:
+                self.camera_preset("sensor")
         self.last_switch_ms = (time.perf_counter() - t0) * 1000
         if self.show_cloud.value:
             self.prefetch_neighbours()
@@ -660,8 +396,11 @@ class _ClientUI:
         if want is None:
             return
         frame = self.app.prepared(want)
-        self.cloud = draw_cloud(self.client.scene, "/sample/cloud", frame.points, frame.colors("rgb"), point_size=0.002,
-                                assume_finite=True)
+        size = self.point_size if self.point_size is not None else self._auto_size(frame)
+        if self.point_size is None:
+            self.size_slider.value = round(size * 2000) / 2.0  # mm, on the slider's 0.5 mm steps
+        self.cloud = scene_draw.draw_cloud(self.client.scene, "/sample/cloud", frame.points, frame.colors(self.color_mode),
+                                           point_size=size, assume_finite=True)
 
     def prefetch_neighbours(self) -> None:
         """Read the clouds of the rows before and after the current one in the background."""
@@ -675,41 +414,40 @@ class _ClientUI:
 
 
 class ReviewApp(FrameCache):
-    """The review web app over an open store. ``clients`` maps client id -> its UI state.
-
-    Start with :meth:`start` (or construct with ``start=True``); the server binds ``host``
-    (127.0.0.1 unless told otherwise) on ``port`` (0 = a free port; see :attr:`port`).
-    """
+    """The review web app over a :class:`ReviewData`. ``clients`` maps client id -> its
+    :class:`ReviewClient`. The server binds ``host`` (127.0.0.1 unless told otherwise) on
+    ``port`` (0 = a free port; see :attr:`port` and :meth:`url`)."""
 
     def __init__(
-        self, data: ReviewData, host: str = "127.0.0.1", port: int = 8080, *, verbose: bool = True, cache_frames: int = 6
+        self, data: ReviewData, host: str = "127.0.0.1", port: int = 8080, *, verbose: bool = False,
+        cache_frames: int = 6, hooks: tuple = (),
     ) -> None:
-        import viser
-
         self.data = data
+        self.host = host
         self.histogram = data.histogram_image()
-        try:
-            scissor_glb_bytes()
-            self.has_scissor_mesh = True
-        except AnnotatorError:
-            self.has_scissor_mesh = False
-        self.clients: dict[int, _ClientUI] = {}
+        self.has_scissor_mesh = scene_draw.SCISSOR_GLB.is_file()
+        self.clients: dict[int, ReviewClient] = {}
         FrameCache.__init__(self, cache_frames, thread_name="review-prefetch")
-        self.server = viser.ViserServer(host=host, port=port, label="annotator review", verbose=verbose)
-        # Look at the sample (drawn around the origin) from the sensor's side, slightly above.
-        self.server.initial_camera.up = (0.0, 0.0, 1.0)
-        self.server.initial_camera.position = (0.16, -0.24, 0.2)
-        self.server.initial_camera.look_at = (0.0, 0.0, 0.0)
-        self.server.initial_camera.near = 0.005
+        try:
+            self.server = make_server(host, port, verbose=verbose, hooks=hooks)
+        except BaseException:
+            self._stop_prefetch()
+            raise
+        self.server.scene.set_up_direction((0.0, -1.0, 0.0))
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(self._on_disconnect)
+        self.stopped = False
 
     @property
     def port(self) -> int:
         return int(self.server.get_port())
 
+    def url(self) -> str:
+        """What a browser on this machine opens (wildcard binds through loopback, IPv6 bracketed)."""
+        return browser_url(self.host, self.port)
+
     def _on_connect(self, client: Any) -> None:
-        self.clients[client.client_id] = _ClientUI(self, client)
+        self.clients[client.client_id] = ReviewClient(self, client)
 
     def _on_disconnect(self, client: Any) -> None:
         ui = self.clients.pop(client.client_id, None)
@@ -720,8 +458,18 @@ class ReviewApp(FrameCache):
         return self.data.store.load_frame(frame_id)
 
     def stop(self) -> None:
-        self._stop_prefetch()
-        self.server.stop()
+        """Stop serving. Accepted and corrected planes are already saved; a correction being
+        dragged and not saved is dropped."""
+        if self.stopped:
+            return
+        self.stopped = True
+        for ui in list(self.clients.values()):
+            ui.close()
+        self.clients.clear()
+        try:
+            self.server.stop()
+        finally:
+            self._stop_prefetch()
 
 
 def serve_review(
@@ -735,7 +483,7 @@ def serve_review(
     host: str = "127.0.0.1",
     port: int = 8080,
 ) -> None:
-    """Open the store, start the review app and serve until Ctrl-C."""
+    """Open the store, start the review app and serve until Ctrl+C or SIGTERM."""
     from annotator.store import LabelStore
 
     if not Path(store_path).is_file():
@@ -745,11 +493,5 @@ def serve_review(
         data = ReviewData(store, model_id, against or None, compare_models, reviewer=reviewer, round=round)
         app = ReviewApp(data, host=host, port=port)
         print(f"review: {data.primary.n} samples of model {model_id} against {data.against[0]}; "
-              f"open {browser_url(host, app.port)}", flush=True)
-        try:
-            while True:
-                time.sleep(1.0)
-        except KeyboardInterrupt:
-            pass
-        finally:
-            app.stop()
+              f"open {app.url()} (Ctrl+C to stop)", flush=True)
+        serve_until_stopped(app.server, app.stop)
