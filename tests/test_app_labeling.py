@@ -618,3 +618,79 @@ def test_save_and_next_walks_ears_then_frames(store, app_factory):
     c.wait_for(lambda: "Frame 2 / 4" in status_text(c) and "1 of 4 labeled" in status_text(c), what="frame 2")
     got = {d.roi_id: d.p0.tolist() for d in labels(path, frame_id=ids[0])}
     assert got == {"ear_left": [0.01, 0.0, 0.9], "ear_right": [0.02, 0.0, 0.9]}
+
+
+def test_untouched_enter_and_space_save_nothing_and_the_panel_says_why(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    c.hotkey("Save")
+    c.hotkey("Save and next")
+    c.wait_for(lambda: "place the tool first" in status_text(c), what="the reason in the panel")
+    session_of(app).wait_idle()
+    assert labels(path) == [] and "Frame 1 / 4" in status_text(c)
+    c.hotkey("Next frame")
+    c.wait_for(lambda: "Frame 2 / 4" in status_text(c), what="frame 2")
+    c.close()
+    time.sleep(0.5)
+    assert labels(path) == []  # no autosave of an untouched ROI on switch or disconnect
+
+
+def test_the_scissor_mesh_toggles_but_the_plane_stays(store, app_factory):
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    desk = session_of(app)
+    assert desk.editor.mesh_shown
+    c.hotkey("Toggle scissors")
+    eventually(lambda: not desk.editor.mesh_shown, what="mesh hidden")
+    visible = [m for m in c.messages_since(0) if m.get("name") == "/tool/rx/ry/scissors" and "visible" in str(m)]
+    assert visible and "False" in str(visible[-1])
+    assert c.node("/tool/rx/ry/plane/disc") is not None and c.node("/tool/rx/ry/plane/nz") is not None
+    c.hotkey("Toggle scissors")
+    eventually(lambda: desk.editor.mesh_shown, what="mesh shown again")
+
+
+def test_the_frame_list_filters_by_status_and_opens_a_frame(store, app_factory):
+    path, ids = store
+    with LabelStore(path) as s:
+        s.add_demonstration(ids[2], "ear_left", (0.0, 0.0, 0.9), (0, 0, -1), annotator="alice", round=1, status="unsure")
+        s.add_demonstration(ids[2], "ear_right", None, None, annotator="alice", round=1, status="skip")
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    def rows() -> list[str]:
+        return [str(p["label"]) for p in list(c.gui.values()) if "#" in str(p.get("label", ""))[:4]]
+
+    c.wait_for(lambda: len(rows()) == 4, what="every frame listed")
+    c.set_value("Show", "unsure")
+    c.wait_for(lambda: len(rows()) == 1, what="only the unsure frame listed")
+    listed = rows()
+    assert listed[0].startswith("#3 ") and "ear_left: unsure" in listed[0] and "ear_right: skip" in listed[0]
+    c.hotkey("Next unlabeled")  # U follows the filter: the next frame with an unsure ROI
+    c.wait_for(lambda: "Frame 3 / 4" in status_text(c), what="U to the unsure frame")
+    c.hotkey("Previous frame")
+    c.wait_for(lambda: "Frame 2 / 4" in status_text(c), what="frame 2")
+    c.click_button(listed[0][:120])
+    c.wait_for(lambda: "Frame 3 / 4" in status_text(c), what="the row opens its frame")
+
+
+def test_every_frame_switch_refits_the_view(tmp_path, app_factory):
+    """Finding 6: a frame without ROI kept the previous close-up (the screen could be blank)."""
+    path = tmp_path / "mixed.h5"
+    with LabelStore(path) as s:
+        a = s.add_frame(bump_frame(0), group="pig0")
+        s.add_roi(a, "ear_left", center=(-0.05, 0.0, 0.92))
+        s.add_frame(bump_frame(1), group="pig0")  # no ROI
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    desk = session_of(app)
+    eventually(lambda: np.linalg.norm(np.asarray(desk.client.camera.look_at) - (-0.05, 0.0, 0.92)) < 0.2, what="view on the ROI")
+    c.hotkey("Next frame")
+    c.wait_for(lambda: "Frame 2 / 2" in status_text(c), what="frame 2")
+    desk.wait_idle()
+    # The whole cloud (0.64 x 0.48 m at z ~ 1) is fitted: the camera backs off from the plane.
+    eventually(lambda: np.asarray(desk.client.camera.position)[2] < 0.5, what="the cloud fitted")
