@@ -34,7 +34,7 @@ scene.add(sun);
 scene.add(new THREE.GridHelper(10, 20, 0x888888, 0x444444)); // the floor (y = 0)
 
 const camera = new THREE.PerspectiveCamera(60, window.innerWidth / window.innerHeight, 0.01, 50);
-camera.position.set(0.25, 1.55, 0.1);
+camera.position.set(0.05, 1.5, 0.45); // behind the user's place, so the panel is in view too
 const orbit = new OrbitControls(camera, renderer.domElement);
 orbit.target.copy(VIEW_POINT);
 orbit.update();
