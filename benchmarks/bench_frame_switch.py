@@ -1,17 +1,20 @@
-"""Frame-switch speed and memory of the labeling app (targets: < 150 ms server-side per switch
-of a 512x424 frame; RSS does not grow across 300 switches).
+"""Frame-switch and click speed, bytes and memory of the labeling app (targets: p90 <= 50 ms
+server-side per switch of a 512x424 RGB frame and per click, with a second browser connected;
+RSS does not grow across 300 switches).
 
 Builds a temporary store of full 512x424 frames (every pixel valid, with colours: the worst
 case), starts the real app on a free port, connects a websocket client that speaks viser's
 protocol, and presses "Next frame" 300 times, cycling through more frames than the app caches
-so every switch reads its frame from the store. Per switch it records the server-side time
-(read frame + prepare + queue every scene/GUI message, measured inside the app) and the time
-until the client has received the new cloud. RSS (of this process: server and client) is
-taken after a warm-up and after the 300 switches.
+so every switch reads its frame from the store (unless --prefetch). Per switch it records the
+server-side time (read frame + prepare + queue every scene/GUI message, measured inside the
+app), the time until the client has received the new cloud, and the bytes the client received.
+Then it clicks the cloud 100 times and records the server-side time from the click message to
+the queued tool-pose update. A second, idle client stays connected throughout. RSS (of this
+process: server and clients) is taken after a warm-up and after the switches.
 
-    .venv/bin/python benchmarks/bench_frame_switch.py [--switches 300] [--json]
+    .venv/bin/python benchmarks/bench_frame_switch.py [--switches 300] [--prefetch --think-ms 300] [--json]
 
-Exits 1 if the median or p90 server-side switch exceeds 150 ms or RSS grows by more than
+Exits 1 if the p90 server-side switch or click exceeds 50 ms or RSS grows by more than
 max(32 MiB, 10 %).
 """
 
@@ -27,13 +30,9 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "tests"))
-sys.path.insert(0, str(REPO / "benchmarks"))
+from _common import rss_mib  # benchmarks/ is the script's folder, first on sys.path
 
-from _common import rss_mib  # noqa: E402
-
-TARGET_MS = 150.0
+TARGET_MS = 50.0
 
 
 
@@ -55,12 +54,13 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--switches", type=int, default=300)
     ap.add_argument("--frames", type=int, default=6, help="distinct frames cycled through (more than the app caches)")
+    ap.add_argument("--clicks", type=int, default=100, help="clicks on the cloud to time")
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
     ap.add_argument("--prefetch", action="store_true", help="let the app prefetch the next frame (as `serve` does); off by default so every switch reads from the store")
     ap.add_argument("--think-ms", type=float, default=0.0, help="pause between switches, as a labeler would (lets a prefetch finish)")
     args = ap.parse_args()
 
-    from viser_client import ViserTestClient
+    from annotator._viser_client import ViserTestClient
 
     from annotator.app.labeling import LabelingApp
     from annotator.store import LabelStore
@@ -75,25 +75,32 @@ def main() -> int:
         with contextlib.redirect_stdout(sys.stderr):  # viser's banner: keep stdout for the figures
             app = LabelingApp(path, "bench", 1, port=0, cache_frames=2, prefetch=args.prefetch)
         client = ViserTestClient(app.port, record=False)
+        other = ViserTestClient(app.port, record=False)  # a second browser, idle
         try:
             client.wait_for(lambda: client.node("/cloud") and client.command_by_label("Next frame"), timeout=30, what="first frame")
+            other.wait_for(lambda: other.node("/cloud"), timeout=30, what="second browser's frame")
             t_end = time.monotonic() + 10
-            while not app.sessions and time.monotonic() < t_end:
+            while len(app.clients) < 2 and time.monotonic() < t_end:
                 time.sleep(0.01)
-            session = next(iter(app.sessions.values()))
-            session.wait_idle()
-            n_points = len(session.frame.points)
+            desk = app.clients[min(app.clients)]
+            desk.wait_idle()
+            n_points = len(desk.state.frame.points)
+            n_frames = len(app.workspace.order)
+            sent: list[int] = []
 
             def step() -> float:
                 before = client.count("PointCloudMessage")
+                b0 = client.bytes_received
                 t0 = time.perf_counter()
-                if session.index + 1 < len(app.order):
+                if desk.state.index + 1 < n_frames:
                     client.hotkey("Next frame")
                 else:
                     client.set_value("Go to #", 1)  # back to the first frame
                 client.wait_for(lambda: client.count("PointCloudMessage") > before, timeout=30, what="new cloud")
-                session.wait_idle()
+                desk.wait_idle()
                 dt = (time.perf_counter() - t0) * 1000.0
+                time.sleep(0.05)  # the switch's last messages
+                sent.append(client.bytes_received - b0)
                 if args.think_ms > 0:
                     time.sleep(args.think_ms / 1000.0)
                 return dt
@@ -101,12 +108,22 @@ def main() -> int:
             for _ in range(20):  # warm-up: allocator, caches, JIT-free but first-touch costs
                 step()
             rss_before = rss_mib()
-            session.switch_ms.clear()
+            desk.switch_ms.clear()
+            sent.clear()
             e2e = [step() for _ in range(args.switches)]
             rss_after = rss_mib()
-            server = np.asarray(session.switch_ms[-args.switches:])
+            server = np.asarray(desk.switch_ms[-args.switches:])
+            # Clicks on the cloud: rays from the sensor through random cloud points.
+            pts = desk.state.frame.points
+            rng = np.random.default_rng(0)
+            desk.click_ms.clear()
+            for i in rng.choice(len(pts), size=args.clicks, replace=False):
+                client.click_scene((0.0, 0.0, 0.0), tuple(float(v) for v in pts[i]))
+                desk.wait_idle()
+            clicks = np.asarray(desk.click_ms)
         finally:
             client.close()
+            other.close()
             with contextlib.redirect_stdout(sys.stderr):
                 app.stop()
 
@@ -120,6 +137,10 @@ def main() -> int:
         "server_median_ms": float(np.median(server)),
         "server_p90_ms": float(np.percentile(server, 90)),
         "server_max_ms": float(server.max()),
+        "bytes_per_switch_median": int(np.median(sent)),
+        "click_to_pose_median_ms": float(np.median(clicks)),
+        "click_to_pose_p90_ms": float(np.percentile(clicks, 90)),
+        "clicks": int(len(clicks)),
         "client_received_median_ms": float(np.median(e2e_a)),
         "client_received_p90_ms": float(np.percentile(e2e_a, 90)),
         "rss_before_mib": round(rss_before, 1),
@@ -128,13 +149,16 @@ def main() -> int:
         "target_ms": TARGET_MS,
     }
     growth_limit = max(32.0, 0.10 * rss_before)
-    res["ok"] = bool(res["server_median_ms"] < TARGET_MS and res["server_p90_ms"] < TARGET_MS and res["rss_growth_mib"] < growth_limit)
+    res["ok"] = bool(res["server_p90_ms"] <= TARGET_MS and res["click_to_pose_p90_ms"] <= TARGET_MS and res["rss_growth_mib"] < growth_limit)
     if args.json:
         print(json.dumps(res, indent=2))
     else:
         print(f"frame switch, {res['frame']}, {res['switches']} switches, prefetch {'on' if args.prefetch else 'off (every switch reads the store)'}, think time {args.think_ms:.0f} ms")
         print(f"  server-side (read + prepare + queue): median {res['server_median_ms']:.1f} ms, p90 {res['server_p90_ms']:.1f} ms, max {res['server_max_ms']:.1f} ms (target < {TARGET_MS:.0f} ms)")
         print(f"  until the client has the new cloud:   median {res['client_received_median_ms']:.1f} ms, p90 {res['client_received_p90_ms']:.1f} ms")
+        print(f"  bytes to the browser per switch:      median {res['bytes_per_switch_median'] / 1e6:.2f} MB")
+        print(f"  click -> tool pose (server-side):     median {res['click_to_pose_median_ms']:.1f} ms, p90 {res['click_to_pose_p90_ms']:.1f} ms over {res['clicks']} clicks (target <= {TARGET_MS:.0f} ms)")
+        print("  a second browser stays connected throughout")
         print(f"  RSS before {res['rss_before_mib']} MiB, after {res['rss_after_mib']} MiB, growth {res['rss_growth_mib']} MiB (limit {growth_limit:.0f} MiB)")
         print("  OK" if res["ok"] else "  FAILED")
     return 0 if res["ok"] else 1

@@ -41,6 +41,8 @@ class PreparedFrame:
         rgb = None if frame.colors is None else np.ascontiguousarray(frame.colors[valid])
         centroid = pts.mean(axis=0).astype(np.float64) if len(pts) else np.array([0.0, 0.0, 1.0])
         prep = cls(frame_id, pts, rgb, centroid)
+        if getattr(frame, "shape", None) is not None:
+            prep._spacing.append(grid_spacing(frame.points, frame.valid, frame.shape))
         prep.colors("rgb")  # a cloud without RGB is drawn by depth: colour it here, off the draw path
         prep.spacing, prep.bounds  # likewise (the prefetch thread pays, not the frame switch)
         return prep
@@ -79,6 +81,27 @@ def _nn_dist2(queries: np.ndarray, qidx: np.ndarray | None, cands: np.ndarray) -
     if qidx is not None:
         d2[np.arange(len(queries)), qidx] = np.inf
     return d2.min(axis=1)
+
+
+def grid_spacing(points: np.ndarray, valid: np.ndarray, shape: tuple[int, int]) -> float:
+    """Median point spacing (m) of an organized cloud (H*W,3): for each valid pixel, the
+    distance to its nearer valid right or lower neighbour (a Kinect pixel's nearest neighbours
+    are on the grid, so this is the nearest-neighbour median at a few ms for 512x424)."""
+    h, w = (int(v) for v in shape)
+    pts = np.asarray(points, dtype=np.float32).reshape(h, w, 3)
+    ok = np.asarray(valid, dtype=bool).reshape(h, w)
+    d = pts[:, 1:] - pts[:, :-1]
+    dx = np.einsum("ijk,ijk->ij", d, d)  # squared: one square root, of the median, at the end
+    dx[~(ok[:, 1:] & ok[:, :-1])] = np.inf
+    d = pts[1:] - pts[:-1]
+    dy = np.einsum("ijk,ijk->ij", d, d)
+    dy[~(ok[1:] & ok[:-1])] = np.inf
+    best = np.full((h, w), np.inf, dtype=np.float32)
+    best[:, :-1] = dx
+    best[:-1] = np.minimum(best[:-1], dy)
+    finite = best[np.isfinite(best)]
+    spacing = float(np.sqrt(np.median(finite))) if len(finite) else 0.0
+    return spacing if np.isfinite(spacing) and spacing > 0 else median_spacing(np.asarray(points)[np.asarray(valid, bool)])
 
 
 def median_spacing(points: np.ndarray, samples: int = 128, seed: int = 0) -> float:

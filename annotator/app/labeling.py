@@ -154,6 +154,7 @@ class DesktopClient:
         self.color_mode = "rgb"
         self.point_size: float | None = None  # None: follow each cloud's point spacing
         self.switch_ms: list[float] = []
+        self.click_ms: list[float] = []
         self._drawn_frame: str | None = None
         self._cloud: Any = None
         self._others: list[Any] = []
@@ -206,7 +207,7 @@ class DesktopClient:
         @scene.on_click()
         async def _(event: Any) -> None:
             if event.ray_origin is not None and event.ray_direction is not None:
-                self.submit(self.do, self.session.click, np.asarray(event.ray_origin), np.asarray(event.ray_direction))
+                self.submit(self._clicked, np.asarray(event.ray_origin), np.asarray(event.ray_direction), time.perf_counter())
 
         @scene.on_click(modifier="shift")
         async def _(event: Any) -> None:
@@ -214,6 +215,10 @@ class DesktopClient:
                 self.submit(self.orbit_about_ray, np.asarray(event.ray_origin), np.asarray(event.ray_direction))
 
         self.submit(self.do, self.session.open, self.session.first_index())
+
+    def _clicked(self, origin: np.ndarray, direction: np.ndarray, t_received: float) -> None:
+        self.do(self.session.click, origin, direction)
+        self.click_ms.append((time.perf_counter() - t_received) * 1000.0)  # message in -> tool pose queued
 
     def _on_move(self, p0: np.ndarray, nz: np.ndarray, phase: str) -> None:
         """A drag of the tool (called on viser's event loop, in message order)."""
