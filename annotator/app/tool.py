@@ -135,15 +135,18 @@ def nearest_point_on_ray(
     d = d / norm
     rel = pts - o
     t = rel @ d
+    tt = t * t
+    # Squared angles (perp^2 / t^2): the same order as the angles, without a square root each.
+    ang2 = np.einsum("ij,ij->i", rel, rel)
+    ang2 -= tt
+    np.maximum(ang2, 0.0, out=ang2)
     front = t > 1e-4
     if not front.any():
         return None
-    perp2 = np.einsum("ij,ij->i", rel, rel) - t * t
-    with np.errstate(invalid="ignore", divide="ignore"):
-        ang = np.sqrt(np.maximum(perp2, 0.0)) / t
-    ang = np.where(front, ang, np.inf)
-    best = float(np.min(ang))
-    near = np.flatnonzero(ang <= best + angle_tolerance_rad)
+    np.divide(ang2, tt, out=ang2, where=front)
+    ang2[~front] = np.inf
+    best = float(np.sqrt(np.min(ang2)))
+    near = np.flatnonzero(ang2 <= (best + angle_tolerance_rad) ** 2)
     return int(near[np.argmin(t[near])])
 
 
