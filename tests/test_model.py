@@ -249,6 +249,8 @@ def test_crop_center_is_the_rois_else_the_frames_bounding_box_centre():
     for roi in (None, Roi("f", "r", np.full(3, np.nan)), [np.nan, 0.0, 1.0]):
         np.testing.assert_allclose(crop_center(frame, roi), fallback, atol=1e-7)
     np.testing.assert_allclose(crop_center(pts), fallback, atol=1e-7)  # plain points work too
+    np.testing.assert_allclose(crop_center(frame, None, fallback=[1.0, 2.0, 3.0]), [1.0, 2.0, 3.0])  # precomputed
+    np.testing.assert_allclose(crop_center(frame, [0.1, 0.2, 0.3], fallback=[1.0, 2.0, 3.0]), [0.1, 0.2, 0.3])
     assert np.all(np.isnan(crop_center(np.full((4, 3), np.nan, np.float32))))
     with pytest.raises(CropError, match="crop centre is not 3 finite numbers"):
         make_crop(pts, crop_center(np.full((4, 3), np.nan, np.float32)))

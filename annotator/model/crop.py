@@ -37,6 +37,8 @@ __all__ = [
     "bbox_center",
     "crop_center",
     "crop_spec_of",
+    "finite_center",
+    "frame_center",
     "farthest_point_sample",
     "make_crop",
     "sample_indices",
@@ -120,22 +122,34 @@ def bbox_center(points: np.ndarray) -> np.ndarray:
     return 0.5 * (lo + hi)
 
 
-def crop_center(frame, roi=None) -> np.ndarray:
-    """The crop centre (3,) float64, camera frame, m, of one ROI of a frame.
-
-    ``roi``: an ROI record (its ``.center``), a (3,) centre, or None. Its centre where it has a
-    finite one; otherwise the **fallback**: the bounding-box centre of the frame's valid points
-    (how the real-ear crops were made). NaN (3,) where the frame has no valid point either, which
-    :func:`make_crop` refuses. ``frame``: a Frame or (N,3) points (NaN rows = invalid).
-    """
+def finite_center(roi) -> np.ndarray | None:
+    """An ROI's own centre (3,) float64 where it has a finite one, else None. ``roi``: an ROI
+    record (its ``.center``), a (3,) centre, or None."""
     c = getattr(roi, "center", roi)
-    if c is not None:
-        c = np.asarray(c, dtype=np.float64).reshape(-1)
-        if c.shape == (3,) and np.all(np.isfinite(c)):
-            return c
+    if c is None:
+        return None
+    c = np.asarray(c, dtype=np.float64).reshape(-1)
+    return c if c.shape == (3,) and np.all(np.isfinite(c)) else None
+
+
+def frame_center(frame) -> np.ndarray:
+    """The fallback crop centre of a frame: the bounding-box centre (3,) float64 of its valid
+    points (how the real-ear crops were made); NaN (3,) where it has none. ``frame``: a Frame or
+    (N,3) points (NaN rows = invalid)."""
     pts = np.asarray(getattr(frame, "points", frame), dtype=np.float32).reshape(-1, 3)
     valid = pts[np.all(np.isfinite(pts), axis=1)]
     return bbox_center(valid) if len(valid) else np.full(3, np.nan)
+
+
+def crop_center(frame, roi=None, fallback: np.ndarray | None = None) -> np.ndarray:
+    """The crop centre (3,) float64, camera frame, m, of one ROI of a frame: the ROI's own centre
+    where finite (:func:`finite_center`), else the frame's fallback (:func:`frame_center`; pass
+    ``fallback`` where it is already computed). NaN (3,) where neither exists, which
+    :func:`make_crop` refuses."""
+    c = finite_center(roi)
+    if c is not None:
+        return c
+    return frame_center(frame) if fallback is None else np.asarray(fallback, dtype=np.float64)
 
 
 def sphere_points(points: np.ndarray, center: np.ndarray, radius: float) -> np.ndarray:

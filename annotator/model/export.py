@@ -25,6 +25,8 @@ from annotator.model.crop import (
     CropError,
     CropSpec,
     crop_center,
+    finite_center,
+    frame_center,
     make_crop,
     sphere_points,
 )
@@ -236,8 +238,12 @@ def collect_sources(store, labels: str = "demonstrations", annotator: str | None
             sp = info.split
         else:
             sp = auto[groups[f]]
+        fallback = None  # the frame's fallback crop centre, computed once, only where needed
         for roi, (p0, nz) in by_frame[f]:
-            c = crop_center(pts, rois.get(roi))  # the ROI's centre, else the frame's fallback
+            r = rois.get(roi)
+            if fallback is None and finite_center(r) is None:
+                fallback = frame_center(pts)
+            c = crop_center(pts, r, fallback)  # the ROI's centre, else the frame's fallback
             sources.append(SampleSource(f, roi, groups[f], sp, pts, c, p0, nz))
     return sources
 
