@@ -156,6 +156,42 @@ def test_disconnect_autosaves(served):
     np.testing.assert_allclose(d.p0, p0, atol=1e-12)
 
 
+def test_busy_port_is_a_clear_error(served):
+    import socket
+
+    from annotator.errors import AnnotatorError
+
+    ws, vr, _ = served
+    with socket.socket() as busy:
+        busy.bind(("127.0.0.1", 0))
+        busy.listen()
+        port = busy.getsockname()[1]
+        with pytest.raises(AnnotatorError, match=f"cannot listen on 127.0.0.1:{port}"):
+            VRFrontEnd(ws, "bob", port=port).start()
+
+
+def test_server_stop_autosaves_connected_headsets(tmp_path):
+    path = tmp_path / "stop.h5"
+    ids = _store(path, 1)
+    ws = LabelingWorkspace(path)
+    vr = VRFrontEnd(ws, "alice").start()
+    try:
+        c = _client(vr)
+        st = _recv_state(c)
+        p0 = (np.asarray(st["tool_p0"]) + [0.015, 0.0, 0.0]).tolist()
+        c.send(json.dumps({"op": "move_tool", "p0": p0, "nz": st["tool_nz"]}))
+        assert _recv_state(c)["dirty"]
+        vr.stop()  # returns once every session has closed
+        with ws.lock:
+            d = ws.store.latest(ids[0], st["selected"], "alice", 1)
+        assert d is not None and d.status == "ok"
+        np.testing.assert_allclose(d.p0, p0, atol=1e-12)
+        c.close()
+    finally:
+        vr.stop()
+        ws.close()
+
+
 def test_only_own_origin_and_loopback_host(served):
     ws, vr, ids = served
     for origin in ("http://evil.example", f"http://127.0.0.1:{vr.port + 1}", f"https://127.0.0.1:{vr.port}"):
