@@ -254,10 +254,10 @@ def export_onnx(run: Pos[Path], out: Optional[Path] = None, check: bool = True) 
     import numpy as np
 
     from annotator.model.infer import FusedPlaneNet, OrtPlaneNet, export_onnx as _export
-    from annotator.model.train import load_model
+    from annotator.model.train import checkpoint_crop_spec, load_model
 
     model, ck = load_model(run)
-    n = int(ck.get("n_points", 1024))
+    n = checkpoint_crop_spec(ck, run).n_points
     path = _export(model, out or Path(run) / "model.onnx", n)
     msg = f"wrote {path}"
     if check:

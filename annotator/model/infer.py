@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from annotator.errors import AnnotatorError
+from annotator.model.crop import DEFAULT_N_POINTS
 
 __all__ = ["FusedPlaneNet", "OrtPlaneNet", "EarPredictor", "InferenceError", "export_onnx", "fuse_affine"]
 
@@ -60,7 +61,7 @@ def _unit_normal(raw: np.ndarray) -> np.ndarray:
 class FusedPlaneNet:
     """Inference-only PlaneNet for batch 1 and a fixed point count ``n_points``."""
 
-    def __init__(self, model, n_points: int = 1024, threads: int = 0) -> None:
+    def __init__(self, model, n_points: int = DEFAULT_N_POINTS, threads: int = 0) -> None:
         import torch
 
         from annotator.model.train import set_threads
@@ -232,7 +233,7 @@ class FusedPlaneNet:
         return _M().eval()
 
 
-def export_onnx(model, path: str | Path, n_points: int = 1024) -> Path:
+def export_onnx(model, path: str | Path, n_points: int = DEFAULT_N_POINTS) -> Path:
     """Write the fused network as ONNX: input ``points`` (1, n, 3) f32 metres, output ``plane``
     (1, 6) ``[P0 m, nz unnormalised]``."""
     import torch

@@ -27,6 +27,8 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
+from annotator.model.crop import DEFAULT_RADIUS_M
+
 __all__ = ["ARCHS", "P0_HEADS", "VOTE_WIDTH", "NetConfig", "PlaneNet", "build_network", "decode"]
 
 ARCHS = ("full", "early", "late")
@@ -42,7 +44,7 @@ class NetConfig:
     mlp: tuple[int, ...] = (64, 64, 64, 128, 1024)
     fc: tuple[int, ...] = (512, 256)
     dropout: float = 0.3
-    scale: float = 0.15
+    scale: float = DEFAULT_RADIUS_M
     p0_head: str = "fc"
 
     def __post_init__(self) -> None:
