@@ -190,6 +190,8 @@ class LabelingWorkspace(FrameCache):
             raise AnnotatorError(f"{self.store_path}: no such store (create one with `annotator import` or `make sample`)")
         self.round = int(round)
         self.seed = int(seed)
+        if not 0.0 < float(crop_radius_m) <= 1.0:
+            raise AnnotatorError(f"--crop-radius must be in (0, 1] m, got {crop_radius_m}")
         self.crop_radius_m = float(crop_radius_m)
         self.lock = threading.RLock()  # every store access
         self.store = LabelStore(self.store_path)

@@ -17,6 +17,7 @@ def serve(
     host: str = "127.0.0.1",
     port: int = 8080,
     seed: int = 0,
+    crop_radius: float = 0.15,
 ) -> int:
     """Label cutting planes in the browser: open the printed URL, click an ear, drag the tool, save.
 
@@ -27,12 +28,13 @@ def serve(
         host: Interface to bind. Anything but loopback exposes the app: viser has no authentication.
         port: TCP port (0 picks a free one).
         seed: Seed of the frame shuffle in rounds 2 and later.
+        crop_radius: Radius (m) of the crop sphere drawn around each ROI: the model sees the cloud inside it (use the training set's).
     """
     from annotator.app.labeling import LabelingApp
     from annotator.app.shell import serve_until_stopped, warn_if_exposed
 
     warn_if_exposed(host)
-    app = LabelingApp(store, annotator, round, host=host, port=port, seed=seed)
+    app = LabelingApp(store, annotator, round, host=host, port=port, seed=seed, crop_radius_m=crop_radius)
     done, total = app.progress()
     print(
         f"annotator: labeling {store} as {app.annotator!r}, round {app.round}"
