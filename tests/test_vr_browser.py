@@ -382,3 +382,47 @@ def test_vr_round2_page_receives_no_round1_label(tmp_path: Path):
     finally:
         vr.stop()
         ws.close()
+
+
+def test_vr_trigger_adds_an_roi_where_the_ray_meets_the_cloud(tmp_path: Path):
+    sync_api = _need_browser()
+    path = tmp_path / "noroi.h5"
+    with LabelStore(path) as out, LabelStore(SAMPLE, readonly=True) as src:
+        fid = out.add_frame(src.load_frame(src.frame_ids()[0]), frame_id="bare")  # no ROI
+    ws = LabelingWorkspace(path)
+    pts = ws.prepared(fid).points.astype(np.float64)
+    # a point on the surface the sensor saw: nearest to the sensor near the cloud's middle
+    mid = np.median(pts, axis=0)
+    near = np.linalg.norm(pts[:, :2] - mid[:2], axis=1) < 0.01
+    target = pts[near][np.argmin(pts[near][:, 2])]
+    vr = VRFrontEnd(ws, ANNOTATOR).start()
+    try:
+        with sync_api.sync_playwright() as pw:
+            browser = pw.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS)
+            try:
+                p = Page(browser, vr.url(), xr=True)
+                assert p.state["selected"] is None and p.state["rois"] == []
+                p.wait("() => document.getElementById('info').textContent.includes('no ROI')")
+                p.enter_vr()
+                w = _m4(p.js("() => window.annotatorVR.cloudMatrixWorld()"))
+                t_w = (w @ np.r_[target, 1.0])[:3]
+                # aim the right controller's ray (its -z; IWER's pose is the target-ray pose)
+                # at the point from 30 cm towards the user (+z in the world)
+                p.set_controller("right", t_w + [0.0, 0.0, 0.3], (0.0, 0.0, 0.0, 1.0))
+                p.press("right", "trigger")
+                p.wait("() => window.annotatorVR.state.selected !== null")
+                st = p.state
+                assert len(st["rois"]) == 1 and st["dirty"] and st["tool_placed"]
+                assert np.linalg.norm(np.asarray(st["tool_p0"]) - target) < 0.005
+                p.press("right", "trigger")  # now: save
+                p.wait("() => !window.annotatorVR.state.dirty")
+                d = _latest(ws, fid, st["selected"], ANNOTATOR, 1)
+                assert d is not None and d.status == "ok"
+                np.testing.assert_allclose(d.p0, st["tool_p0"], atol=1e-9)
+                assert not p.errors, p.errors
+                _only_own_server(p, vr.url())
+            finally:
+                browser.close()
+    finally:
+        vr.stop()
+        ws.close()

@@ -87,6 +87,15 @@ panel.lookAt(0, 1.5, 0);
 scene.add(panel);
 
 // ---- controllers: drawn as simple shapes (three's model loader would fetch from a CDN) --------
+const rays = [0, 1].map((i) => {
+  const ray = renderer.xr.getController(i); // the target-ray space: -z points where the hand aims
+  ray.add(new THREE.Line(
+    new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(0, 0, 0), new THREE.Vector3(0, 0, -1)]),
+    new THREE.LineBasicMaterial({ color: 0xffffff, transparent: true, opacity: 0.35 }),
+  ));
+  scene.add(ray);
+  return ray;
+});
 const grips = [0, 1].map((i) => {
   const grip = renderer.xr.getControllerGrip(i);
   const body = new THREE.Mesh(new THREE.BoxGeometry(0.03, 0.03, 0.1), new THREE.MeshStandardMaterial({ color: 0x555a60 }));
@@ -289,6 +298,14 @@ function updateGrabs() {
   if (m) m.decompose(world.position, world.quaternion, world.scale);
 }
 
+function sendClick(ray) {
+  // the ray in the cloud's camera frame (the session picks the cloud point it passes)
+  const inv = cloud.matrixWorld.clone().invert();
+  const origin = new THREE.Vector3().setFromMatrixPosition(ray.matrixWorld).applyMatrix4(inv);
+  const dir = new THREE.Vector3(0, 0, -1).transformDirection(ray.matrixWorld).transformDirection(inv);
+  send('click', { origin: origin.toArray(), direction: dir.toArray() });
+}
+
 // ---- buttons -----------------------------------------------------------------------------------
 function pollButtons() {
   for (const grip of grips) {
@@ -301,7 +318,11 @@ function pollButtons() {
     const released = (k) => !now[k] && prev[k];
     if (pressed(SQUEEZE)) startGrab(grip);
     if (released(SQUEEZE)) endGrab(grip);
-    if (pressed(TRIGGER)) send('save');
+    if (pressed(TRIGGER)) {
+      // No ROI on this frame yet: the trigger adds one where the ray meets the cloud.
+      if (state && !state.selected) sendClick(rays[grips.indexOf(grip)]);
+      else send('save');
+    }
     if (pressed(BTN_LOWER)) send(left ? 'prev' : 'next');
     if (pressed(BTN_UPPER)) (left ? send('next_unlabeled') : send('mark', { status: 'unsure' }));
     if (pressed(STICK)) send('undo');
