@@ -29,6 +29,7 @@ from annotator.app._security import (
     LOOPBACK_NAMES,
     MAX_COMMENT,
     MAX_NAME,
+    BLOCKED_MESSAGES,
     BadMessage,
     RejectLog,
     SecurityConfigError,
@@ -44,7 +45,7 @@ from annotator.app._security import (
     valid_ray,
 )
 from annotator.errors import AnnotatorError
-from viser_client import CHROMIUM, CHROMIUM_ARGS, decode_frame
+from viser_client import CHROMIUM, CHROMIUM_ARGS, ViserTestClient, decode_frame, eventually
 
 HOSTILE = [
     '<iframe srcdoc="<img src=x onerror=parent.alert(1)>"></iframe>',
@@ -355,10 +356,15 @@ def test_own_origin_and_no_origin_get_the_scene(servers):
 
 
 def test_allow_origin_admits_a_proxy_origin(servers):
+    """Behind a TLS proxy the page's origin is the proxy's; another origin also means the page
+    is reachable from elsewhere, so a token is required although the bind is loopback."""
     s = servers(allow_origins=["https://label.example.org"])
-    assert got_scene(ws_open(s.port, origin="https://label.example.org"))
-    assert got_scene(ws_open(s.port, origin="https://label.example.org:443"))
-    assert refused(port=s.port, origin="http://label.example.org") == 403  # other scheme, other origin
+    assert s.guard.token_required
+    tok = "/?token=" + next(iter(s.guard.tokens))
+    assert got_scene(ws_open(s.port, origin="https://label.example.org", path=tok))
+    assert got_scene(ws_open(s.port, origin="https://label.example.org:443", path=tok))
+    assert refused(port=s.port, origin="https://label.example.org") == 403  # no token
+    assert refused(port=s.port, origin="http://label.example.org", path=tok) == 403  # other scheme, other origin
     with pytest.raises(SecurityConfigError, match="--allow-origin 'label.example.org'"):
         secure_server(viser.ViserServer(host="127.0.0.1", port=0, verbose=False), allow_origins=["label.example.org"])
 
@@ -463,6 +469,122 @@ def test_connection_made_before_the_guard_is_closed():
 
 
 # ---------------------------------------------------------------------------------------------
+# Incoming messages: malformed ones are dropped before viser handles them
+# ---------------------------------------------------------------------------------------------
+
+class Widgets:
+    """A server with a gizmo, a click handler and GUI inputs, recording what the app would see."""
+
+    def __init__(self, secured: bool) -> None:
+        self.server = viser.ViserServer(host="127.0.0.1", port=0, verbose=False)
+        self.lines: list[str] = []
+        self.guard = secure_server(self.server, log=RejectLog(burst=1000, emit=self.lines.append)) if secured else None
+        self.poses: list[tuple] = []
+        self.rays: list[tuple] = []
+        self.values: dict[str, list] = {"comment": [], "size": [], "mode": []}
+        tool = self.server.scene.add_transform_controls("/tool", position=(0.0, 0.0, 0.9))
+        tool.on_update(lambda ev: ev.phase == "update" and self.poses.append(
+            (np.asarray(ev.target.position).tolist(), np.asarray(ev.target.wxyz).tolist())))
+        self.server.scene.on_click()(
+            lambda ev: self.rays.append((np.asarray(ev.ray_origin).tolist(), np.asarray(ev.ray_direction).tolist())))
+        gui = self.server.gui
+        gui.add_text("comment", "").on_update(lambda ev: self.values["comment"].append(ev.target.value))
+        gui.add_slider("size", 0.0, 1.0, 0.1, 0.5).on_update(lambda ev: self.values["size"].append(ev.target.value))
+        gui.add_dropdown("mode", ("ok", "skip")).on_update(lambda ev: self.values["mode"].append(ev.target.value))
+
+    def close(self) -> None:
+        self.server.stop()
+
+
+def _raw(c: ViserTestClient, **msg: Any) -> None:
+    import msgspec
+
+    c._ws.send(msgspec.msgpack.encode(msg))
+
+
+def _send_bad_and_good(w: Widgets, fatal: bool = True) -> ViserTestClient:
+    """Malformed messages, then good ones. ``fatal``: include those that make unguarded viser
+    drop the connection (a string where it casts to float, a missing field)."""
+    c = ViserTestClient(w.server.get_port())
+    owner = c.wait_for(lambda: c.node("/tool"), what="gizmo")["owner"]
+    c.wait_for(lambda: c.gui_by_label("comment") and c.gui_by_label("mode"), what="gui")
+    eventually(lambda: w.server.get_clients(), what="client registered")
+    tu = dict(type="TransformControlsUpdateMessage", name="/tool", owner=owner)
+    for position, wxyz in [([1e308, -1e308, 1e308], [1, 0, 0, 0]), ([0.1], [1, 0, 0, 0]),
+                           ([0, 0, 1], [0, 0, 0, 0])]:
+        _raw(c, **tu, position=position, wxyz=wxyz)
+    if fatal:
+        _raw(c, **tu, position=["a", None, 1], wxyz=[1, 0, 0, 0])
+        _raw(c, type="TransformControlsUpdateMessage", name="/tool")
+        _raw(c, type="NoSuchMessage")
+        _raw(c, **tu, position=None, wxyz=None)
+    nan = float("nan")
+    _raw(c, type="ScenePointerMessage", event_type="click", ray_origin=[0, 0, 0], ray_direction=[nan, nan, nan],
+         screen_pos=[[0.5, 0.5]], modifier=None)
+    _raw(c, type="ScenePointerMessage", event_type="click", ray_origin="x", ray_direction=None, screen_pos=[], modifier=None)
+    uid = {label: c.gui_by_label(label) for label in ("comment", "size", "mode")}
+    _raw(c, type="GuiUpdateMessage", uuid=uid["comment"], updates={"value": "c" * 3_000_000})
+    _raw(c, type="GuiUpdateMessage", uuid=uid["comment"], updates={"value": None})
+    _raw(c, type="GuiUpdateMessage", uuid=uid["size"], updates={"value": "nan"})
+    _raw(c, type="GuiUpdateMessage", uuid=uid["size"], updates={"value": 7.0})
+    _raw(c, type="GuiUpdateMessage", uuid=uid["mode"], updates={"value": "<script>"})
+    _raw(c, type="GuiUpdateMessage", uuid=uid["mode"], updates={"label": "renamed"})
+    _raw(c, type="ShareUrlRequest")
+    # ... and then what a real browser sends: all of it must still arrive.
+    c.drag("/tool", position=(0.01, 0.02, 0.93), wxyz=(1.0, 0.0, 0.0, 0.0))
+    c.click_scene((0.0, 0.0, 0.0), (0.0, 0.0, 1.0))
+    c.set_value("comment", "fine")
+    c.set_value("size", 0.25)
+    c.set_value("mode", "skip")
+    return c
+
+
+def test_malformed_messages_are_dropped_and_the_connection_stays(capfd):
+    w = Widgets(secured=True)
+    try:
+        c = _send_bad_and_good(w)
+        with c:
+            eventually(lambda: all(w.values.values()) and w.rays and w.poses, what="the good messages")
+            time.sleep(0.3)
+            assert w.poses == [([0.01, 0.02, 0.93], [1.0, 0.0, 0.0, 0.0])]
+            assert w.rays == [([0.0, 0.0, 0.0], [0.0, 0.0, 1.0])]
+            assert w.values == {"comment": ["fine"], "size": [0.25], "mode": ["skip"]}
+            assert w.guard.messages.rejected == 16
+            assert len(w.lines) == 16 and all(line.startswith("annotator: rejected ") and "\n" not in line for line in w.lines)
+            assert any("TransformControlsUpdateMessage" in line and "position[0]: 1e+308 is beyond" in line for line in w.lines)
+            assert any("position: expected 3 numbers, got 1" in line for line in w.lines)
+            assert any("comment" not in line and "value: 3000000 characters" in line for line in w.lines)
+            assert any("ShareUrlRequest is not accepted" in line for line in w.lines)
+            assert w.server._share_tunnel is None
+        assert "Traceback" not in capfd.readouterr().err
+    finally:
+        w.close()
+
+
+def test_unguarded_viser_passes_malformed_messages_to_the_app():
+    """The hole: without the filter the app sees a position of 1e308 m, a zero quaternion, a
+    slider value outside its range, a dropdown value none of its options, null as "None"."""
+    w = Widgets(secured=False)
+    try:
+        c = _send_bad_and_good(w, fatal=False)
+        with c:
+            eventually(lambda: w.values["mode"], what="the good messages")
+            assert ([1e308, -1e308, 1e308], [1.0, 0.0, 0.0, 0.0]) in w.poses
+            assert ([0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0]) in w.poses
+            eventually(lambda: all(w.values.values()), what="every input's callback")
+            time.sleep(0.5)
+            assert 7.0 in w.values["size"]  # outside the slider's [0, 1]
+            assert "<script>" in w.values["mode"]  # none of the dropdown's options
+            assert "None" in w.values["comment"]  # null became the text "None"
+    finally:
+        w.close()
+
+
+def test_blocked_messages_include_the_share_tunnel():
+    assert "ShareUrlRequest" in BLOCKED_MESSAGES
+
+
+# ---------------------------------------------------------------------------------------------
 # Chromium
 # ---------------------------------------------------------------------------------------------
 
@@ -479,9 +601,11 @@ def _hostile_page(server: viser.ViserServer, escaped: bool) -> None:
         if escaped:
             gui.add_markdown(f"**ROI {md_text(h)}** · frame {md_code(h)}")
             gui.add_html(f"<table><tr><td>id</td><td>{html_text(h)}</td></tr></table>")
+            gui.add_markdown(f"| frame | roi |\n|---|---|\n| {md_text(h)} | {md_code(h, in_table=True)} |")
         else:  # what the apps did: ids straight into markdown and HTML
             gui.add_markdown(f"**ROI {h}** · frame `{h}`")
             gui.add_html(f"<table><tr><td>id</td><td>{h}</td></tr></table>")
+            gui.add_markdown(f"| frame | roi |\n|---|---|\n| {h} | `{h}` |")
     gui.add_markdown("READY MARKER")
 
 
@@ -535,7 +659,8 @@ def test_hostile_ids_run_no_script_and_keep_the_style_in_chromium(servers):
     text = probe["text"].replace("\u2060", "")  # md_text's invisible autolink breakers
     for h in HOSTILE:
         literal = h.replace("\n", " ")
-        assert text.count(literal) >= 3, (literal, text[:2000])  # bold text, code span, HTML cell
+        # bold text, code span, HTML cell, markdown table: text cell and code cell
+        assert text.count(literal) >= 5, (literal, text[:3000])
 
 
 _ATTACK_JS = """async ([url, proto]) => new Promise(resolve => {
