@@ -459,15 +459,3 @@ def compare_model(store: Any, model_id: str, against: "str | Selector | None" = 
         )
     return comp
 
-
-#: Figure functions that lived here before :mod:`annotator.figures`; importable from here until
-#: the app switches (then this shim goes).
-_MOVED_TO_FIGURES = ("figure_to_rgb", "histogram_figure", "save_histogram")
-
-
-def __getattr__(name: str) -> Any:
-    if name in _MOVED_TO_FIGURES:
-        import annotator.figures
-
-        return getattr(annotator.figures, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -23,7 +23,8 @@ class AgreementPanel:
             self.img: Any = None
 
     def show(self) -> None:
-        from annotator.compare import compare, figure_to_rgb, histogram_figure
+        from annotator.compare import compare
+        from annotator.figures import figure_to_rgb, histogram_figure
 
         ws = self.desk.app.workspace
         a, b = str(self.a.value).strip(), str(self.b.value).strip()
