@@ -2,20 +2,34 @@
 
 from __future__ import annotations
 
-__all__ = ["AnnotatorError", "CloudReadError", "StoreError", "StoreLockedError", "SchemaError", "StoreDamagedError"]
+__all__ = ["AnnotatorError", "CloudReadError", "StoreError", "StoreLockedError", "SchemaError", "StoreDamagedError", "display_path"]
 
 
 class AnnotatorError(Exception):
     """Base of every error the project raises deliberately (bad input, bad files, bad state)."""
 
 
+def display_path(path: object) -> str:
+    """``path`` as printable text: bytes of a file name that are not UTF-8 (kept by Python as
+    surrogate escapes) are shown as ``\\xNN``, so printing or logging it never raises."""
+    text = str(path)
+    try:
+        text.encode("utf-8")
+        return text
+    except UnicodeEncodeError:
+        return text.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
+
+
 class CloudReadError(AnnotatorError, ValueError):
-    """A cloud file could not be read; the message names the file and what is wrong."""
+    """A cloud file could not be read; the message names the file and what is wrong.
+
+    ``path`` is the path as given (it may hold surrogate escapes for a non-UTF-8 name); the
+    message uses :func:`display_path`, so it always prints."""
 
     def __init__(self, path: object, problem: str) -> None:
         self.path = str(path)
         self.problem = problem
-        super().__init__(f"{self.path}: {problem}")
+        super().__init__(f"{display_path(path)}: {problem}")
 
 
 class StoreError(AnnotatorError):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+import stat
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Iterator
@@ -12,9 +14,16 @@ from annotator.clouds.camera import CameraIntrinsics
 from annotator.clouds.frame import Frame
 from annotator.errors import CloudReadError
 
-__all__ = ["finish_frame", "library_boundary", "read_bytes", "unpack_rgb"]
+__all__ = ["MAX_FILE_BYTES", "MAX_POINTS", "check_name", "check_points", "finish_frame", "library_boundary",
+           "read_bytes", "unpack_rgb"]
 
 _MAX_CAUSE_CHARS = 240
+#: Most points a reader accepts in one frame (a Kinect V2 frame has 217,088; a large lidar map
+#: tens of millions). Declared counts are checked against it, and against the file size, before
+#: anything is allocated.
+MAX_POINTS = 50_000_000
+#: Largest cloud file read (bytes).
+MAX_FILE_BYTES = 4 << 30
 
 
 def _describe(exc: BaseException) -> str:
@@ -46,19 +55,64 @@ def library_boundary(path: object, what: str) -> Iterator[None]:
         raise CloudReadError(path, f"{what}: {_describe(exc)}") from exc
 
 
-def read_bytes(path: Path) -> bytes:
-    """The whole file; CloudReadError if it is missing, unreadable or empty."""
+def check_name(path: object) -> None:
+    """Refuse a file name that is not UTF-8 (Python keeps its bytes as surrogate escapes, which
+    nothing downstream can store or print): CloudReadError naming it with ``\\xNN`` escapes."""
     try:
-        data = path.read_bytes()
+        str(path).encode("utf-8")
+    except UnicodeEncodeError:
+        raise CloudReadError(path, "the file name is not valid UTF-8; rename the file (e.g. with convmv) to import it") from None
+
+
+def read_bytes(path: Path, max_bytes: int | None = None) -> bytes:
+    """The whole file; CloudReadError if it is missing, unreadable, empty, not a regular file
+    (a FIFO, a device such as /dev/zero, also behind a symlink: never read), has a non-UTF-8
+    name, or is larger than ``max_bytes`` (default MAX_FILE_BYTES)."""
+    check_name(path)
+    limit = MAX_FILE_BYTES if max_bytes is None else max_bytes
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)  # O_NONBLOCK: opening a FIFO does not wait for a writer
     except FileNotFoundError as exc:
         raise CloudReadError(path, "no such file") from exc
     except IsADirectoryError as exc:
         raise CloudReadError(path, "is a directory, expected a file") from exc
     except OSError as exc:
         raise CloudReadError(path, f"cannot read: {_describe(exc)}") from exc
+    try:
+        st = os.fstat(fd)
+        if stat.S_ISDIR(st.st_mode):
+            raise CloudReadError(path, "is a directory, expected a file")
+        if not stat.S_ISREG(st.st_mode):
+            kind = ("a FIFO (named pipe)" if stat.S_ISFIFO(st.st_mode) else "a character device" if stat.S_ISCHR(st.st_mode)
+                    else "a block device" if stat.S_ISBLK(st.st_mode) else "a socket" if stat.S_ISSOCK(st.st_mode)
+                    else "not a regular file")
+            raise CloudReadError(path, f"is {kind}, not a regular file; refusing to read it")
+        if st.st_size > limit:
+            raise CloudReadError(path, f"file is {st.st_size} bytes, more than the {limit}-byte limit of this reader")
+        chunks, left = [], st.st_size
+        while left > 0:
+            b = os.read(fd, min(left, 1 << 24))
+            if not b:
+                break
+            chunks.append(b)
+            left -= len(b)
+        data = b"".join(chunks)
+    except CloudReadError:
+        raise
+    except OSError as exc:
+        raise CloudReadError(path, f"cannot read: {_describe(exc)}") from exc
+    finally:
+        os.close(fd)
     if not data:
         raise CloudReadError(path, "empty file")
     return data
+
+
+def check_points(path: object, n: int, what: str = "cloud") -> None:
+    """Refuse a declared point count above MAX_POINTS before anything is allocated for it."""
+    if n > MAX_POINTS:
+        raise CloudReadError(path, f"{what} declares {n} points, more than the limit of {MAX_POINTS} "
+                                   "(annotator.clouds.MAX_POINTS)")
 
 
 def unpack_rgb(values: np.ndarray) -> np.ndarray:

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from annotator.clouds._common import finish_frame, library_boundary, read_bytes, unpack_rgb
+from annotator.clouds._common import MAX_POINTS, check_points, finish_frame, library_boundary, read_bytes, unpack_rgb
 from annotator.clouds.frame import Frame, colors_to_uint8
 from annotator.errors import CloudReadError
 
@@ -79,17 +79,39 @@ def read_npy(path: str | Path) -> Frame:
         # mmap first: a header that claims more data than the file holds fails cleanly here
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # e.g. numpy's "created on Python 2" note on odd headers
-            arr = np.array(np.load(path, mmap_mode="r", allow_pickle=False))
+            mm = np.load(path, mmap_mode="r", allow_pickle=False)
+            rows = int(np.prod(mm.shape[:-1], dtype=np.int64)) if mm.ndim > 1 and not mm.dtype.names else mm.size
+            check_points(path, rows, ".npy array")
+            arr = np.array(mm)
     with library_boundary(path, "bad .npy array"):
         pts, cols, shape = _split_array(path, arr, "array")
         colors = _colors_uint8(path, cols, len(pts))
     return finish_frame(path, pts, colors, shape, metadata={"format": "npy"})
 
 
+#: A compressed .npz member may expand at most this much beyond _BOMB_FLOOR bytes (point
+#: clouds deflate 1.5-10x; NaN-filled organized frames up to ~100x; a zip bomb ~1000x).
+MAX_EXPANSION = 200
+_BOMB_FLOOR = 64 << 20
+
+
 def _check_npz_members(path: Path) -> None:
-    """Refuse members whose header claims more data than the member holds (before allocating)."""
+    """Before anything is decompressed: refuse members whose header claims more data than the
+    member holds, more than MAX_POINTS points' worth of data, or that expand more than
+    MAX_EXPANSION times past 64 MB (a zip bomb: 4.7 MB reaching 5.6 GB)."""
+    total = 0
+    limit = MAX_POINTS * 6 * 8  # (N,6) float64 at the point limit
     with zipfile.ZipFile(path) as zf:
         for info in zf.infolist():
+            if info.file_size > limit:
+                raise CloudReadError(path, f"member {info.filename!r} unpacks to {info.file_size} bytes, more than "
+                                           f"{MAX_POINTS} points can need (annotator.clouds.MAX_POINTS)")
+            if info.file_size > _BOMB_FLOOR and info.file_size > MAX_EXPANSION * max(1, info.compress_size):
+                raise CloudReadError(path, f"member {info.filename!r} would expand from {info.compress_size} to "
+                                           f"{info.file_size} bytes (more than {MAX_EXPANSION}x): refused as a zip bomb")
+            total += info.file_size
+            if total > 2 * limit:
+                raise CloudReadError(path, f"the archive unpacks to more than {2 * limit} bytes")
             with zf.open(info) as fh:
                 version = np.lib.format.read_magic(fh)
                 if version == (1, 0):

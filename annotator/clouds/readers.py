@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from annotator.clouds._common import check_name
 from annotator.clouds.arrays import read_npy, read_npz
 from annotator.clouds.bags import bag_root, read_bag
 from annotator.clouds.depth import ColorLike, IntrinsicsLike, find_color_image, read_depth_png
@@ -72,6 +73,7 @@ def read_cloud(
     uint8 array (default: none). Raises CloudReadError naming the file for any problem.
     """
     p = Path(path)
+    check_name(p)
     fmt = _check_format(p, format) if format is not None else detect_format(p)
     if fmt not in _ONE_FRAME:
         raise CloudReadError(
@@ -109,6 +111,7 @@ def read_path(
     - a paper-layout directory -> ``read_paper_dir`` (sorted by name).
     """
     p = Path(path)
+    check_name(p)
     if not p.exists():
         raise CloudReadError(p, "no such file or directory")
     fmt = _check_format(p, format) if format is not None else detect_format(p)

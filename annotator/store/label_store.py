@@ -446,7 +446,10 @@ class LabelStore:
 
     def _append(self, recs: list[dict]) -> None:
         """Journal ``recs`` as one line (several go into one ``batch`` record: all or nothing) and fsync."""
-        line = encode_line(recs[0] if len(recs) == 1 else {"k": "batch", "records": recs})
+        try:
+            line = encode_line(recs[0] if len(recs) == 1 else {"k": "batch", "records": recs})
+        except (UnicodeEncodeError, ValueError) as exc:  # validated before; a last guard: nothing written
+            raise StoreError(f"{self.path}: cannot record this change: {exc}") from exc
         self._journal_end = append_lines(self.paths.journal, line, self._journal_id, truncate_to=self._journal_end)
         self._journal_records += len(recs)
 
@@ -525,6 +528,11 @@ class LabelStore:
             check_id(frame_id, "frame_id")
         check_text(group, "group")
         check_text(split, "split")
+        check_text(frame.source, "frame source")
+        check_text(frame.camera_id, "frame camera_id")
+        for k, v in frame.metadata.items():
+            check_text(str(k), "frame metadata key")
+            check_text(str(v), f"frame metadata {str(k)[:40]!r}")
         with self._write():
             fid = self._next_frame_id() if frame_id is None else frame_id
             if fid in self._state.frames:

@@ -224,7 +224,17 @@ def check_id(value: object, name: str) -> str:
         raise StoreError(f"{name} must not start or end with whitespace, got {value!r}")
     if _BAD_ID.search(value):
         raise StoreError(f"{name} must not contain control characters, got {value!r}")
+    _check_utf8(value, name)
     return value
+
+
+def _check_utf8(value: str, name: str) -> None:
+    """Refuse text that cannot be stored as UTF-8 (e.g. a non-UTF-8 file name's surrogate escapes)."""
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError:
+        raise StoreError(f"{name} is not valid UTF-8 text (from a file name in another encoding?): "
+                         f"{value.encode('utf-8', 'surrogateescape').decode('utf-8', 'backslashreplace')!r}") from None
 
 
 def check_text(value: object, name: str) -> str:
@@ -232,6 +242,7 @@ def check_text(value: object, name: str) -> str:
         raise StoreError(f"{name} must be a string, got {type(value).__name__}")
     if "\x00" in value:
         raise StoreError(f"{name} must not contain NUL characters")
+    _check_utf8(value, name)
     return value
 
 
