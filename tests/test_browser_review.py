@@ -54,9 +54,12 @@ def ear_review_store(path: Path, ears_dir: Path, n: int = 8) -> dict[str, tuple[
 
 
 def test_review_in_chromium(shared_data: Path, tmp_path: Path, artifacts_dir: Path) -> None:
+    """Worst first by hotkey (X), accept by hotkey (P), in the camera frame's fitted first view."""
     if not CHROMIUM.exists():
         pytest.skip(f"{CHROMIUM} not found (make test installs Debian chromium with apt)")
     sync_api = pytest.importorskip("playwright.sync_api")
+    from PIL import Image
+
     path = tmp_path / "ears.h5"
     truth = ear_review_store(path, shared_data / "real_ears")
     worst = max(truth, key=lambda f: truth[f][0])
@@ -66,13 +69,20 @@ def test_review_in_chromium(shared_data: Path, tmp_path: Path, artifacts_dir: Pa
         with sync_api.sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS)
             page = browser.new_page(viewport={"width": 1400, "height": 900})
-            page.goto(f"http://127.0.0.1:{app.port}/")
+            page.goto(app.url() + "/")
             page.get_by_text("position error", exact=False).first.wait_for(timeout=30_000)
-            page.get_by_role("button", name="worst", exact=True).click()
+            ui = eventually(lambda: next(iter(app.clients.values()), None), what="the client")
+            # the first view is the fit of the sample, and the browser shows it
+            eventually(lambda: getattr(ui, "last_view", None) is not None, what="the fitted view")
+            eventually(lambda: np.allclose(ui.client.camera.position, ui.last_view.position, atol=1e-3),
+                       what="the browser's camera at the fitted view")
+            page.mouse.click(300, 450)  # keyboard focus on the 3D view (a click there changes nothing in review)
+            page.keyboard.press("x")  # worst
+            eventually(lambda: ui.view.jump_label() == "worst 1", timeout=15, what="the X hotkey handled")
             page.get_by_text(worst, exact=False).first.wait_for(timeout=10_000)
             d_m, t_deg = truth[worst]
-            page.get_by_text(f"position error {d_m * 1000:.1f} mm", exact=False).first.wait_for(timeout=10_000)
-            page.get_by_role("button", name="Accept prediction").click()
+            page.get_by_text(f"position error {d_m * 1000:.1f} mm", exact=False).first.wait_for(timeout=20_000)
+            page.keyboard.press("p")  # accept
 
             def saved() -> list:
                 with LabelStore(path, readonly=True) as s:
@@ -80,13 +90,20 @@ def test_review_in_chromium(shared_data: Path, tmp_path: Path, artifacts_dir: Pa
 
             assert eventually(saved, timeout=10, what="the accepted label in the store", interval=0.1)[0].provenance == "model:perturbed"
             page.get_by_text("accepted by rita", exact=False).first.wait_for(timeout=10_000)
+            eventually(lambda: np.allclose(ui.client.camera.position, ui.last_view.position, atol=1e-3),
+                       what="the browser's camera at the worst sample's view")
             for close in page.locator(".mantine-Notification-closeButton").all():  # "software WebGL" notice
                 close.click()
             time.sleep(1.5)  # let the WebGL canvas draw the cloud and the planes
             shot = artifacts_dir / "review.png"
             page.screenshot(path=str(shot))
             browser.close()
-        assert shot.stat().st_size > 20_000
+        # the cloud fills a sensible part of the view the panel leaves free (left 3/4)
+        img = np.asarray(Image.open(shot).convert("RGB")).astype(int)
+        free = img[:, : int(img.shape[1] * 0.7)]
+        background = np.median(free.reshape(-1, 3), axis=0)
+        drawn = (np.abs(free - background).sum(axis=2) > 60).mean()
+        assert 0.03 < drawn < 0.8, drawn
     finally:
         app.stop()
         store.close()

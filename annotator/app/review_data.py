@@ -46,9 +46,9 @@ __all__ = ["DISC_RADIUS_M", "NO_SPLIT", "ReviewData", "ReviewSample", "ReviewVie
 SORTS = (*SORT_KEYS, "frame")
 #: Radius (m) of the discs drawn for the planes.
 DISC_RADIUS_M = 0.06
-#: Radius (m) of the sphere a sample's view fits at least: the planes' discs and the cloud
-#: around P0.
-VIEW_RADIUS_M = 0.1
+#: Radius (m) of the sphere a sample's view fits at least: the crop sphere the model sees
+#: (0.15 m, as the labeling app's view of an ROI), so the planes show with the ear around them.
+VIEW_RADIUS_M = 0.15
 
 
 @dataclass
