@@ -262,6 +262,7 @@ def test_a_crafted_checkpoint_runs_no_code_and_is_refused_clearly(tmp_path, caps
         assert main(argv) == 2, argv
         err = capsys.readouterr().err
         assert "best.pt: refused: the checkpoint holds objects other than tensors and plain data" in err, err
+        assert f"(it refers to {os.system.__module__}.system)" in err, err
         assert "Traceback" not in err
         assert not marker.exists(), f"{argv[0]} ran the checkpoint's code"
     with LabelStore(store, readonly=True) as s:

@@ -123,10 +123,13 @@ def load_checkpoint(path: str | Path, device: str = "cpu") -> dict:
     try:
         ckpt = torch.load(path, map_location=device, weights_only=True)
     except pickle.UnpicklingError as exc:
-        first = str(exc).strip().splitlines()[-1][:200] if str(exc).strip() else ""
+        import re
+
+        m = re.search(r"GLOBAL (\S+)", str(exc))  # torch names the refused global, e.g. posix.system
+        what = f" (it refers to {m.group(1)})" if m else ""
         raise TrainError(
-            f"{path}: refused: the checkpoint holds objects other than tensors and plain data, which could run "
-            f"code when loaded; only checkpoints written by `annotator train` are read ({first})") from exc
+            f"{path}: refused: the checkpoint holds objects other than tensors and plain data{what}, which "
+            "could run code when loaded; only checkpoints written by `annotator train` are read") from exc
     except Exception as exc:  # noqa: BLE001 - corrupt, truncated or foreign file
         raise TrainError(f"{path}: cannot read the checkpoint ({type(exc).__name__}: {exc})") from exc
     if not isinstance(ckpt, dict) or "net" not in ckpt or "model" not in ckpt:
