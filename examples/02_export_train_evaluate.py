@@ -41,6 +41,7 @@ def copy_sample(out: Path) -> Path:
 def main(out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
     store = copy_sample(out)
+    before = (SAMPLE / "sample.h5").read_bytes()
 
     # 1. export: crops around each ROI, splits by animal (the store's own train/val/test here)
     spec = CropSpec(radius_m=0.15, n_points=512, sampling="random")
@@ -60,9 +61,11 @@ def main(out: Path) -> None:
 
     # 4. predict the planes of the store's ROIs and write them back as model "example"
     poses = predict_store(out / "run", store, "example", progress=False)
+    assert len(poses) == rep.n_samples  # one prediction per labelled ROI of the store
     p = poses[0]
     print(f"{len(poses)} predictions; {p.frame_id}/{p.roi_id}: P0 {np.round(p.p0, 3).tolist()} m, "
           f"tool quaternion (w x y z) {np.round(p.quaternion_wxyz, 3).tolist()}, {p.inference_ms:.1f} ms")
+    assert (SAMPLE / "sample.h5").read_bytes() == before  # only the copy was written
 
 
 if __name__ == "__main__":

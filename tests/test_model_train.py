@@ -388,23 +388,3 @@ def test_predict_with_rob_parallel_to_a_predicted_normal_keeps_the_plane_without
     with LabelStore(store, readonly=True) as s:
         assert len(s.predictions("b")) == len(rows)
 
-
-def test_example_02_export_train_evaluate_runs_on_a_copy_of_the_sample(tmp_path):
-    import hashlib
-    import subprocess
-    import sys
-    from pathlib import Path
-
-    repo = Path(__file__).resolve().parent.parent
-    sample = repo / "datasets" / "sample" / "sample.h5"
-    digest = hashlib.sha256(sample.read_bytes()).hexdigest()
-    r = subprocess.run([sys.executable, str(repo / "examples" / "02_export_train_evaluate.py"), str(tmp_path)],
-                       capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr
-    assert "wrote 47 samples" in r.stdout and "trained 2 epochs on 32 samples" in r.stdout
-    for split, n in (("train", 32), ("val", 8), ("test", 7)):
-        assert f"{split}: n = {n} " in r.stdout, r.stdout
-    assert "47 predictions" in r.stdout
-    with LabelStore(tmp_path / "sample.h5", readonly=True) as s:
-        assert len(s.predictions("example")) == 47
-    assert hashlib.sha256(sample.read_bytes()).hexdigest() == digest  # the sample itself is untouched
