@@ -282,3 +282,26 @@ def test_trainset_writes_are_atomic_and_subsets_keep_the_spec(tmp_path):
 
     with h5py.File(sub) as f:
         assert f.attrs["label_source"] == "toy" and f.attrs["jitter_m"] == 0.03
+
+
+def test_a_damaged_training_set_is_refused_naming_file_and_dataset(tmp_path):
+    import h5py
+
+    from annotator.model.data import TrainSetError
+
+    built, _ = build_trainset(_sources(1), CropSpec(n_points=64))
+    path = tmp_path / "t.h5"
+    built.write(path)
+    with h5py.File(path, "a") as f:
+        del f["nz"]
+        f["nz"] = np.zeros((len(f["p0"]), 2), np.float32)
+    with pytest.raises(TrainSetError, match=r"t\.h5: dataset 'nz' must be numbers of shape \(rows, 3\)"):
+        load_trainset(path)
+    with h5py.File(path, "a") as f:
+        del f["nz"]
+        f["nz"] = np.zeros((len(f["p0"]) + 1, 3), np.float32)
+    with pytest.raises(TrainSetError, match=r"t\.h5: dataset 'nz' has \d+ rows, not N = "):
+        load_trainset(path)
+    path.write_bytes(b"\x89HDF\r\n\x1a\n" + b"\0" * 64)
+    with pytest.raises(TrainSetError, match=r"t\.h5: not an HDF5 file"):
+        load_trainset(path)

@@ -182,6 +182,12 @@ def read_trainset(path: str | Path) -> tuple[dict[str, np.ndarray], dict, CropSp
     for key in SAMPLE_KEYS[1:]:
         if key in arrays and len(arrays[key]) != n:
             raise TrainSetError(f"{path}: dataset {key!r} has {len(arrays[key])} rows, not N = {n}")
+    for key in ("p0", "nz", "offset", "crop_center", "pool/points"):
+        a = arrays[key]
+        if a.ndim != 2 or a.shape[1] != 3 or not np.issubdtype(a.dtype, np.number):
+            raise TrainSetError(f"{path}: dataset {key!r} must be numbers of shape (rows, 3), got {a.shape} {a.dtype}")
+    if not np.issubdtype(pts.dtype, np.number):
+        raise TrainSetError(f"{path}: dataset 'points' must be numbers, got {pts.dtype}")
     if len(arrays["pool/start"]) != n or len(arrays["pool/count"]) != n:
         raise TrainSetError(f"{path}: pool/start and pool/count must have N = {n} rows")
     if n == 0:
