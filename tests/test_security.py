@@ -427,7 +427,8 @@ def test_named_tokens_say_who_may_write(servers):
         g.url()  # every token is bound to a name
 
     names: list[str | None] = []
-    s.server.on_client_connect(lambda client: names.append(g.annotator_of(client, "server-default")))
+    clients: list[Any] = []
+    s.server.on_client_connect(lambda client: (clients.append(client), names.append(g.annotator_of(client, "server-default"))))
     for n, kw in enumerate([dict(origin=f"http://127.0.0.1:{s.port}", path=f"/?token={alice}"),
                             dict(cookie=f"annotator_token_{s.port}={bob}")]):
         ws = ws_open(s.port, **kw)
@@ -437,6 +438,8 @@ def test_named_tokens_say_who_may_write(servers):
         ws.close()
     assert names == ["alice", "bob"]
     assert refused(port=s.port) == 403
+    # Once a connection is gone its token can no longer be read: no name, no session.
+    eventually(lambda: g.annotator_of(clients[0], "server-default") is None, what="closed connection forgotten")
 
 
 def test_secure_server_refuses_bad_settings():
@@ -504,7 +507,7 @@ def _raw(c: ViserTestClient, **msg: Any) -> None:
 
 def _send_bad_and_good(w: Widgets, fatal: bool = True) -> ViserTestClient:
     """Malformed messages, then good ones. ``fatal``: include those that make unguarded viser
-    drop the connection (a string where it casts to float, a missing field)."""
+    drop the connection (a string where it casts to float, a missing field) or go online."""
     c = ViserTestClient(w.server.get_port())
     owner = c.wait_for(lambda: c.node("/tool"), what="gizmo")["owner"]
     c.wait_for(lambda: c.gui_by_label("comment") and c.gui_by_label("mode"), what="gui")
@@ -518,6 +521,7 @@ def _send_bad_and_good(w: Widgets, fatal: bool = True) -> ViserTestClient:
         _raw(c, type="TransformControlsUpdateMessage", name="/tool")
         _raw(c, type="NoSuchMessage")
         _raw(c, **tu, position=None, wxyz=None)
+        _raw(c, type="ShareUrlRequest")  # unguarded, viser would try to open a public tunnel
     nan = float("nan")
     _raw(c, type="ScenePointerMessage", event_type="click", ray_origin=[0, 0, 0], ray_direction=[nan, nan, nan],
          screen_pos=[[0.5, 0.5]], modifier=None)
@@ -529,7 +533,6 @@ def _send_bad_and_good(w: Widgets, fatal: bool = True) -> ViserTestClient:
     _raw(c, type="GuiUpdateMessage", uuid=uid["size"], updates={"value": 7.0})
     _raw(c, type="GuiUpdateMessage", uuid=uid["mode"], updates={"value": "<script>"})
     _raw(c, type="GuiUpdateMessage", uuid=uid["mode"], updates={"label": "renamed"})
-    _raw(c, type="ShareUrlRequest")
     # ... and then what a real browser sends: all of it must still arrive.
     c.drag("/tool", position=(0.01, 0.02, 0.93), wxyz=(1.0, 0.0, 0.0, 0.0))
     c.click_scene((0.0, 0.0, 0.0), (0.0, 0.0, 1.0))
@@ -539,6 +542,7 @@ def _send_bad_and_good(w: Widgets, fatal: bool = True) -> ViserTestClient:
     return c
 
 
+@pytest.mark.filterwarnings("ignore:.*does not match annotation")  # viser's own decoder, before the filter
 def test_malformed_messages_are_dropped_and_the_connection_stays(capfd):
     w = Widgets(secured=True)
     try:
@@ -561,6 +565,7 @@ def test_malformed_messages_are_dropped_and_the_connection_stays(capfd):
         w.close()
 
 
+@pytest.mark.filterwarnings("ignore:.*does not match annotation")
 def test_unguarded_viser_passes_malformed_messages_to_the_app():
     """The hole: without the filter the app sees a position of 1e308 m, a zero quaternion, a
     slider value outside its range, a dropdown value none of its options, null as "None"."""
