@@ -383,6 +383,7 @@ def test_network_bind_needs_the_token_on_http_and_websocket(servers):
     assert g.token_required and len(g.tokens) == 1 and list(g.tokens.values()) == [None]
     token = next(iter(g.tokens))
     assert len(token) >= 32
+    assert token not in repr(g)  # no secret in a log line or traceback
     url = g.url()
     assert url == f"http://127.0.0.2:{s.port}/?token={token}"
 

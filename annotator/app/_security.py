@@ -665,8 +665,8 @@ class ServerGuard:
     host: str
     port: int
     origins: frozenset[tuple[str, str, int]]
-    tokens: dict[str, str | None]
-    token_required: bool
+    tokens: dict[str, str | None] = field(repr=False)  # secrets: never in a repr or traceback
+    token_required: bool = False
     log: RejectLog = field(default_factory=RejectLog)
     refused: int = 0
     messages: "MessageFilter | None" = None
@@ -683,9 +683,13 @@ class ServerGuard:
         """The accepted secret equal to ``token`` (constant-time compare), else None."""
         if not token:
             return None
+        try:
+            given = token.encode("utf-8")
+        except UnicodeError:  # undecodable header bytes: no token of ours
+            return None
         found = None
         for secret in self.tokens:
-            if hmac.compare_digest(secret.encode(), token.encode()):
+            if hmac.compare_digest(secret.encode("utf-8"), given):
                 found = secret
         return found
 
