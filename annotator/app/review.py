@@ -376,7 +376,7 @@ class ReviewClient:
                     self.tool.position = tuple(float(v) for v in lab.p0)
                     self.tool.wxyz = tuple(float(v) for v in matrix_to_quaternion(drawing_rotation(lab.nz)))
                     self.tool.visible = True
-            self._render_cloud(s)
+        self._render_cloud(s)  # outside the batch: a 512x424 cloud is one big message of its own
         if s.index != self._viewed:
             self._viewed = s.index
             if self.follow.value:
