@@ -407,6 +407,28 @@ def test_network_bind_needs_the_token_on_http_and_websocket(servers):
     assert got_scene(ws_open(s.port, host="127.0.0.2", path=f"/?token={token}"))  # a script with the token
 
 
+def test_guard_composes_with_the_shell_hook_chain():
+    """annotator.app.shell.make_server serves its own page through an async hook chain around
+    viser's: the guard runs before it, and its cookie still lands on the page response."""
+    from annotator.app.shell import PAGE_SCRIPT, make_server
+
+    srv = make_server("127.0.0.2", 0)
+    try:
+        g = secure_server(srv)
+        base = f"http://127.0.0.2:{srv.get_port()}"
+        assert http_status(base + "/")[0] == 403
+        assert http_status(base + PAGE_SCRIPT)[0] == 403
+        status, headers = http_status(g.url())
+        assert status == 200 and headers["Set-Cookie"].startswith(g.cookie_name + "=")
+        cookie = headers["Set-Cookie"].split(";")[0]
+        assert http_status(base + PAGE_SCRIPT, cookie=cookie)[0] == 200
+        srv.scene.add_point_cloud("/cloud", points=np.zeros((10, 3), np.float32), colors=(0, 0, 0))
+        assert got_scene(ws_open(srv.get_port(), host="127.0.0.2", origin=base, cookie=cookie))
+        assert refused(port=srv.get_port(), host="127.0.0.2", origin="http://evil.example", cookie=cookie) == 403
+    finally:
+        srv.stop()
+
+
 def test_wildcard_bind_accepts_the_page_it_served_under_any_host_name(servers):
     s = servers(host="0.0.0.0")
     token = next(iter(s.guard.tokens))

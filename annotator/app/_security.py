@@ -30,6 +30,7 @@ import gc
 import hmac
 import html
 import http
+import inspect
 import math
 import re
 import secrets
@@ -783,10 +784,12 @@ class ServerGuard:
         return None
 
     def process_request(self, original: Callable[..., Any] | None) -> Callable[..., Any]:
-        """A websockets ``process_request`` hook that refuses with 403 or delegates to viser's
-        ``original`` (which serves the page and passes websocket upgrades through)."""
+        """A websockets ``process_request`` hook (a coroutine) that refuses with 403 or
+        delegates to ``original`` (viser's, or a chain around it such as
+        ``annotator.app.shell.make_server``'s; plain or async), which serves the page and passes
+        websocket upgrades through."""
 
-        def hook(connection: Any, request: Any) -> Any:
+        async def hook(connection: Any, request: Any) -> Any:
             why = self.refusal(request)
             if why is not None:
                 self.refused += 1
@@ -795,6 +798,8 @@ class ServerGuard:
                 return connection.respond(http.HTTPStatus(status), "annotator: refused: " + reason +
                                           ". Open the URL that `annotator serve` printed.\n")
             response = original(connection, request) if original is not None else None
+            if inspect.isawaitable(response):  # e.g. annotator.app.shell's hook chain
+                response = await response
             if response is not None and hasattr(response, "headers"):
                 # Nobody may frame the labeler's page (clickjacking); the token in the URL
                 # goes into no Referer.
