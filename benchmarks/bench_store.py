@@ -1,5 +1,6 @@
 """Label-store benchmark: a store with 200 full 512x424 organized frames and 10,000
-demonstrations; times opening it, add_demonstration (durable, fsynced) and reading one frame.
+demonstrations; times opening it (checksum verified), add_demonstration (durable, fsynced),
+a checkpoint of the 10,000 demonstrations, and reading one frame (checksum verified).
 
     python benchmarks/bench_store.py [--json] [--frames 200] [--demos 10000] [--dir DIR]
 
@@ -88,6 +89,16 @@ def main(argv: list[str] | None = None) -> int:
         res["open_s_max"] = round(max(opens), 3)
         res["open_s_median"] = round(float(np.median(opens)), 3)
 
+        cps = []
+        with LabelStore(path) as s:
+            for k in range(5):
+                s.add_demonstration(fids[k], "left", (0, 0, 1), (0, 0.1, 1), "bench-cp", 1)
+                t = time.perf_counter()
+                s.checkpoint()
+                cps.append(time.perf_counter() - t)
+        res["checkpoint_s_median"] = round(float(np.median(cps)), 3)
+        res["checkpoint_s_max"] = round(max(cps), 3)
+
         adds = []
         with LabelStore(path) as s:
             for k in range(1000):
@@ -104,6 +115,20 @@ def main(argv: list[str] | None = None) -> int:
         res["add_ms_median"] = round(pct(adds, 50), 2)
         res["add_ms_p99"] = round(pct(adds, 99), 2)
         res["add_ms_max"] = round(max(adds), 2)
+        # what the checksum costs: reading + SHA-256 of one frame file and of the label file
+        from annotator.store.integrity import read_verified
+
+        cloud = next((root / "bench.frames").iterdir())
+        vf, vl = [], []
+        for _ in range(20):
+            t = time.perf_counter()
+            read_verified(cloud, "frame cloud file")
+            vf.append((time.perf_counter() - t) * 1e3)
+            t = time.perf_counter()
+            read_verified(path, "label file")
+            vl.append((time.perf_counter() - t) * 1e3)
+        res["verify_frame_ms_median"] = round(pct(vf, 50), 2)
+        res["verify_label_file_ms_median"] = round(pct(vl, 50), 2)
         res["load_frame_ms_median"] = round(pct(loads, 50), 1)
         res["load_frame_ms_p95"] = round(pct(loads, 95), 1)
         res["load_frame_ms_max"] = round(max(loads), 1)
@@ -124,7 +149,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"store: {args.frames} frames ({res['frames_mb']} MB of clouds), {args.demos} demonstrations "
               f"(label file {res['label_file_mb']} MB), built in {res['build_s']} s")
         print(f"open:              max {res['open_s_max']} s, median {res['open_s_median']} s   (target < 1 s)")
+        print(f"checkpoint:        median {res['checkpoint_s_median']} s, max {res['checkpoint_s_max']} s   (10,000 demonstrations)")
         print(f"add_demonstration: p99 {res['add_ms_p99']} ms, median {res['add_ms_median']} ms, max {res['add_ms_max']} ms   (target p99 < 20 ms)")
+        print(f"checksum check:    frame file {res['verify_frame_ms_median']} ms, label file {res['verify_label_file_ms_median']} ms (median, read + SHA-256)")
         print(f"load_frame:        p95 {res['load_frame_ms_p95']} ms, median {res['load_frame_ms_median']} ms, max {res['load_frame_ms_max']} ms   (target < 50 ms)")
         for m in misses:
             print(f"MISS: {m}")
