@@ -1,0 +1,229 @@
+"""Model suggestions (annotator.model.suggest) from a tiny model trained here, on real stores."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from annotator.cli import main
+from annotator.errors import AnnotatorError
+from annotator.geometry import angle_errors_deg
+from annotator.model.suggest import (
+    TTA,
+    SuggestError,
+    Suggestion,
+    aggregate,
+    augmented_predictions,
+    frame_uncertainty,
+    order_by_uncertainty,
+    suggest,
+    suggestions_from_predictions,
+)
+from annotator.model.train import TrainConfig, train
+from annotator.store import LabelStore
+
+from tests.test_export import make_store
+
+TINY = dict(mlp=(32, 64, 128), fc=(64, 32), dropout=0.0)
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory):
+    """(store path, run dir, {(frame, roi): true plane}): toy frames (4 animals x 2 views x 2
+    ears), a tiny network trained on them until it predicts their planes."""
+    d = tmp_path_factory.mktemp("suggest")
+    store = d / "S.h5"
+    truth = make_store(store, n_groups=4, views=2)
+    ts = d / "t.h5"
+    assert main(["export", str(store), "--out", str(ts), "--points", "128", "--round", "1", "--split", "train"]) == 0
+    cfg = TrainConfig(**TINY, epochs=120, threads=1, batch_size=16, lr=3e-3, weight_decay=0.0, warmup_epochs=0,
+                      jitter_m=0.01, mirror=True, resample=True)
+    train(ts, d / "tiny", cfg, progress=False)
+    return store, d / "tiny", truth
+
+
+def _default_start(store, fid, roi):
+    """The labeling app's start (ROI centre, nz from the cloud's centroid out through it)."""
+    with LabelStore(store, readonly=True) as s:
+        f = s.load_frame(fid)
+        c = next(r.center for r in s.rois(fid) if r.roi_id == roi)
+    v = c - f.points[f.valid].mean(axis=0)
+    return c, v / np.linalg.norm(v)
+
+
+def test_suggests_every_roi_near_its_plane_and_better_than_the_default_start(trained):
+    store, run, truth = trained
+    sug = suggest(run, store)
+    assert set(sug) == set(truth)
+    ang_s, ang_d, pos_s, pos_d = [], [], [], []
+    for key, s in sug.items():
+        assert isinstance(s, Suggestion) and s.model == "tiny"
+        assert s.p0.shape == (3,) and s.nz.shape == (3,) and abs(np.linalg.norm(s.nz) - 1) < 1e-9
+        assert s.spread_m >= 0 and s.spread_deg >= 0 and math.isfinite(s.uncertainty)
+        t = truth[key]
+        c, n = _default_start(store, *key)
+        pos_s.append(np.linalg.norm(s.p0 - t.p0))
+        pos_d.append(np.linalg.norm(c - t.p0))
+        ang_s.append(angle_errors_deg(s.nz, t.nz)[0])
+        ang_d.append(angle_errors_deg(n, t.nz)[0])
+    # the network learned the planes: the suggestion starts much nearer than the app's default
+    assert np.mean(ang_s) < 20 and np.mean(ang_s) < 0.5 * np.mean(ang_d), (np.mean(ang_s), np.mean(ang_d))
+    assert np.mean(pos_s) < 0.02 and np.mean(pos_s) < 0.5 * np.mean(pos_d), (np.mean(pos_s), np.mean(pos_d))
+
+
+def test_first_augmentation_is_the_predict_commands_crop_and_mirrors_are_mapped_back(trained):
+    from annotator.model.crop import crop_center
+    from annotator.model.predict import make_predictor
+    from annotator.model.suggest import _rng
+
+    store, run, truth = trained
+    tta = TTA(mirror=True, samples=3, jitter_m=0.01)
+    aug = augmented_predictions(run, store, tta=tta)
+    pred = make_predictor(run)  # what `annotator predict` runs (fused network, batch 1)
+    m = np.array([-1.0, 1.0, 1.0])
+    mapped, unmapped = [], []
+    with LabelStore(store, readonly=True) as s:
+        for (fid, roi), planes in aug.items():
+            assert planes.shape == (6, 6)
+            frame = s.load_frame(fid)
+            c = crop_center(frame, next(r for r in s.rois(fid) if r.roi_id == roi))
+            pred.rng = _rng(tta, fid, roi)  # the same random sample as row 0
+            _, off, _ = pred.crop(frame, c)
+            pred.rng = _rng(tta, fid, roi)
+            p0, nz, _ = pred.predict(frame, c)
+            np.testing.assert_allclose(planes[0, :3], p0, atol=2e-5)
+            np.testing.assert_allclose(planes[0, 3:], nz, atol=2e-4)
+            # row 1 is row 0's crop mirrored, its prediction mapped back: it lands near row 0 (the
+            # network was trained with mirroring); left in the mirrored crop frame it would not
+            raw_p0, raw_nz = m * (planes[1, :3] - off) + off, m * planes[1, 3:]
+            mapped.append((np.linalg.norm(planes[1, :3] - planes[0, :3]), angle_errors_deg(planes[1, 3:], planes[0, 3:])[0]))
+            unmapped.append((np.linalg.norm(raw_p0 - planes[0, :3]), angle_errors_deg(raw_nz, planes[0, 3:])[0]))
+    mapped, unmapped = np.mean(mapped, axis=0), np.mean(unmapped, axis=0)
+    assert mapped[0] < 0.02 and mapped[1] < 25, mapped
+    assert mapped[0] < 0.5 * unmapped[0] and mapped[1] < 0.5 * unmapped[1], (mapped, unmapped)
+
+
+def test_suggestions_do_not_depend_on_which_rois_are_asked_or_the_batch(trained):
+    store, run, _ = trained
+    full = suggest(run, store, batch=64)
+    keys = sorted(full)[3:6]
+    part = suggest(run, store, keys=keys, batch=8)
+    assert set(part) == set(keys)
+    for k in keys:
+        np.testing.assert_allclose(part[k].p0, full[k].p0, atol=1e-6)
+        np.testing.assert_allclose(part[k].nz, full[k].nz, atol=1e-6)
+        assert abs(part[k].spread_m - full[k].spread_m) < 1e-6
+    again = suggest(run, store, keys=keys, batch=8)
+    assert all(np.array_equal(again[k].p0, part[k].p0) for k in keys)
+    # another seed draws other samples: other (but close) planes
+    other = suggest(run, store, keys=keys, tta=TTA(seed=1))
+    assert any(not np.allclose(other[k].p0, part[k].p0) for k in keys)
+
+
+def test_the_suggestion_is_the_mean_and_spread_of_the_augmented_predictions(trained):
+    store, run, _ = trained
+    tta = TTA(mirror=True, samples=3, jitter_m=0.02)
+    aug = augmented_predictions(run, store, tta=tta)
+    sug = suggest(run, store, tta=tta)
+    assert set(aug) == set(sug)
+    for k, planes in aug.items():
+        s = sug[k]
+        np.testing.assert_allclose(s.p0, planes[:, :3].mean(axis=0), atol=1e-12)
+        assert abs(s.spread_m - np.linalg.norm(planes[:, :3] - s.p0, axis=1).mean()) < 1e-12
+        n = planes[:, 3:] * np.sign(planes[:, 3:] @ planes[0, 3:])[:, None]  # one hemisphere
+        assert abs(s.spread_deg - angle_errors_deg(n, np.tile(s.nz, (6, 1))).mean()) < 1e-9
+        assert s.spread_m > 0 and s.spread_deg > 0
+        # jittered crops: rows 2 and 4 were cropped around other centres than row 0
+        assert len({tuple(np.round(p, 9)) for p in planes[::2, :3]}) == 3
+    one = suggest(run, store, tta=TTA(mirror=False, samples=1))
+    assert all(s.spread_m == 0 and s.spread_deg < 1e-6 for s in one.values())
+
+
+def test_aggregate_mean_plane_spreads_and_the_sign_of_nz():
+    n = np.array([0.0, 0.0, 1.0])
+    t = np.radians(10.0)
+    tilted = np.array([np.sin(t), 0.0, np.cos(t)])
+    tilted2 = np.array([-np.sin(t), 0.0, np.cos(t)])
+    rows = np.array([[0.01, 0, 1, *n], [-0.01, 0, 1, *tilted], [0.0, 0.02, 1, *(-tilted2)]])  # one flipped
+    p0, nz, sm, sd = aggregate(rows)
+    np.testing.assert_allclose(p0, [0, 0.02 / 3, 1], atol=1e-12)
+    np.testing.assert_allclose(nz, n, atol=1e-12)  # the flipped normal was turned, not cancelled
+    want_m = np.mean([np.hypot(0.01, 0.02 / 3), np.hypot(0.01, 0.02 / 3), 0.04 / 3])
+    assert abs(sm - want_m) < 1e-12
+    assert abs(sd - 20.0 / 3) < 1e-9
+    s = Suggestion(p0, nz, 0.009, 5.38, "m")
+    assert abs(s.uncertainty - 2.0) < 1e-12
+
+
+def test_order_by_uncertainty():
+    def s(m, d):
+        return Suggestion(np.zeros(3), np.array([0, 0, 1.0]), m, d, "m")
+
+    sug = {("a", "r0"): s(0.001, 1.0), ("b", "r0"): s(0.001, 1.0), ("b", "r1"): s(0.02, 1.0),
+           ("c", "r0"): s(0.002, 9.0), ("d", "r0"): s(math.nan, math.nan)}
+    u = frame_uncertainty(sug)
+    assert u["b"] == pytest.approx(0.02 / 0.009 + 1 / 5.38)  # the frame's most uncertain ROI
+    assert math.isnan(u["d"])
+    assert order_by_uncertainty(["e", "d", "a", "b", "c"], sug) == ["b", "c", "a", "e", "d"]
+
+
+def test_rois_without_points_or_cloud_get_no_suggestion_and_say_so(trained, tmp_path, capsys):
+    store, run, _ = trained
+    copy = tmp_path / "S.h5"
+    make_store(copy, n_groups=4, views=2)  # the same frames and ROIs (seeded)
+    with LabelStore(copy) as s:
+        fid = s.frame_ids()[0]
+        s.add_roi(fid, "far", center=(3.0, 3.0, 9.0))
+        s.add_cloudless_frame("planes_only")
+        s.add_roi("planes_only", "ear0", center=(0.0, 0.0, 1.0))
+        n_rois = len(s.rois())
+    sug = suggest(run, copy)
+    assert len(sug) == n_rois - 2 and (fid, "far") not in sug and ("planes_only", "ear0") not in sug
+    err = capsys.readouterr().err
+    assert f"frame {fid} roi far: only 0 valid points" in err and "no suggestion" in err
+    with pytest.raises(SuggestError, match="no ROI 'nope' on frame"):
+        suggest(run, copy, keys=[(fid, "nope")])
+
+
+def test_suggestions_from_stored_predictions(trained, tmp_path):
+    store, run, truth = trained
+    copy = tmp_path / "P.h5"
+    make_store(copy, n_groups=4, views=2)  # the same frames and ROIs (seeded)
+    assert main(["predict", str(run), str(copy), "--model-id", "tiny-v1"]) == 0
+    sug = suggestions_from_predictions(copy, "tiny-v1")
+    with LabelStore(copy, readonly=True) as s:
+        preds = {(p.frame_id, p.roi_id): p for p in s.predictions("tiny-v1")}
+        assert set(sug) == set(preds) == set(truth)
+        for k, p in preds.items():
+            assert np.array_equal(sug[k].p0, p.p0) and np.array_equal(sug[k].nz, p.nz)
+            assert sug[k].model == "tiny-v1" and math.isnan(sug[k].spread_m) and math.isnan(sug[k].uncertainty)
+        # an open store works as well as a path
+        assert set(suggestions_from_predictions(s, "tiny-v1")) == set(truth)
+        with pytest.raises(SuggestError, match=r"P\.h5: no predictions of model 'other' \(models in the store: 'tiny-v1'"):
+            suggestions_from_predictions(s, "other")
+
+
+def test_bad_run_or_store_is_a_clear_error_naming_it(trained, tmp_path):
+    store, run, _ = trained
+    with pytest.raises(SuggestError, match=r"norun: no such run directory"):
+        suggest(tmp_path / "norun", store)
+    empty = tmp_path / "empty_run"
+    empty.mkdir()
+    with pytest.raises(SuggestError, match=r"empty_run: not a trained run: .*no checkpoint"):
+        suggest(empty, store)
+    broken = tmp_path / "broken_run"
+    broken.mkdir()
+    (broken / "best.pt").write_bytes(b"not a checkpoint")
+    with pytest.raises(SuggestError, match=r"broken_run: not a trained run: .*broken_run.best\.pt: (refused|cannot read)"):
+        suggest(broken, store)
+    with pytest.raises(SuggestError, match=r"nostore\.h5: no such store"):
+        suggest(run, tmp_path / "nostore.h5")
+    with pytest.raises(SuggestError, match="samples must be a whole number >= 1"):
+        TTA(samples=0)
+    with pytest.raises(SuggestError, match="jitter must be a non-negative"):
+        TTA(jitter_m=-0.01)
+    with pytest.raises(SuggestError, match="batch must be at least 1"):
+        suggest(run, store, batch=0)
+    assert issubclass(SuggestError, AnnotatorError)
