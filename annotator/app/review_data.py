@@ -184,10 +184,11 @@ class ReviewData:
         n_un = self.unsplit()
         if n_un:
             text += (
-                f"\n\n{n_un} of {len(self.samples)} samples are on frames without a split in the store "
-                f"(**{md_text(NO_SPLIT)}**, e.g. imported data: an export assigns their splits in the training-set "
-                "file only), so their errors may mix frames the model was trained on with held-out ones. "
-                "They are kept out of the train / val / test rows and histograms; an **all** row includes them."
+                f"\n\n{n_un} of {len(self.samples)} samples are on frames without a split in the store, shown as "
+                f"**{md_text(NO_SPLIT)}** (e.g. imported data: an export assigns their splits in the training-set "
+                "file only), so their errors may mix frames the model was trained on with held-out ones. They stay "
+                "out of the train / val / test rows and histograms"
+                + ("; the **all** rows include them." if len(self.splits) > 1 else ".")
             )
         return text
 
