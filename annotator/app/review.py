@@ -103,7 +103,7 @@ class ReviewClient:
         """A viser callback queueing ``fn(value)`` with the value the event carried (read on
         the event loop, in message order); events the server caused are ignored."""
         async def callback(event: Any) -> None:
-            if event.client_id is not None:
+            if getattr(event, "client_id", None) is not None:
                 self.submit(fn, getattr(event.target, "value", None))
         return callback
 

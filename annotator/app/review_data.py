@@ -328,8 +328,8 @@ class ReviewView:
         """Move ``delta`` rows in display order (clamped)."""
         if not self.rows:
             return None
-        pos = self.position
-        return self.select_row((pos if pos is not None else 0) + delta)
+        pos = self.position  # None: the current sample is hidden by the filters, step from the top
+        return self.select_row((pos if pos is not None else -1) + delta)
 
     def worst_first(self) -> ReviewSample | None:
         """Sort by combined score, worst first, and select the worst; step with ``step(1)``."""
