@@ -7,6 +7,7 @@ from __future__ import annotations
 import os
 import pickle
 import select
+import shutil
 import signal
 import time
 import warnings
@@ -248,3 +249,31 @@ def test_no_previous_checkpoint_says_to_restore_from_a_backup(tmp_path: Path) ->
     flip(path, 8 * 600)
     with pytest.raises(StoreDamagedError, match="restore S.h5 from a backup"):
         LabelStore(path, readonly=True)
+
+
+def test_truncated_journal_is_reported_and_the_cut_bytes_kept(tmp_path: Path) -> None:
+    """30 truncations: a reader is told that the last record is incomplete (only a cut exactly
+    at a line end cannot be told from a shorter journal; the seeded cuts include none), and the
+    next writer keeps the cut record's bytes before truncating them."""
+    base = tmp_path / "base"
+    base.mkdir()
+    build_store(base / "S.h5", journal_tail=12)
+    good = (base / "S.h5.journal").read_bytes()
+    header_end = good.index(b"\n") + 1
+    line_ends = {i + 1 for i, b in enumerate(good) if b == 0x0A}
+    rng = np.random.default_rng(3)
+    cuts = [int(c) for c in rng.integers(header_end + 1, len(good) - 1, 30)]
+    assert not set(cuts) & line_ends
+    for n, cut in enumerate(cuts):
+        d = tmp_path / f"t{n}"
+        shutil.copytree(base, d)
+        (d / "S.h5.journal").write_bytes(good[:cut])
+        res = in_child(open_readonly, d / "S.h5")
+        assert any("incomplete last record" in p for p in res["problems"]), res.get("problems")
+        with warnings.catch_warnings(record=True) as ws:
+            warnings.simplefilter("always")
+            with LabelStore(d / "S.h5") as s:
+                s.add_demonstration("ear/000", "left", (0, 0, 0.5), (0, 0, 1), "eve", 1)
+        assert any("a copy is kept as S.h5.journal.torn-" in str(w.message) for w in ws), [str(w.message) for w in ws]
+        start = max(e for e in line_ends if e <= cut)
+        assert (d / f"S.h5.journal.torn-{start}").read_bytes() == good[start:cut]
