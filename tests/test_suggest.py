@@ -93,8 +93,8 @@ def test_first_augmentation_is_the_predict_commands_crop_and_mirrors_are_mapped_
             _, off, _ = pred.crop(frame, c)
             pred.rng = _rng(tta, fid, roi)
             p0, nz, _ = pred.predict(frame, c)
-            np.testing.assert_allclose(planes[0, :3], p0, atol=2e-5)
-            np.testing.assert_allclose(planes[0, 3:], nz, atol=2e-4)
+            np.testing.assert_allclose(planes[0, :3], p0, atol=1e-9)  # the same fused network
+            np.testing.assert_allclose(planes[0, 3:], nz, atol=1e-9)
             # row 1 is row 0's crop mirrored, its prediction mapped back: it lands near row 0 (the
             # network was trained with mirroring); left in the mirrored crop frame it would not
             raw_p0, raw_nz = m * (planes[1, :3] - off) + off, m * planes[1, 3:]
@@ -107,14 +107,15 @@ def test_first_augmentation_is_the_predict_commands_crop_and_mirrors_are_mapped_
 
 def test_suggestions_do_not_depend_on_which_rois_are_asked_or_the_batch(trained):
     store, run, _ = trained
-    full = suggest(run, store, batch=64)
+    full = suggest(run, store)  # the fused batch-1 network
     keys = sorted(full)[3:6]
-    part = suggest(run, store, keys=keys, batch=8)
+    part = suggest(run, store, keys=keys, batch=8)  # the plain network, 8 crops per pass
     assert set(part) == set(keys)
     for k in keys:
-        np.testing.assert_allclose(part[k].p0, full[k].p0, atol=1e-6)
-        np.testing.assert_allclose(part[k].nz, full[k].nz, atol=1e-6)
-        assert abs(part[k].spread_m - full[k].spread_m) < 1e-6
+        np.testing.assert_allclose(part[k].p0, full[k].p0, atol=1e-5)
+        np.testing.assert_allclose(part[k].nz, full[k].nz, atol=1e-4)
+        assert abs(part[k].spread_m - full[k].spread_m) < 1e-5
+    assert all(np.array_equal(suggest(run, store, keys=keys)[k].p0, full[k].p0) for k in keys)
     again = suggest(run, store, keys=keys, batch=8)
     assert all(np.array_equal(again[k].p0, part[k].p0) for k in keys)
     # another seed draws other samples: other (but close) planes
@@ -138,7 +139,7 @@ def test_the_suggestion_is_the_mean_and_spread_of_the_augmented_predictions(trai
         # jittered crops: rows 2 and 4 were cropped around other centres than row 0
         assert len({tuple(np.round(p, 9)) for p in planes[::2, :3]}) == 3
     one = suggest(run, store, tta=TTA(mirror=False, samples=1))
-    assert all(s.spread_m == 0 and s.spread_deg < 1e-6 for s in one.values())
+    assert all(s.spread_m == 0 and s.spread_deg == 0 for s in one.values())
 
 
 def test_aggregate_mean_plane_spreads_and_the_sign_of_nz():

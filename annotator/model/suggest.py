@@ -7,8 +7,12 @@ several times per ROI, with **test-time augmentation** (:class:`TTA`): ``samples
 first at the ROI's crop centre and the others at a centre moved uniformly within a ball of
 ``jitter_m`` (a detector's error, as in training), each a fresh random sample of the crop's
 points; with ``mirror`` each crop is also predicted mirrored in the crop frame's x axis
-(:func:`annotator.model.data.mirror`) and its prediction mirrored back. Crops go through the
-network in batches of ``batch``.
+(:func:`annotator.model.data.mirror`) and its prediction mirrored back. ``batch`` = 1 (the
+default) runs each crop through ``annotator predict``'s fused batch-1 network
+(:class:`annotator.model.infer.FusedPlaneNet`), on one torch thread: on the shared 2-core CPU
+that measured faster than the plain network on batches of 8 or 64 crops, and faster than two
+threads (docs/benchmarks.md, "Model in the loop"); ``batch`` > 1 runs the plain network on
+batches of that many crops.
 
 The suggestion is the mean plane: P0 the mean of the predicted P0s; nz the normalised mean of
 the predicted normals, each first turned into the hemisphere of the first (unaugmented)
@@ -177,12 +181,12 @@ def _targets(store, keys: Iterable[Key] | None) -> list[tuple[str, list]]:
 
 
 def augmented_predictions(run_dir: str | Path, store, keys: Iterable[Key] | None = None, *,
-                          tta: TTA = DEFAULT_TTA, batch: int = 64,
-                          threads: int = 0) -> dict[Key, np.ndarray]:
+                          tta: TTA = DEFAULT_TTA, batch: int = 1,
+                          threads: int = 1) -> dict[Key, np.ndarray]:
     """Every augmented prediction: ``(frame_id, roi_id) -> (tta.n, 6)`` float64 ``[P0 m camera
     frame, unit nz]``, row 0 the unaugmented crop; mirrored rows (already mirrored back) follow
     their crop's row. ROIs whose crop holds too few points are left out (a warning names them);
-    frames without a cloud are skipped. ``threads`` > 0 sets torch's thread count."""
+    frames without a cloud are skipped. ``threads``: torch's thread count (0: min(2, cores))."""
     import torch
 
     from annotator.model.crop import CropError, crop_center, frame_center
@@ -192,11 +196,12 @@ def augmented_predictions(run_dir: str | Path, store, keys: Iterable[Key] | None
 
     if int(batch) < 1:
         raise SuggestError(f"batch must be at least 1, got {batch}")
-    model, spec = _load_run(run_dir)
-    if threads > 0:
-        from annotator.model.train import set_threads
+    from annotator.model.infer import FusedPlaneNet
+    from annotator.model.train import set_threads
 
-        set_threads(threads)
+    model, spec = _load_run(run_dir)
+    fused = FusedPlaneNet(model, spec.n_points, threads) if int(batch) == 1 else None
+    set_threads(threads)
     st, opened = _open_store(store)
     cropper = EarPredictor(None, spec)  # the crop of `annotator predict` (no network used)
     n, k_per = spec.n_points, tta.n
@@ -211,8 +216,11 @@ def augmented_predictions(run_dir: str | Path, store, keys: Iterable[Key] | None
     def flush(used: int) -> None:
         if not used:
             return
-        with torch.inference_mode():
-            r = decode(model(torch.from_numpy(buf[:used])), scale).numpy().astype(np.float64)
+        if fused is not None:
+            r = np.stack([fused.predict(buf[i]) for i in range(used)])
+        else:
+            with torch.inference_mode():
+                r = decode(model(torch.from_numpy(buf[:used])), scale).numpy().astype(np.float64)
         f = flips[:used]
         if f.any():
             _, r[f, :3], r[f, 3:] = mirror_crop(np.zeros((1, 3)), r[f, :3], r[f, 3:])
@@ -273,6 +281,9 @@ def aggregate(planes: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]
     from annotator.geometry import angle_errors_deg
 
     a = np.asarray(planes, dtype=np.float64).reshape(-1, 6)
+    if len(a) == 1:  # one prediction: no spread (not the rounding of a renormalisation)
+        n1 = a[0, 3:] / max(float(np.linalg.norm(a[0, 3:])), 1e-12)
+        return a[0, :3].copy(), n1, 0.0, 0.0
     p = a[:, :3]
     nz = a[:, 3:] / np.maximum(np.linalg.norm(a[:, 3:], axis=1, keepdims=True), 1e-12)
     nz = np.where((nz @ nz[0] < 0)[:, None], -nz, nz)
@@ -290,7 +301,7 @@ def _run_name(run_dir: str | Path) -> str:
 
 
 def suggest(run_dir: str | Path, store, keys: Iterable[Key] | None = None, *, tta: TTA = DEFAULT_TTA,
-            batch: int = 64, threads: int = 0, model: str | None = None) -> dict[Key, Suggestion]:
+            batch: int = 1, threads: int = 1, model: str | None = None) -> dict[Key, Suggestion]:
     """Suggestions ``(frame_id, roi_id) -> Suggestion`` from a trained run (a run directory or
     its ``.pt``) for every ROI of ``store`` (a LabelStore, or the path of one, opened read-only)
     or only ``keys``; see the module docstring. ``model`` names the suggestions (default: the
