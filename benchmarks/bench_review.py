@@ -6,7 +6,7 @@ Builds a temporary store: 2,000 cloud-less samples imported with ``annotator imp
 clouds (every pixel valid, with colours: the worst case for a switch). Starts the real review
 app on a free port, connects a websocket client that speaks viser's protocol, and measures:
 
-- ``switch``: server-side time of one sample switch (select + info panel + table page + planes
+- ``switch``: server-side time of one sample switch (select + info panel + table page + planes + camera fit
   + scene nodes queued), 300 steps through the 2,000 cloud-less samples,
 - ``switch_cloud``: the same for samples on 512x424 frames (reads the cloud from the store and
   sends it), 60 steps,
