@@ -277,3 +277,18 @@ def test_truncated_journal_is_reported_and_the_cut_bytes_kept(tmp_path: Path) ->
         assert any("a copy is kept as S.h5.journal.torn-" in str(w.message) for w in ws), [str(w.message) for w in ws]
         start = max(e for e in line_ends if e <= cut)
         assert (d / f"S.h5.journal.torn-{start}").read_bytes() == good[start:cut]
+
+
+def test_a_store_written_before_checksums_opens_and_gains_one_at_its_next_checkpoint(tmp_path: Path) -> None:
+    path = tmp_path / "S.h5"
+    build_store(path)
+    with LabelStore(path, readonly=True) as s:
+        original = snapshot(s)
+    path.write_bytes(path.read_bytes()[512:])  # the layout as written before checksums: HDF5 from byte 0
+    with LabelStore(path, readonly=True) as s:
+        assert snapshot(s) == original
+    with LabelStore(path) as s:
+        s.checkpoint()
+    assert path.read_bytes().startswith(b"annotator-checksum v1\n")
+    with LabelStore(path, readonly=True) as s:
+        assert snapshot(s) == original

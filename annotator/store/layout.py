@@ -315,17 +315,20 @@ def read_checkpoint(path: Path) -> tuple[StoreState, dict]:
         image, verified = read_verified(Path(path), "label file")
     except FileNotFoundError as exc:
         raise StoreError(f"{path}: the label file is missing") from exc
+    # Past a verified checksum a parse failure is a bug (SchemaError); in a file without one it is damage.
+    failed = SchemaError if verified else StoreDamagedError
     try:
         f = _open_image(image)
     except _PARSE_ERRORS as exc:
-        raise SchemaError(f"{path}: not a readable HDF5 file ({exc})") from exc
+        raise failed(f"{path}: the label file is damaged or not readable HDF5 ({exc}; it has no checksum, written "
+                     "before checksums existed)" if not verified else f"{path}: not a readable HDF5 file ({exc})") from exc
     try:
         with f:
             state, meta = _read_checkpoint_file(f, path)
     except (SchemaError, StoreDamagedError):
         raise
-    except (StoreError, *_PARSE_ERRORS) as exc:  # only a file without checksum gets here
-        raise SchemaError(f"{path}: damaged or unreadable label file ({type(exc).__name__}: {exc})") from exc
+    except (StoreError, *_PARSE_ERRORS) as exc:
+        raise failed(f"{path}: the label file is damaged or unreadable ({type(exc).__name__}: {exc})") from exc
     meta["checksummed"] = verified
     return state, meta
 
