@@ -292,3 +292,17 @@ def test_a_store_written_before_checksums_opens_and_gains_one_at_its_next_checkp
     assert path.read_bytes().startswith(b"annotator-checksum v1\n")
     with LabelStore(path, readonly=True) as s:
         assert snapshot(s) == original
+
+
+def test_cli_on_a_damaged_store_prints_one_clear_line(tmp_path: Path, capsys) -> None:
+    from annotator.cli import main
+
+    path = tmp_path / "S.h5"
+    build_store(path)
+    flip(path, 8 * 5000 + 1)
+    for argv in (["info", str(path)], ["export-labels", str(path), "--format", "json", "--out", str(tmp_path / "x.json")]):
+        assert main(argv) != 0
+        err = capsys.readouterr().err
+        assert "the label file is damaged (checksum mismatch)" in err and f"annotator recover {path}" in err, err
+        assert "Traceback" not in err
+    assert not (tmp_path / "x.json").exists()
