@@ -306,3 +306,24 @@ def test_cli_on_a_damaged_store_prints_one_clear_line(tmp_path: Path, capsys) ->
         assert "the label file is damaged (checksum mismatch)" in err and f"annotator recover {path}" in err, err
         assert "Traceback" not in err
     assert not (tmp_path / "x.json").exists()
+
+
+def test_bit_flips_of_a_frame_cloud_file_are_caught(tmp_path: Path) -> None:
+    from annotator.clouds import Frame
+
+    path = tmp_path / "S.h5"
+    pts = np.random.default_rng(1).random((5000, 3)).astype(np.float32)
+    with LabelStore(path) as s:
+        s.add_frame(Frame(points=pts), "f")
+        cloud = next(s.paths.frames.iterdir())
+        good = cloud.read_bytes()
+        rng = np.random.default_rng(8)
+        for bit in rng.choice(len(good) * 8, 20, replace=False):
+            flip(cloud, int(bit))
+            try:
+                same = np.array_equal(s.load_frame("f").points, pts)
+            except StoreDamagedError as exc:
+                assert cloud.name in str(exc) and "re-import" in str(exc)
+                same = None
+            assert same is None or (same and bit < 512 * 8), bit  # only the header's padding may flip unnoticed
+            cloud.write_bytes(good)
