@@ -507,3 +507,24 @@ def test_printed_url_reaches_the_server_and_sigterm_stops_it(tmp_path: Path, hos
         if proc.poll() is None:
             proc.kill()
     assert len(_labels_of(path, "rita")) == 1
+
+
+def test_drags_then_save_in_one_burst_save_the_last_drag(app) -> None:
+    """Drags and the save sent back to back, without waiting: the saved plane is the last pose
+    dragged before the save (the drags reach the worker in message order, ahead of the save)."""
+    _, client, ui, path, err, _ = app
+    worst = max(err, key=err.get)
+    wait_shown(client, worst)
+    client.hotkey("Correct")
+    client.wait_for(lambda: client.node("/correct"), what="the correction tool")
+    for k in range(10):
+        client.drag("/correct", position=(0.01 * k, 0.0, 0.8), start_end=(k in (0, 9)))
+    client.hotkey("Save correction")
+    client.drag("/correct", position=(0.5, 0.5, 0.5))  # after the save: not part of it
+
+    def saved():
+        with LabelStore(path, readonly=True) as s:
+            return next((d for d in s.demonstrations(annotator="rita", round=2) if d.frame_id == worst), None)
+
+    c = eventually(saved, what="the corrected label")
+    np.testing.assert_allclose(c.p0, (0.09, 0.0, 0.8), atol=1e-9)
