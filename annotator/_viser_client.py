@@ -82,10 +82,13 @@ def decode_frame(raw: bytes) -> list[dict[str, Any]]:
 class ViserTestClient:
     """A websocket client of a running viser server at ``ws://host:port``."""
 
-    def __init__(self, port: int, host: str = "127.0.0.1", *, keep_binary: bool = True, record: bool = True) -> None:
+    def __init__(
+        self, port: int, host: str = "127.0.0.1", *, keep_binary: bool = True, record: bool = True, token: str | None = None
+    ) -> None:
         """``keep_binary=False`` drops node props from ``received``; ``record=False`` keeps no
-        message history at all (only the tracked GUI/scene state), for long benchmarks."""
-        self.url = f"ws://{host}:{port}"
+        message history at all (only the tracked GUI/scene state), for long benchmarks;
+        ``token``: sent as ``?token=`` (a server on a network bind asks for one)."""
+        self.url = f"ws://{host}:{port}" + (f"/?token={token}" if token else "")
         self.keep_binary = keep_binary
         self.record = record
         self.received: list[dict[str, Any]] = []

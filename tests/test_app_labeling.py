@@ -7,6 +7,7 @@ reaches the "browser".
 
 from __future__ import annotations
 
+import re
 import sys
 import threading
 import time
@@ -108,7 +109,8 @@ def session_of(app: LabelingApp, k: int = 0):
 
 
 def status_text(c: ViserTestClient) -> str:
-    return "\n".join(c.markdown())
+    """The panel's markdown as it reads (store text is backslash-escaped for markdown)."""
+    return re.sub(r"\\(.)", r"\1", "\n".join(c.markdown()))
 
 
 def quat_wxyz_about(axis: str, deg: float) -> tuple[float, float, float, float]:
@@ -451,7 +453,7 @@ def test_binds_loopback_by_default_and_warns_otherwise(store):
     app = LabelingApp(path, "alice", 1, port=0)
     try:
         assert app.server.get_host() == "127.0.0.1"
-        assert app.url() == f"http://127.0.0.1:{app.port}"
+        assert app.url() == f"http://127.0.0.1:{app.port}/"  # loopback: no token needed
     finally:
         app.stop()
     exe = Path(sys.executable).parent / "annotator"
@@ -465,10 +467,12 @@ def test_binds_loopback_by_default_and_warns_otherwise(store):
         lines = []
         for line in proc.stderr:
             lines.append(line)
-            if "viser has no authentication" in line:
+            if "reachable from the network" in line:
                 break
-        assert any("viser has no authentication" in x for x in lines), lines
+        assert any("reachable from the network" in x and "token" in x for x in lines), lines
         assert any("0.0.0.0" in x for x in lines)
+        url = next(line for line in proc.stdout if "open http" in line)
+        assert "?token=" in url  # a network bind prints the URL with its token
     finally:
         killer.cancel()
         proc.terminate()
@@ -534,7 +538,7 @@ def test_each_browser_labels_under_its_own_name_and_sees_only_its_labels(store, 
     b = connect(app)
     b.set_value("Annotator", "bob")
     b.click_button("Label as this name")
-    b.wait_for(lambda: "annotator `bob`" in status_text(b), what="b is bob")
+    b.wait_for(lambda: "annotator ` bob `" in status_text(b), what="b is bob")
     start_b = b.message_count()
     b.drag("/tool", position=(0.0464, 0.0575, 0.9686))
     b.hotkey("Save")
@@ -694,3 +698,30 @@ def test_every_frame_switch_refits_the_view(tmp_path, app_factory):
     desk.wait_idle()
     # The whole cloud (0.64 x 0.48 m at z ~ 1) is fitted: the camera backs off from the plane.
     eventually(lambda: np.asarray(desk.client.camera.position)[2] < 0.5, what="the cloud fitted")
+
+
+def test_a_token_bound_to_a_name_labels_only_under_that_name(store):
+    """On a network bind every browser needs a token; --token bob=SECRET makes bob's browser
+    write as bob whatever --annotator says, and hides the name box's switch."""
+    path, ids = store
+    secret = "bobs-secret-0123456789"
+    app = LabelingApp(path, "alice", 1, host="127.0.0.2", port=0, tokens=(f"bob={secret}",))
+    try:
+        assert app.url("bob") == f"http://127.0.0.2:{app.port}/?token={secret}"
+        from websockets.exceptions import InvalidStatus
+
+        with pytest.raises(InvalidStatus, match="403"):  # no token: the handshake is refused
+            ViserTestClient(app.port, host="127.0.0.2")
+        c = ViserTestClient(app.port, host="127.0.0.2", token=secret)
+        try:
+            c.wait_for(lambda: "### Frame" in status_text(c), what="bob's panel")
+            assert "annotator ` bob `" in status_text(c)
+            assert c.gui_by_label("Label as this name") is None  # no way to switch names
+            c.drag("/tool", position=(0.0101, 0.0, 0.91))
+            c.hotkey("Save")
+            (d,) = eventually(lambda: labels(path), what="bob's label")
+            assert d.annotator == "bob"
+        finally:
+            c.close()
+    finally:
+        app.stop()

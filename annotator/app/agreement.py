@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from annotator.app._markdown import md_text
+from annotator.app._security import md_text
 from annotator.app.shell import on_event
 
 __all__ = ["AgreementPanel"]

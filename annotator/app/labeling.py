@@ -21,7 +21,7 @@ import numpy as np
 
 from annotator.app import scene as scene_draw
 from annotator.app import views
-from annotator.app._markdown import md_text
+from annotator.app._security import md_code, md_text
 from annotator.app.editor import PlaneEditor
 from annotator.app.frame_list import FrameList
 from annotator.app.session import DECIDED, LabelingSession, LabelingWorkspace, SessionState, frame_order
@@ -71,14 +71,19 @@ class LabelingApp:
         host: str = "127.0.0.1",
         port: int = 8080,
         seed: int = 0,
-        crop_radius_m: float = 0.15,
+        crop_radius_m: float = scene_draw.CROP_RADIUS_M,
         cache_frames: int = 8,
         prefetch: bool = True,
         verbose: bool = False,
         hooks: tuple = (),
+        tokens: tuple[str, ...] = (),
+        allow_origins: tuple[str, ...] = (),
     ) -> None:
+        from annotator.app._security import parse_token_args, secure_server
+
         if not annotator or not str(annotator).strip():
             raise AnnotatorError("--annotator must be a non-empty name")
+        named, bare = parse_token_args(tokens)  # a bad --token is refused before anything opens
         self.workspace = LabelingWorkspace(
             store_path, round=round, seed=seed, crop_radius_m=crop_radius_m, cache_frames=cache_frames, prefetch=prefetch
         )
@@ -87,11 +92,17 @@ class LabelingApp:
         try:
             LabelingSession(self.workspace, self.annotator)  # checks the name before serving
             self.server = make_server(host, port, verbose=verbose, hooks=hooks)
+            #: The Origin / token gate (docs/security.md): foreign pages get no websocket, a
+            #: network bind needs a token, a token bound to a name writes only under it.
+            self.guard = secure_server(self.server, host=host, allow_origins=allow_origins, tokens=named, token=bare)
         except BaseException:
+            if getattr(self, "server", None) is not None:
+                self.server.stop()
             self.workspace.close()
             raise
         self.host = host
         self.port = self.server.get_port()
+        self.vr: Any = None
         self.server.scene.set_up_direction((0.0, -1.0, 0.0))
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(self._on_disconnect)
@@ -109,7 +120,11 @@ class LabelingApp:
         return self.workspace.progress(annotator or self.annotator)
 
     def _on_connect(self, client: Any) -> None:
-        desk = DesktopClient(self, client)
+        name = self.guard.annotator_of(client, self.annotator)
+        if name is None:  # gone before its token could be read
+            return
+        bound = self.guard.who(self.guard.token_of(client)) is not None
+        desk = DesktopClient(self, client, name, bound=bound)
         self.clients[client.client_id] = desk
         desk.start()
 
@@ -119,14 +134,27 @@ class LabelingApp:
         if desk is not None:
             desk.end()
 
-    def url(self) -> str:
-        return browser_url(self.host, self.port)
+    def url(self, name: str | None = None) -> str:
+        """The URL to open (with ``?token=`` where one is needed; ``name``: a bound token's)."""
+        return self.guard.url(name)
+
+    def start_vr(self, *, port: int = 0, ssl_context: Any = None, allow_origins: tuple[str, ...] = ()) -> Any:
+        """Serve the WebXR page on ``port`` (0: a free one) on the same workspace."""
+        from annotator.app.vr import VRFrontEnd
+
+        self.vr = VRFrontEnd(
+            self.workspace, self.annotator, host=self.host, port=port, ssl_context=ssl_context,
+            guard=self.guard, allow_origins=allow_origins,
+        ).start()
+        return self.vr
 
     def stop(self) -> None:
         """Autosave every browser's unsaved edits, then shut down and close the store."""
         if self.stopped:
             return
         self.stopped = True
+        if self.vr is not None:  # before the workspace closes: its headsets' sessions autosave
+            self.vr.stop()
         for desk in list(self.clients.values()):
             desk.end()
         self.clients.clear()
@@ -145,11 +173,13 @@ class LabelingApp:
 class DesktopClient:
     """One browser: a session, its GUI and scene, and the worker that runs its events in order."""
 
-    def __init__(self, app: LabelingApp, client: Any) -> None:
+    def __init__(self, app: LabelingApp, client: Any, annotator: str | None = None, *, bound: bool = False) -> None:
         self.app = app
         self.client = client
         self.worker = ClientWorker(client, f"annotator-client{client.client_id}")
-        self.session: LabelingSession = app.workspace.open_session(app.annotator)
+        self.session: LabelingSession = app.workspace.open_session(annotator or app.annotator)
+        #: The browser's token binds its name: it cannot label as anyone else.
+        self.bound = bound
         self.state: SessionState | None = None
         self.color_mode = "rgb"
         self.point_size: float | None = None  # None: follow each cloud's point spacing
@@ -161,7 +191,7 @@ class DesktopClient:
         self._sphere: Any = None
         self._sphere_key: tuple | None = None
         self._last_view: views.View | None = None
-        self._name_shown: str | None = app.annotator
+        self._name_shown: str | None = self.session.annotator
         self._comment_for: tuple | None = None
 
     # ---- plumbing ---------------------------------------------------------------------------
@@ -243,8 +273,12 @@ class DesktopClient:
         self.md_status = gui.add_markdown("")
         self.md_message = gui.add_markdown("")
         self.md_progress = gui.add_markdown("")
-        self.name_box = gui.add_text("Annotator", initial_value=self.annotator, hint="your name: labels are saved under it, and you see only yours")
-        self._button("Label as this name", lambda: self.do(s.set_annotator, str(self.name_box.value)))
+        self.name_box = gui.add_text(
+            "Annotator", initial_value=self.annotator, disabled=self.bound,
+            hint="your token binds this name" if self.bound else "your name: labels are saved under it, and you see only yours",
+        )
+        if not self.bound:
+            self._button("Label as this name", lambda: self.do(s.set_annotator, str(self.name_box.value)))
         with gui.add_folder("Frame"):
             self._button("Previous (B)", self.act(s.prev_frame))
             self._button("Next (N)", self.act(s.next_frame))
@@ -388,11 +422,11 @@ class DesktopClient:
             roi_txt += f"\n\n⚠ P0 is outside the {st.crop_radius_m:.2f} m crop sphere the model sees."
         labeled = "labeled" if st.labeled else "not labeled"
         self.md_status.content = (
-            f"### Frame {st.index + 1} / {st.n_frames}\n`{md_text(st.frame_id, code=True)}` · {labeled} · {marker}\n\nROIs: {roi_txt}"
+            f"### Frame {st.index + 1} / {st.n_frames}\n{md_code(st.frame_id)} · {labeled} · {marker}\n\nROIs: {roi_txt}"
         )
         self.md_message.content = "\n\n".join(f"{'⚠ ' if m.level != 'info' else ''}{md_text(m.text)}" for m in st.messages)
         self.md_progress.content = (
-            f"**{st.done} of {st.total} labeled** · annotator `{md_text(st.annotator, code=True)}`, round {st.round}"
+            f"**{st.done} of {st.total} labeled** · annotator {md_code(st.annotator)}, round {st.round}"
         )
         options = tuple(r.roi_id for r in st.rois) or ("(none)",)
         self.roi_dropdown.options = options

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from annotator.errors import AnnotatorError
+from annotator.model.crop import DEFAULT_RADIUS_M
 
 if TYPE_CHECKING:  # pragma: no cover
     import viser
@@ -35,8 +36,9 @@ __all__ = [
     "scissor_glb_bytes",
 ]
 
-#: Radius (m) of the crop sphere the model sees around an ROI centre (paper section 2.4).
-CROP_RADIUS_M = 0.15
+#: Radius (m) of the crop sphere the model sees around an ROI centre (paper section 2.4): the
+#: crop spec's default; a store labelled for another training set draws that set's radius.
+CROP_RADIUS_M = DEFAULT_RADIUS_M
 #: The scissor mesh, package data of ``annotator`` (tool frame: origin = P0, +z = nz, metres).
 SCISSOR_GLB = Path(__file__).resolve().parents[1] / "assets" / "scissors.glb"
 

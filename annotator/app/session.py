@@ -31,7 +31,9 @@ from typing import Any, Iterable
 
 import numpy as np
 
+from annotator.app._security import BadMessage, valid_comment, valid_name
 from annotator.app.frames import FrameCache, PreparedFrame
+from annotator.app.scene import CROP_RADIUS_M
 from annotator.app.tool import nearest_point_on_ray, roi_center_near
 from annotator.errors import AnnotatorError, StoreError
 
@@ -51,8 +53,6 @@ DECIDED = ("ok", "unsure", "skip")
 CLICK_SPACINGS = 3.0
 #: Tool poses further than this (m) from the cloud's bounding box are refused as malformed.
 MAX_TOOL_DISTANCE_M = 2.0
-MAX_COMMENT = 2000
-MAX_NAME = 64
 PROVENANCE = "annotator serve"
 
 
@@ -66,13 +66,12 @@ def frame_order(frame_ids: list[str], round: int, seed: int) -> list[str]:
     return [ids[i] for i in rng.permutation(len(ids))]
 
 
-def check_annotator(name: str) -> str:
-    name = str(name).strip()
-    if not name:
-        raise AnnotatorError("annotator name must not be empty")
-    if len(name) > MAX_NAME:
-        raise AnnotatorError(f"annotator name is {len(name)} characters long; at most {MAX_NAME}")
-    return name
+def check_annotator(name: object) -> str:
+    """A clean annotator name (:func:`~annotator.app._security.valid_name`), else AnnotatorError."""
+    try:
+        return valid_name(name)
+    except BadMessage as exc:
+        raise AnnotatorError(f"annotator name: {exc}") from None
 
 
 @dataclass(frozen=True)
@@ -177,7 +176,7 @@ class LabelingWorkspace(FrameCache):
         *,
         round: int = 1,
         seed: int = 0,
-        crop_radius_m: float = 0.15,
+        crop_radius_m: float = CROP_RADIUS_M,
         cache_frames: int = 8,
         prefetch: bool = True,
     ) -> None:
@@ -570,10 +569,11 @@ class LabelingSession:
         """The comment of the selected ROI (saved with its next save or mark). On an ROI that
         is saved, a changed comment is an unsaved change."""
         self._require_frame()
-        text = str(text)
-        if len(text) > MAX_COMMENT:
-            self._say(f"comment cut to {MAX_COMMENT} characters", "warning")
-            text = text[:MAX_COMMENT]
+        try:
+            text = valid_comment(text)
+        except BadMessage as exc:
+            self._say(f"comment not taken: {exc}", "error")
+            return self._publish()
         if self.selected is not None:
             w = self.working[self.selected]
             if text != w.comment:
@@ -649,7 +649,11 @@ class LabelingSession:
             return self._publish()
         w = self.working[self.selected]
         if comment is not None:
-            w.comment = str(comment)[:MAX_COMMENT]
+            try:
+                w.comment = valid_comment(comment)
+            except BadMessage as exc:
+                self._say(f"not marked {status}: {exc}", "error")
+                return self._publish()
         if status == "unsure" and not w.placed:
             self._say(f"not marked unsure: place the tool first on {self.selected} (or mark it skip)", "warning")
             return self._publish()

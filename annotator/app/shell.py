@@ -40,12 +40,13 @@ PAGE_SCRIPT = "/annotator/page.js"
 
 
 def warn_if_exposed(host: str) -> None:
-    """Print a warning on stderr when ``host`` is not loopback: viser has no authentication."""
+    """Print a warning on stderr when ``host`` is not loopback: the app is then on the network."""
     if host not in LOOPBACK_HOSTS:
         print(
-            f"annotator: warning: binding {host}: viser has no authentication, so anyone who can "
-            "reach this port can read the clouds and write labels under any name. Use a trusted "
-            "network or an SSH tunnel (ssh -L 8080:localhost:8080 ...) instead.",
+            f"annotator: warning: binding {host}: the app is reachable from the network, over plain "
+            "http. Every page and websocket needs the token in the printed URL (--token NAME=SECRET "
+            "binds a name to a token); put TLS in front (docs/security.md) or use an SSH tunnel "
+            "(ssh -L 8080:localhost:8080 ...) instead.",
             file=sys.stderr,
         )
 

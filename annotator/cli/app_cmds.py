@@ -18,31 +18,77 @@ def serve(
     port: int = 8080,
     seed: int = 0,
     crop_radius: float = 0.15,
+    crop_from: Path | None = None,
+    token: tuple[str, ...] = (),
+    allow_origin: tuple[str, ...] = (),
+    vr_port: int | None = None,
+    vr: bool = True,
+    https: bool = False,
 ) -> int:
     """Label cutting planes in the browser: open the printed URL, click an ear, drag the tool, save.
 
     Args:
         store: The label store (HDF5) whose frames to label; labels are appended to it.
-        annotator: Your name; labels are saved under it (each browser can change its own in the panel).
+        annotator: Your name; labels are saved under it (each browser can change its own in the panel, unless its token binds a name).
         round: Annotation round. Round 2 and later are blind (only your own labels of the round are shown) and shuffled.
-        host: Interface to bind. Anything but loopback exposes the app: viser has no authentication.
+        host: Interface to bind. Anything but loopback puts the app on the network: a token is then required (docs/security.md).
         port: TCP port (0 picks a free one).
         seed: Seed of the frame shuffle in rounds 2 and later.
-        crop_radius: Radius (m) of the crop sphere drawn around each ROI: the model sees the cloud inside it (use the training set's).
+        crop_radius: Radius (m) of the crop sphere drawn around each ROI: the model sees the cloud inside it.
+        crop_from: A training set (.h5) or trained run whose crop radius to draw instead of --crop-radius.
+        token: NAME=SECRET binds a browser holding SECRET to annotator NAME (repeat for several people); a bare SECRET is one token for --annotator. Required on a network bind (generated when not given).
+        allow_origin: An extra page origin allowed to open the websocket (e.g. https://label.example.org behind a TLS proxy; repeatable).
+        vr_port: Port of the WebXR (VR) page; default PORT + 1 (0: a free one).
+        vr: Also serve the WebXR (VR) page for a headset (--no-vr: don't).
+        https: Serve the VR page over https with a self-signed certificate (made once) so a headset on the network has the secure context WebXR needs; a Quest on USB can use `adb reverse` and plain http://localhost instead (docs/vr.md).
     """
     from annotator.app.labeling import LabelingApp
     from annotator.app.shell import serve_until_stopped, warn_if_exposed
 
+    if crop_from is not None:
+        from annotator.model.crop import crop_spec_of
+
+        crop_radius = crop_spec_of(crop_from).radius_m
     warn_if_exposed(host)
-    app = LabelingApp(store, annotator, round, host=host, port=port, seed=seed, crop_radius_m=crop_radius)
+    app = LabelingApp(store, annotator, round, host=host, port=port, seed=seed, crop_radius_m=crop_radius,
+                      tokens=token, allow_origins=allow_origin)
+    try:
+        if vr:
+            ssl_ctx = None
+            if https:
+                from annotator.app.vr.tls import self_signed_certificate, server_ssl_context
+
+                extra = [] if host in ("", "0.0.0.0", "::", "127.0.0.1", "localhost", "::1") else [host]
+                cert, key = self_signed_certificate(hosts=extra)
+                ssl_ctx = server_ssl_context(cert, key)
+                print(f"annotator: --https: self-signed certificate {cert} (accept it once in the headset's browser)", flush=True)
+            app.start_vr(port=(port + 1 if port else 0) if vr_port is None else vr_port, ssl_context=ssl_ctx,
+                         allow_origins=allow_origin)
+    except BaseException:
+        app.stop()
+        raise
     done, total = app.progress()
     print(
         f"annotator: labeling {store} as {app.annotator!r}, round {app.round}"
         f"{' (blind, shuffled)' if app.round >= 2 else ''}: {done} of {total} frames labeled",
         flush=True,
     )
-    print(f"annotator: open {app.url()} in a browser (Ctrl+C to stop; unsaved edits are saved)", flush=True)
+    # One URL per person where tokens bind names (each carries its token), else the one URL.
+    names = sorted({n for n in app.guard.tokens.values() if n})
+    unbound = not names or None in app.guard.tokens.values() or not app.guard.token_required
+    for name in names:
+        print(f"annotator: {name}: open {app.url(name)}", flush=True)
+        if app.vr is not None:
+            print(f"annotator: {name}: VR (WebXR) page {app.vr.url(name)}", flush=True)
+    if unbound:
+        print(f"annotator: open {app.url()} in a browser", flush=True)
+        if app.vr is not None:
+            print(f"annotator: VR (WebXR) page: {app.vr.url()}", flush=True)
+    if app.vr is not None:
+        print(f"annotator: a Quest on USB: adb reverse tcp:{app.vr.port} tcp:{app.vr.port} (docs/vr.md)", flush=True)
+    print("annotator: Ctrl+C (or SIGTERM) stops the server; unsaved edits are saved first", flush=True)
     serve_until_stopped(app.server, app.stop)
     return 0
+
 
 COMMANDS: dict[str, Callable] = {"serve": serve}
