@@ -276,3 +276,26 @@ def test_import_a_bag_all_frames_at_once(tmp_path: Path, capsys) -> None:
             assert np.array_equal(s.load_frame(fid).points, f.points) and s.frame_info(fid).group == "pig3"
     code, out, _ = run(["export-labels", store, "--format", "json"], capsys)
     assert code == 0 and json.loads(out) == []
+
+
+def test_a_damaged_label_file_names_the_recovery_and_recover_restores_it(tmp_path: Path, capsys) -> None:
+    store = tmp_path / "S.h5"
+    with LabelStore(store) as s:
+        fid = s.add_frame(Frame(np.zeros((4, 3), np.float32) + [0.0, 0.0, 1.0]))
+        s.add_roi(fid, "ear", center=(0.0, 0.0, 1.0))
+        s.add_demonstration(fid, "ear", (0.01, 0.0, 0.9), (0, 0, -1), annotator="alice", round=1)
+        s.checkpoint()
+        s.add_demonstration(fid, "ear", (0.02, 0.0, 0.9), (0, 0, -1), annotator="alice", round=1)
+        s.checkpoint()  # the previous checkpoint is kept as S.h5.prev
+    raw = bytearray(store.read_bytes())
+    raw[len(raw) // 2] ^= 0x10  # one flipped bit in the label file
+    store.write_bytes(bytes(raw))
+    rc, out, err = run(["info", str(store)], capsys)
+    assert rc != 0 and "annotator recover" in err and str(store) in err and "Traceback" not in err
+    rc, out, err = run(["recover", str(store)], capsys)
+    assert rc == 0, err
+    with LabelStore(store, readonly=True) as s:
+        (d,) = s.demonstrations(annotator="alice")
+        np.testing.assert_array_equal(d.p0, [0.02, 0.0, 0.9])
+    rc, out, err = run(["info", str(store)], capsys)
+    assert rc == 0 and "problem:" not in out

@@ -15,7 +15,7 @@ import tyro
 from annotator.errors import AnnotatorError, StoreError
 from annotator.geometry import DEFAULT_ROB
 
-__all__ = ["COMMANDS", "import_clouds", "import_planes", "label", "info", "merge", "export_labels"]
+__all__ = ["COMMANDS", "import_clouds", "import_planes", "label", "info", "merge", "export_labels", "recover"]
 
 
 def _existing_store(path: Path, readonly: bool = True):
@@ -152,6 +152,7 @@ def info(store: tyro.conf.Positional[Path], json: bool = False, checkpoint: bool
         if checkpoint:
             s.checkpoint()
         summ = s.summary()
+        summ["problems"] = list(s.problems)
     if json:
         print(_json.dumps(summ, indent=2))
         return 0
@@ -167,7 +168,25 @@ def info(store: tyro.conf.Positional[Path], json: bool = False, checkpoint: bool
     print(f"models: {models or '-'}")
     if summ["journal_records"]:
         print(f"journal: {summ['journal_records']} records since the last checkpoint (info --checkpoint folds them in)")
+    for problem in summ["problems"]:
+        print(f"problem: {problem}")
     return 0
+
+
+def recover(store: tyro.conf.Positional[Path]) -> int:
+    """Rebuild a damaged store from its intact files: the label file if it verifies, else the
+    previous checkpoint (S.h5.prev) and its journal, then the journal; undoes single flipped bits
+    in journal records, lists what it cannot repair, and keeps the damaged files (*.damaged-STAMP).
+    Exits 1 if any record could not be brought back.
+
+    Args:
+        store: The label store (.h5).
+    """
+    from annotator.store import recover_store
+
+    report = recover_store(store)
+    print(report)
+    return 1 if report.skipped else 0
 
 
 # ---------------------------------------------------------------- merge
@@ -261,4 +280,5 @@ COMMANDS: dict[str, Callable] = {
     "info": info,
     "merge": merge,
     "export-labels": export_labels,
+    "recover": recover,
 }
