@@ -480,11 +480,11 @@ def _serve(path: Path, *args: str) -> tuple["subprocess.Popen", str]:
     return proc, line
 
 
-@pytest.mark.parametrize("host,url_host", [("::1", "[::1]"), ("0.0.0.0", "127.0.0.1")])
-def test_printed_url_reaches_the_server_and_sigterm_stops_it(tmp_path: Path, host: str, url_host: str) -> None:
+@pytest.mark.parametrize("host,url_host,token", [("::1", "[::1]", False), ("0.0.0.0", "127.0.0.1", True)])
+def test_printed_url_reaches_the_server_and_sigterm_stops_it(tmp_path: Path, host: str, url_host: str, token: bool) -> None:
     """`annotator review --host ::1` / `--host 0.0.0.0` print a URL a browser on this machine
-    can open (brackets for IPv6, loopback for a wildcard bind); SIGTERM (kill, docker stop)
-    stops the server like Ctrl+C: exit status 0, the store closed intact."""
+    can open (brackets for IPv6, loopback for a wildcard bind; a network bind behind a token);
+    SIGTERM (kill, docker stop) stops the server like Ctrl+C: exit status 0, the store intact."""
     import signal
     import socket
 
@@ -496,9 +496,13 @@ def test_printed_url_reaches_the_server_and_sigterm_stops_it(tmp_path: Path, hos
         port = sock.getsockname()[1]
     proc, line = _serve(path, "--host", host, "--port", str(port), "--annotator", "rita")
     try:
-        m = re.search(r"open (http://\S+)", line)
-        assert m and m.group(1) == f"http://{url_host}:{port}", line
-        with ViserTestClient(port, host=url_host) as client:
+        m = re.search(r"open (http://(\S+?):(\d+)/(?:\?token=(\S+))?)\s", line)
+        assert m and m.group(2) == url_host and int(m.group(3)) == port, line
+        assert bool(m.group(4)) == token, line
+        if token:  # without it the network bind refuses the websocket
+            with pytest.raises(Exception):
+                ViserTestClient(port, host=url_host).close()
+        with ViserTestClient(port, host=url_host, token=m.group(4)) as client:
             client.hotkey("Accept prediction")
             eventually(lambda: _labels_of(path, "rita"), what="the accepted label")
         proc.send_signal(signal.SIGTERM)
@@ -528,3 +532,25 @@ def test_drags_then_save_in_one_burst_save_the_last_drag(app) -> None:
 
     c = eventually(saved, what="the corrected label")
     np.testing.assert_allclose(c.p0, (0.09, 0.0, 0.8), atol=1e-9)
+
+
+def test_a_token_bound_to_a_name_saves_that_browsers_reviews_under_it(tmp_path: Path) -> None:
+    """The labeling app's gate guards review too: with --token NAME=SECRET a browser needs a
+    token, and the one holding bob's saves its accepts as bob (the others as --annotator)."""
+    path = tmp_path / "tok.h5"
+    err = build_review_store(path)
+    secret = "bobs-secret-token-0123456789"
+    with LabelStore(path) as store:
+        app_ = ReviewApp(ReviewData(store, "m1", "alice/1", reviewer="rita"), port=0, tokens=(f"bob={secret}",))
+        try:
+            assert app_.url("bob").endswith(f"/?token={secret}")
+            with pytest.raises(Exception):
+                ViserTestClient(app_.port).close()  # no token: refused
+            with ViserTestClient(app_.port, token=secret) as client:
+                client.wait_for(lambda: "position error" in "".join(client.markdown()), what="the panel")
+                client.hotkey("Accept prediction")
+                eventually(lambda: _labels_of(path, "bob"), what="bob's label")
+            assert _labels_of(path, "rita") == []
+            assert _labels_of(path, "bob")[0].frame_id == max(err, key=err.get)
+        finally:
+            app_.stop()

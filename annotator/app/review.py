@@ -24,11 +24,13 @@ import numpy as np
 
 from annotator.app import scene as scene_draw
 from annotator.app import views
-from annotator.app._security import md_text
+from annotator.app._security import md_text, parse_token_args, secure_server
 from annotator.app.editor import PlaneEditor
 from annotator.app.frames import FrameCache
-from annotator.app.review_data import DISC_RADIUS_M, NO_SPLIT, SORTS, ReviewData, ReviewSample, ReviewView, sample_sphere
-from annotator.app.shell import ClientWorker, browser_url, make_server, serve_until_stopped, warn_if_exposed
+from annotator.app.review_data import (
+    DISC_RADIUS_M, HOTKEYS, NO_SPLIT, SORTS, ReviewData, ReviewSample, ReviewView, key_text, sample_sphere,
+)
+from annotator.app.shell import ClientWorker, make_server, serve_until_stopped, warn_if_exposed
 from annotator.errors import AnnotatorError
 from annotator.geometry import angle_errors_deg, drawing_rotation, matrix_to_quaternion
 
@@ -39,37 +41,13 @@ PRED_COLOR = (230, 40, 40)        # predicted plane: red
 CORRECTED_COLOR = (30, 170, 60)   # the reviewer's saved correction: green
 ARROW_LENGTH_M = 0.08
 
-#: (label, hotkey, modifier, description) of every command; listed in the panel and the docs.
-HOTKEYS: list[tuple[str, str, str | None, str]] = [
-    ("Next sample", "N", None, "next row of the table"),
-    ("Previous sample", "B", None, "previous row of the table"),
-    ("Worst", "X", None, "the next of the four worst samples (Fig. 13; repeat to cycle)"),
-    ("Median", "M", None, "the next of the four median samples"),
-    ("Best", "G", None, "the next of the four best samples"),
-    ("Worst first", "X", "shift", "sort by combined score, worst first, and go to row 1"),
-    ("Accept prediction", "P", None, "save the prediction as your label (provenance model:ID)"),
-    ("Correct", "T", None, "put the tool at the prediction: drag it, then Enter"),
-    ("Save correction", "enter", None, "save the dragged tool's plane (provenance model:ID corrected)"),
-    ("Cancel correction", "Z", None, "put the tool away without saving"),
-    ("Toggle scissors", "H", None, "hide / show the correction tool's scissor mesh (disc, dot and arrow stay)"),
-    ("Colour by depth", "C", None, "toggle RGB / depth colouring of the cloud"),
-    ("Sensor view", "1", None, "fit the sample from the sensor's side"),
-    ("Left view", "2", None, "the sample from its left (-x) side"),
-    ("Right view", "3", None, "the sample from its right (+x) side"),
-]
-
-
-def _key_text(key: str, modifier: str | None) -> str:
-    k = key.capitalize() if len(key) > 1 else key
-    return f"{modifier.capitalize()}+{k}" if modifier else k
-
-
 class ReviewClient:
     """One browser tab: its view over the data, GUI, scene nodes and ordered worker."""
 
-    def __init__(self, app: "ReviewApp", client: Any) -> None:
+    def __init__(self, app: "ReviewApp", client: Any, reviewer: str | None = None) -> None:
         self.app = app
         self.client = client
+        self.reviewer = reviewer or app.data.reviewer  # who this browser's accepts / corrections are saved as
         self.view = ReviewView(app.data)
         self.worker = ClientWorker(client, f"review-client{client.client_id}")
         self.lock = threading.RLock()
@@ -151,7 +129,7 @@ class ReviewClient:
             self.f_ang = gui.add_number("Min angle (°)", initial_value=0.0, min=0.0, step=0.5)
             self.table = gui.add_html("")
         with gui.add_folder("Accept / correct"):
-            self.b_accept = gui.add_button("Accept prediction", hint=f"(P) save it as {data.reviewer}'s demonstration")
+            self.b_accept = gui.add_button("Accept prediction", hint=f"(P) save it as {self.reviewer}'s demonstration")
             self.b_correct = gui.add_button("Correct: drag the tool", hint="(T) the tool at the prediction")
             self.b_save = gui.add_button("Save correction", disabled=True, hint="(Enter) save the dragged plane")
             self.b_cancel = gui.add_button("Cancel correction", disabled=True, hint="(Z)")
@@ -172,7 +150,7 @@ class ReviewClient:
             gui.add_markdown(data.summary_markdown())
             gui.add_image(self.app.histogram, label="errors per split (Fig. 12)", format="png")
         with gui.add_folder("Hotkeys", expand_by_default=False):
-            rows = "\n".join(f"| {_key_text(k, m)} | {label}: {desc} |" for label, k, m, desc in HOTKEYS)
+            rows = "\n".join(f"| {key_text(k, m)} | {label}: {desc} |" for label, k, m, desc in HOTKEYS)
             gui.add_markdown("| Key | Action |\n|---|---|\n" + rows
                              + "\n| Escape | leave a text box (back to the hotkeys) |"
                              + "\n| Drag arrows | move the correction's P0; drag the rings to tilt nz |")
@@ -230,7 +208,7 @@ class ReviewClient:
         s = self.view.sample
         if s is None:
             return None
-        demo = self.app.data.accept(s.index)
+        demo = self.app.data.accept(s.index, self.reviewer)
         self.review_status.content = (f"Saved the prediction as {md_text(demo.annotator)}'s round-{demo.round} "
                                       f"label ({md_text(demo.provenance)}).")
         self._end_correction()
@@ -267,7 +245,7 @@ class ReviewClient:
         if self.correction is None:
             raise AnnotatorError("the tool was not moved: drag it to the right cut, or accept the prediction as it is (P)")
         p0, nz = self.correction
-        demo = self.app.data.correct(self._correcting, p0, nz)
+        demo = self.app.data.correct(self._correcting, p0, nz, self.reviewer)
         self.review_status.content = (f"Saved the corrected plane (green) as {md_text(demo.annotator)}'s "
                                       f"round-{demo.round} label ({md_text(demo.provenance)}).")
         self._end_correction()
@@ -416,21 +394,29 @@ class ReviewClient:
 class ReviewApp(FrameCache):
     """The review web app over a :class:`ReviewData`. ``clients`` maps client id -> its
     :class:`ReviewClient`. The server binds ``host`` (127.0.0.1 unless told otherwise) on
-    ``port`` (0 = a free port; see :attr:`port` and :meth:`url`)."""
+    ``port`` (0 = a free port; see :attr:`port` and :meth:`url`), behind the labeling app's
+    Origin / token gate (:func:`annotator.app._security.secure_server`: a network bind needs a
+    token; ``tokens`` as ``--token`` takes them, a ``NAME=SECRET`` one saves that browser's
+    accepts and corrections under NAME)."""
 
     def __init__(
         self, data: ReviewData, host: str = "127.0.0.1", port: int = 8080, *, verbose: bool = False,
-        cache_frames: int = 6, hooks: tuple = (),
+        cache_frames: int = 6, hooks: tuple = (), tokens: tuple[str, ...] = (), allow_origins: tuple[str, ...] = (),
     ) -> None:
+        named, bare = parse_token_args(tokens)  # a bad --token is refused before anything opens
         self.data = data
         self.host = host
         self.histogram = data.histogram_image()
         self.has_scissor_mesh = scene_draw.SCISSOR_GLB.is_file()
         self.clients: dict[int, ReviewClient] = {}
         FrameCache.__init__(self, cache_frames, thread_name="review-prefetch")
+        self.server = None
         try:
             self.server = make_server(host, port, verbose=verbose, hooks=hooks)
+            self.guard = secure_server(self.server, host=host, allow_origins=allow_origins, tokens=named, token=bare)
         except BaseException:
+            if self.server is not None:
+                self.server.stop()
             self._stop_prefetch()
             raise
         self.server.scene.set_up_direction((0.0, -1.0, 0.0))
@@ -442,12 +428,15 @@ class ReviewApp(FrameCache):
     def port(self) -> int:
         return int(self.server.get_port())
 
-    def url(self) -> str:
-        """What a browser on this machine opens (wildcard binds through loopback, IPv6 bracketed)."""
-        return browser_url(self.host, self.port)
+    def url(self, name: str | None = None) -> str:
+        """What a browser on this machine opens (wildcard binds through loopback, IPv6
+        bracketed), with ``?token=`` where one is needed (``name``: the token bound to it)."""
+        return self.guard.url(name)
 
     def _on_connect(self, client: Any) -> None:
-        self.clients[client.client_id] = ReviewClient(self, client)
+        name = self.guard.annotator_of(client, self.data.reviewer)
+        if name is not None:  # None: gone before its token could be read
+            self.clients[client.client_id] = ReviewClient(self, client, name)
 
     def _on_disconnect(self, client: Any) -> None:
         ui = self.clients.pop(client.client_id, None)
@@ -482,8 +471,11 @@ def serve_review(
     round: int = 1,
     host: str = "127.0.0.1",
     port: int = 8080,
+    tokens: Sequence[str] = (),
+    allow_origins: Sequence[str] = (),
 ) -> None:
-    """Open the store, start the review app and serve until Ctrl+C or SIGTERM."""
+    """Open the store, start the review app and serve until Ctrl+C or SIGTERM. ``tokens`` /
+    ``allow_origins``: as ``annotator serve``'s ``--token`` / ``--allow-origin``."""
     from annotator.store import LabelStore
 
     if not Path(store_path).is_file():
@@ -491,7 +483,11 @@ def serve_review(
     warn_if_exposed(host)
     with LabelStore(store_path) as store:
         data = ReviewData(store, model_id, against or None, compare_models, reviewer=reviewer, round=round)
-        app = ReviewApp(data, host=host, port=port)
-        print(f"review: {data.primary.n} samples of model {model_id} against {data.against[0]}; "
-              f"open {app.url()} (Ctrl+C to stop)", flush=True)
+        app = ReviewApp(data, host=host, port=port, tokens=tuple(tokens), allow_origins=tuple(allow_origins))
+        names = sorted({n for n in app.guard.tokens.values() if n})  # one URL per name a token binds
+        unbound = not names or None in app.guard.tokens.values() or not app.guard.token_required
+        print(f"review: {data.primary.n} samples of model {model_id} against {data.against[0]}"
+              + (f"; open {app.url()}" if unbound else "") + " (Ctrl+C to stop)", flush=True)
+        for name in names:
+            print(f"review: {name}: open {app.url(name)}", flush=True)
         serve_until_stopped(app.server, app.stop)

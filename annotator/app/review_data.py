@@ -6,6 +6,7 @@
   new demonstration by the reviewer with provenance ``model:ID`` / ``model:ID corrected``.
 - :class:`ReviewView`: one reviewer's filters, sort order and current sample; best / median /
   worst (paper Fig. 13); the table page and the info panel as markup.
+- :data:`HOTKEYS`: the review's keys, which :mod:`annotator.app.review` binds and lists.
 
 Geometry is in the camera frame of each sample's cloud (metres), the apps' one display frame.
 Every store-derived string (ids, names, comments) reaches markup through
@@ -40,7 +41,9 @@ from annotator.errors import AnnotatorError
 from annotator.figures import figure_to_rgb, histogram_figure, markdown_table, summary_table
 from annotator.geometry import CuttingPlane
 
-__all__ = ["DISC_RADIUS_M", "NO_SPLIT", "ReviewData", "ReviewSample", "ReviewView", "SORTS", "sample_sphere"]
+__all__ = [
+    "DISC_RADIUS_M", "HOTKEYS", "NO_SPLIT", "ReviewData", "ReviewSample", "ReviewView", "SORTS", "key_text", "sample_sphere",
+]
 
 #: Table sort keys: combined score, position error, angle error, frame id.
 SORTS = (*SORT_KEYS, "frame")
@@ -71,11 +74,39 @@ class ReviewSample:
     extra: dict[str, tuple[float, float] | None] = field(default_factory=dict)
     #: "" | "accepted" | "corrected": the reviewer's latest label of this sample (store or session)
     reviewed: str = ""
+    #: who accepted or corrected it
+    reviewed_by: str = ""
     #: the corrected plane (p0 m, unit nz) where ``reviewed == "corrected"``
     corrected: tuple[np.ndarray, np.ndarray] | None = None
     #: the demonstration's comment and status in the store ("" / "ok" where none)
     comment: str = ""
     status: str = "ok"
+
+
+#: (label, hotkey, modifier, description) of every command; listed in the panel and the docs.
+HOTKEYS: list[tuple[str, str, str | None, str]] = [
+    ("Next sample", "N", None, "next row of the table"),
+    ("Previous sample", "B", None, "previous row of the table"),
+    ("Worst", "X", None, "the next of the four worst samples (Fig. 13; repeat to cycle)"),
+    ("Median", "M", None, "the next of the four median samples"),
+    ("Best", "G", None, "the next of the four best samples"),
+    ("Worst first", "X", "shift", "sort by combined score, worst first, and go to row 1"),
+    ("Accept prediction", "P", None, "save the prediction as your label (provenance model:ID)"),
+    ("Correct", "T", None, "put the tool at the prediction: drag it, then Enter"),
+    ("Save correction", "enter", None, "save the dragged tool's plane (provenance model:ID corrected)"),
+    ("Cancel correction", "Z", None, "put the tool away without saving"),
+    ("Toggle scissors", "H", None, "hide / show the correction tool's scissor mesh (disc, dot and arrow stay)"),
+    ("Colour by depth", "C", None, "toggle RGB / depth colouring of the cloud"),
+    ("Sensor view", "1", None, "fit the sample from the sensor's side"),
+    ("Left view", "2", None, "the sample from its left (-x) side"),
+    ("Right view", "3", None, "the sample from its right (+x) side"),
+]
+
+
+def key_text(key: str, modifier: str | None) -> str:
+    """A hotkey as the panel and the docs print it, e.g. ``Shift+X``."""
+    k = key.capitalize() if len(key) > 1 else key
+    return f"{modifier.capitalize()}+{k}" if modifier else k
 
 
 def sample_sphere(s: ReviewSample) -> tuple[np.ndarray, float]:
@@ -157,9 +188,10 @@ class ReviewData:
             )
             prior = mine.get(a.key)
             if prior is not None and prior.provenance == f"model:{self.model_id}":
-                s.reviewed = "accepted"
+                s.reviewed, s.reviewed_by = "accepted", self.reviewer
             elif prior is not None and prior.provenance == f"model:{self.model_id} corrected":
-                s.reviewed, s.corrected = "corrected", (np.asarray(prior.p0, np.float64), np.asarray(prior.nz, np.float64))
+                s.reviewed, s.reviewed_by = "corrected", self.reviewer
+                s.corrected = (np.asarray(prior.p0, np.float64), np.asarray(prior.nz, np.float64))
             samples.append(s)
         self.samples: list[ReviewSample] = samples
         self.splits = split_order(comp.splits)
@@ -200,28 +232,30 @@ class ReviewData:
 
     # --- accept / correct --------------------------------------------------------------
 
-    def accept(self, index: int) -> Any:
-        """Save sample ``index``'s prediction as the reviewer's demonstration ("model:ID")."""
+    def accept(self, index: int, reviewer: str | None = None) -> Any:
+        """Save sample ``index``'s prediction as the reviewer's demonstration ("model:ID").
+        ``reviewer``: a browser's own name (its token's), default :attr:`reviewer`."""
         s = self.samples[index]
-        demo = self._save(s, s.predicted.p0, s.predicted.nz, f"model:{self.model_id}", "accepted in review")
-        s.reviewed, s.corrected = "accepted", None
+        demo = self._save(s, s.predicted.p0, s.predicted.nz, f"model:{self.model_id}", "accepted in review", reviewer)
+        s.reviewed, s.reviewed_by, s.corrected = "accepted", demo.annotator, None
         return demo
 
-    def correct(self, index: int, p0: Any, nz: Any) -> Any:
+    def correct(self, index: int, p0: Any, nz: Any, reviewer: str | None = None) -> Any:
         """Save a corrected plane (p0 m, nz, camera frame) for sample ``index`` ("model:ID corrected")."""
         s = self.samples[index]
-        demo = self._save(s, p0, nz, f"model:{self.model_id} corrected", "corrected in review")
-        s.reviewed, s.corrected = "corrected", (np.asarray(demo.p0, np.float64), np.asarray(demo.nz, np.float64))
+        demo = self._save(s, p0, nz, f"model:{self.model_id} corrected", "corrected in review", reviewer)
+        s.reviewed, s.reviewed_by = "corrected", demo.annotator
+        s.corrected = (np.asarray(demo.p0, np.float64), np.asarray(demo.nz, np.float64))
         return demo
 
-    def _save(self, s: ReviewSample, p0: Any, nz: Any, provenance: str, comment: str) -> Any:
+    def _save(self, s: ReviewSample, p0: Any, nz: Any, provenance: str, comment: str, reviewer: str | None) -> Any:
         try:
             plane = CuttingPlane(p0, nz)
         except ValueError as exc:
             raise AnnotatorError(f"frame {s.frame_id} ROI {s.roi_id}: cannot save this plane: {exc}") from None
         with self.lock:
             return self.store.add_demonstration(
-                s.frame_id, s.roi_id, plane.p0, plane.nz, annotator=self.reviewer, round=self.round,
+                s.frame_id, s.roi_id, plane.p0, plane.nz, annotator=reviewer or self.reviewer, round=self.round,
                 status="ok", comment=comment, provenance=provenance,
             )
 
@@ -426,5 +460,5 @@ class ReviewView:
             lines.append("\n_No cloud for this frame: planes and numbers only._")
         if s.reviewed:
             extra = " (green plane)" if s.reviewed == "corrected" else ""
-            lines.append(f"\n_{s.reviewed} by {md_text(self.data.reviewer)}{extra}_")
+            lines.append(f"\n_{s.reviewed} by {md_text(s.reviewed_by or self.data.reviewer)}{extra}_")
         return "\n".join(lines)
