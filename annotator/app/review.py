@@ -41,6 +41,7 @@ PRED_COLOR = (230, 40, 40)        # predicted plane: red
 CORRECTED_COLOR = (30, 170, 60)   # the reviewer's saved correction: green
 ARROW_LENGTH_M = 0.08
 
+
 class ReviewClient:
     """One browser tab: its view over the data, GUI, scene nodes and ordered worker."""
 
