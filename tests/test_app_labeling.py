@@ -650,8 +650,12 @@ def test_the_scissor_mesh_toggles_but_the_plane_stays(store, app_factory):
     assert desk.editor.mesh_shown
     c.hotkey("Toggle scissors")
     eventually(lambda: not desk.editor.mesh_shown, what="mesh hidden")
-    visible = [m for m in c.messages_since(0) if m.get("name") == "/tool/rx/ry/scissors" and "visible" in str(m)]
-    assert visible and "False" in str(visible[-1])
+
+    def shown() -> list:
+        return [m["visible"] for m in c.messages_since(0)
+                if m.get("name") == "/tool/rx/ry/scissors" and m["type"] == "SetSceneNodeVisibilityMessage"]
+
+    c.wait_for(lambda: shown() and shown()[-1] is False, what="the browser told to hide the mesh")
     assert c.node("/tool/rx/ry/plane/disc") is not None and c.node("/tool/rx/ry/plane/nz") is not None
     c.hotkey("Toggle scissors")
     eventually(lambda: desk.editor.mesh_shown, what="mesh shown again")

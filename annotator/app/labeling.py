@@ -20,8 +20,8 @@ from typing import Any, Callable
 import numpy as np
 
 from annotator.app import scene as scene_draw
-from annotator.app import views
 from annotator.app._security import md_code, md_text
+from annotator.app.camera import DesktopCamera
 from annotator.app.editor import PlaneEditor
 from annotator.app.frame_list import FrameList
 from annotator.app.session import DECIDED, LabelingSession, LabelingWorkspace, SessionState, frame_order
@@ -102,7 +102,6 @@ class LabelingApp:
             raise
         self.host = host
         self.port = self.server.get_port()
-        self.vr: Any = None
         self.server.scene.set_up_direction((0.0, -1.0, 0.0))
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(self._on_disconnect)
@@ -138,23 +137,11 @@ class LabelingApp:
         """The URL to open (with ``?token=`` where one is needed; ``name``: a bound token's)."""
         return self.guard.url(name)
 
-    def start_vr(self, *, port: int = 0, ssl_context: Any = None, allow_origins: tuple[str, ...] = ()) -> Any:
-        """Serve the WebXR page on ``port`` (0: a free one) on the same workspace."""
-        from annotator.app.vr import VRFrontEnd
-
-        self.vr = VRFrontEnd(
-            self.workspace, self.annotator, host=self.host, port=port, ssl_context=ssl_context,
-            guard=self.guard, allow_origins=allow_origins,
-        ).start()
-        return self.vr
-
     def stop(self) -> None:
         """Autosave every browser's unsaved edits, then shut down and close the store."""
         if self.stopped:
             return
         self.stopped = True
-        if self.vr is not None:  # before the workspace closes: its headsets' sessions autosave
-            self.vr.stop()
         for desk in list(self.clients.values()):
             desk.end()
         self.clients.clear()
@@ -190,8 +177,8 @@ class DesktopClient:
         self._others: list[Any] = []
         self._sphere: Any = None
         self._sphere_key: tuple | None = None
-        self._last_view: views.View | None = None
         self._name_shown: str | None = self.session.annotator
+        self.camera = DesktopCamera(client, lambda: self.state)
         self._comment_for: tuple | None = None
 
     # ---- plumbing ---------------------------------------------------------------------------
@@ -242,7 +229,7 @@ class DesktopClient:
         @scene.on_click(modifier="shift")
         async def _(event: Any) -> None:
             if event.ray_origin is not None and event.ray_direction is not None:
-                self.submit(self.orbit_about_ray, np.asarray(event.ray_origin), np.asarray(event.ray_direction))
+                self.submit(self.camera.orbit_about_ray, np.asarray(event.ray_origin), np.asarray(event.ray_direction))
 
         self.submit(self.do, self.session.open, self.session.first_index())
 
@@ -307,10 +294,10 @@ class DesktopClient:
             self.size_slider.on_update(on_event(self.worker, lambda: self.set_point_size(float(self.size_slider.value) / 1000.0)))
             self.show_scissors = gui.add_checkbox("Scissor mesh (H)", initial_value=True)
             self.show_scissors.on_update(on_event(self.worker, lambda: self.editor.show_mesh(bool(self.show_scissors.value))))
-            self._button("Sensor view (1)", lambda: self.camera_preset("sensor"))
-            self._button("Left view (2)", lambda: self.camera_preset("left"))
-            self._button("Right view (3)", lambda: self.camera_preset("right"))
-            self._button("Orbit about tool (F)", self.orbit_about_tool)
+            self._button("Sensor view (1)", lambda: self.camera.preset("sensor"))
+            self._button("Left view (2)", lambda: self.camera.preset("left"))
+            self._button("Right view (3)", lambda: self.camera.preset("right"))
+            self._button("Orbit about tool (F)", self.camera.orbit_about_tool)
             self.follow = gui.add_checkbox("Frame each new frame", initial_value=True, hint="on every frame switch, fit the view as key 1 does")
         if self.app.round == 1:
             from annotator.app.agreement import AgreementPanel
@@ -332,9 +319,9 @@ class DesktopClient:
             "Skip ROI": lambda: self.mark("skip"), "Unsure": lambda: self.mark("unsure"), "Undo": self.act(s.undo),
             "Redo": self.act(s.redo), "Add ROI": self.act(s.arm_add_roi), "Next ROI": self.act(s.next_roi),
             "Delete label": self.act(s.delete_label), "Toggle scissors": self.toggle_scissors,
-            "Colour by depth": self.toggle_color, "Sensor view": lambda: self.camera_preset("sensor"),
-            "Left view": lambda: self.camera_preset("left"), "Right view": lambda: self.camera_preset("right"),
-            "Orbit tool": self.orbit_about_tool,
+            "Colour by depth": self.toggle_color, "Sensor view": lambda: self.camera.preset("sensor"),
+            "Left view": lambda: self.camera.preset("left"), "Right view": lambda: self.camera.preset("right"),
+            "Orbit tool": self.camera.orbit_about_tool,
         }
         self.commands = {}
         for label, key, modifier, desc in HOTKEYS:
@@ -371,7 +358,7 @@ class DesktopClient:
         if new_frame:
             self._drawn_frame = st.frame_id
             if self.follow.value:
-                self.camera_preset("sensor")
+                self.camera.preset("sensor")
             if st.index + 1 < st.n_frames:
                 self.app.workspace.prefetch(self.app.workspace.order[st.index + 1])
         for m in st.messages:
@@ -462,66 +449,3 @@ class DesktopClient:
         self.point_size = float(size_m)
         if self._cloud is not None:
             self._cloud.point_size = self.point_size
-
-    def _aspect(self) -> float:
-        try:
-            aspect = float(self.client.camera.aspect)
-        except Exception:
-            return 16.0 / 9.0
-        return aspect if np.isfinite(aspect) and aspect > 0.1 else 16.0 / 9.0
-
-    def _target(self) -> tuple[np.ndarray, float]:
-        """The selected ROI's crop sphere, else the cloud's robust bounding sphere."""
-        st = self.state
-        assert st is not None
-        if st.crop_center is not None:
-            return st.crop_center, st.crop_radius_m
-        return views.cloud_sphere(st.frame.points)
-
-    def camera_preset(self, which: str) -> None:
-        """``sensor``: fit the ROI's crop sphere (else the cloud) from the sensor's side;
-        ``left`` / ``right``: the same from -x / +x. Centred in the view the panel leaves free."""
-        if self.state is None:
-            return
-        st = self.state
-        center, radius = self._target()
-        try:
-            width = float(self.client.camera.image_width)
-        except Exception:
-            width = 0.0
-        kw = dict(fov=views.KINECT_VFOV, aspect=self._aspect(), panel_fraction=views.panel_fraction(width))
-        if which != "sensor":
-            view = views.side_view(center, radius, which, **kw)
-        elif st.crop_center is not None:
-            view = views.fit_sphere(center, radius, **kw)
-        else:
-            view = views.fit_cloud(st.frame.points, **kw)
-        self.apply_view(view)
-
-    def apply_view(self, view: views.View) -> None:
-        cam = self.client.camera
-        with self.client.atomic():
-            cam.up_direction = tuple(float(v) for v in view.up)
-            cam.fov = view.fov
-            cam.position = tuple(float(v) for v in view.position)  # before look_at: its setter drags look_at along
-            cam.look_at = tuple(float(v) for v in view.look_at)
-        self._last_view = view
-
-    def orbit_about_tool(self) -> None:
-        """Close-up: orbit about the tool's P0, seen from the sensor's side."""
-        st = self.state
-        if st is None or st.tool_p0 is None:
-            return
-        p0 = st.tool_p0
-        back = p0 - 0.35 * views.SENSOR_FORWARD
-        self.apply_view(views.View(back, p0.copy(), views.SENSOR_UP.copy(), views.KINECT_VFOV))
-
-    def orbit_about_ray(self, origin: np.ndarray, direction: np.ndarray) -> None:
-        st = self.state
-        if st is None:
-            return
-        from annotator.app.tool import nearest_point_on_ray
-
-        i = nearest_point_on_ray(st.frame.points, origin, direction)
-        if i is not None:
-            self.client.camera.look_at = tuple(float(v) for v in st.frame.points[i])

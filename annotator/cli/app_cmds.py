@@ -52,8 +52,11 @@ def serve(
     warn_if_exposed(host)
     app = LabelingApp(store, annotator, round, host=host, port=port, seed=seed, crop_radius_m=crop_radius,
                       tokens=token, allow_origins=allow_origin)
+    vr_page = None
     try:
         if vr:
+            from annotator.app.vr import VRFrontEnd
+
             ssl_ctx = None
             if https:
                 from annotator.app.vr.tls import self_signed_certificate, server_ssl_context
@@ -62,11 +65,20 @@ def serve(
                 cert, key = self_signed_certificate(hosts=extra)
                 ssl_ctx = server_ssl_context(cert, key)
                 print(f"annotator: --https: self-signed certificate {cert} (accept it once in the headset's browser)", flush=True)
-            app.start_vr(port=(port + 1 if port else 0) if vr_port is None else vr_port, ssl_context=ssl_ctx,
-                         allow_origins=allow_origin)
+            # The second front end on the same workspace: one store, one set of rules.
+            vr_page = VRFrontEnd(
+                app.workspace, app.annotator, host=host, port=(port + 1 if port else 0) if vr_port is None else vr_port,
+                ssl_context=ssl_ctx, guard=app.guard, allow_origins=allow_origin,
+            ).start()
     except BaseException:
         app.stop()
         raise
+
+    def stop() -> None:
+        if vr_page is not None:  # first: its headsets' sessions autosave into the open workspace
+            vr_page.stop()
+        app.stop()
+
     done, total = app.progress()
     print(
         f"annotator: labeling {store} as {app.annotator!r}, round {app.round}"
@@ -78,16 +90,16 @@ def serve(
     unbound = not names or None in app.guard.tokens.values() or not app.guard.token_required
     for name in names:
         print(f"annotator: {name}: open {app.url(name)}", flush=True)
-        if app.vr is not None:
-            print(f"annotator: {name}: VR (WebXR) page {app.vr.url(name)}", flush=True)
+        if vr_page is not None:
+            print(f"annotator: {name}: VR (WebXR) page {vr_page.url(name)}", flush=True)
     if unbound:
         print(f"annotator: open {app.url()} in a browser", flush=True)
-        if app.vr is not None:
-            print(f"annotator: VR (WebXR) page: {app.vr.url()}", flush=True)
-    if app.vr is not None:
-        print(f"annotator: a Quest on USB: adb reverse tcp:{app.vr.port} tcp:{app.vr.port} (docs/vr.md)", flush=True)
+        if vr_page is not None:
+            print(f"annotator: VR (WebXR) page: {vr_page.url()}", flush=True)
+    if vr_page is not None:
+        print(f"annotator: a Quest on USB: adb reverse tcp:{vr_page.port} tcp:{vr_page.port} (docs/vr.md)", flush=True)
     print("annotator: Ctrl+C (or SIGTERM) stops the server; unsaved edits are saved first", flush=True)
-    serve_until_stopped(app.server, app.stop)
+    serve_until_stopped(app.server, stop)
     return 0
 
 
