@@ -729,3 +729,36 @@ def test_a_token_bound_to_a_name_labels_only_under_that_name(store):
             c.close()
     finally:
         app.stop()
+
+
+def test_serve_also_serves_the_vr_page_on_the_same_store(store):
+    import re as _re
+    import signal
+    import subprocess
+    import urllib.request
+
+    path, ids = store
+    exe = Path(sys.executable).parent / "annotator"
+    proc = subprocess.Popen([str(exe), "serve", str(path), "--annotator", "alice", "--port", "0"],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    killer = threading.Timer(60.0, proc.kill)
+    killer.start()
+    try:
+        desk = vr = None
+        for line in proc.stdout:
+            if m := _re.search(r"open (http://\S+) in a browser", line):
+                desk = m.group(1)
+            if m := _re.search(r"VR \(WebXR\) page: (http://\S+)", line):
+                vr = m.group(1)
+            if "stops the server" in line:
+                break
+        assert desk and vr and desk != vr, (desk, vr)
+        with urllib.request.urlopen(vr, timeout=10) as r:
+            page = r.read().decode()
+        assert r.status == 200 and "annotator" in page.lower()
+        proc.send_signal(signal.SIGTERM)
+        assert proc.wait(timeout=30) == 0
+    finally:
+        killer.cancel()
+        if proc.poll() is None:
+            proc.kill()

@@ -128,15 +128,18 @@ def make_server(host: str, port: int, *, verbose: bool = False, hooks: Sequence[
     return server
 
 
-def serve_until_stopped(server: Any, stop: Callable[[], None]) -> None:
+def serve_until_stopped(server: Any, stop: Callable[[], None], ready: Callable[[], None] | None = None) -> None:
     """Block until SIGINT (Ctrl+C) or SIGTERM (``kill``, ``docker stop``, systemd), then call
-    ``stop`` (the apps autosave there). Call from the main thread."""
+    ``stop`` (the apps autosave there). ``ready`` runs once both signals are handled (say
+    "serving" there, so nobody signals too early). Call from the main thread."""
 
     def on_term(signum: int, frame: Any) -> None:
         raise KeyboardInterrupt
 
     previous = signal.signal(signal.SIGTERM, on_term)
     try:
+        if ready is not None:
+            ready()
         server.sleep_forever()
     except KeyboardInterrupt:
         pass

@@ -98,8 +98,9 @@ def serve(
             print(f"annotator: VR (WebXR) page: {vr_page.url()}", flush=True)
     if vr_page is not None:
         print(f"annotator: a Quest on USB: adb reverse tcp:{vr_page.port} tcp:{vr_page.port} (docs/vr.md)", flush=True)
-    print("annotator: Ctrl+C (or SIGTERM) stops the server; unsaved edits are saved first", flush=True)
-    serve_until_stopped(app.server, stop)
+    serve_until_stopped(
+        app.server, stop, ready=lambda: print("annotator: Ctrl+C (or SIGTERM) stops the server; unsaved edits are saved first", flush=True)
+    )
     return 0
 
 
