@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Callable
+from typing import Annotated, Callable
 
 import tyro
 
-__all__ = ["COMMANDS", "serve"]
+__all__ = ["COMMANDS", "review", "serve"]
 
 
 def serve(
@@ -104,4 +104,43 @@ def serve(
     return 0
 
 
-COMMANDS: dict[str, Callable] = {"serve": serve}
+def review(
+    store: tyro.conf.Positional[Path],
+    model: Annotated[str, tyro.conf.arg(aliases=("--model-id",))],
+    against: tuple[str, ...] = (),
+    compare_model: tuple[str, ...] = (),
+    annotator: str = "reviewer",
+    round: int = 1,
+    host: str = "127.0.0.1",
+    port: int = 8080,
+    token: tuple[str, ...] = (),
+    allow_origin: tuple[str, ...] = (),
+) -> int:
+    """Review a model's predictions against demonstrations in the browser; accept or correct them.
+
+    Shows the demonstrated plane and the prediction per sample, errors in mm and degrees, a
+    sortable/filterable table, best/median/worst, histograms and the summary per split. Accept
+    saves the prediction, correct saves the dragged tool, as a new demonstration by --annotator
+    with provenance "model:ID" / "model:ID corrected".
+
+    Args:
+        store: The label store (.h5).
+        model: The model id to review.
+        against: Labels to compare with: NAME/K, annotator=NAME[,round=K], round=K or reference;
+            give two (e.g. `alice/1 alice/2`) to see the model next to both rounds.
+        compare_model: Other model ids to show next to MODEL (against the first --against).
+        annotator: The reviewer: accepted/corrected planes are saved as this annotator's demonstrations.
+        round: The round the reviewer's demonstrations are saved in.
+        host: Interface to bind; anything but loopback puts the app on the network: a token is then required (docs/security.md).
+        port: Port to serve on.
+        token: NAME=SECRET binds a browser holding SECRET to reviewer NAME (repeatable); a bare SECRET is one token for --annotator.
+        allow_origin: An extra page origin allowed to open the websocket (e.g. behind a TLS proxy; repeatable).
+    """
+    from annotator.app.review import serve_review
+
+    serve_review(store, model, against=list(against), compare_models=list(compare_model), reviewer=annotator,
+                 round=round, host=host, port=port, tokens=token, allow_origins=allow_origin)
+    return 0
+
+
+COMMANDS: dict[str, Callable] = {"serve": serve, "review": review}

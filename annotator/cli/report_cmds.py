@@ -11,7 +11,7 @@ import tyro
 
 from annotator.errors import AnnotatorError
 
-__all__ = ["COMMANDS", "agreement", "report", "review"]
+__all__ = ["COMMANDS", "agreement", "report"]
 
 
 def _open_readonly(path: Path):
@@ -131,39 +131,4 @@ def report(
     return 0
 
 
-def review(
-    store: tyro.conf.Positional[Path],
-    model: Annotated[str, tyro.conf.arg(aliases=("--model-id",))],
-    against: tuple[str, ...] = (),
-    compare_model: tuple[str, ...] = (),
-    annotator: str = "reviewer",
-    round: int = 1,
-    host: str = "127.0.0.1",
-    port: int = 8080,
-) -> int:
-    """Review a model's predictions against demonstrations in the browser; accept or correct them.
-
-    Shows the demonstrated plane (blue) and the prediction (red) per sample, errors in mm and
-    degrees, a sortable/filterable table, best/median/worst, histograms and the summary per
-    split. Accept saves the prediction, correct saves the dragged tool, as a new demonstration
-    by --annotator with provenance "model:ID" / "model:ID corrected".
-
-    Args:
-        store: The label store (.h5).
-        model: The model id to review.
-        against: Labels to compare with: NAME/K, annotator=NAME[,round=K], round=K or reference;
-            give two (e.g. `alice/1 alice/2`) to see the model next to both rounds.
-        compare_model: Other model ids to show next to MODEL (against the first --against).
-        annotator: The reviewer: accepted/corrected planes are saved as this annotator's demonstrations.
-        round: The round the reviewer's demonstrations are saved in.
-        host: Interface to bind; anything but 127.0.0.1 exposes the app (viser has no authentication).
-        port: Port to serve on.
-    """
-    from annotator.app.review import serve_review
-
-    serve_review(store, model, against=list(against), compare_models=list(compare_model),
-                 reviewer=annotator, round=round, host=host, port=port)
-    return 0
-
-
-COMMANDS: dict[str, Callable] = {"agreement": agreement, "report": report, "review": review}
+COMMANDS: dict[str, Callable] = {"agreement": agreement, "report": report}
