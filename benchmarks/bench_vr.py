@@ -113,7 +113,7 @@ def main() -> int:
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
     args = ap.parse_args()
 
-    from annotator.app.session import LabelingWorkspace
+    from annotator.app.workspace import LabelingWorkspace
     from annotator.app.vr.server import VRFrontEnd, encode_cloud
     from annotator.store import LabelStore
 

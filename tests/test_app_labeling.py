@@ -19,7 +19,8 @@ from scipy.spatial.transform import Rotation
 
 from viser_client import ViserTestClient, eventually
 
-from annotator.app.labeling import LabelingApp, frame_order
+from annotator.app.labeling import LabelingApp
+from annotator.app.workspace import frame_order
 from annotator.app.tool import GizmoPose, gimbal_quaternions, nearest_point_on_ray, plane_from_gizmos
 from annotator.clouds.frame import Frame
 from annotator.store import LabelStore
@@ -438,7 +439,7 @@ def test_colour_mode_and_point_size_reach_the_browser(store, app_factory):
 
 
 def test_browser_url_reaches_wildcard_and_ipv6_binds():
-    from annotator.app.labeling import browser_url
+    from annotator.app.shell import browser_url
 
     assert browser_url("0.0.0.0", 8080) == "http://127.0.0.1:8080"
     assert browser_url("::1", 8080) == "http://[::1]:8080"

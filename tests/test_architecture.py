@@ -48,8 +48,6 @@ APPS = ("annotator.app.labeling", "annotator.app.review", "annotator.app.vr")
 KNOWN_IMPORT_VIOLATIONS: dict[str, str] = {}
 #: Modules over their size limit that another change is splitting (module path -> who).
 KNOWN_TOO_LONG = {
-    "annotator/app/review.py": "lead (issue 12: review on the shared shell and plane editor)",
-    "annotator/app/session.py": "lead (issue 12: the labeling session, being written)",
     "annotator/app/_security.py": "lead (issue 12)",
 }
 LIMIT_LINES = 500

@@ -8,7 +8,6 @@ hotkey (Enter), go to the next frame (N), and check the store. Leaves screenshot
 from __future__ import annotations
 
 import shutil
-import sys
 import time
 from pathlib import Path
 

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from annotator.store import LabelStore
-from viser_client import CHROMIUM, CHROMIUM_ARGS, eventually
+from viser_client import CHROMIUM, CHROMIUM_ARGS
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
 

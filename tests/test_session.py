@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from annotator.app.frames import median_spacing
-from annotator.app.session import LabelingWorkspace
+from annotator.app.workspace import LabelingWorkspace
 from annotator.app.views import cloud_sphere, fit_sphere, project, PANEL_FRACTION
 from annotator.store import LabelStore
 from test_app_labeling import bump_frame, make_store

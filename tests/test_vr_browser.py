@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from annotator.app.session import LabelingWorkspace
+from annotator.app.workspace import LabelingWorkspace
 from annotator.app.vr.server import CLOUD_MAGIC, VRFrontEnd, decode_cloud
 from annotator.store import LabelStore
 from viser_client import CHROMIUM, CHROMIUM_ARGS

@@ -18,7 +18,7 @@ import pytest
 from websockets.exceptions import InvalidStatus
 from websockets.sync.client import connect
 
-from annotator.app.session import LabelingWorkspace
+from annotator.app.workspace import LabelingWorkspace
 from annotator.app.vr.server import STATIC_DIR, VRFrontEnd, decode_cloud, encode_cloud
 from annotator.app.vr.tls import self_signed_certificate, server_ssl_context
 from annotator.store import LabelStore

@@ -14,7 +14,7 @@ __all__ = ["DesktopCamera"]
 
 class DesktopCamera:
     """One browser's camera (``client.camera``), framing what ``state()`` (the session's
-    latest :class:`~annotator.app.session.SessionState`) shows."""
+    latest :class:`~annotator.app.state.SessionState`) shows."""
 
     def __init__(self, client: Any, state: Callable[[], Any]) -> None:
         self.client = client

@@ -24,11 +24,13 @@ from annotator.app._security import md_code, md_text
 from annotator.app.camera import DesktopCamera
 from annotator.app.editor import PlaneEditor
 from annotator.app.frame_list import FrameList
-from annotator.app.session import DECIDED, LabelingSession, LabelingWorkspace, SessionState, frame_order
-from annotator.app.shell import ClientWorker, browser_url, make_server, on_event, warn_if_exposed
+from annotator.app.session import LabelingSession
+from annotator.app.state import SessionState
+from annotator.app.workspace import DECIDED, LabelingWorkspace
+from annotator.app.shell import ClientWorker, make_server, on_event
 from annotator.errors import AnnotatorError
 
-__all__ = ["HOTKEYS", "LabelingApp", "DesktopClient", "frame_order", "browser_url", "warn_if_exposed"]
+__all__ = ["HOTKEYS", "LabelingApp", "DesktopClient"]
 
 #: (label, hotkey, modifier, description) of every command; listed in the GUI and the docs.
 HOTKEYS: list[tuple[str, str, str | None, str]] = [

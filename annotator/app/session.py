@@ -1,5 +1,5 @@
-"""The labeling rules, free of any UI: one :class:`LabelingWorkspace` per server process, one
-:class:`LabelingSession` per browser or headset.
+"""The labeling rules, free of any UI: one :class:`LabelingSession` per browser or headset, on
+the server's one :class:`~annotator.app.workspace.LabelingWorkspace` (the store side).
 
 A front end (the viser desktop app, the WebXR page) only draws :class:`SessionState` and turns
 its events into session calls; every rule about what is saved lives here:
@@ -24,46 +24,25 @@ not thread-safe (a front end serialises them); the workspace serialises store ac
 from __future__ import annotations
 
 import collections
-import threading
-from dataclasses import dataclass, field, replace
-from pathlib import Path
 from typing import Any, Iterable
 
 import numpy as np
 
 from annotator.app._security import BadMessage, valid_comment, valid_name
-from annotator.app.frames import FrameCache, PreparedFrame
-from annotator.app.scene import CROP_RADIUS_M
+from annotator.app.frames import PreparedFrame
+from annotator.app._undo import Edit, UndoRedo, Working
+from annotator.app.state import Message, RoiView, SessionState
 from annotator.app.tool import nearest_point_on_ray, roi_center_near
-from annotator.errors import AnnotatorError, StoreError
+from annotator.app.workspace import DECIDED, LabelingWorkspace
+from annotator.errors import AnnotatorError
 
-__all__ = [
-    "CLICK_SPACINGS",
-    "DECIDED",
-    "LabelingSession",
-    "LabelingWorkspace",
-    "Message",
-    "RoiView",
-    "SessionState",
-    "frame_order",
-]
+__all__ = ["CLICK_SPACINGS", "LabelingSession"]
 
-DECIDED = ("ok", "unsure", "skip")
 #: A click ray must pass within this many median point spacings of a cloud point to count.
 CLICK_SPACINGS = 3.0
 #: Tool poses further than this (m) from the cloud's bounding box are refused as malformed.
 MAX_TOOL_DISTANCE_M = 2.0
 PROVENANCE = "annotator serve"
-
-
-def frame_order(frame_ids: list[str], round: int, seed: int) -> list[str]:
-    """Round 1: the store's order. Round >= 2: a shuffle seeded by ``seed`` and the round, so a
-    second pass does not replay the first one's sequence."""
-    ids = list(frame_ids)
-    if round <= 1:
-        return ids
-    rng = np.random.default_rng([int(seed), int(round)])
-    return [ids[i] for i in rng.permutation(len(ids))]
 
 
 def check_annotator(name: object) -> str:
@@ -74,260 +53,7 @@ def check_annotator(name: object) -> str:
         raise AnnotatorError(f"annotator name: {exc}") from None
 
 
-@dataclass(frozen=True)
-class Message:
-    """What a call has to say: ``level`` "info", "warning" or "error"."""
-
-    level: str
-    text: str
-
-
-@dataclass(frozen=True)
-class RoiView:
-    """One ROI as drawn: ``center`` (3,) m; ``status`` the saved one (None = unlabeled);
-    ``p0`` / ``nz`` the working plane (None where nobody placed one)."""
-
-    roi_id: str
-    center: np.ndarray
-    status: str | None
-    dirty: bool
-    comment: str
-    p0: np.ndarray | None
-    nz: np.ndarray | None
-
-
-@dataclass(frozen=True)
-class SessionState:
-    """Everything a front end draws. ``tool_p0`` / ``tool_nz``: where the tool is (None when the
-    frame has no ROI); ``tool_placed`` False while it shows a starting pose nobody placed."""
-
-    annotator: str
-    round: int
-    index: int
-    n_frames: int
-    frame_id: str
-    frame: PreparedFrame
-    rois: tuple[RoiView, ...]
-    selected: str | None
-    tool_p0: np.ndarray | None
-    tool_nz: np.ndarray | None
-    tool_placed: bool
-    dirty: bool
-    adding_roi: bool
-    outside_crop: bool
-    crop_radius_m: float
-    crop_center: np.ndarray | None
-    done: int
-    total: int
-    can_undo: bool
-    can_redo: bool
-    messages: tuple[Message, ...]
-    version: int
-
-    def roi(self, roi_id: str) -> RoiView | None:
-        return next((r for r in self.rois if r.roi_id == roi_id), None)
-
-    @property
-    def labeled(self) -> bool:
-        """Every ROI of the frame has a saved decision."""
-        return bool(self.rois) and all(r.status in DECIDED for r in self.rois)
-
-
-@dataclass
-class _Working:
-    """The labeler's current plane for one ROI. ``placed``: it holds a plane a person gave
-    (saved with one, or placed / moved in this session); ``dirty``: not saved yet."""
-
-    p0: np.ndarray
-    nz: np.ndarray
-    placed: bool = False
-    dirty: bool = False
-    status: str | None = None
-    comment: str = ""
-
-    def copy(self) -> "_Working":
-        return replace(self, p0=self.p0.copy(), nz=self.nz.copy())
-
-
-@dataclass
-class _Edit:
-    """One undo step on a frame: an unsaved edit (``before``/``after`` working planes) or a
-    save (``previous``: the store's version before it, ``written``: the version it wrote)."""
-
-    kind: str  # "edit" or "save"
-    roi_id: str
-    before: _Working | None = None
-    after: _Working | None = None
-    previous: Any = None
-    written: Any = None
-    extra: dict = field(default_factory=dict)
-
-
-class LabelingWorkspace(FrameCache):
-    """The store side shared by every session of one server: the store and its lock, the frame
-    order, the ROI index and per-annotator label indices, and the frame cache.
-
-    ``crop_radius_m`` is the crop radius drawn and checked (the training set's; 0.15 m default).
-    """
-
-    def __init__(
-        self,
-        store_path: str | Path,
-        *,
-        round: int = 1,
-        seed: int = 0,
-        crop_radius_m: float = CROP_RADIUS_M,
-        cache_frames: int = 8,
-        prefetch: bool = True,
-    ) -> None:
-        from annotator.store import LabelStore
-
-        if int(round) < 1:
-            raise AnnotatorError(f"--round must be >= 1, got {round}")
-        self.store_path = Path(store_path)
-        if not self.store_path.exists():
-            raise AnnotatorError(f"{self.store_path}: no such store (create one with `annotator import` or `make sample`)")
-        self.round = int(round)
-        self.seed = int(seed)
-        if not 0.0 < float(crop_radius_m) <= 1.0:
-            raise AnnotatorError(f"--crop-radius must be in (0, 1] m, got {crop_radius_m}")
-        self.crop_radius_m = float(crop_radius_m)
-        self.lock = threading.RLock()  # every store access
-        self.store = LabelStore(self.store_path)
-        try:
-            with self.lock:
-                ids = [fid for fid in self.store.frame_ids() if self.store.frame_info(fid).has_cloud]
-                self._rois: dict[str, dict[str, np.ndarray]] = {}
-                self._labels: dict[str, dict[str, dict[str, Any]]] = {}
-                self._reindex()
-            if not ids:
-                raise AnnotatorError(f"{self.store_path}: no frame with a point cloud to label")
-            self.order = frame_order(ids, self.round, self.seed)
-            self.index_of = {fid: i for i, fid in enumerate(self.order)}
-            FrameCache.__init__(self, cache_frames, prefetch=prefetch, thread_name="annotator-prefetch")
-        except BaseException:
-            self.store.close()
-            raise
-        self.closed = False
-
-    def open_session(self, annotator: str, *, source: str = "desktop") -> "LabelingSession":
-        """A new session labeling as ``annotator``; ``source`` names the front end in the
-        labels' provenance ("annotator serve" for the desktop, "annotator serve (vr)" ...)."""
-        return LabelingSession(self, annotator, source=source)
-
-    # ---- the store's state (shared by all sessions) -----------------------------------------
-    def _reindex(self) -> None:
-        rois: dict[str, dict[str, np.ndarray]] = collections.defaultdict(dict)
-        for roi in self.store.rois():
-            rois[roi.frame_id][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
-        self._rois = rois
-        self._labels = {}
-
-    def refresh(self) -> None:
-        """Pick up what other processes (another ``serve`` on this store) wrote."""
-        with self.lock:
-            if self.store.refresh():
-                self._reindex()
-
-    def _labels_of(self, annotator: str) -> dict[str, dict[str, Any]]:
-        """frame -> roi -> latest demonstration (any status) of ``annotator`` in this round only:
-        nothing of another annotator or round is ever read into a session."""
-        index = self._labels.get(annotator)
-        if index is None:
-            index = collections.defaultdict(dict)
-            for d in self.store.demonstrations(annotator=annotator, round=self.round, latest=True, include_deleted=True):
-                index[d.frame_id][d.roi_id] = d
-            self._labels[annotator] = index
-        return index
-
-    def rois(self, fid: str) -> dict[str, np.ndarray]:
-        with self.lock:
-            return dict(self._rois.get(fid, {}))
-
-    def label(self, fid: str, roi_id: str, annotator: str) -> Any | None:
-        """The latest label of ``annotator`` in this round (maybe status deleted), or None."""
-        with self.lock:
-            return self._labels_of(annotator).get(fid, {}).get(roi_id)
-
-    def statuses(self, fid: str, annotator: str) -> dict[str, str]:
-        """roi -> "ok" / "unsure" / "skip" / "unlabeled" for ``annotator`` this round."""
-        with self.lock:
-            labels = self._labels_of(annotator).get(fid, {})
-            out = {}
-            for r in self._rois.get(fid, {}):
-                d = labels.get(r)
-                out[r] = d.status if d is not None and d.status in DECIDED else "unlabeled"
-            return out
-
-    def is_labeled(self, fid: str, annotator: str) -> bool:
-        """Every ROI of the frame has a decision (ok / unsure / skip) by ``annotator``."""
-        st = self.statuses(fid, annotator)
-        return bool(st) and all(s != "unlabeled" for s in st.values())
-
-    def progress(self, annotator: str) -> tuple[int, int]:
-        """(frames labeled, frames) for ``annotator`` in this round."""
-        with self.lock:
-            return sum(self.is_labeled(f, annotator) for f in self.order), len(self.order)
-
-    def frame_rows(self, annotator: str) -> list[tuple[int, str, dict[str, str]]]:
-        """The frame list: (index, frame id, roi -> status) in the session order."""
-        with self.lock:
-            return [(i, fid, self.statuses(fid, annotator)) for i, fid in enumerate(self.order)]
-
-    def write(
-        self, fid: str, roi_id: str, p0: Any, nz: Any, status: str, comment: str, provenance: str, annotator: str
-    ) -> Any:
-        """Append a demonstration (durable on return) and index it."""
-        with self.lock:
-            demo = self.store.add_demonstration(
-                fid, roi_id,
-                None if p0 is None else np.asarray(p0, dtype=np.float64),
-                None if nz is None else np.asarray(nz, dtype=np.float64),
-                annotator=annotator, round=self.round, status=status, comment=comment, provenance=provenance,
-            )
-            self._labels_of(annotator)[fid][roi_id] = demo
-            return demo
-
-    def add_roi(self, fid: str, center: np.ndarray) -> str:
-        with self.lock:
-            existing = set(self._rois.get(fid, {})) | {r.roi_id for r in self.store.rois(fid)}
-            k = 1
-            while f"roi{k}" in existing:
-                k += 1
-            roi = self.store.add_roi(fid, f"roi{k}", center=tuple(float(c) for c in center))
-            self._rois[fid][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
-            return roi.roi_id
-
-    def delete_empty_roi(self, fid: str, roi_id: str) -> bool:
-        """Remove an ROI without live labels (the store refuses otherwise: then False)."""
-        with self.lock:
-            try:
-                self.store.delete_roi(fid, roi_id)
-            except StoreError:
-                return False
-            self._rois[fid].pop(roi_id, None)
-            for index in self._labels.values():
-                index.get(fid, {}).pop(roi_id, None)
-            return True
-
-    def history(self, fid: str, roi_id: str, annotator: str) -> list[Any]:
-        with self.lock:
-            return list(self.store.history(fid, roi_id, annotator, self.round))
-
-    def _read_frame(self, fid: str) -> Any:
-        with self.lock:
-            return self.store.load_frame(fid)
-
-    def close(self) -> None:
-        if self.closed:
-            return
-        self.closed = True
-        self._stop_prefetch()
-        with self.lock:
-            self.store.close()
-
-
-class LabelingSession:
+class LabelingSession(UndoRedo):
     """One labeler's state on a workspace: the open frame, its ROIs' working planes, the
     selection, undo / redo. Every public call returns the new :class:`SessionState`."""
 
@@ -339,11 +65,11 @@ class LabelingSession:
         self.index = -1
         self.frame_id: str | None = None
         self.frame: PreparedFrame | None = None
-        self.working: dict[str, _Working] = {}
+        self.working: dict[str, Working] = {}
         self.selected: str | None = None
         self.adding_roi = False
-        self._undo: dict[str, list[_Edit]] = collections.defaultdict(list)
-        self._redo: dict[str, list[_Edit]] = collections.defaultdict(list)
+        self._undo: dict[str, list[Edit]] = collections.defaultdict(list)
+        self._redo: dict[str, list[Edit]] = collections.defaultdict(list)
         self._moving = False
         self._messages: list[Message] = []
         self._version = 0
@@ -444,13 +170,13 @@ class LabelingSession:
         self._say(f"no frame with an ROI {what} left for {self.annotator} in round {self.ws.round}")
         return self._publish()
 
-    def _from_store(self, roi_id: str, center: np.ndarray) -> _Working:
+    def _from_store(self, roi_id: str, center: np.ndarray) -> Working:
         d = self.ws.label(self.frame_id, roi_id, self.annotator)
         if d is not None and d.status != "deleted":
             if d.has_plane:
-                return _Working(np.array(d.p0, dtype=np.float64), np.array(d.nz, dtype=np.float64), True, False, d.status, d.comment)
-            return _Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center), False, False, d.status, d.comment)
-        return _Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
+                return Working(np.array(d.p0, dtype=np.float64), np.array(d.nz, dtype=np.float64), True, False, d.status, d.comment)
+            return Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center), False, False, d.status, d.comment)
+        return Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
 
     def _default_nz(self, center: np.ndarray) -> np.ndarray:
         """A starting normal for an unlabelled ROI: from the cloud centroid out through the ROI
@@ -485,8 +211,8 @@ class LabelingSession:
             self.adding_roi = False
             center = roi_center_near(self.frame.points, point)
             roi_id = self.ws.add_roi(self.frame_id, center)
-            self.working[roi_id] = _Working(point.copy(), self._default_nz(center), True, True)
-            self._undo[self.frame_id].append(_Edit("edit", roi_id, None, self.working[roi_id].copy(), extra={"new_roi": True}))
+            self.working[roi_id] = Working(point.copy(), self._default_nz(center), True, True)
+            self._undo[self.frame_id].append(Edit("edit", roi_id, None, self.working[roi_id].copy(), extra={"new_roi": True}))
             self._redo[self.frame_id].clear()
             self.selected = roi_id
             self._say(f"added {roi_id}; P0 on the clicked point")
@@ -559,7 +285,7 @@ class LabelingSession:
         if coalesce and stack and stack[-1].kind == "edit" and stack[-1].roi_id == roi_id:
             entry = stack[-1]
         else:
-            entry = _Edit("edit", roi_id, w.copy())
+            entry = Edit("edit", roi_id, w.copy())
             stack.append(entry)
         w.p0, w.nz, w.placed, w.dirty = np.array(p0, dtype=np.float64), np.array(nz, dtype=np.float64), True, True
         entry.after = w.copy()
@@ -590,7 +316,7 @@ class LabelingSession:
         previous = self.ws.label(self.frame_id, roi_id, self.annotator)
         p0, nz = (None, None) if planeless else (w.p0, w.nz)
         demo = self.ws.write(self.frame_id, roi_id, p0, nz, status, w.comment, self.provenance, self.annotator)
-        self._undo[self.frame_id].append(_Edit("save", roi_id, w.copy(), None, previous, demo))
+        self._undo[self.frame_id].append(Edit("save", roi_id, w.copy(), None, previous, demo))
         self._redo[self.frame_id].clear()
         w.dirty, w.status = False, status
         return demo
@@ -673,7 +399,7 @@ class LabelingSession:
         if current is not None and current.status != "deleted":
             self._write(rid, "deleted", planeless=True)
             center = self.ws.rois(self.frame_id)[rid]
-            self.working[rid] = _Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
+            self.working[rid] = Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
             self._say(f"deleted your label of {rid} (Z undoes)")
         elif self.ws.delete_empty_roi(self.frame_id, rid):
             del self.working[rid]
@@ -683,65 +409,6 @@ class LabelingSession:
         else:
             self._say(f"not deleted: {rid} has labels by others or in another state; nothing changed", "warning")
         return self._publish()
-
-    # ---- undo / redo --------------------------------------------------------------------------
-    def undo(self) -> SessionState:
-        """Step back one action on this frame (an edit, a drag, or a save)."""
-        self._require_frame()
-        self.end_move()
-        stack = self._undo[self.frame_id]
-        if not stack:
-            self._say("nothing to undo on this frame")
-            return self._publish()
-        e = stack.pop()
-        if e.kind == "edit":
-            if e.before is None:  # a new ROI: drop its placement, keep the ROI (others may see it)
-                center = self.ws.rois(self.frame_id)[e.roi_id]
-                self.working[e.roi_id] = _Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
-            else:
-                self.working[e.roi_id] = e.before.copy()
-        else:
-            self._restore_version(e.roi_id, e.previous)
-            self.working[e.roi_id] = self._from_store(e.roi_id, self.ws.rois(self.frame_id)[e.roi_id])
-        self._redo[self.frame_id].append(e)
-        self.selected = e.roi_id if e.roi_id in self.working else self.selected
-        self._say(f"undid {'the edit' if e.kind == 'edit' else 'the save'} of {e.roi_id}")
-        return self._publish()
-
-    def redo(self) -> SessionState:
-        self._require_frame()
-        self.end_move()
-        stack = self._redo[self.frame_id]
-        if not stack:
-            self._say("nothing to redo on this frame")
-            return self._publish()
-        e = stack.pop()
-        if e.kind == "edit":
-            self.working[e.roi_id] = e.after.copy()
-        else:
-            d = e.written
-            p0 = d.p0 if d.has_plane else None
-            nz = d.nz if d.has_plane else None
-            e.previous = self.ws.label(self.frame_id, e.roi_id, self.annotator)
-            e.written = self.ws.write(self.frame_id, e.roi_id, p0, nz, d.status, d.comment, f"{self.provenance}: redo", self.annotator)
-            self.working[e.roi_id] = self._from_store(e.roi_id, self.ws.rois(self.frame_id)[e.roi_id])
-        self._undo[self.frame_id].append(e)
-        self.selected = e.roi_id
-        self._say(f"redid {'the edit' if e.kind == 'edit' else 'the save'} of {e.roi_id}")
-        return self._publish()
-
-    def _restore_version(self, roi_id: str, previous: Any) -> None:
-        """Make ``previous`` (a Demonstration or None) the latest version again."""
-        fid = self.frame_id
-        current = self.ws.label(fid, roi_id, self.annotator)
-        prov = f"{self.provenance}: undo"
-        if previous is None or previous.status == "deleted":
-            if current is not None and current.status != "deleted":
-                self.ws.write(fid, roi_id, None, None, "deleted", "", prov, self.annotator)
-        else:
-            p0 = previous.p0 if previous.has_plane else None
-            nz = previous.nz if previous.has_plane else None
-            self.ws.write(fid, roi_id, p0, nz, previous.status, previous.comment, prov, self.annotator)
 
     # ---- ROIs ---------------------------------------------------------------------------------
     def arm_add_roi(self) -> SessionState:

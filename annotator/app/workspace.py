@@ -1,0 +1,202 @@
+"""The store side of labeling, shared by every labeling session of one server process: the
+store and its lock, the frame order (seeded shuffle in blind rounds), the ROI index and the
+per-annotator label indices, and the frame cache. The rules of what is saved live in
+:mod:`annotator.app.session`; this module only reads and appends.
+"""
+
+from __future__ import annotations
+
+import collections
+import threading
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from annotator.app.frames import FrameCache
+from annotator.app.scene import CROP_RADIUS_M
+from annotator.errors import AnnotatorError, StoreError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from annotator.app.session import LabelingSession
+
+__all__ = ["DECIDED", "LabelingWorkspace", "frame_order"]
+
+#: The statuses that decide an ROI (a label someone meant: a plane, or skip).
+DECIDED = ("ok", "unsure", "skip")
+
+
+def frame_order(frame_ids: list[str], round: int, seed: int) -> list[str]:
+    """Round 1: the store's order. Round >= 2: a shuffle seeded by ``seed`` and the round, so a
+    second pass does not replay the first one's sequence."""
+    ids = list(frame_ids)
+    if round <= 1:
+        return ids
+    rng = np.random.default_rng([int(seed), int(round)])
+    return [ids[i] for i in rng.permutation(len(ids))]
+
+
+class LabelingWorkspace(FrameCache):
+    """The store side shared by every session of one server: the store and its lock, the frame
+    order, the ROI index and per-annotator label indices, and the frame cache.
+
+    ``crop_radius_m`` is the crop radius drawn and checked (the training set's; 0.15 m default).
+    """
+
+    def __init__(
+        self,
+        store_path: str | Path,
+        *,
+        round: int = 1,
+        seed: int = 0,
+        crop_radius_m: float = CROP_RADIUS_M,
+        cache_frames: int = 8,
+        prefetch: bool = True,
+    ) -> None:
+        from annotator.store import LabelStore
+
+        if int(round) < 1:
+            raise AnnotatorError(f"--round must be >= 1, got {round}")
+        self.store_path = Path(store_path)
+        if not self.store_path.exists():
+            raise AnnotatorError(f"{self.store_path}: no such store (create one with `annotator import` or `make sample`)")
+        self.round = int(round)
+        self.seed = int(seed)
+        if not 0.0 < float(crop_radius_m) <= 1.0:
+            raise AnnotatorError(f"--crop-radius must be in (0, 1] m, got {crop_radius_m}")
+        self.crop_radius_m = float(crop_radius_m)
+        self.lock = threading.RLock()  # every store access
+        self.store = LabelStore(self.store_path)
+        try:
+            with self.lock:
+                ids = [fid for fid in self.store.frame_ids() if self.store.frame_info(fid).has_cloud]
+                self._rois: dict[str, dict[str, np.ndarray]] = {}
+                self._labels: dict[str, dict[str, dict[str, Any]]] = {}
+                self._reindex()
+            if not ids:
+                raise AnnotatorError(f"{self.store_path}: no frame with a point cloud to label")
+            self.order = frame_order(ids, self.round, self.seed)
+            self.index_of = {fid: i for i, fid in enumerate(self.order)}
+            FrameCache.__init__(self, cache_frames, prefetch=prefetch, thread_name="annotator-prefetch")
+        except BaseException:
+            self.store.close()
+            raise
+        self.closed = False
+
+    def open_session(self, annotator: str, *, source: str = "desktop") -> "LabelingSession":
+        """A new session labeling as ``annotator``; ``source`` names the front end in the
+        labels' provenance ("annotator serve" for the desktop, "annotator serve (vr)" ...)."""
+        from annotator.app.session import LabelingSession
+
+        return LabelingSession(self, annotator, source=source)
+
+    # ---- the store's state (shared by all sessions) -----------------------------------------
+    def _reindex(self) -> None:
+        rois: dict[str, dict[str, np.ndarray]] = collections.defaultdict(dict)
+        for roi in self.store.rois():
+            rois[roi.frame_id][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
+        self._rois = rois
+        self._labels = {}
+
+    def refresh(self) -> None:
+        """Pick up what other processes (another ``serve`` on this store) wrote."""
+        with self.lock:
+            if self.store.refresh():
+                self._reindex()
+
+    def _labels_of(self, annotator: str) -> dict[str, dict[str, Any]]:
+        """frame -> roi -> latest demonstration (any status) of ``annotator`` in this round only:
+        nothing of another annotator or round is ever read into a session."""
+        index = self._labels.get(annotator)
+        if index is None:
+            index = collections.defaultdict(dict)
+            for d in self.store.demonstrations(annotator=annotator, round=self.round, latest=True, include_deleted=True):
+                index[d.frame_id][d.roi_id] = d
+            self._labels[annotator] = index
+        return index
+
+    def rois(self, fid: str) -> dict[str, np.ndarray]:
+        with self.lock:
+            return dict(self._rois.get(fid, {}))
+
+    def label(self, fid: str, roi_id: str, annotator: str) -> Any | None:
+        """The latest label of ``annotator`` in this round (maybe status deleted), or None."""
+        with self.lock:
+            return self._labels_of(annotator).get(fid, {}).get(roi_id)
+
+    def statuses(self, fid: str, annotator: str) -> dict[str, str]:
+        """roi -> "ok" / "unsure" / "skip" / "unlabeled" for ``annotator`` this round."""
+        with self.lock:
+            labels = self._labels_of(annotator).get(fid, {})
+            out = {}
+            for r in self._rois.get(fid, {}):
+                d = labels.get(r)
+                out[r] = d.status if d is not None and d.status in DECIDED else "unlabeled"
+            return out
+
+    def is_labeled(self, fid: str, annotator: str) -> bool:
+        """Every ROI of the frame has a decision (ok / unsure / skip) by ``annotator``."""
+        st = self.statuses(fid, annotator)
+        return bool(st) and all(s != "unlabeled" for s in st.values())
+
+    def progress(self, annotator: str) -> tuple[int, int]:
+        """(frames labeled, frames) for ``annotator`` in this round."""
+        with self.lock:
+            return sum(self.is_labeled(f, annotator) for f in self.order), len(self.order)
+
+    def frame_rows(self, annotator: str) -> list[tuple[int, str, dict[str, str]]]:
+        """The frame list: (index, frame id, roi -> status) in the session order."""
+        with self.lock:
+            return [(i, fid, self.statuses(fid, annotator)) for i, fid in enumerate(self.order)]
+
+    def write(
+        self, fid: str, roi_id: str, p0: Any, nz: Any, status: str, comment: str, provenance: str, annotator: str
+    ) -> Any:
+        """Append a demonstration (durable on return) and index it."""
+        with self.lock:
+            demo = self.store.add_demonstration(
+                fid, roi_id,
+                None if p0 is None else np.asarray(p0, dtype=np.float64),
+                None if nz is None else np.asarray(nz, dtype=np.float64),
+                annotator=annotator, round=self.round, status=status, comment=comment, provenance=provenance,
+            )
+            self._labels_of(annotator)[fid][roi_id] = demo
+            return demo
+
+    def add_roi(self, fid: str, center: np.ndarray) -> str:
+        with self.lock:
+            existing = set(self._rois.get(fid, {})) | {r.roi_id for r in self.store.rois(fid)}
+            k = 1
+            while f"roi{k}" in existing:
+                k += 1
+            roi = self.store.add_roi(fid, f"roi{k}", center=tuple(float(c) for c in center))
+            self._rois[fid][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
+            return roi.roi_id
+
+    def delete_empty_roi(self, fid: str, roi_id: str) -> bool:
+        """Remove an ROI without live labels (the store refuses otherwise: then False)."""
+        with self.lock:
+            try:
+                self.store.delete_roi(fid, roi_id)
+            except StoreError:
+                return False
+            self._rois[fid].pop(roi_id, None)
+            for index in self._labels.values():
+                index.get(fid, {}).pop(roi_id, None)
+            return True
+
+    def history(self, fid: str, roi_id: str, annotator: str) -> list[Any]:
+        with self.lock:
+            return list(self.store.history(fid, roi_id, annotator, self.round))
+
+    def _read_frame(self, fid: str) -> Any:
+        with self.lock:
+            return self.store.load_frame(fid)
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        self.closed = True
+        self._stop_prefetch()
+        with self.lock:
+            self.store.close()
