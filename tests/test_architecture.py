@@ -48,7 +48,6 @@ APPS = ("annotator.app.labeling", "annotator.app.review", "annotator.app.vr")
 KNOWN_IMPORT_VIOLATIONS: dict[str, str] = {}
 #: Modules over their size limit that another change is splitting (module path -> who).
 KNOWN_TOO_LONG = {
-    "annotator/app/_security.py": "lead (issue 12)",
 }
 LIMIT_LINES = 500
 CLI_LIMIT_LINES = 300

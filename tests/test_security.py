@@ -25,19 +25,18 @@ from websockets.exceptions import ConnectionClosed, InvalidStatus
 from websockets.sync.client import connect
 from websockets.typing import Origin
 
+from annotator.app._filter import BLOCKED_MESSAGES
+from annotator.app._guard import parse_token_args, secure_server
 from annotator.app._security import (
     LOOPBACK_NAMES,
     MAX_COMMENT,
     MAX_NAME,
-    BLOCKED_MESSAGES,
     BadMessage,
     RejectLog,
     SecurityConfigError,
     html_text,
     md_code,
     md_text,
-    parse_token_args,
-    secure_server,
     valid_comment,
     valid_name,
     valid_point_near,

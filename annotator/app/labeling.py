@@ -81,7 +81,7 @@ class LabelingApp:
         tokens: tuple[str, ...] = (),
         allow_origins: tuple[str, ...] = (),
     ) -> None:
-        from annotator.app._security import parse_token_args, secure_server
+        from annotator.app._guard import parse_token_args, secure_server
 
         if not annotator or not str(annotator).strip():
             raise AnnotatorError("--annotator must be a non-empty name")

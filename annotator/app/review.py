@@ -24,7 +24,8 @@ import numpy as np
 
 from annotator.app import scene as scene_draw
 from annotator.app import views
-from annotator.app._security import md_text, parse_token_args, secure_server
+from annotator.app._guard import parse_token_args, secure_server
+from annotator.app._security import md_text
 from annotator.app.editor import PlaneEditor
 from annotator.app.frames import FrameCache
 from annotator.app.review_data import (
@@ -396,7 +397,7 @@ class ReviewApp(FrameCache):
     """The review web app over a :class:`ReviewData`. ``clients`` maps client id -> its
     :class:`ReviewClient`. The server binds ``host`` (127.0.0.1 unless told otherwise) on
     ``port`` (0 = a free port; see :attr:`port` and :meth:`url`), behind the labeling app's
-    Origin / token gate (:func:`annotator.app._security.secure_server`: a network bind needs a
+    Origin / token gate (:func:`annotator.app._guard.secure_server`: a network bind needs a
     token; ``tokens`` as ``--token`` takes them, a ``NAME=SECRET`` one saves that browser's
     accepts and corrections under NAME)."""
 

@@ -31,7 +31,8 @@ from typing import Any, Callable
 
 import numpy as np
 
-from annotator.app._security import LOOPBACK_NAMES, MAX_COORD, RejectLog, ServerGuard, valid_comment
+from annotator.app._guard import ServerGuard
+from annotator.app._security import LOOPBACK_NAMES, MAX_COORD, RejectLog, valid_comment
 from annotator.errors import AnnotatorError
 
 __all__ = ["CLOUD_MAGIC", "OPS", "STATIC_DIR", "VRFrontEnd", "decode_cloud", "encode_cloud", "state_message"]
@@ -215,7 +216,7 @@ class VRFrontEnd:
     that connects gets ``workspace.open_session(name, source="vr")``, ``name`` being the one its
     token is bound to, else ``annotator``. ``ssl_context``: a server TLS context (``--https``;
     see :mod:`annotator.app.vr.tls`), None for plain http. ``guard``: the viser server's
-    :class:`~annotator.app._security.ServerGuard` (from ``secure_server``): this port then asks
+    :class:`~annotator.app._guard.ServerGuard` (from ``secure_server``): this port then asks
     for the same tokens. A websocket whose Origin is not this port's own page is refused (403),
     as are extra origins not in ``allow_origins``; on a loopback bind only loopback Host names
     are answered at all (DNS rebinding).
@@ -292,7 +293,7 @@ class VRFrontEnd:
         return f"{base}?token={secret}"
 
     def _make_guard(self) -> ServerGuard:
-        from annotator.app._security import _origin_key
+        from annotator.app._guard import _origin_key
 
         names = set(LOOPBACK_NAMES)
         if self.host not in ("", "0.0.0.0", "::"):
