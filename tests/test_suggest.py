@@ -140,6 +140,13 @@ def test_the_suggestion_is_the_mean_and_spread_of_the_augmented_predictions(trai
         assert len({tuple(np.round(p, 9)) for p in planes[::2, :3]}) == 3
     one = suggest(run, store, tta=TTA(mirror=False, samples=1))
     assert all(s.spread_m == 0 and s.spread_deg == 0 for s in one.values())
+    # the raw normals: the same directions, lengths as the network gave them (not all 1)
+    raw = augmented_predictions(run, store, tta=tta, unit=False)
+    lengths = np.concatenate([np.linalg.norm(r[:, 3:], axis=1) for r in raw.values()])
+    assert np.abs(lengths - 1).max() > 1e-3
+    for k, r in raw.items():
+        np.testing.assert_allclose(r[:, :3], aug[k][:, :3], atol=1e-12)
+        np.testing.assert_allclose(r[:, 3:] / np.linalg.norm(r[:, 3:], axis=1, keepdims=True), aug[k][:, 3:], atol=1e-12)
 
 
 def test_aggregate_mean_plane_spreads_and_the_sign_of_nz():

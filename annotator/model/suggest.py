@@ -22,7 +22,9 @@ must not cancel another). The uncertainty is the spread of the predictions about
 the normals to the mean normal (degrees). :attr:`Suggestion.uncertainty` folds the two into one
 number in units of the human inter-rater error (0.009 m, 5.38 degrees; the paper's), the
 ordering key of :func:`order_by_uncertainty`. docs/benchmarks.md ("Model in the loop") measures
-how well each mix of augmentations ranks the real errors.
+how well each mix of augmentations ranks the real errors: weakly (Spearman 0.1-0.2 on the real
+ears and a synthetic set); the default (mirror, 4 crops, 20 mm jitter: 8 predictions) ranked as
+well as any mix tried at its cost, and the mirrored mean lowers the angle error.
 
 The random draws of an ROI are seeded by (``tta.seed``, frame id, ROI id): a suggestion does not
 depend on which other ROIs were asked for, or in what order.
@@ -101,7 +103,7 @@ class TTA:
 
     mirror: bool = True
     samples: int = 4
-    jitter_m: float = 0.01
+    jitter_m: float = 0.02
     seed: int = 0
 
     def __post_init__(self) -> None:
@@ -181,18 +183,19 @@ def _targets(store, keys: Iterable[Key] | None) -> list[tuple[str, list]]:
 
 
 def augmented_predictions(run_dir: str | Path, store, keys: Iterable[Key] | None = None, *,
-                          tta: TTA = DEFAULT_TTA, batch: int = 1,
-                          threads: int = 1) -> dict[Key, np.ndarray]:
+                          tta: TTA = DEFAULT_TTA, batch: int = 1, threads: int = 1,
+                          unit: bool = True) -> dict[Key, np.ndarray]:
     """Every augmented prediction: ``(frame_id, roi_id) -> (tta.n, 6)`` float64 ``[P0 m camera
     frame, unit nz]``, row 0 the unaugmented crop; mirrored rows (already mirrored back) follow
     their crop's row. ROIs whose crop holds too few points are left out (a warning names them);
-    frames without a cloud are skipped. ``threads``: torch's thread count (0: min(2, cores))."""
+    frames without a cloud are skipped. ``threads``: torch's thread count (0: min(2, cores)).
+    ``unit=False``: the network's raw normals, not normalised (an MSE regressor's normal comes out
+    shorter where the plausible normals of a crop disagree)."""
     import torch
 
     from annotator.model.crop import CropError, crop_center, frame_center
     from annotator.model.data import mirror as mirror_crop
     from annotator.model.infer import EarPredictor
-    from annotator.model.network import decode
 
     if int(batch) < 1:
         raise SuggestError(f"batch must be at least 1, got {batch}")
@@ -217,10 +220,13 @@ def augmented_predictions(run_dir: str | Path, store, keys: Iterable[Key] | None
         if not used:
             return
         if fused is not None:
-            r = np.stack([fused.predict(buf[i]) for i in range(used)])
+            r = np.stack([fused.forward_raw(buf[i]) for i in range(used)]).astype(np.float64)
         else:
             with torch.inference_mode():
-                r = decode(model(torch.from_numpy(buf[:used])), scale).numpy().astype(np.float64)
+                r = model(torch.from_numpy(buf[:used])).numpy().astype(np.float64)
+            r[:, :3] *= scale
+        if unit:
+            r[:, 3:] /= np.maximum(np.linalg.norm(r[:, 3:], axis=1, keepdims=True), 1e-12)
         f = flips[:used]
         if f.any():
             _, r[f, :3], r[f, 3:] = mirror_crop(np.zeros((1, 3)), r[f, :3], r[f, 3:])
