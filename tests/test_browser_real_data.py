@@ -138,7 +138,11 @@ def test_first_minute_on_real_data(real_store, artifacts_dir: Path):
             time.sleep(1.0)
             assert _labels(store, "alice") == []
 
-            # A click on empty background moves nothing; Enter after it saves nothing.
+            # A click on empty background moves nothing; Enter after it saves nothing. (Not in
+            # the top-left corner, where the app's notices pop up.)
+            for i in range(close.count()):
+                close.nth(i).click()
+            free[:200, :360] = False
             background = _pick(~_drawn(img) & free, None, 0, solid=40)
             assert background, "no empty background in view"
             bx, by = background[-1]
