@@ -27,6 +27,7 @@ class Working:
     dirty: bool = False
     status: str | None = None
     comment: str = ""
+    suggested: str | None = None  # the model whose suggestion the plane started from
 
     def copy(self) -> "Working":
         return replace(self, p0=self.p0.copy(), nz=self.nz.copy())

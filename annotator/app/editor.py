@@ -22,9 +22,11 @@ from annotator.app.tool import GizmoPose, PoseSequencer, gimbal_quaternions, pla
 
 __all__ = ["PlaneEditor"]
 
-#: Colours of the plane: a pose the labeler placed, and a starting pose nobody placed yet.
+#: Colours of the plane: a pose the labeler placed, a starting pose nobody placed yet, and a
+#: model's suggestion nobody has acted on.
 PLACED = (230, 40, 40)
 UNPLACED = (150, 150, 150)
+SUGGESTED = (60, 110, 235)
 
 
 class PlaneEditor:
@@ -100,15 +102,16 @@ class PlaneEditor:
         for g, pose in placed.items():
             self.poses.set(g, pose)
 
-    def set_style(self, *, placed: bool) -> None:
-        """Red plane for a pose the labeler gave, grey for a starting pose nobody placed."""
-        color = PLACED if placed else UNPLACED
+    def set_style(self, *, placed: bool, suggested: bool = False, color: tuple[int, int, int] | None = None) -> None:
+        """Red plane for a pose the labeler gave, grey for a starting pose nobody placed, blue
+        for a model's suggestion nobody acted on; ``color`` overrides (review's own colours)."""
+        color = color or (PLACED if placed else SUGGESTED if suggested else UNPLACED)
         if color == self._color:
             return
         self._color = color
         self.plane_nodes = scene_draw.draw_plane(
             self.scene, f"{self.name}/rx/ry/plane", np.zeros(3), np.array([0.0, 0.0, 1.0]),
-            color=color, radius=self.disc_radius, opacity=0.35 if placed else 0.2,
+            color=color, radius=self.disc_radius, opacity=0.35 if placed or suggested else 0.2,
         )
 
     @property

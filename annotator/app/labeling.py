@@ -39,6 +39,7 @@ HOTKEYS: list[tuple[str, str, str | None, str]] = [
     ("Next frame", "N", None, "next frame (autosaves)"),
     ("Previous frame", "B", None, "previous frame (autosaves)"),
     ("Next unlabeled", "U", None, "next frame with an ROI of the frame list's filter (default: unlabeled)"),
+    ("Accept suggestion", "P", None, "save the model's suggested plane (blue) as it is"),
     ("Skip ROI", "K", None, "mark the selected ROI skip, with the comment"),
     ("Unsure", "I", None, "save the selected ROI as unsure, with the comment"),
     ("Undo", "Z", None, "undo your last edit or save on this frame"),
@@ -80,6 +81,8 @@ class LabelingApp:
         hooks: tuple = (),
         tokens: tuple[str, ...] = (),
         allow_origins: tuple[str, ...] = (),
+        suggestions: dict | None = None,
+        order: str = "store",
     ) -> None:
         from annotator.app._guard import parse_token_args, secure_server
 
@@ -87,7 +90,8 @@ class LabelingApp:
             raise AnnotatorError("--annotator must be a non-empty name")
         named, bare = parse_token_args(tokens)  # a bad --token is refused before anything opens
         self.workspace = LabelingWorkspace(
-            store_path, round=round, seed=seed, crop_radius_m=crop_radius_m, cache_frames=cache_frames, prefetch=prefetch
+            store_path, round=round, seed=seed, crop_radius_m=crop_radius_m, cache_frames=cache_frames, prefetch=prefetch,
+            suggestions=suggestions, order=order,
         )
         self.annotator = str(annotator).strip()
         self.clients: dict[int, DesktopClient] = {}
@@ -285,6 +289,8 @@ class DesktopClient:
             self.comment.on_update(on_event(self.worker, lambda: self.do(s.set_comment, str(self.comment.value))))
             self._button("Save (Enter)", self.act(s.save), color="green")
             self._button("Save and next (Space)", self.act(s.save_and_next), color="green")
+            if self.app.workspace.suggestions:
+                self._button("Accept suggestion (P)", self.act(s.accept_suggestion), color="blue")
             self._button("Skip ROI (K)", lambda: self.mark("skip"))
             self._button("Unsure (I)", lambda: self.mark("unsure"))
             self._button("Undo (Z)", self.act(s.undo))
@@ -318,7 +324,7 @@ class DesktopClient:
         actions: dict[str, Callable[[], Any]] = {
             "Save": self.act(s.save), "Save and next": self.act(s.save_and_next), "Next frame": self.act(s.next_frame),
             "Previous frame": self.act(s.prev_frame), "Next unlabeled": self.next_unlabeled,
-            "Skip ROI": lambda: self.mark("skip"), "Unsure": lambda: self.mark("unsure"), "Undo": self.act(s.undo),
+            "Accept suggestion": self.act(s.accept_suggestion), "Skip ROI": lambda: self.mark("skip"), "Unsure": lambda: self.mark("unsure"), "Undo": self.act(s.undo),
             "Redo": self.act(s.redo), "Add ROI": self.act(s.arm_add_roi), "Next ROI": self.act(s.next_roi),
             "Delete label": self.act(s.delete_label), "Toggle scissors": self.toggle_scissors,
             "Colour by depth": self.toggle_color, "Sensor view": lambda: self.camera.preset("sensor"),
@@ -353,7 +359,7 @@ class DesktopClient:
             if st.tool_p0 is not None:
                 if place_tool:
                     self.editor.place(st.tool_p0, st.tool_nz)
-                self.editor.set_style(placed=st.tool_placed)
+                self.editor.set_style(placed=st.tool_placed, suggested=st.suggestion is not None)
             self.editor.visible = st.tool_p0 is not None
             self._draw_panel(st)
         self.state = st
@@ -405,7 +411,11 @@ class DesktopClient:
         roi_txt = ", ".join(parts) or "none yet: click an ear to add one"
         if st.adding_roi:
             roi_txt += "\n\n**Click the cloud to place the new ROI**"
-        if st.selected is not None and not st.tool_placed:
+        if st.suggestion is not None:
+            model, sm, sd = st.suggestion
+            spread = "" if np.isnan(sm) else f" (spread {sm * 1000:.1f} mm, {sd:.1f}°)"
+            roi_txt += f"\n\n**Suggested by {md_text(model)}**{spread}: P accepts it as it is; or move the tool."
+        elif st.selected is not None and not st.tool_placed:
             roi_txt += "\n\nThe grey tool is a starting pose: click the ear or drag the tool to place it."
         if st.outside_crop:
             roi_txt += f"\n\n⚠ P0 is outside the {st.crop_radius_m:.2f} m crop sphere the model sees."

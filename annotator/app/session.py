@@ -112,7 +112,7 @@ class LabelingSession(UndoRedo):
             annotator=self.annotator, round=self.ws.round, index=self.index, n_frames=len(self.ws.order),
             frame_id=self.frame_id, frame=self.frame, rois=rois, selected=self.selected,
             tool_p0=None if w is None else w.p0.copy(), tool_nz=None if w is None else w.nz.copy(),
-            tool_placed=bool(w is not None and w.placed), dirty=any(x.dirty for x in self.working.values()),
+            tool_placed=bool(w is not None and w.placed), suggestion=self._suggestion_info(w), dirty=any(x.dirty for x in self.working.values()),
             adding_roi=self.adding_roi, outside_crop=outside, crop_radius_m=self.ws.crop_radius_m,
             crop_center=None if center is None else np.asarray(center).copy(), done=done, total=total,
             can_undo=bool(self._undo.get(self.frame_id)), can_redo=bool(self._redo.get(self.frame_id)),
@@ -120,6 +120,12 @@ class LabelingSession(UndoRedo):
         )
         self._messages = []
         return self._state
+
+    def _suggestion_info(self, w: Working | None) -> tuple[str, float, float] | None:
+        if w is None or not w.suggested or w.placed:
+            return None
+        sug = self.ws.suggestions.get((self.frame_id, self.selected))
+        return None if sug is None else (str(sug.model), float(sug.spread_m), float(sug.spread_deg))
 
     def _require_frame(self) -> None:
         if self.frame is None:
@@ -171,6 +177,14 @@ class LabelingSession(UndoRedo):
         return self._publish()
 
     def _from_store(self, roi_id: str, center: np.ndarray) -> Working:
+        w = self._saved(roi_id, center)
+        sug = self.ws.suggestions.get((self.frame_id, roi_id))
+        if sug is not None and w.status is None and not w.placed:
+            return Working(np.asarray(sug.p0, dtype=np.float64).copy(), np.asarray(sug.nz, dtype=np.float64).copy(),
+                           suggested=str(sug.model))
+        return w
+
+    def _saved(self, roi_id: str, center: np.ndarray) -> Working:
         d = self.ws.label(self.frame_id, roi_id, self.annotator)
         if d is not None and d.status != "deleted":
             if d.has_plane:
@@ -310,12 +324,15 @@ class LabelingSession(UndoRedo):
         return self._publish()
 
     # ---- saving -------------------------------------------------------------------------------
-    def _write(self, roi_id: str, status: str, *, planeless: bool = False) -> Any:
+    def _write(self, roi_id: str, status: str, *, planeless: bool = False, accepted: bool = False) -> Any:
         assert self.frame_id is not None
         w = self.working[roi_id]
         previous = self.ws.label(self.frame_id, roi_id, self.annotator)
         p0, nz = (None, None) if planeless else (w.p0, w.nz)
-        demo = self.ws.write(self.frame_id, roi_id, p0, nz, status, w.comment, self.provenance, self.annotator)
+        prov = self.provenance
+        if w.suggested and not planeless:  # the plane started from a model's suggestion
+            prov = f"suggest:{w.suggested} {'accepted' if accepted else 'adjusted'}"
+        demo = self.ws.write(self.frame_id, roi_id, p0, nz, status, w.comment, prov, self.annotator)
         self._undo[self.frame_id].append(Edit("save", roi_id, w.copy(), None, previous, demo))
         self._redo[self.frame_id].clear()
         w.dirty, w.status = False, status
@@ -342,6 +359,11 @@ class LabelingSession(UndoRedo):
             w = self.working.get(self.selected) if self.selected else None
             if w is not None and w.status in DECIDED:
                 self._say(f"nothing to save: {self.selected} is saved ({w.status}) and unchanged")
+            elif w is not None and w.suggested:
+                self._say(
+                    f"nothing saved: {self.selected} shows {w.suggested}'s suggestion; accept it (P) or move the tool first",
+                    "warning",
+                )
             else:
                 self._say(
                     f"nothing saved: place the tool first (click the ear or drag the tool) on {self.selected}", "warning"
@@ -362,6 +384,23 @@ class LabelingSession(UndoRedo):
             self.selected = todo[0]
             return self._publish()
         return self.next_unlabeled()
+
+    def accept_suggestion(self) -> SessionState:
+        """Save the selected ROI's model suggestion as it is (status ok, provenance
+        ``suggest:NAME accepted``): the explicit act that a suggestion needs to become a label."""
+        self._require_frame()
+        self.end_move()
+        w = self.working.get(self.selected) if self.selected else None
+        if w is None or not w.suggested:
+            self._say("no model suggestion on this ROI to accept", "warning")
+            return self._publish()
+        if w.placed:
+            self._say(f"{self.selected}: you moved the suggested tool: save (Enter) keeps your plane", "warning")
+            return self._publish()
+        self._write(self.selected, "ok", accepted=True)
+        w.placed = True
+        self._say(f"accepted {w.suggested}'s suggestion for {self.selected}")
+        return self._publish()
 
     def mark(self, status: str, comment: str | None = None) -> SessionState:
         """Save the selected ROI as ``skip`` (needs no plane) or ``unsure`` (needs a plane the

@@ -51,6 +51,9 @@ class SessionState:
     tool_p0: np.ndarray | None
     tool_nz: np.ndarray | None
     tool_placed: bool
+    #: The selected ROI's starting plane is a model's suggestion: (model, spread m, spread deg)
+    #: (spreads NaN where unknown); ``tool_placed`` stays False until the labeler acts on it.
+    suggestion: tuple[str, float, float] | None
     dirty: bool
     adding_roi: bool
     outside_crop: bool

@@ -41,6 +41,8 @@ class LabelingWorkspace(FrameCache):
     order, the ROI index and per-annotator label indices, and the frame cache.
 
     ``crop_radius_m`` is the crop radius drawn and checked (the training set's; 0.15 m default).
+    ``suggestions`` (round 1 only): a model's starting plane per (frame, ROI), shown on ROIs the
+    labeler has not labelled; ``order="uncertainty"`` opens the most uncertain frames first.
     """
 
     def __init__(
@@ -52,11 +54,24 @@ class LabelingWorkspace(FrameCache):
         crop_radius_m: float = CROP_RADIUS_M,
         cache_frames: int = 8,
         prefetch: bool = True,
+        suggestions: dict[tuple[str, str], Any] | None = None,
+        order: str = "store",
     ) -> None:
         from annotator.store import LabelStore
 
         if int(round) < 1:
             raise AnnotatorError(f"--round must be >= 1, got {round}")
+        if suggestions is not None and int(round) >= 2:
+            raise AnnotatorError(
+                f"round {round} is blind: model suggestions would anchor the second labeler and bias the "
+                "inter-rater figure; label round 1 with --suggest, or leave it out"
+            )
+        if order not in ("store", "uncertainty"):
+            raise AnnotatorError(f"--order must be 'store' or 'uncertainty', got {order!r}")
+        if order == "uncertainty" and not suggestions:
+            raise AnnotatorError("--order uncertainty needs the model's suggestions (--suggest RUN)")
+        #: (frame_id, roi_id) -> a model's starting plane (annotator.model.suggest.Suggestion).
+        self.suggestions = dict(suggestions or {})
         self.store_path = Path(store_path)
         if not self.store_path.exists():
             raise AnnotatorError(f"{self.store_path}: no such store (create one with `annotator import` or `make sample`)")
@@ -76,6 +91,10 @@ class LabelingWorkspace(FrameCache):
             if not ids:
                 raise AnnotatorError(f"{self.store_path}: no frame with a point cloud to label")
             self.order = frame_order(ids, self.round, self.seed)
+            if order == "uncertainty":
+                from annotator.model.suggest import order_by_uncertainty
+
+                self.order = order_by_uncertainty(self.order, self.suggestions)
             self.index_of = {fid: i for i, fid in enumerate(self.order)}
             FrameCache.__init__(self, cache_frames, prefetch=prefetch, thread_name="annotator-prefetch")
         except BaseException:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Callable
+from typing import Annotated, Callable, Literal
 
 import tyro
 
@@ -24,6 +24,9 @@ def serve(
     vr_port: int | None = None,
     vr: bool = True,
     https: bool = False,
+    suggest: Path | None = None,
+    suggest_model: str | None = None,
+    order: Literal["store", "uncertainty"] = "store",
 ) -> int:
     """Label cutting planes in the browser: open the printed URL, click an ear, drag the tool, save.
 
@@ -40,6 +43,9 @@ def serve(
         allow_origin: An extra page origin allowed to open the websocket (e.g. https://label.example.org behind a TLS proxy; repeatable).
         vr_port: Port of the WebXR (VR) page; default PORT + 1 (0: a free one).
         vr: Also serve the WebXR (VR) page for a headset (--no-vr: don't).
+        suggest: A trained run: each ROI you have not labelled opens with the tool at its predicted cut (blue); P accepts it, moving the tool adjusts it. Round 1 only.
+        suggest_model: Like --suggest, from predictions already in the store (`annotator predict ... --model-id ID`).
+        order: Frame order: the store's, or `uncertainty` (the model's most uncertain ears first; needs --suggest).
         https: Serve the VR page over https with a self-signed certificate (made once) so a headset on the network has the secure context WebXR needs; a Quest on USB can use `adb reverse` and plain http://localhost instead (docs/vr.md).
     """
     from annotator.app.labeling import LabelingApp
@@ -49,9 +55,14 @@ def serve(
         from annotator.model.crop import crop_spec_of
 
         crop_radius = crop_spec_of(crop_from).radius_m
+    suggestions = _suggestions(store, round, suggest, suggest_model)
+    if suggest is not None and crop_from is None:
+        from annotator.model.crop import crop_spec_of
+
+        crop_radius = crop_spec_of(suggest).radius_m  # draw the crop the suggesting model sees
     warn_if_exposed(host)
     app = LabelingApp(store, annotator, round, host=host, port=port, seed=seed, crop_radius_m=crop_radius,
-                      tokens=token, allow_origins=allow_origin)
+                      tokens=token, allow_origins=allow_origin, suggestions=suggestions, order=order)
     vr_page = None
     try:
         if vr:
@@ -102,6 +113,33 @@ def serve(
         app.server, stop, ready=lambda: print("annotator: Ctrl+C (or SIGTERM) stops the server; unsaved edits are saved first", flush=True)
     )
     return 0
+
+
+def _suggestions(store: Path, round: int, run: Path | None, model_id: str | None) -> dict | None:
+    """The model's suggestions for every ROI of ``store``, computed once at start-up (a batch;
+    opening a frame then only looks them up)."""
+    import time
+
+    from annotator.errors import AnnotatorError
+
+    if run is None and model_id is None:
+        return None
+    if run is not None and model_id is not None:
+        raise AnnotatorError("give --suggest RUN or --suggest-model ID, not both")
+    if int(round) >= 2:
+        raise AnnotatorError(
+            f"--round {round} is blind: a model suggestion would anchor the second labeler and bias the "
+            "inter-rater figure; --suggest is for round 1"
+        )
+    from annotator.model.suggest import suggest as run_suggest
+    from annotator.model.suggest import suggestions_from_predictions
+    from annotator.store import LabelStore
+
+    t0 = time.perf_counter()
+    with LabelStore(store, readonly=True) as s:
+        out = suggestions_from_predictions(s, model_id) if model_id is not None else run_suggest(run, s)
+    print(f"annotator: {len(out)} suggestions by {model_id or Path(run).name} in {time.perf_counter() - t0:.1f} s", flush=True)
+    return out
 
 
 def review(

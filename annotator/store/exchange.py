@@ -421,18 +421,26 @@ def import_planes(
 
 
 def is_model_provenance(provenance: str) -> bool:
-    """True for a model's prediction accepted as it was (``model:ID``); a person's correction
-    of it (``model:ID corrected``) is a human demonstration."""
+    """True for a model's plane a person accepted as it was: a reviewed prediction
+    (``model:ID``) or a suggestion accepted in the labeling app (``suggest:NAME accepted``). A
+    person's correction (``model:ID corrected``) or an adjusted suggestion
+    (``suggest:NAME adjusted``) is a human demonstration."""
+    if provenance.startswith("suggest:"):
+        return provenance.endswith(" accepted")
     return provenance.startswith("model:") and not provenance.endswith(" corrected")
 
 
 def provenance_kind(provenance: str) -> str:
     """The kind of a demonstration's provenance: ``model`` (an accepted prediction, not human),
-    ``model corrected`` (a person's correction of one), else the part before ``:`` or `` (``
+    ``model corrected`` (a person's correction of one), ``suggest accepted`` / ``suggest
+    adjusted`` (a model suggestion in the labeling app, taken as it was / moved before saving),
+    else the part before ``:`` or `` (``
     (``import``, ``import-planes``, ``cli``, ``annotator serve``, ``synthetic``), ``unrecorded``
     when empty."""
     if provenance.startswith("model:"):
         return "model corrected" if provenance.endswith(" corrected") else "model"
+    if provenance.startswith("suggest:"):
+        return "suggest accepted" if provenance.endswith(" accepted") else "suggest adjusted"
     head = re.split(r":| \(", provenance, maxsplit=1)[0].strip()
     return head or "unrecorded"
 
