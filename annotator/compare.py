@@ -45,6 +45,7 @@ __all__ = [
     "compare",
     "compare_labels",
     "compare_model",
+    "own_suggestions",
     "default_against",
     "frame_splits",
     "parse_selector",
@@ -446,12 +447,37 @@ def default_against(store: Any) -> Selector:
     raise SelectorError(f"name the labels to compare with (--against); demonstration sets: {choices}")
 
 
-def compare_model(store: Any, model_id: str, against: "str | Selector | None" = None) -> Comparison:
+def own_suggestions(labels: list[Label], model_id: str) -> list[Label]:
+    """The labels a person saved by accepting ``model_id``'s own suggestion unchanged
+    (provenance ``suggest:MODEL_ID accepted``): scoring the model against them measures nothing."""
+    mark = f"suggest:{model_id} accepted"
+    return [x for x in labels if x.provenance == mark]
+
+
+def compare_model(
+    store: Any, model_id: str, against: "str | Selector | None" = None, *, include_own_suggestions: bool = False
+) -> Comparison:
     """``against`` (default :func:`default_against`) as ``a``, the demonstrations ("truth"), vs
     ``model=model_id`` as ``b``, as the paper compares them; :class:`SelectorError` if no
-    (frame, ROI) has both."""
+    (frame, ROI) has both. Labels accepted unchanged from this model's own suggestions are left
+    out (with a warning) unless ``include_own_suggestions``."""
+    import warnings
+
     against_sel = parse_selector(against) if against is not None else default_against(store)
-    comp = compare(store, against_sel, parse_selector(f"model={model_id}"))
+    model_sel = parse_selector(f"model={model_id}")
+    la, lb = select(store, against_sel), select(store, model_sel)
+    own = own_suggestions(la, model_id)
+    if own:
+        keep = "kept (include_own_suggestions)" if include_own_suggestions else "left out of the error figures"
+        warnings.warn(
+            f"{len(own)} of the {len(la)} labels of {against_sel} were accepted unchanged from {model_id!r}'s own "
+            f"suggestions: {keep}", stacklevel=2,
+        )
+        if not include_own_suggestions:
+            drop = {(x.frame_id, x.roi_id) for x in own}
+            la = [x for x in la if (x.frame_id, x.roi_id) not in drop]
+    splits = frame_splits(store, [x.frame_id for x in la] + [x.frame_id for x in lb])
+    comp = compare_labels(la, lb, a=against_sel, b=model_sel, split_of=splits)
     if comp.n == 0:
         raise SelectorError(
             f"{getattr(store, 'path', 'store')}: no (frame, ROI) has both a prediction of "

@@ -191,3 +191,28 @@ def test_accept_a_suggestion_with_the_hotkey_in_chromium(store):
     finally:
         app.stop()
     assert (d.frame_id, d.roi_id, d.provenance) == (ids[0], "ear_left", "suggest:m1 accepted")
+
+
+def test_scoring_a_model_leaves_out_labels_accepted_from_its_own_suggestions(store, tmp_path: Path):
+    from annotator.compare import compare_model
+    from annotator.model.evaluate import _warn_accepted_suggestions
+    from annotator.model.export import export_store
+
+    path, ids = store
+    with LabelStore(path) as s:
+        rows = []
+        for i, fid in enumerate(ids):
+            for roi, x in (("ear_left", -0.05), ("ear_right", 0.05)):
+                prov = "suggest:m1 accepted" if i == 0 and roi == "ear_left" else "annotator serve"
+                s.add_demonstration(fid, roi, (x, 0.0, 0.9), (0, 0, -1), annotator="alice", round=1, provenance=prov)
+                rows.append(PredictionIn(fid, roi, (x + 0.002, 0.0, 0.9), (0, 0, -1)))
+        s.add_predictions("m1", rows)
+        with pytest.warns(UserWarning, match="1 of the 8 labels .* accepted unchanged from 'm1'"):
+            left_out = compare_model(s, "m1", "annotator=alice,round=1")
+        with pytest.warns(UserWarning, match="kept"):
+            kept = compare_model(s, "m1", "annotator=alice,round=1", include_own_suggestions=True)
+    assert (left_out.n, kept.n) == (7, 8)
+    out = tmp_path / "train.h5"
+    export_store(path, out, annotator="alice", round=1, include_models=True)
+    with pytest.warns(UserWarning, match="1 samples are model suggestions accepted unchanged"):
+        _warn_accepted_suggestions(out)

@@ -34,9 +34,16 @@ def version() -> None:
     print(f"annotator {__version__}")
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:  # noqa: ANN001
+    print(f"annotator: warning: {message}", file=sys.stderr if file is None else file)
+
+
 def main(argv: list[str] | None = None) -> int:
+    import warnings
+
     import tyro
 
+    warnings.showwarning = _show_warning  # one readable line, not a source location, on the CLI
     args = sys.argv[1:] if argv is None else argv
     try:
         result = tyro.extras.subcommand_cli_from_dict(

@@ -57,6 +57,25 @@ def predict_trainset(model, ts, idx: np.ndarray, device: str = "cpu", tta: int =
     return np.concatenate(outs) if outs else np.zeros((0, 6))
 
 
+def _warn_accepted_suggestions(trainset: str | Path) -> None:
+    """Warn when the set trains and scores on planes accepted unchanged from a model's
+    suggestions (only an export with --include-models has them): against those, a model's error
+    says how often it agrees with itself, not with a person."""
+    import json
+    import warnings
+
+    from annotator.model.trainset import read_trainset
+
+    counts = json.loads(str(read_trainset(trainset)[1].get("label_counts", "[]")) or "[]")
+    n = sum(int(r.get("samples", 0)) for r in counts if r.get("kind") == "suggest accepted")
+    if n:
+        warnings.warn(
+            f"{trainset}: {n} samples are model suggestions accepted unchanged (exported with --include-models); "
+            "a model scored against its own suggestions looks better than it is: export without them to measure",
+            stacklevel=3,
+        )
+
+
 def evaluate(run: str | Path, trainset: str | Path, splits: list[str] | None = None, which: str = "best",
              device: str = "cpu", tta: int = 0) -> dict[str, dict]:
     """Per split: ``n, position_mae_m, position_std_m, angle_mae_deg, angle_std_deg``."""
@@ -73,6 +92,7 @@ def evaluate(run: str | Path, trainset: str | Path, splits: list[str] | None = N
     if missing:
         raise EvaluateError(f"{trainset}: no split {', '.join(map(repr, missing))} "
                             f"(the set has {', '.join(ts.splits())})")
+    _warn_accepted_suggestions(trainset)
     result: dict[str, dict] = {}
     for sp in splits or ts.splits():
         idx = ts.indices(sp)
