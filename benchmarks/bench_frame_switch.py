@@ -55,6 +55,7 @@ def main() -> int:
     ap.add_argument("--switches", type=int, default=300)
     ap.add_argument("--frames", type=int, default=6, help="distinct frames cycled through (more than the app caches)")
     ap.add_argument("--clicks", type=int, default=100, help="clicks on the cloud to time")
+    ap.add_argument("--suggestions", action="store_true", help="serve with a model suggestion for every ROI (as --suggest does, computed before serving)")
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
     ap.add_argument("--prefetch", action="store_true", help="let the app prefetch the next frame (as `serve` does); off by default so every switch reads from the store")
     ap.add_argument("--think-ms", type=float, default=0.0, help="pause between switches, as a labeler would (lets a prefetch finish)")
@@ -67,13 +68,21 @@ def main() -> int:
 
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "bench.h5"
+        ids = []
         with LabelStore(path) as s:
             for i in range(args.frames):
                 fid = s.add_frame(kinect_frame(i))
+                ids.append(fid)
                 s.add_roi(fid, "ear_left", center=(-0.1, -0.05, 1.2))
                 s.add_roi(fid, "ear_right", center=(0.1, -0.05, 1.2))
         with contextlib.redirect_stdout(sys.stderr):  # viser's banner: keep stdout for the figures
-            app = LabelingApp(path, "bench", 1, port=0, cache_frames=2, prefetch=args.prefetch)
+            sug = None
+            if args.suggestions:
+                from annotator.model.suggest import Suggestion
+
+                sug = {(fid, roi): Suggestion(np.array([x, -0.05, 1.15]), np.array([0.0, 0.0, -1.0]), 0.004, 3.0, "bench")
+                       for fid in ids for roi, x in (("ear_left", -0.1), ("ear_right", 0.1))}
+            app = LabelingApp(path, "bench", 1, port=0, cache_frames=2, prefetch=args.prefetch, suggestions=sug)
         client = ViserTestClient(app.port, record=False)
         other = ViserTestClient(app.port, record=False)  # a second browser, idle
         try:
@@ -131,6 +140,7 @@ def main() -> int:
     res = {
         "frame": "512x424 (217088 valid points, RGB)",
         "prefetch": bool(args.prefetch),
+        "suggestions": bool(args.suggestions),
         "think_ms": float(args.think_ms),
         "points_per_frame": n_points,
         "switches": int(len(server)),
@@ -153,7 +163,8 @@ def main() -> int:
     if args.json:
         print(json.dumps(res, indent=2))
     else:
-        print(f"frame switch, {res['frame']}, {res['switches']} switches, prefetch {'on' if args.prefetch else 'off (every switch reads the store)'}, think time {args.think_ms:.0f} ms")
+        print(f"frame switch, {res['frame']}, {res['switches']} switches, prefetch {'on' if args.prefetch else 'off (every switch reads the store)'}, think time {args.think_ms:.0f} ms"
+              f"{', a model suggestion on every ROI' if args.suggestions else ''}")
         print(f"  server-side (read + prepare + queue): median {res['server_median_ms']:.1f} ms, p90 {res['server_p90_ms']:.1f} ms, max {res['server_max_ms']:.1f} ms (target < {TARGET_MS:.0f} ms)")
         print(f"  until the client has the new cloud:   median {res['client_received_median_ms']:.1f} ms, p90 {res['client_received_p90_ms']:.1f} ms")
         print(f"  bytes to the browser per switch:      median {res['bytes_per_switch_median'] / 1e6:.2f} MB")
