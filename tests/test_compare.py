@@ -190,9 +190,8 @@ def test_summary_table_one_builder_for_every_layout() -> None:
     assert from_dicts.rows[0].summary == comp.by_split()["train"].summary
 
 
-def test_compare_imports_no_matplotlib_and_keeps_moved_names() -> None:
-    """compare is pure pairing; the figure functions it used to hold are still reachable from it
-    (until the app switches to annotator.figures) and are the figures module's own."""
+def test_compare_imports_no_matplotlib_and_holds_no_figures() -> None:
+    """compare is pure pairing; the figure functions live in annotator.figures only."""
     import subprocess
     import sys
 
@@ -202,6 +201,6 @@ def test_compare_imports_no_matplotlib_and_keeps_moved_names() -> None:
     import annotator.compare as compare_module
     import annotator.figures as figures
 
-    assert compare_module.histogram_figure is figures.histogram_figure
-    with pytest.raises(AttributeError):
-        compare_module.no_such_name  # noqa: B018
+    assert callable(figures.histogram_figure)
+    for name in ("histogram_figure", "figure_to_rgb", "save_histogram"):
+        assert not hasattr(compare_module, name), name

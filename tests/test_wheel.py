@@ -20,7 +20,7 @@ from pathlib import Path
 
 import pytest
 
-from annotator._viser_client import ViserTestClient, eventually
+from annotator._viser_client import ViserTestClient
 
 REPO = Path(__file__).resolve().parent.parent
 SAMPLE = REPO / "datasets" / "sample" / "sample.h5"
@@ -118,13 +118,15 @@ def test_installed_wheel_serves_the_sample_with_the_scissor_mesh(installed: Path
                              "--port", str(port)], cwd=tmp_path, env=_env(installed),
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:
-        def listening() -> bool:
-            if proc.poll() is not None:
-                raise AssertionError(f"annotator serve exited {proc.returncode}: {proc.stdout.read()}")
-            with socket.socket() as s:
-                return s.connect_ex(("127.0.0.1", port)) == 0
-
-        eventually(listening, timeout=60, what="annotator serve to listen")
+        # Connect once serve says it is serving: a connection made while the server starts (before
+        # its Origin/token guard is in place) is dropped, as a browser's is, and a browser reconnects.
+        lines = []
+        for line in proc.stdout:
+            lines.append(line)
+            if "stops the server" in line:
+                break
+        else:
+            raise AssertionError(f"annotator serve exited {proc.wait()}: {''.join(lines)}")
         glb = (REPO / "annotator" / "assets" / "scissors.glb").read_bytes()
         with ViserTestClient(port) as c:
             c.wait_for(lambda: any(n["type"] == "GlbMessage" for n in c.nodes.values()), timeout=30,
