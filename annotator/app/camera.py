@@ -9,7 +9,30 @@ import numpy as np
 from annotator.app import views
 from annotator.app.tool import nearest_point_on_ray
 
-__all__ = ["DesktopCamera"]
+__all__ = ["DesktopCamera", "apply_view", "view_shape"]
+
+
+def view_shape(client: Any) -> dict:
+    """The keyword arguments of :mod:`annotator.app.views`' fits for ``client``'s window: the
+    Kinect V2's vertical field of view, the window's aspect and the share the panel covers."""
+    try:
+        aspect = float(client.camera.aspect)
+        width = float(client.camera.image_width)
+    except Exception:
+        aspect, width = 16.0 / 9.0, 0.0
+    if not (np.isfinite(aspect) and aspect > 0.1):
+        aspect = 16.0 / 9.0
+    return dict(fov=views.KINECT_VFOV, aspect=aspect, panel_fraction=views.panel_fraction(width))
+
+
+def apply_view(client: Any, view: views.View) -> None:
+    """Put ``client``'s camera at ``view`` (one message batch)."""
+    cam = client.camera
+    with client.atomic():
+        cam.up_direction = tuple(float(v) for v in view.up)
+        cam.fov = view.fov
+        cam.position = tuple(float(v) for v in view.position)  # before look_at: its setter drags look_at along
+        cam.look_at = tuple(float(v) for v in view.look_at)
 
 
 class DesktopCamera:
@@ -20,13 +43,6 @@ class DesktopCamera:
         self.client = client
         self.state = state
         self.last_view: views.View | None = None
-
-    def _aspect(self) -> float:
-        try:
-            aspect = float(self.client.camera.aspect)
-        except Exception:
-            return 16.0 / 9.0
-        return aspect if np.isfinite(aspect) and aspect > 0.1 else 16.0 / 9.0
 
     def _target(self) -> tuple[np.ndarray, float]:
         """The selected ROI's crop sphere, else the cloud's robust bounding sphere."""
@@ -43,11 +59,7 @@ class DesktopCamera:
             return
         st = self.state()
         center, radius = self._target()
-        try:
-            width = float(self.client.camera.image_width)
-        except Exception:
-            width = 0.0
-        kw = dict(fov=views.KINECT_VFOV, aspect=self._aspect(), panel_fraction=views.panel_fraction(width))
+        kw = view_shape(self.client)
         if which != "sensor":
             view = views.side_view(center, radius, which, **kw)
         elif st.crop_center is not None:
@@ -57,12 +69,7 @@ class DesktopCamera:
         self.apply_view(view)
 
     def apply_view(self, view: views.View) -> None:
-        cam = self.client.camera
-        with self.client.atomic():
-            cam.up_direction = tuple(float(v) for v in view.up)
-            cam.fov = view.fov
-            cam.position = tuple(float(v) for v in view.position)  # before look_at: its setter drags look_at along
-            cam.look_at = tuple(float(v) for v in view.look_at)
+        apply_view(self.client, view)
         self.last_view = view
 
     def orbit_about_tool(self) -> None:

@@ -24,6 +24,7 @@ import numpy as np
 
 from annotator.app import scene as scene_draw
 from annotator.app import views
+from annotator.app.camera import apply_view, view_shape
 from annotator.app._guard import parse_token_args, secure_server
 from annotator.app._security import md_text
 from annotator.app.editor import PlaneEditor
@@ -291,10 +292,6 @@ class ReviewClient:
 
     # --- camera ---------------------------------------------------------------------------------
 
-    def _aspect(self) -> float:
-        aspect = float(getattr(self.client.camera, "aspect", 0.0) or 0.0)
-        return aspect if np.isfinite(aspect) and aspect > 0.1 else 16.0 / 9.0
-
     def camera_preset(self, which: str) -> views.View | None:
         """``sensor``: fit the sample from the sensor's side; ``left`` / ``right``: from -x / +x;
         centred in the part of the view the panel leaves free."""
@@ -302,14 +299,9 @@ class ReviewClient:
         if s is None:
             return None
         center, radius = sample_sphere(s)
-        kw = dict(fov=views.KINECT_VFOV, aspect=self._aspect())
+        kw = view_shape(self.client)
         view = views.fit_sphere(center, radius, **kw) if which == "sensor" else views.side_view(center, radius, which, **kw)
-        cam = self.client.camera
-        with self.client.atomic():
-            cam.up_direction = tuple(float(v) for v in view.up)
-            cam.fov = view.fov
-            cam.position = tuple(float(v) for v in view.position)  # before look_at: its setter drags look_at along
-            cam.look_at = tuple(float(v) for v in view.look_at)
+        apply_view(self.client, view)
         self.last_view = view
         return view
 

@@ -31,7 +31,7 @@ from typing import Any, Callable
 
 import numpy as np
 
-from annotator.app._guard import ServerGuard
+from annotator.app._guard import ServerGuard, _peer
 from annotator.app._security import LOOPBACK_NAMES, MAX_COORD, RejectLog, valid_comment
 from annotator.errors import AnnotatorError
 
@@ -449,14 +449,6 @@ def _reply(status: http.HTTPStatus, body: bytes, mime: str = "text/plain; charse
     headers = Headers([("Content-Type", mime), ("Content-Length", str(len(body))),
                        ("Cache-Control", "no-cache"), ("X-Content-Type-Options", "nosniff"), *extra])
     return Response(status.value, status.phrase, headers, body)
-
-
-def _peer(connection: Any) -> str:
-    try:
-        addr = connection.remote_address
-        return f"{addr[0]}:{addr[1]}"
-    except Exception:
-        return "?"
 
 
 def _current_state(session: Any) -> Any:
