@@ -205,6 +205,36 @@ def timed_batch(run_dir: Path, store: Path) -> dict:
     return out
 
 
+def forward_speed(run_dir: Path, crops: int = 64) -> dict:
+    """ms per crop through the network: the fused batch-1 network (suggest's batch=1) on 1 and 2
+    torch threads, and the plain network on batches of 8 and 64 crops on 1 thread."""
+    import torch
+
+    from annotator.model.infer import FusedPlaneNet
+    from annotator.model.train import checkpoint_crop_spec, load_model
+
+    model, ck = load_model(run_dir)
+    n = checkpoint_crop_spec(ck, run_dir).n_points
+    x = np.random.default_rng(0).normal(scale=0.05, size=(crops, n, 3)).astype(np.float32)
+    out = {}
+    for th in (1, 2):
+        f = FusedPlaneNet(model, n, th)
+        f.forward_raw(x[0])
+        t0 = time.perf_counter()
+        for i in range(crops):
+            f.forward_raw(x[i])
+        out[f"fused_batch1_{th}threads_ms"] = 1000 * (time.perf_counter() - t0) / crops
+    torch.set_num_threads(1)
+    with torch.inference_mode():
+        for b in (8, 64):
+            model(torch.from_numpy(x[:b]))
+            t0 = time.perf_counter()
+            for i in range(0, crops, b):
+                model(torch.from_numpy(x[i:i + b]))
+            out[f"plain_batch{b}_1thread_ms"] = 1000 * (time.perf_counter() - t0) / crops
+    return out
+
+
 def real_ears(a) -> dict:
     work = a.work / f"cv_real_ears_e{a.epochs}"
     runs = [work / f"fold{k}" for k in range(5)]
@@ -226,7 +256,8 @@ def real_ears(a) -> dict:
         res[name] = score(all_keys, starts, final, sugs)
         print(f"real {name}: {fmt(res[name])}", file=sys.stderr, flush=True)
     return {"set": "real_ears 5-fold CV", "epochs": a.epochs, "mixes": res,
-            "implied": implied_scores(folds, store, final), "batch": timed_batch(runs[0], store)}
+            "implied": implied_scores(folds, store, final), "batch": timed_batch(runs[0], store),
+            "forward_ms_per_crop": forward_speed(runs[0])}
 
 
 def synth(a) -> dict:
@@ -301,6 +332,8 @@ def main() -> int:
                 print(f"  start-up batch ({name}): {b[name]['rois']} ROIs in {b[name]['seconds']:.2f} s = "
                       f"{b[name]['ms_per_roi']:.1f} ms per ROI")
             print(f"  reading the frames alone: {b['read_frames_seconds']:.2f} s")
+            if "forward_ms_per_crop" in part:
+                print("  forward, ms per crop: " + ", ".join(f"{k} {v:.2f}" for k, v in part["forward_ms_per_crop"].items()))
     return 0
 
 

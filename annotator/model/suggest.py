@@ -9,10 +9,11 @@ first at the ROI's crop centre and the others at a centre moved uniformly within
 points; with ``mirror`` each crop is also predicted mirrored in the crop frame's x axis
 (:func:`annotator.model.data.mirror`) and its prediction mirrored back. ``batch`` = 1 (the
 default) runs each crop through ``annotator predict``'s fused batch-1 network
-(:class:`annotator.model.infer.FusedPlaneNet`), on one torch thread: on the shared 2-core CPU
-that measured faster than the plain network on batches of 8 or 64 crops, and faster than two
-threads (docs/benchmarks.md, "Model in the loop"); ``batch`` > 1 runs the plain network on
-batches of that many crops.
+(:class:`annotator.model.infer.FusedPlaneNet`), by default on one torch thread: on the shared
+2-core CPU it measured 2-5x faster per crop than the plain network on batches of 8 or 64 crops,
+and two threads, 1.4x faster when the machine was quiet, were up to 50x slower when other jobs
+ran (docs/benchmarks.md, "Model in the loop"); ``batch`` > 1 runs the plain network on batches
+of that many crops.
 
 The suggestion is the mean plane: P0 the mean of the predicted P0s; nz the normalised mean of
 the predicted normals, each first turned into the hemisphere of the first (unaugmented)
@@ -22,9 +23,12 @@ must not cancel another). The uncertainty is the spread of the predictions about
 the normals to the mean normal (degrees). :attr:`Suggestion.uncertainty` folds the two into one
 number in units of the human inter-rater error (0.009 m, 5.38 degrees; the paper's), the
 ordering key of :func:`order_by_uncertainty`. docs/benchmarks.md ("Model in the loop") measures
-how well each mix of augmentations ranks the real errors: weakly (Spearman 0.1-0.2 on the real
-ears and a synthetic set); the default (mirror, 4 crops, 20 mm jitter: 8 predictions) ranked as
-well as any mix tried at its cost, and the mirrored mean lowers the angle error.
+how well each mix of augmentations ranks the real errors. On a synthetic set against its
+noise-free references the default mix (mirror, 4 crops, 20 mm jitter: 8 predictions) ranked
+them best of the mixes tried (Spearman 0.33); on the real ears, where the model's error is
+below the human inter-rater error and so mostly the expert's own, no mix ranked them (-0.1 to
+0.1). The mean of the augmentations is itself more accurate than one prediction (the mirrored
+ones most: 11 % less angle error on the real ears).
 
 The random draws of an ROI are seeded by (``tta.seed``, frame id, ROI id): a suggestion does not
 depend on which other ROIs were asked for, or in what order.
