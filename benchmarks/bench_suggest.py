@@ -1,7 +1,12 @@
 """Model in the loop: how far the tool moves from its start to the final label, default start vs
 the model's suggestion, and how well the suggestion's uncertainty ranks its real error.
 
-    python benchmarks/bench_suggest.py [--work runs/suggest] [--epochs 60] [--animals 50] [--only real|synth] [--json]
+    python benchmarks/bench_suggest.py [--work runs/suggest] [--json]      # the start-up batch speed (make bench)
+    python benchmarks/bench_suggest.py --study [--epochs 150] [--animals 50] [--only real|synth] [--json]
+
+Without ``--study``: the start-up batch (every ROI of a store: model load, frame reads, crops, 8
+forward passes per ROI) on a small synthetic store of full 512x424 frames; exits 1 above
+50 ms per ROI. With ``--study`` (30+ minutes where the models must be trained):
 
 Two sets, both through the CLI (``nice``):
 - **real**: 5-fold CV of ``../shared/data/real_ears`` (folds by group, as
@@ -187,11 +192,17 @@ def implied_scores(runs_keys, store: Path, final: dict) -> dict:
 
 
 def timed_batch(run_dir: Path, store: Path) -> dict:
-    """The start-up batch: suggest() for every ROI of the store (default mix), wall time; the same
-    with one prediction per ROI (no TTA), and what reading the frames alone takes."""
+    """The start-up batch: suggest() for every ROI of the store (default mix), wall time, after a
+    first call for one ROI (which imports torch); the same with one prediction per ROI (no TTA),
+    and what reading the frames alone takes."""
     from annotator.store import LabelStore
 
     out = {"store": str(store), "run": str(run_dir)}
+    with LabelStore(store, readonly=True) as s:
+        r0 = s.rois()[0]
+    t0 = time.perf_counter()
+    suggest(run_dir, store, [(r0.frame_id, r0.roi_id)])  # imports torch: once per process, not per batch
+    out["first_call_seconds"] = time.perf_counter() - t0
     for name, tta in (("default", DEFAULT_TTA), ("single", TTA(mirror=False, samples=1))):
         t0 = time.perf_counter()
         sugs = suggest(run_dir, store, tta=tta)
@@ -299,16 +310,61 @@ def fmt(r: dict) -> str:
             f"top10%-in-top20% {r['top10_in_top20_combined']:.2f}")
 
 
+SPEED_TARGET_MS = 50.0  # per ROI in the start-up batch: a 1,000-ROI store in under a minute
+
+
+def speed(a) -> dict:
+    """The start-up batch on full 512x424 frames, quick enough for ``make bench``: a small synthetic
+    store (10 animals), a network of the default shape trained for 1 epoch (the time does not
+    depend on the weights)."""
+    work = a.work / "speed"
+    work.mkdir(parents=True, exist_ok=True)
+    store, ts, out = work / "synth10.h5", work / "all.h5", work / "run_e1"
+    if not store.exists():
+        run(["synth", "--preset", "none", "--n-animals", "10", "--seed", "16", "--out", str(store), "--no-progress"])
+    if not ts.exists():
+        run(["export", str(store), "--labels", "references", "--out", str(ts), "--split", "train"])
+    if not (out / "best.pt").is_file():
+        run(["train", str(ts), "--out", str(out), "--overwrite", "--epochs", "1"])
+    b = timed_batch(out, store)
+    return {"set": "speed: 10 synthetic animals (20 full 512x424 frames)", "batch": b,
+            "forward_ms_per_crop": forward_speed(out), "target_ms_per_roi": SPEED_TARGET_MS,
+            "pass": b["default"]["ms_per_roi"] <= SPEED_TARGET_MS}
+
+
+def print_batch(part: dict) -> None:
+    b = part["batch"]
+    for name in ("default", "single"):
+        print(f"  start-up batch ({name}): {b[name]['rois']} ROIs in {b[name]['seconds']:.2f} s = "
+              f"{b[name]['ms_per_roi']:.1f} ms per ROI")
+    print(f"  reading the frames alone: {b['read_frames_seconds']:.2f} s; the first call (one ROI, imports torch): "
+          f"{b['first_call_seconds']:.2f} s")
+    if "forward_ms_per_crop" in part:
+        print("  forward, ms per crop: " + ", ".join(f"{k} {v:.2f}" for k, v in part["forward_ms_per_crop"].items()))
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--work", type=Path, default=REPO / "runs" / "suggest")
-    ap.add_argument("--epochs", type=int, default=60, help="training epochs (the default recipe has 150)")
-    ap.add_argument("--animals", type=int, default=50, help="animals of the synthetic set")
-    ap.add_argument("--only", choices=("real", "synth"), default=None)
+    ap.add_argument("--study", action="store_true",
+                    help="the full study (trains 5 CV folds and a synthetic model where missing: 30+ minutes); "
+                         "without it only the start-up batch speed (a minute)")
+    ap.add_argument("--epochs", type=int, default=150, help="training epochs of the study (the default recipe's 150)")
+    ap.add_argument("--animals", type=int, default=50, help="animals of the study's synthetic set")
+    ap.add_argument("--only", choices=("real", "synth"), default=None, help="only one set of the study")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
     a.work.mkdir(parents=True, exist_ok=True)
     os.environ.setdefault("OMP_NUM_THREADS", "1")
+    if not a.study:
+        part = speed(a)
+        if a.json:
+            print(json.dumps(part, indent=2))
+        else:
+            print(part["set"])
+            print_batch(part)
+            print("PASS" if part["pass"] else f"FAIL: target {SPEED_TARGET_MS:g} ms per ROI")
+        return 0 if part["pass"] else 1
     out = {}
     if a.only in (None, "real"):
         out["real"] = real_ears(a)
@@ -327,13 +383,7 @@ def main() -> int:
                 r = part["implied"][name]
                 print(f"  signal {name:16s} rho comb {r['spearman_combined']:.2f} [{r['spearman_combined_90'][0]:.2f}, "
                       f"{r['spearman_combined_90'][1]:.2f}] top10%-in-top20% {r['top10_in_top20_combined']:.2f}")
-            b = part["batch"]
-            for name in ("default", "single"):
-                print(f"  start-up batch ({name}): {b[name]['rois']} ROIs in {b[name]['seconds']:.2f} s = "
-                      f"{b[name]['ms_per_roi']:.1f} ms per ROI")
-            print(f"  reading the frames alone: {b['read_frames_seconds']:.2f} s")
-            if "forward_ms_per_crop" in part:
-                print("  forward, ms per crop: " + ", ".join(f"{k} {v:.2f}" for k, v in part["forward_ms_per_crop"].items()))
+            print_batch(part)
     return 0
 
 
