@@ -10,7 +10,7 @@ points; with ``mirror`` each crop is also predicted mirrored in the crop frame's
 (:func:`annotator.model.data.mirror`) and its prediction mirrored back. ``batch`` = 1 (the
 default) runs each crop through ``annotator predict``'s fused batch-1 network
 (:class:`annotator.model.infer.FusedPlaneNet`), by default on one torch thread: on the shared
-2-core CPU it measured 2-5x faster per crop than the plain network on batches of 8 or 64 crops,
+2-core CPU it measured 2-9x faster per crop than the plain network on batches of 8 or 64 crops,
 and two threads, 1.4x faster when the machine was quiet, were up to 50x slower when other jobs
 ran (docs/benchmarks.md, "Model in the loop"); ``batch`` > 1 runs the plain network on batches
 of that many crops.
@@ -26,8 +26,8 @@ ordering key of :func:`order_by_uncertainty`. docs/benchmarks.md ("Model in the 
 how well each mix of augmentations ranks the real errors. On a synthetic set against its
 noise-free references the default mix (mirror, 4 crops, 20 mm jitter: 8 predictions) ranked
 them best of the mixes tried (Spearman 0.33); on the real ears, where the model's error is
-below the human inter-rater error and so mostly the expert's own, no mix ranked them (-0.1 to
-0.1). The mean of the augmentations is itself more accurate than one prediction (the mirrored
+below the human inter-rater error and so mostly the expert's own, no mix ranked them (Spearman
+-0.12 to 0.13 over the mixes and two training recipes). The mean of the augmentations is itself more accurate than one prediction (the mirrored
 ones most: 11 % less angle error on the real ears).
 
 The random draws of an ROI are seeded by (``tta.seed``, frame id, ROI id): a suggestion does not
