@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import multiprocessing as mp
 import sys
 import tempfile
 import time
@@ -50,6 +51,56 @@ def kinect_frame(seed: int):
     return Frame(np.asarray(pts, dtype=np.float32).reshape(-1, 3), cols, shape=(h, w), intrinsics=KINECT_V2)
 
 
+def idle_browser(port: int, seconds: float) -> None:
+    """A second browser: connected, receiving, doing nothing."""
+    from annotator._viser_client import ViserTestClient
+
+    c = ViserTestClient(port, record=False)
+    time.sleep(seconds)
+    c.close()
+
+
+def drive_browser(port: int, n_frames: int, switches: int, clicks: int, think_ms: float, results, go) -> None:
+    """The labeler's browser: 20 warm-up switches, then ``switches`` switches (time until the
+    new cloud is in, bytes received) and ``clicks`` clicks on the cloud."""
+    from annotator._viser_client import ViserTestClient
+
+    c = ViserTestClient(port, record=False)
+    c.wait_for(lambda: c.node("/cloud") and c.command_by_label("Next frame"), timeout=60, what="first frame")
+    state = {"index": 0}
+
+    def step() -> tuple[float, int]:
+        before, b0 = c.count("PointCloudMessage"), c.bytes_received
+        t0 = time.perf_counter()
+        if state["index"] + 1 < n_frames:
+            c.hotkey("Next frame")
+            state["index"] += 1
+        else:
+            c.set_value("Go to #", 1)
+            state["index"] = 0
+        c.wait_for(lambda: c.count("PointCloudMessage") > before, timeout=60, what="new cloud")
+        dt = (time.perf_counter() - t0) * 1000.0
+        time.sleep(0.05)  # the switch's last messages
+        if think_ms > 0:
+            time.sleep(think_ms / 1000.0)
+        return dt, c.bytes_received - b0
+
+    for _ in range(20):
+        step()
+    results.put("warm")
+    go.get(timeout=600)  # the parent has reset its counters
+    e2e, sent = zip(*[step() for _ in range(switches)])
+    pts = np.asarray(c.node("/cloud")["props"]["points"]).reshape(-1, 3)
+    rng = np.random.default_rng(0)
+    for i in rng.choice(len(pts), size=min(clicks, len(pts)), replace=False):
+        before = c.bytes_received
+        c.click_scene((0.0, 0.0, 0.0), tuple(float(v) for v in pts[i]))
+        c.wait_for(lambda: c.bytes_received > before, timeout=30, what="the click's answer")
+        time.sleep(0.03)
+    results.put({"e2e": list(e2e), "bytes": list(sent)})
+    c.close()
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--switches", type=int, default=300)
@@ -60,8 +111,6 @@ def main() -> int:
     ap.add_argument("--prefetch", action="store_true", help="let the app prefetch the next frame (as `serve` does); off by default so every switch reads from the store")
     ap.add_argument("--think-ms", type=float, default=0.0, help="pause between switches, as a labeler would (lets a prefetch finish)")
     args = ap.parse_args()
-
-    from annotator._viser_client import ViserTestClient
 
     from annotator.app.labeling import LabelingApp
     from annotator.store import LabelStore
@@ -83,56 +132,35 @@ def main() -> int:
                 sug = {(fid, roi): Suggestion(np.array([x, -0.05, 1.15]), np.array([0.0, 0.0, -1.0]), 0.004, 3.0, "bench")
                        for fid in ids for roi, x in (("ear_left", -0.1), ("ear_right", 0.1))}
             app = LabelingApp(path, "bench", 1, port=0, cache_frames=2, prefetch=args.prefetch, suggestions=sug)
-        client = ViserTestClient(app.port, record=False)
-        other = ViserTestClient(app.port, record=False)  # a second browser, idle
+        # The "browsers" run in their own processes, as real ones do: a client decoding 3 MB
+        # clouds in this process would hold the GIL the server needs, and time itself in.
+        ctx = mp.get_context("spawn")
+        results, go = ctx.Queue(), ctx.Queue()
+        idle = ctx.Process(target=idle_browser, args=(app.port, args.switches * 2), daemon=True)
+        idle.start()
+        driver = ctx.Process(target=drive_browser, args=(app.port, len(ids), args.switches, args.clicks, args.think_ms, results, go), daemon=True)
         try:
-            client.wait_for(lambda: client.node("/cloud") and client.command_by_label("Next frame"), timeout=30, what="first frame")
-            other.wait_for(lambda: other.node("/cloud"), timeout=30, what="second browser's frame")
-            t_end = time.monotonic() + 10
+            t_end = time.monotonic() + 30
+            while len(app.clients) < 1 and time.monotonic() < t_end:
+                time.sleep(0.01)
+            driver.start()
             while len(app.clients) < 2 and time.monotonic() < t_end:
                 time.sleep(0.01)
-            desk = app.clients[min(app.clients)]
-            desk.wait_idle()
+            results.get(timeout=600)  # the driver's warm-up is done
+            desk = app.clients[max(app.clients)]  # the driven browser connected after the idle one
             n_points = len(desk.state.frame.points)
-            n_frames = len(app.workspace.order)
-            sent: list[int] = []
-
-            def step() -> float:
-                before = client.count("PointCloudMessage")
-                b0 = client.bytes_received
-                t0 = time.perf_counter()
-                if desk.state.index + 1 < n_frames:
-                    client.hotkey("Next frame")
-                else:
-                    client.set_value("Go to #", 1)  # back to the first frame
-                client.wait_for(lambda: client.count("PointCloudMessage") > before, timeout=30, what="new cloud")
-                desk.wait_idle()
-                dt = (time.perf_counter() - t0) * 1000.0
-                time.sleep(0.05)  # the switch's last messages
-                sent.append(client.bytes_received - b0)
-                if args.think_ms > 0:
-                    time.sleep(args.think_ms / 1000.0)
-                return dt
-
-            for _ in range(20):  # warm-up: allocator, caches, JIT-free but first-touch costs
-                step()
             rss_before = rss_mib()
             desk.switch_ms.clear()
-            sent.clear()
-            e2e = [step() for _ in range(args.switches)]
+            desk.click_ms.clear()
+            go.put(True)
+            out = results.get(timeout=1800)
             rss_after = rss_mib()
             server = np.asarray(desk.switch_ms[-args.switches:])
-            # Clicks on the cloud: rays from the sensor through random cloud points.
-            pts = desk.state.frame.points
-            rng = np.random.default_rng(0)
-            desk.click_ms.clear()
-            for i in rng.choice(len(pts), size=args.clicks, replace=False):
-                client.click_scene((0.0, 0.0, 0.0), tuple(float(v) for v in pts[i]))
-                desk.wait_idle()
             clicks = np.asarray(desk.click_ms)
+            e2e, sent = out["e2e"], out["bytes"]
         finally:
-            client.close()
-            other.close()
+            driver.join(timeout=30)
+            idle.terminate()
             with contextlib.redirect_stdout(sys.stderr):
                 app.stop()
 
