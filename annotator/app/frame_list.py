@@ -69,12 +69,14 @@ class FrameList:
         labels = []
         for i, fid, st in page_rows:
             status = ", ".join(f"{r}: {s}" for r, s in st.items()) or "no ROI"
-            labels.append(f"{'▶ ' if i == current else ''}#{i + 1} {fid} · {status}")
+            labels.append(f"#{i + 1} {fid} · {status}")
+        self.summary.content = f"{len(rows)} frames · page {self.page + 1} / {pages} · you are on #{current + 1}"
+        # Rebuild the rows only when they change (a status, the filter, the page), not on every
+        # frame switch: re-adding ten buttons costs more than the rest of a switch.
         key = (tuple(labels), self.page, pages, len(rows))
         if key == self._shown and not force:
             return
         self._shown = key
-        self.summary.content = f"{len(rows)} frames · page {self.page + 1} / {pages}"
         with self.folder:
             for b in self.buttons:
                 b.remove()

@@ -367,8 +367,6 @@ class DesktopClient:
             self._drawn_frame = st.frame_id
             if self.follow.value:
                 self.camera.preset("sensor")
-            if st.index + 1 < st.n_frames:
-                self.app.workspace.prefetch(self.app.workspace.order[st.index + 1])
         for m in st.messages:
             if m.level in ("warning", "error"):
                 self.notify("Not done" if m.level == "warning" else "Error", m.text, color="orange" if m.level == "warning" else "red")

@@ -150,8 +150,8 @@ class LabelingSession(UndoRedo):
         self.selected = next((r for r, w in self.working.items() if w.status not in DECIDED), next(iter(self.working), None))
         self.adding_roi = False
         self._moving = False
-        if index + 1 < n:
-            self.ws.prefetch(self.ws.order[index + 1])
+        if n > 1:  # the frame a labeler likely opens next (after the last: the first, as U wraps)
+            self.ws.prefetch(self.ws.order[(index + 1) % n])
         return self._publish()
 
     def next_frame(self) -> SessionState:
