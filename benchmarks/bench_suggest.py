@@ -102,6 +102,7 @@ def top_capture(unc: np.ndarray, err: np.ndarray, top_err: float = 0.10, top_unc
 def default_starts(store_path: Path, keys: list[tuple[str, str]]) -> dict:
     """The labeling app's start per ROI: (P0 = ROI centre, nz from the cloud centroid out through
     it; the centroid of the valid points, as PreparedFrame computes it)."""
+    from annotator.app.session import default_normal
     from annotator.store import LabelStore
 
     out = {}
@@ -112,9 +113,7 @@ def default_starts(store_path: Path, keys: list[tuple[str, str]]) -> dict:
             for r in s.rois(fid):
                 if (fid, r.roi_id) in keys:
                     c = np.asarray(r.center, dtype=np.float64)
-                    v = c - cen
-                    n = float(np.linalg.norm(v))
-                    out[(fid, r.roi_id)] = np.r_[c, v / n if n > 1e-3 else [0.0, 0.0, -1.0]]
+                    out[(fid, r.roi_id)] = np.r_[c, default_normal(c, cen)]
     return out
 
 

@@ -15,7 +15,9 @@ its events into session calls; every rule about what is saved lives here:
   (consecutive moves until :meth:`LabelingSession.end_move`), a save (undone by appending the
   previous version to the store's append-only history).
 - Blindness: a session reads only its own annotator's labels of its own round; rounds >= 2 show
-  the frames in a seeded shuffle (:func:`frame_order`).
+  the frames in a seeded shuffle (:func:`~annotator.app.workspace.frame_order`).
+- A model's suggestion (round 1) is a starting pose, never a label: it is saved only when
+  accepted (:meth:`accept_suggestion`) or moved, with provenance saying which.
 
 Positions are metres in the frame's camera frame; nz is a unit vector. Calls on one session are
 not thread-safe (a front end serialises them); the workspace serialises store access.
@@ -30,19 +32,29 @@ import numpy as np
 
 from annotator.app._security import BadMessage, valid_comment, valid_name
 from annotator.app.frames import PreparedFrame
+from annotator.app._suggest import Suggestions
 from annotator.app._undo import Edit, UndoRedo, Working
 from annotator.app.state import Message, RoiView, SessionState
 from annotator.app.tool import nearest_point_on_ray, roi_center_near
 from annotator.app.workspace import DECIDED, LabelingWorkspace
 from annotator.errors import AnnotatorError
 
-__all__ = ["CLICK_SPACINGS", "LabelingSession"]
+__all__ = ["CLICK_SPACINGS", "LabelingSession", "default_normal"]
 
 #: A click ray must pass within this many median point spacings of a cloud point to count.
 CLICK_SPACINGS = 3.0
 #: Tool poses further than this (m) from the cloud's bounding box are refused as malformed.
 MAX_TOOL_DISTANCE_M = 2.0
 PROVENANCE = "annotator serve"
+
+
+def default_normal(center: np.ndarray, centroid: np.ndarray) -> np.ndarray:
+    """The starting normal (3,) of an unlabelled ROI at ``center``: from the cloud's
+    ``centroid`` out through the ROI (an ear sticks out of the head, and its cut plane faces
+    roughly that way); -z (towards the sensor) where the two coincide."""
+    v = np.asarray(center, dtype=np.float64) - np.asarray(centroid, dtype=np.float64)
+    n = float(np.linalg.norm(v))
+    return v / n if n > 1e-3 else np.array([0.0, 0.0, -1.0])
 
 
 def check_annotator(name: object) -> str:
@@ -53,7 +65,7 @@ def check_annotator(name: object) -> str:
         raise AnnotatorError(f"annotator name: {exc}") from None
 
 
-class LabelingSession(UndoRedo):
+class LabelingSession(UndoRedo, Suggestions):
     """One labeler's state on a workspace: the open frame, its ROIs' working planes, the
     selection, undo / redo. Every public call returns the new :class:`SessionState`."""
 
@@ -121,12 +133,6 @@ class LabelingSession(UndoRedo):
         self._messages = []
         return self._state
 
-    def _suggestion_info(self, w: Working | None) -> tuple[str, float, float] | None:
-        if w is None or not w.suggested or w.placed:
-            return None
-        sug = self.ws.suggestions.get((self.frame_id, self.selected))
-        return None if sug is None else (str(sug.model), float(sug.spread_m), float(sug.spread_deg))
-
     def _require_frame(self) -> None:
         if self.frame is None:
             raise AnnotatorError("no frame open: call open() first")
@@ -193,12 +199,8 @@ class LabelingSession(UndoRedo):
         return Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
 
     def _default_nz(self, center: np.ndarray) -> np.ndarray:
-        """A starting normal for an unlabelled ROI: from the cloud centroid out through the ROI
-        (an ear sticks out of the head, and its cut plane faces roughly that way)."""
         assert self.frame is not None
-        v = np.asarray(center, dtype=np.float64) - self.frame.centroid
-        n = float(np.linalg.norm(v))
-        return v / n if n > 1e-3 else np.array([0.0, 0.0, -1.0])
+        return default_normal(center, self.frame.centroid)
 
     # ---- placing and moving -------------------------------------------------------------------
     def click(self, origin: Any, direction: Any) -> SessionState:
@@ -384,23 +386,6 @@ class LabelingSession(UndoRedo):
             self.selected = todo[0]
             return self._publish()
         return self.next_unlabeled()
-
-    def accept_suggestion(self) -> SessionState:
-        """Save the selected ROI's model suggestion as it is (status ok, provenance
-        ``suggest:NAME accepted``): the explicit act that a suggestion needs to become a label."""
-        self._require_frame()
-        self.end_move()
-        w = self.working.get(self.selected) if self.selected else None
-        if w is None or not w.suggested:
-            self._say("no model suggestion on this ROI to accept", "warning")
-            return self._publish()
-        if w.placed:
-            self._say(f"{self.selected}: you moved the suggested tool: save (Enter) keeps your plane", "warning")
-            return self._publish()
-        self._write(self.selected, "ok", accepted=True)
-        w.placed = True
-        self._say(f"accepted {w.suggested}'s suggestion for {self.selected}")
-        return self._publish()
 
     def mark(self, status: str, comment: str | None = None) -> SessionState:
         """Save the selected ROI as ``skip`` (needs no plane) or ``unsure`` (needs a plane the

@@ -1,0 +1,41 @@
+"""Model suggestions in a labeling session (private to :mod:`annotator.app.session`): an ROI
+the labeler has not labelled opens at the model's plane; accepting it is an explicit act."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from annotator.app._undo import Working
+
+if TYPE_CHECKING:  # pragma: no cover
+    from annotator.app.state import SessionState
+
+__all__ = ["Suggestions"]
+
+
+class Suggestions:
+    """Mixed into :class:`~annotator.app.session.LabelingSession` (it uses the session's frame,
+    selection, working planes and writes)."""
+
+    def _suggestion_info(self, w: Working | None) -> tuple[str, float, float] | None:
+        if w is None or not w.suggested or w.placed:
+            return None
+        sug = self.ws.suggestions.get((self.frame_id, self.selected))
+        return None if sug is None else (str(sug.model), float(sug.spread_m), float(sug.spread_deg))
+
+    def accept_suggestion(self) -> SessionState:
+        """Save the selected ROI's model suggestion as it is (status ok, provenance
+        ``suggest:NAME accepted``): the explicit act that a suggestion needs to become a label."""
+        self._require_frame()
+        self.end_move()
+        w = self.working.get(self.selected) if self.selected else None
+        if w is None or not w.suggested:
+            self._say("no model suggestion on this ROI to accept", "warning")
+            return self._publish()
+        if w.placed:
+            self._say(f"{self.selected}: you moved the suggested tool: save (Enter) keeps your plane", "warning")
+            return self._publish()
+        self._write(self.selected, "ok", accepted=True)
+        w.placed = True
+        self._say(f"accepted {w.suggested}'s suggestion for {self.selected}")
+        return self._publish()
