@@ -47,12 +47,11 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(REPO))
-from _common import annotator_cli as run  # noqa: E402
+from _common import annotator_cli as run  # benchmarks/ is the script's folder, first on sys.path
 
-from annotator.model.suggest import (  # noqa: E402
-    DEFAULT_TTA, HUMAN_ANGLE_DEG, HUMAN_POSITION_M, TTA, aggregate, augmented_predictions, suggest)
+from annotator.model.suggest import DEFAULT_TTA, HUMAN_ANGLE_DEG, HUMAN_POSITION_M, TTA, aggregate, augmented_predictions, suggest
+
+REPO = Path(__file__).resolve().parent.parent
 
 MIXES = {
     "single (no TTA)": TTA(mirror=False, samples=1),
