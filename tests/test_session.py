@@ -170,6 +170,8 @@ def test_p0_outside_the_crop_sphere_is_flagged(ws):
     assert not st.outside_crop
     st = s.move_tool((-0.05, 0.0, 0.92 + 0.16), (0.0, 0.0, -1.0))
     assert st.outside_crop and any("crop sphere" in m.text for m in st.messages)
+    st = s.move_tool((-0.05, 0.0, 0.92 + 0.17), (0.0, 0.0, -1.0))  # still outside: said once, not per update
+    assert st.outside_crop and not st.messages
 
 
 def test_malformed_tool_poses_are_refused(ws):

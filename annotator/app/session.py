@@ -83,6 +83,7 @@ class LabelingSession(UndoRedo, Suggestions):
         self._undo: dict[str, list[Edit]] = collections.defaultdict(list)
         self._redo: dict[str, list[Edit]] = collections.defaultdict(list)
         self._moving = False
+        self._was_outside = False
         self._messages: list[Message] = []
         self._version = 0
         self._state: SessionState | None = None
@@ -114,11 +115,12 @@ class LabelingSession(UndoRedo, Suggestions):
             w is not None and center is not None and w.placed
             and float(np.linalg.norm(w.p0 - center)) > self.ws.crop_radius_m
         )
-        if outside and not any("crop sphere" in m.text for m in self._messages):
+        if outside and not self._was_outside:  # once per crossing, not on every drag update
             self._say(
                 f"P0 is {np.linalg.norm(w.p0 - center) * 1000:.0f} mm from the ROI centre, outside the "
                 f"{self.ws.crop_radius_m:.2f} m crop sphere the model sees", "warning",
             )
+        self._was_outside = outside
         done, total = self.ws.progress(self.annotator)
         self._state = SessionState(
             annotator=self.annotator, round=self.ws.round, index=self.index, n_frames=len(self.ws.order),
