@@ -181,6 +181,7 @@ class DesktopClient:
         self._drawn_frame: str | None = None
         self._cloud: Any = None
         self._others: list[Any] = []
+        self._others_key: tuple | None = None
         self._sphere: Any = None
         self._sphere_key: tuple | None = None
         self._name_shown: str | None = self.session.annotator
@@ -385,10 +386,13 @@ class DesktopClient:
 
     def _draw_rois(self, st: SessionState) -> None:
         scene = self.client.scene
-        scene_draw.remove_nodes(self._others)
-        self._others = []
-        for r in st.rois:
-            if r.roi_id != st.selected and r.status in DECIDED and r.p0 is not None:
+        others = [r for r in st.rois if r.roi_id != st.selected and r.status in DECIDED and r.p0 is not None]
+        key = (st.frame_id, tuple((r.roi_id, *r.p0.tolist(), *r.nz.tolist()) for r in others))
+        if key != self._others_key:  # not on every drag update of the selected ROI
+            self._others_key = key
+            scene_draw.remove_nodes(self._others)
+            self._others = []
+            for r in others:
                 nodes = scene_draw.draw_plane(scene, f"/labels/{r.roi_id}", r.p0, r.nz, color=OTHER_LABEL, radius=0.04, opacity=0.25)
                 self._others += [nodes.dot, nodes.arrow, nodes.disc]
         key = None if st.crop_center is None else (st.frame_id, st.selected, st.crop_radius_m)
