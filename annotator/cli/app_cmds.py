@@ -72,7 +72,7 @@ def serve(
             if https:
                 from annotator.app.vr.tls import self_signed_certificate, server_ssl_context
 
-                extra = [] if host in ("", "0.0.0.0", "::", "127.0.0.1", "localhost", "::1") else [host]
+                extra = _certificate_hosts(host)
                 cert, key = self_signed_certificate(hosts=extra)
                 ssl_ctx = server_ssl_context(cert, key)
                 print(f"annotator: --https: self-signed certificate {cert} (accept it once in the headset's browser)", flush=True)
@@ -113,6 +113,23 @@ def serve(
         app.server, stop, ready=lambda: print("annotator: Ctrl+C (or SIGTERM) stops the server; unsaved edits are saved first", flush=True)
     )
     return 0
+
+
+def _certificate_hosts(host: str) -> list[str]:
+    """The names a headset may use for this machine, beyond the loopback ones: the bound host,
+    or for a wildcard bind this machine's name and the address it resolves to."""
+    import socket
+
+    if host in ("127.0.0.1", "localhost", "::1"):
+        return []
+    if host not in ("", "0.0.0.0", "::"):
+        return [host]
+    names = [socket.gethostname()]
+    try:
+        names.append(socket.gethostbyname(names[0]))
+    except OSError:
+        pass
+    return [n for n in dict.fromkeys(names) if n and not n.startswith("127.")]
 
 
 def _suggestions(store: Path, round: int, run: Path | None, model_id: str | None) -> dict | None:
