@@ -2,6 +2,7 @@
 
 Write to a temporary file beside the target, fsync it, rename it over the target, fsync the
 directory (the rename itself is only durable once the directory entry is on disk).
+:func:`read_fd` is the reading side: at most a given number of bytes from an open descriptor.
 """
 
 from __future__ import annotations
@@ -12,7 +13,20 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import IO, Iterator
 
-__all__ = ["atomic_write", "commit_tmp", "fsync_path"]
+__all__ = ["atomic_write", "commit_tmp", "fsync_path", "read_fd"]
+
+
+def read_fd(fd: int, size: int) -> bytes:
+    """Up to ``size`` bytes from file descriptor ``fd``'s current offset (fewer at end of
+    file), read in 16 MiB pieces so a short read never stops it early."""
+    chunks, left = [], int(size)
+    while left > 0:
+        b = os.read(fd, min(left, 1 << 24))
+        if not b:
+            break
+        chunks.append(b)
+        left -= len(b)
+    return b"".join(chunks)
 
 
 def fsync_path(path: str | os.PathLike) -> None:

@@ -10,6 +10,7 @@ from typing import Iterator
 
 import numpy as np
 
+from annotator.atomic import read_fd
 from annotator.clouds.camera import CameraIntrinsics
 from annotator.clouds.frame import Frame
 from annotator.errors import CloudReadError
@@ -89,14 +90,7 @@ def read_bytes(path: Path, max_bytes: int | None = None) -> bytes:
             raise CloudReadError(path, f"is {kind}, not a regular file; refusing to read it")
         if st.st_size > limit:
             raise CloudReadError(path, f"file is {st.st_size} bytes, more than the {limit}-byte limit of this reader")
-        chunks, left = [], st.st_size
-        while left > 0:
-            b = os.read(fd, min(left, 1 << 24))
-            if not b:
-                break
-            chunks.append(b)
-            left -= len(b)
-        data = b"".join(chunks)
+        data = read_fd(fd, st.st_size)
     except CloudReadError:
         raise
     except OSError as exc:

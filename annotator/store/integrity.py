@@ -23,6 +23,7 @@ import re
 import stat
 from pathlib import Path
 
+from annotator.atomic import read_fd
 from annotator.errors import SchemaError, StoreDamagedError
 
 __all__ = ["HEADER_SIZE", "frame_image", "read_verified", "write_file"]
@@ -66,14 +67,7 @@ def read_verified(path: Path, what: str) -> tuple[bytes, bool]:
             raise SchemaError(f"{path}: the {what} is not a regular file")
         if st.st_size > MAX_FILE_BYTES:
             raise SchemaError(f"{path}: the {what} is {st.st_size} bytes, more than the {MAX_FILE_BYTES} this reads")
-        chunks, left = [], st.st_size
-        while left > 0:
-            b = os.read(fd, min(left, 1 << 24))
-            if not b:
-                break
-            chunks.append(b)
-            left -= len(b)
-        data = b"".join(chunks)
+        data = read_fd(fd, st.st_size)
     finally:
         os.close(fd)
     if data[:8] == _HDF5_SIG:

@@ -19,7 +19,7 @@ import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from annotator.atomic import fsync_path
+from annotator.atomic import fsync_path, read_fd
 from annotator.errors import SchemaError, StoreDamagedError, StoreError
 from annotator.store.layout import SCHEMA_VERSION
 
@@ -113,15 +113,7 @@ def read_journal(path: Path, start: int = 0, expect_ident: tuple[int, int] | Non
         if start > size:
             raise FileNotFoundError(str(path))  # shrunk: replaced or truncated, reload
         os.lseek(fd, start, os.SEEK_SET)
-        chunks = []
-        remaining = size - start
-        while remaining > 0:
-            b = os.read(fd, min(remaining, 1 << 24))
-            if not b:
-                break
-            chunks.append(b)
-            remaining -= len(b)
-        data = b"".join(chunks)
+        data = read_fd(fd, size - start)
     finally:
         os.close(fd)
     gen: str | None = None
