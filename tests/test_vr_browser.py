@@ -22,6 +22,7 @@ import pytest
 from annotator.app.workspace import LabelingWorkspace
 from annotator.app.vr.server import CLOUD_MAGIC, VRFrontEnd, decode_cloud
 from annotator.store import LabelStore
+from test_vr_server import _store
 from viser_client import CHROMIUM, CHROMIUM_ARGS
 
 REPO = Path(__file__).resolve().parent.parent
@@ -46,17 +47,6 @@ def _need_browser():
             pytest.skip("node/npm are missing, so the emulated headset (npm iwer) cannot be installed")
         pytest.fail(f"{IWER} is missing: run `npm ci` in the repository (make test does)")
     return pytest.importorskip("playwright.sync_api", reason="playwright (python) is not installed")
-
-
-def _store(path: Path, n: int = 2) -> list[str]:
-    """The first ``n`` frames of the committed sample dataset with their ROIs, no labels."""
-    with LabelStore(path) as out, LabelStore(SAMPLE, readonly=True) as src:
-        ids = src.frame_ids()[:n]
-        for fid in ids:
-            out.add_frame(src.load_frame(fid), frame_id=fid)
-            for roi in src.rois(fid):
-                out.add_roi(fid, roi.roi_id, center=tuple(roi.center))
-    return ids
 
 
 def _m4(a) -> np.ndarray:

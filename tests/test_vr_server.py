@@ -28,6 +28,7 @@ SAMPLE = REPO / "datasets" / "sample" / "sample.h5"
 
 
 def _store(path: Path, n: int = 2) -> list[str]:
+    """The first ``n`` frames of the committed sample dataset with their ROIs, no labels."""
     with LabelStore(path) as out, LabelStore(SAMPLE, readonly=True) as src:
         ids = src.frame_ids()[:n]
         for fid in ids:
