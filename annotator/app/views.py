@@ -70,12 +70,7 @@ def fit_sphere(
     in its middle. The camera looks parallel to ``forward``; its look-at point (the orbit pivot)
     lies on the view axis at the sphere's depth."""
     c = np.asarray(center, dtype=np.float64).reshape(3)
-    f = np.asarray(forward, dtype=np.float64).reshape(3)
-    f = f / np.linalg.norm(f)
-    u = np.asarray(up, dtype=np.float64).reshape(3)
-    u = u - (u @ f) * f
-    u = u / np.linalg.norm(u)
-    right = np.cross(f, u)
+    right, u, f = _basis(forward, up)
     free = 1.0 - float(panel_fraction)
     t_v = float(np.tan(fov / 2.0))
     t_h = t_v * float(aspect)
@@ -134,11 +129,7 @@ def side_view(center: np.ndarray, radius: float, side: str, **kw: float) -> View
 def project(view: View, point: np.ndarray, aspect: float) -> tuple[float, float]:
     """Normalised device coordinates (x right, y up, each -1..1 across the window) of ``point``
     in ``view``: for tests and for checking a view frames what it should."""
-    f = view.look_at - view.position
-    f = f / np.linalg.norm(f)
-    u = view.up - (view.up @ f) * f
-    u = u / np.linalg.norm(u)
-    right = np.cross(f, u)
+    right, u, f = _basis(view.look_at - view.position, view.up)
     rel = np.asarray(point, dtype=np.float64) - view.position
     depth = rel @ f
     t_v = np.tan(view.fov / 2.0)
