@@ -341,6 +341,18 @@ def summarize_errors(position_m: np.ndarray, angle_deg: np.ndarray) -> ErrorSumm
     return ErrorSummary(int(pos.size), float(pos.mean()), float(pos.std()), float(ang.mean()), float(ang.std()))
 
 
+def position_components_m(p0: np.ndarray, ref_p0: np.ndarray, ref_nz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The P0 error split against a reference plane, (N,3) x3 -> (along nz m (N,), in the plane m (N,)).
+
+    Along nz: |(p0 - ref_p0) . n| with n the unit ``ref_nz`` (how far the tool cuts off the
+    labelled plane); in the plane: the rest, so that along^2 + in_plane^2 = position error^2."""
+    d = np.asarray(p0, dtype=np.float64).reshape(-1, 3) - np.asarray(ref_p0, dtype=np.float64).reshape(-1, 3)
+    n = np.asarray(ref_nz, dtype=np.float64).reshape(-1, 3)
+    n = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+    along = np.abs(np.einsum("ij,ij->i", d, n))
+    return along, np.sqrt(np.maximum((d * d).sum(1) - along * along, 0.0))
+
+
 def compare_planes(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per-row errors between (N,6) ``[P0, nz]`` arrays: (position m (N,), angle deg (N,))."""
     a = np.asarray(a, dtype=np.float64).reshape(-1, 6)

@@ -7,7 +7,8 @@ benchmarks/cv_real_ears.py when present; otherwise the default architecture with
 weights, which costs the same arithmetic). The frame is the tests' toy Kinect V2 frame
 (tests/toy_frames.py: 512x424, two ear patches); the crop is the run's crop spec. Prints the
 median and p90 over ``--repeats`` calls after a warm-up; exits 1 when the median exceeds
-``--target-ms`` (10 ms).
+``--target-ms`` (5 ms). With the recipe's mirror mean (``NetConfig.mirror_mean``) the forward is
+the crop and its mirror as one batch; ``--no-mirror-mean`` times the single pass instead.
 """
 
 from __future__ import annotations
@@ -29,7 +30,8 @@ def main() -> int:
     ap.add_argument("--backend", choices=["torch", "onnx", "eager"], default="torch")
     ap.add_argument("--repeats", type=int, default=300)
     ap.add_argument("--threads", type=int, default=0)
-    ap.add_argument("--target-ms", type=float, default=10.0)
+    ap.add_argument("--target-ms", type=float, default=5.0)
+    ap.add_argument("--no-mirror-mean", action="store_true", help="time a single pass (no mean with the mirror)")
     ap.add_argument("--width", type=int, default=None, help="untrained net with this last point-layer width (1024 = the paper)")
     ap.add_argument("--fc", type=int, nargs="+", default=None, help="with --width: FC widths (paper: 512 256)")
     ap.add_argument("--json", action="store_true")
@@ -57,9 +59,12 @@ def main() -> int:
         d = TrainConfig()
         mlp = d.mlp if a.width is None else d.mlp[:-1] + (a.width,)
         fc = d.fc if a.fc is None else tuple(a.fc)
-        model = build_network(NetConfig(arch=d.arch, mlp=mlp, fc=fc, dropout=d.dropout, p0_head=d.p0_head)).eval()
+        model = build_network(NetConfig(arch=d.arch, mlp=mlp, fc=fc, dropout=d.dropout, p0_head=d.p0_head,
+                                        mirror_mean=d.mirror_mean)).eval()
         spec = CropSpec()
         source = ("untrained (--width given)" if a.width is not None else "default architecture, initial weights (no trained run found)")
+    if a.no_mirror_mean:
+        model.config.mirror_mean = False
     n = spec.n_points
     if a.backend == "torch":
         net = FusedPlaneNet(model, n, a.threads)
@@ -85,7 +90,7 @@ def main() -> int:
         times.append((time.perf_counter() - t0) * 1000.0)
     cfg = model.config
     res = {"median_ms": float(np.median(times)), "p90_ms": float(np.percentile(times, 90)), "points": n,
-           "arch": f"{cfg.arch} mlp={list(cfg.mlp)} fc={list(cfg.fc)} p0_head={cfg.p0_head}",
+           "arch": f"{cfg.arch} mlp={list(cfg.mlp)} fc={list(cfg.fc)} p0_head={cfg.p0_head} mirror_mean={cfg.mirror_mean}",
            "backend": a.backend,
            "threads": torch.get_num_threads(), "frame": "512x424", "model": source}
     if a.json:

@@ -1,25 +1,30 @@
 """5-fold cross-validation on the 70 real ears, all through the CLI, with the default recipe.
 
-    python benchmarks/cv_real_ears.py [--work runs/cv_real_ears] [--folds 5] [--json] [-- EXTRA TRAIN ARGS]
+    python benchmarks/cv_real_ears.py [--work runs/cv_real_ears] [--folds 5] [--seeds 0 1] [--jobs 2]
+                                      [--json] [-- EXTRA TRAIN ARGS]
 
 Steps (each an ``annotator`` command, run with ``nice``):
   annotator import ../shared/data/real_ears --store WORK/real_ears.h5 --annotator expert
   annotator export WORK/real_ears.h5 --out WORK/foldK.h5 --folds 5 --fold K      (K = 0..4)
-  annotator train WORK/foldK.h5 --out WORK/foldK                                  (timed)
-  annotator evaluate WORK/foldK WORK/foldK.h5 --json --split test
-Prints one row per fold, the pooled test error over all 70 ears (n-weighted means; the pooled
-std from the folds' means and stds) and the mean-plane baseline; exits 1 when the pooled error
-misses 0.015 m / 8 degrees or a fold's training took more than 20 minutes.
+  annotator train WORK/foldK.h5 --out WORK/seedS/foldK --seed S                   (timed; --jobs at a time)
+  annotator evaluate WORK/seedS/foldK WORK/foldK.h5 --json --split test --per-sample WORK/seedS/foldK/test.csv
+Prints one row per fold and seed, each seed's pooled test error over all 70 ears (n-weighted
+means; the pooled std from the folds' means and stds), the spread over folds and seeds, what
+the position error consists of (along nz: the distance of the predicted P0 from the labelled
+plane; in the plane), the hardest ears, and the mean-plane baseline. Exits 1 when a seed's
+pooled error misses 0.0065 m / 4.5 degrees or a fold's training took more than 10 minutes.
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import math
 import os
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -60,12 +65,24 @@ def mean_baseline(trainsets: list[Path]) -> dict:
     return summarize_errors(np.concatenate(pos), np.concatenate(ang)).as_dict()
 
 
+TARGET = {"position_mae_m": 0.0065, "angle_mae_deg": 4.5, "train_seconds": 600}
+
+
+def read_samples(path: Path) -> list[dict]:
+    with open(path, newline="") as fh:
+        return [{k: (v if k in ("frame_id", "roi", "split") else float(v)) for k, v in r.items()}
+                for r in csv.DictReader(fh)]
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--work", type=Path, default=REPO / "runs" / "cv_real_ears")
     ap.add_argument("--data", type=Path, default=Path(os.environ.get("ANNOTATOR_SHARED_DATA", REPO.parent / "shared" / "data")) / "real_ears")
     ap.add_argument("--folds", type=int, default=5)
     ap.add_argument("--only", type=int, nargs="*", default=None, help="run only these folds")
+    ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1], help="training seeds (default 0 1)")
+    ap.add_argument("--jobs", type=int, default=2, help="trainings at a time (each one thread)")
+    ap.add_argument("--worst", type=int, default=8, help="list this many hardest ears")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("train_args", nargs="*", help="extra `annotator train` arguments (after --)")
     a = ap.parse_args()
@@ -73,38 +90,72 @@ def main() -> int:
     store = a.work / "real_ears.h5"
     if not store.exists():
         run(["import", str(a.data), "--store", str(store), "--annotator", "expert"])
-    rows, trainsets = [], []
-    for k in range(a.folds):
-        if a.only is not None and k not in a.only:
-            continue
-        ts = a.work / f"fold{k}.h5"
-        out = a.work / f"fold{k}"
-        run(["export", str(store), "--out", str(ts), "--folds", str(a.folds), "--fold", str(k)])
+    folds = [k for k in range(a.folds) if a.only is None or k in a.only]
+    trainsets = {}
+    for k in folds:
+        trainsets[k] = a.work / f"fold{k}.h5"
+        run(["export", str(store), "--out", str(trainsets[k]), "--folds", str(a.folds), "--fold", str(k)])
+
+    def job(seed_fold: tuple[int, int]) -> dict:
+        seed, k = seed_fold
+        out = a.work / f"seed{seed}" / f"fold{k}"
         t0 = time.perf_counter()
-        run(["train", str(ts), "--out", str(out), "--overwrite", *a.train_args])
+        run(["train", str(trainsets[k]), "--out", str(out), "--overwrite", "--seed", str(seed), *a.train_args])
         secs = time.perf_counter() - t0
-        res = json.loads(run(["evaluate", str(out), str(ts), "--json", "--split", "test"], capture=True))["test"]
-        rows.append({"fold": k, "train_seconds": secs, **res})
-        trainsets.append(ts)
-        print(f"fold {k}: {res['n']} test ears, {res['position_mae_m']:.4f} ({res['position_std_m']:.4f}) m, "
+        per = out / "test.csv"
+        res = json.loads(run(["evaluate", str(out), str(trainsets[k]), "--json", "--split", "test",
+                              "--per-sample", str(per)], capture=True))["test"]
+        print(f"seed {seed} fold {k}: {res['n']} test ears, {res['position_mae_m']:.4f} ({res['position_std_m']:.4f}) m, "
               f"{res['angle_mae_deg']:.2f} ({res['angle_std_deg']:.2f})°, training {secs / 60:.1f} min", file=sys.stderr)
-    total = pooled(rows)
-    base = mean_baseline(trainsets)
-    ok = total["position_mae_m"] <= 0.015 and total["angle_mae_deg"] <= 8.0 and all(r["train_seconds"] <= 1200 for r in rows)
-    result = {"folds": rows, "pooled": total, "mean_plane_baseline": base, "train_args": a.train_args,
-              "target": {"position_mae_m": 0.015, "angle_mae_deg": 8.0, "train_seconds": 1200}, "pass": ok}
+        return {"seed": seed, "fold": k, "train_seconds": secs, **res, "samples": read_samples(per)}
+
+    with ThreadPoolExecutor(max(1, a.jobs)) as pool:
+        rows = list(pool.map(job, [(s, k) for s in a.seeds for k in folds]))
+    seeds = []
+    for s in a.seeds:
+        mine = [r for r in rows if r["seed"] == s]
+        samples = [x for r in mine for x in r["samples"]]
+        seeds.append({"seed": s, **pooled(mine),
+                      "along_nz_mae_m": float(np.mean([x["along_nz_m"] for x in samples])),
+                      "in_plane_mae_m": float(np.mean([x["in_plane_m"] for x in samples])),
+                      "fold_std_position_m": float(np.std([r["position_mae_m"] for r in mine])),
+                      "fold_std_angle_deg": float(np.std([r["angle_mae_deg"] for r in mine]))})
+    over = {f"{key}_mae_{u}": float(np.mean([p[f"{key}_mae_{u}"] for p in seeds])) for key, u in (("position", "m"), ("angle", "deg"))}
+    over.update({f"seed_spread_{key}": float(np.ptp([p[f"{key}_mae_{u}"] for p in seeds]))
+                 for key, u in (("position", "m"), ("angle", "deg"))})
+    # the hardest ears: mean over seeds of each ear's errors
+    ears: dict[tuple, list] = {}
+    for r in rows:
+        for x in r["samples"]:
+            ears.setdefault((r["fold"], x["frame_id"], x["roi"]), []).append(x)
+    worst = sorted(({"fold": k, "frame_id": f, "roi": roi, "position_m": float(np.mean([x["position_m"] for x in xs])),
+                     "angle_deg": float(np.mean([x["angle_deg"] for x in xs]))} for (k, f, roi), xs in ears.items()),
+                   key=lambda e: -e["angle_deg"])[: a.worst]
+    base = mean_baseline(list(trainsets.values()))
+    ok = all(p["position_mae_m"] <= TARGET["position_mae_m"] and p["angle_mae_deg"] <= TARGET["angle_mae_deg"] for p in seeds) \
+        and all(r["train_seconds"] <= TARGET["train_seconds"] for r in rows)
+    for r in rows:
+        del r["samples"]
+    result = {"folds": rows, "seeds": seeds, "over_seeds": over, "hardest_ears": worst, "mean_plane_baseline": base,
+              "train_args": a.train_args, "target": TARGET, "pass": ok}
     if a.json:
         print(json.dumps(result, indent=2))
-    else:
-        print(f"{'fold':>5} {'n':>4} {'position m':>18} {'angle deg':>16} {'train min':>10}")
-        for r in rows:
-            print(f"{r['fold']:>5} {r['n']:>4} {r['position_mae_m']:>9.4f} ({r['position_std_m']:.4f})"
-                  f" {r['angle_mae_deg']:>7.2f} ({r['angle_std_deg']:.2f}) {r['train_seconds'] / 60:>10.1f}")
-        print(f"{'all':>5} {total['n']:>4} {total['position_mae_m']:>9.4f} ({total['position_std_m']:.4f})"
-              f" {total['angle_mae_deg']:>7.2f} ({total['angle_std_deg']:.2f})")
-        print(f"{'mean':>5} {base['n']:>4} {base['position_mae_m']:>9.4f} ({base['position_std_m']:.4f})"
-              f" {base['angle_mae_deg']:>7.2f} ({base['angle_std_deg']:.2f})   (predicting the mean train plane)")
-        print("PASS" if ok else "FAIL: target 0.015 m / 8 deg, 20 min per fold")
+        return 0 if ok else 1
+    print(f"{'seed':>4} {'fold':>5} {'n':>4} {'position m':>18} {'angle deg':>16} {'train min':>10}")
+    for r in rows:
+        print(f"{r['seed']:>4} {r['fold']:>5} {r['n']:>4} {r['position_mae_m']:>9.4f} ({r['position_std_m']:.4f})"
+              f" {r['angle_mae_deg']:>7.2f} ({r['angle_std_deg']:.2f}) {r['train_seconds'] / 60:>10.1f}")
+    for p in seeds:
+        print(f"{p['seed']:>4} {'all':>5} {p['n']:>4} {p['position_mae_m']:>9.4f} ({p['position_std_m']:.4f})"
+              f" {p['angle_mae_deg']:>7.2f} ({p['angle_std_deg']:.2f})   over folds: std {p['fold_std_position_m']:.4f} m,"
+              f" {p['fold_std_angle_deg']:.2f}°; along nz {p['along_nz_mae_m']:.4f} m, in the plane {p['in_plane_mae_m']:.4f} m")
+    print(f"{'':>4} {'mean':>5} {'':>4} {over['position_mae_m']:>9.4f} {'':>8} {over['angle_mae_deg']:>7.2f}"
+          f"   over {len(seeds)} seeds (spread {over['seed_spread_position']:.4f} m, {over['seed_spread_angle']:.2f}°)")
+    print(f"{'':>4} {'plane':>5} {base['n']:>4} {base['position_mae_m']:>9.4f} ({base['position_std_m']:.4f})"
+          f" {base['angle_mae_deg']:>7.2f} ({base['angle_std_deg']:.2f})   (predicting the mean train plane)")
+    print("hardest ears (mean over seeds): " + ", ".join(f"{e['frame_id']} {e['angle_deg']:.1f}° {e['position_m'] * 1000:.1f} mm" for e in worst))
+    print("PASS" if ok else f"FAIL: target {TARGET['position_mae_m']} m / {TARGET['angle_mae_deg']} deg for every seed, "
+          f"{TARGET['train_seconds'] // 60} min per fold")
     return 0 if ok else 1
 
 

@@ -19,11 +19,11 @@ from toy_frames import toy_frame
 TINY = dict(mlp=(16, 16, 32), fc=(32, 16), dropout=0.0)
 
 
-def _trained_like(arch: str, seed: int = 0, p0_head: str = "fc"):
+def _trained_like(arch: str, seed: int = 0, p0_head: str = "fc", mirror_mean: bool = False):
     """A tiny net with non-trivial batch-norm statistics (a few train-mode passes) and, for the
     vote head, non-zero vote weights (it starts at the centroid)."""
     torch.manual_seed(seed)
-    net = build_network(NetConfig(arch=arch, p0_head=p0_head, **TINY))
+    net = build_network(NetConfig(arch=arch, p0_head=p0_head, mirror_mean=mirror_mean, **TINY))
     net.train()
     with torch.no_grad():
         for _ in range(3):
@@ -159,10 +159,11 @@ def test_crop_is_centred_and_flags_resampling():
         make_crop(pts, [5.0, 5.0, 5.0], CropSpec(0.15, 128), rng, what="frame x")
 
 
+@pytest.mark.parametrize("mirror_mean", [False, True])
 @pytest.mark.parametrize("p0_head", P0_HEADS)
 @pytest.mark.parametrize("arch", ARCHS)
-def test_fused_inference_equals_the_network(arch, p0_head):
-    net = _trained_like(arch, seed=3, p0_head=p0_head)
+def test_fused_inference_equals_the_network(arch, p0_head, mirror_mean):
+    net = _trained_like(arch, seed=3, p0_head=p0_head, mirror_mean=mirror_mean)
     x = (torch.randn(128, 3) * 0.05).numpy()
     fused = FusedPlaneNet(net, 128)
     ref = net.predict(torch.from_numpy(x)[None])[0].numpy()
@@ -170,9 +171,11 @@ def test_fused_inference_equals_the_network(arch, p0_head):
     np.testing.assert_allclose(fused.predict(x), ref, atol=2e-5)  # buffers reused: same answer
 
 
-@pytest.mark.parametrize("arch, p0_head", [("full", "fc"), ("late", "fc"), ("full", "vote"), ("early", "vote")])
-def test_onnx_runtime_gives_the_same_numbers(tmp_path, arch, p0_head):
-    net = _trained_like(arch, seed=4, p0_head=p0_head)
+@pytest.mark.parametrize("arch, p0_head, mirror_mean", [("full", "fc", False), ("late", "fc", False),
+                                                       ("full", "vote", False), ("early", "vote", False),
+                                                       ("full", "vote", True)])
+def test_onnx_runtime_gives_the_same_numbers(tmp_path, arch, p0_head, mirror_mean):
+    net = _trained_like(arch, seed=4, p0_head=p0_head, mirror_mean=mirror_mean)
     path = export_onnx(net, tmp_path / "m.onnx", 128)
     ort = OrtPlaneNet(path)
     fused = FusedPlaneNet(net, 128)
@@ -180,6 +183,22 @@ def test_onnx_runtime_gives_the_same_numbers(tmp_path, arch, p0_head):
     for _ in range(3):
         x = rng.normal(scale=0.05, size=(128, 3)).astype(np.float32)
         np.testing.assert_allclose(ort.predict(x), fused.predict(x), atol=2e-5)
+
+
+@pytest.mark.parametrize("p0_head", P0_HEADS)
+def test_mirror_mean_makes_the_network_mirror_equivariant(p0_head):
+    """With mirror_mean the prediction for a mirrored crop is exactly the mirrored prediction,
+    and it is the mean of the plain network's prediction and its mirrored pass."""
+    net = _trained_like("full", seed=5, p0_head=p0_head, mirror_mean=True)
+    x = torch.randn(2, 128, 3) * 0.05
+    m = torch.tensor([-1.0, 1.0, 1.0])
+    with torch.no_grad():
+        out, out_m = net(x), net(x * m)
+        np.testing.assert_allclose(out_m.numpy(), (out * m.repeat(2)).numpy(), atol=1e-6)
+        net.config.mirror_mean = False
+        plain, plain_m = net(x), net(x * m)
+    np.testing.assert_allclose(out.numpy(), (0.5 * (plain + plain_m * m.repeat(2))).numpy(), atol=1e-6)
+    assert not np.allclose(plain.numpy(), out.numpy(), atol=1e-3)  # the plain network is not equivariant
 
 
 def test_window_crop_equals_a_full_scan():

@@ -56,6 +56,32 @@ def test_tiny_overfit_16_samples(tmp_path, p0_head):
     assert base.position_mae_m > 5 * r["position_mae_m"] and base.angle_mae_deg > 5 * r["angle_mae_deg"]
 
 
+def test_plane_loss_variants_measure_what_they_say():
+    """p0 l1 = mean distance in crop radii; nz angle = mean angle in radians, cos = 1 - cos; the
+    angle losses ignore the raw normal's length; gradients stay finite at a perfect prediction."""
+    from annotator.model.train import plane_loss
+
+    t = torch.tensor([[0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.03, 0.0, 0.0, 1.0, 0.0, 0.0]])
+    a = np.radians(10.0)
+    raw = torch.tensor([[0.0, 0.3, 0.4, 0.0, 2 * np.sin(a), 2 * np.cos(a)],
+                        [0.2, 0.0, 0.0, 3.0, 0.0, 0.0]], dtype=torch.float32, requires_grad=True)
+    scale = 0.15
+    d = np.array([0.5, 0.0])  # |(0, .3, .4) - 0| and |0.2 - 0.03 / 0.15|
+    l1 = plane_loss(raw, t, scale, nz_weight=0.0, p0_loss="l1")
+    assert abs(float(l1) - d.mean()) < 1e-4
+    ang = plane_loss(raw, t, scale, nz_weight=1.0, p0_loss="l1", nz_loss="angle") - l1
+    assert abs(float(ang) - a / 2) < 1e-5
+    cos = plane_loss(raw, t, scale, nz_weight=1.0, p0_loss="l1", nz_loss="cos") - l1
+    assert abs(float(cos) - (1 - np.cos(a)) / 2) < 1e-6
+    mse = plane_loss(raw, t, scale) - plane_loss(raw, t, scale, nz_weight=0.0)
+    assert float(mse) > 0.5  # MSE on the raw vector also penalises its length (2 and 3 here)
+    perfect = torch.tensor([[0.0, 0.0, 0.0, 0.0, 0.0, 1.0]], requires_grad=True)
+    plane_loss(perfect, t[:1], scale, p0_loss="l1", nz_loss="angle").backward()
+    assert torch.isfinite(perfect.grad).all()
+    with pytest.raises(TrainError, match="--nz-loss must be mse or cos or angle"):
+        TrainConfig(nz_loss="huber").validate()
+
+
 def test_seeded_runs_are_identical_and_resumable(tmp_path):
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
     cfg = TrainConfig(**TINY, epochs=3, batch_size=4)
@@ -109,8 +135,18 @@ def test_cli_export_train_evaluate_predict_round_trip(tmp_path, capsys):
     for f in ("best.pt", "last.pt", "log.csv", "loss.png", "config.json"):
         assert (run / f).is_file(), f
     capsys.readouterr()
-    assert main(["evaluate", str(run), str(ts), "--json"]) == 0
+    per = tmp_path / "per.csv"
+    assert main(["evaluate", str(run), str(ts), "--json", "--per-sample", str(per)]) == 0
     res = json.loads(capsys.readouterr().out)
+    import csv
+
+    rows = list(csv.DictReader(per.open()))
+    assert len(rows) == 10 and {r["split"] for r in rows} == {"train", "val", "test"}
+    for r in rows:  # the P0 error splits into its part along the labelled normal and in the plane
+        pos, along, inp = float(r["position_m"]), float(r["along_nz_m"]), float(r["in_plane_m"])
+        assert along <= pos + 1e-12 and inp <= pos + 1e-12 and abs(along ** 2 + inp ** 2 - pos ** 2) < 1e-9
+    test_rows = [r for r in rows if r["split"] == "test"]
+    assert abs(np.mean([float(r["angle_deg"]) for r in test_rows]) - res["test"]["angle_mae_deg"]) < 1e-9
     assert set(res) == {"train", "val", "test"}
     for sp, r in res.items():
         assert set(r) == {"n", "position_mae_m", "position_std_m", "angle_mae_deg", "angle_std_deg"}

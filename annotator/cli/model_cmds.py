@@ -77,8 +77,11 @@ def train(
     lr: float = 1e-3,
     warmup_epochs: int = 5,
     nz_weight: float = 1.0,
+    p0_loss: Literal["mse", "l1"] = "l1",
+    nz_loss: Literal["mse", "cos", "angle"] = "angle",
     jitter: float = 0.02,
     no_mirror: bool = False,
+    no_mirror_mean: bool = False,
     width: int = 256,
     fc: tuple[int, ...] = (256, 128),
     p0_head: Literal["vote", "fc"] = "vote",
@@ -103,9 +106,13 @@ def train(
         batch_size: Samples per step (over all processes).
         lr: Peak learning rate (AdamW).
         warmup_epochs: Epochs of linear learning-rate warm-up.
-        nz_weight: Weight of the normal's MSE against P0's (P0 in units of the crop radius).
+        nz_weight: Weight of the normal's loss against P0's (P0 in units of the crop radius).
+        p0_loss: P0 loss: mse (squared error) or l1 (the distance itself).
+        nz_loss: Normal loss: mse (on the raw vector), cos (1 - cos of the angle) or angle (radians).
         jitter: Load-time crop-centre jitter radius, metres (at most the export's --jitter).
         no_mirror: Switch off mirror augmentation (x axis).
+        no_mirror_mean: Predict from the crop alone, not the mean of the crop's and its mirror's
+            prediction (half the inference time; about 0.6 degrees more angle error on the real ears).
         width: Width of the last point layer (the paper: 1024; 256 is as accurate here and 4x faster).
         fc: Widths of the fully connected layers (the paper: 512 256).
         p0_head: How P0 comes out: vote (a softmax-weighted mean of per-point votes; 21-43 %
@@ -122,8 +129,8 @@ def train(
     from annotator.model.train import train as _train
 
     cfg = TrainConfig(arch=arch, epochs=epochs, batch_size=batch_size, lr=lr, warmup_epochs=warmup_epochs,
-                      nz_weight=nz_weight, p0_head=p0_head, dropout=dropout,
-                      jitter_m=jitter, mirror=not no_mirror, seed=seed, device=device, threads=threads,
+                      nz_weight=nz_weight, p0_loss=p0_loss, nz_loss=nz_loss, p0_head=p0_head, dropout=dropout,
+                      jitter_m=jitter, mirror=not no_mirror, mirror_mean=not no_mirror_mean, seed=seed, device=device, threads=threads,
                       init_from=str(init_from) if init_from else "")
     cfg.mlp = cfg.mlp[:-1] + (width,)
     cfg.fc = tuple(fc)
@@ -144,6 +151,7 @@ def evaluate(
     split: Optional[list[str]] = None,
     checkpoint: Literal["best", "last"] = "best",
     tta: int = 0,
+    per_sample: Optional[Path] = None,
 ) -> int:
     """Errors of a trained run per split: position MAE (std) m and angle MAE (std) degrees.
 
@@ -154,11 +162,20 @@ def evaluate(
         split: Only these splits.
         checkpoint: best (on validation) or last.
         tta: Average over this many extra resampled/mirrored copies of each crop.
+        per_sample: Also write each sample's errors to this CSV (frame_id, roi, split, position_m,
+            along_nz_m, in_plane_m, angle_deg): which ears are hardest, and whether the P0 error
+            lies off the labelled plane (along nz) or in it.
     """
     from annotator.figures import summary_table
     from annotator.model.evaluate import evaluate as _evaluate
+    from annotator.model.evaluate import evaluate_samples
 
-    res = _evaluate(run, trainset, split, checkpoint, tta=tta)
+    rows = evaluate_samples(run, trainset, split, checkpoint, tta=tta)
+    if per_sample is not None:
+        from annotator.store.exchange import write_rows
+
+        write_rows(rows, per_sample, format="csv")
+    res = _evaluate(run, trainset, split, checkpoint, tta=tta, samples=rows)
     print(_json.dumps(res, indent=2) if json else summary_table(res).text(position_digits=4))
     return 0
 

@@ -16,7 +16,7 @@ from annotator.errors import AnnotatorError
 class EvaluateError(AnnotatorError):
     """Evaluation cannot proceed (a split the training set lacks, a bad --tta)."""
 
-__all__ = ["EvaluateError", "evaluate", "predict_trainset"]
+__all__ = ["EvaluateError", "evaluate", "evaluate_samples", "predict_trainset"]
 
 
 def predict_trainset(model, ts, idx: np.ndarray, device: str = "cpu", tta: int = 0,
@@ -76,10 +76,12 @@ def _warn_accepted_suggestions(trainset: str | Path) -> None:
         )
 
 
-def evaluate(run: str | Path, trainset: str | Path, splits: list[str] | None = None, which: str = "best",
-             device: str = "cpu", tta: int = 0) -> dict[str, dict]:
-    """Per split: ``n, position_mae_m, position_std_m, angle_mae_deg, angle_std_deg``."""
-    from annotator.geometry import compare_planes, summarize_errors
+def evaluate_samples(run: str | Path, trainset: str | Path, splits: list[str] | None = None, which: str = "best",
+                     device: str = "cpu", tta: int = 0) -> list[dict]:
+    """One row per sample of the chosen splits: ``frame_id, roi, split, position_m, along_nz_m,
+    in_plane_m, angle_deg`` (the P0 error split along the labelled normal and in the plane by
+    :func:`annotator.geometry.position_components_m`)."""
+    from annotator.geometry import compare_planes, position_components_m
     from annotator.model.data import load_trainset
     from annotator.model.train import load_model, set_threads
 
@@ -93,9 +95,26 @@ def evaluate(run: str | Path, trainset: str | Path, splits: list[str] | None = N
         raise EvaluateError(f"{trainset}: no split {', '.join(map(repr, missing))} "
                             f"(the set has {', '.join(ts.splits())})")
     _warn_accepted_suggestions(trainset)
-    result: dict[str, dict] = {}
+    rows: list[dict] = []
     for sp in splits or ts.splits():
         idx = ts.indices(sp)
-        pred = predict_trainset(model, ts, idx, device, tta)
-        result[sp] = summarize_errors(*compare_planes(pred, ts.labels(idx))).as_dict()
-    return result
+        pred, lab = predict_trainset(model, ts, idx, device, tta), ts.labels(idx)
+        pos, ang = compare_planes(pred, lab)
+        along, in_plane = position_components_m(pred[:, :3], lab[:, :3], lab[:, 3:])
+        rows += [{"frame_id": str(ts.frame_id[i]), "roi": str(ts.roi[i]), "split": sp, "position_m": float(pos[j]),
+                  "along_nz_m": float(along[j]), "in_plane_m": float(in_plane[j]), "angle_deg": float(ang[j])}
+                 for j, i in enumerate(idx)]
+    return rows
+
+
+def evaluate(run: str | Path, trainset: str | Path, splits: list[str] | None = None, which: str = "best",
+             device: str = "cpu", tta: int = 0, samples: list[dict] | None = None) -> dict[str, dict]:
+    """Per split: ``n, position_mae_m, position_std_m, angle_mae_deg, angle_std_deg`` (from
+    ``samples``, the rows of :func:`evaluate_samples`, where given)."""
+    from annotator.geometry import summarize_errors
+    from annotator.model.data import load_trainset
+
+    rows = samples if samples is not None else evaluate_samples(run, trainset, splits, which, device, tta)
+    order = splits or load_trainset(trainset).splits()
+    return {sp: summarize_errors([r["position_m"] for r in rows if r["split"] == sp],
+                                 [r["angle_deg"] for r in rows if r["split"] == sp]).as_dict() for sp in order}

@@ -109,25 +109,31 @@ class FusedPlaneNet:
                 [(T(w), T(b)) for w, b in fc_layers],
             ))
         self._out_t = [None if o is None else (T(o[0]), T(o[1])) for o in self.out]
-        self._x = torch.zeros(n_points, 3)
+        # with mirror_mean the crop and its x mirror go through as one (2 n)-point batch
+        self.copies = c = 2 if getattr(cfg, "mirror_mean", False) else 1
+        self._x = torch.zeros(c * n_points, 3)
         self._buf = []
         for f_layers, fc_layers in self._t:
             self._buf.append((
-                [torch.empty(n_points, w.shape[1]) for w, _ in f_layers] if f_layers is not None else None,
-                [torch.empty(1, w.shape[1]) for w, _ in fc_layers],
+                [torch.empty(c * n_points, w.shape[1]) for w, _ in f_layers] if f_layers is not None else None,
+                [torch.empty(c, w.shape[1]) for w, _ in fc_layers],
             ))
         if self.vote is not None:
             self._vote_t = tuple(T(a) for a in self.vote)
-            self._vote_buf = (torch.empty(1, self.vote[0].shape[1]), torch.empty(n_points, self.vote[0].shape[1]),
-                              torch.empty(n_points, 4))
-        self._res = torch.empty(1, 6)
+            v = self.vote[0].shape[1]
+            self._vote_buf = (torch.empty(c, v), torch.empty(c * n_points, v), torch.empty(c * n_points, 4))
+        self._res = torch.empty(c, 6)
+        self._mirror = torch.tensor([-1.0, 1.0, 1.0])
 
     def forward_raw(self, points: np.ndarray) -> np.ndarray:
         """(n_points, 3) float32 metres, crop frame -> (6,) ``[P0 m, nz (unnormalised)]``."""
         import torch
 
+        n, c = self.n_points, self.copies
         with torch.inference_mode():
-            self._x.copy_(torch.from_numpy(np.asarray(points, dtype=np.float32)))
+            self._x[:n].copy_(torch.from_numpy(np.asarray(points, dtype=np.float32)))
+            if c == 2:
+                torch.mul(self._x[:n], self._mirror, out=self._x[n:])
             g = local = None
             for k, ((f_layers, fc_layers), (f_buf, fc_buf)) in enumerate(zip(self._t, self._buf)):
                 if f_layers is not None:
@@ -137,7 +143,7 @@ class FusedPlaneNet:
                         o.relu_()
                         h = o
                     local = h
-                    g = h.amax(dim=0, keepdim=True)
+                    g = h.view(c, n, -1).amax(dim=1)
                 h = g
                 for (w, b), o in zip(fc_layers, fc_buf):
                     torch.addmm(b, h, w, out=o)
@@ -150,25 +156,31 @@ class FusedPlaneNet:
                     torch.addmm(b, h, w, out=self._res[:, 3:])
                 if self.arch == "late":
                     break
-            return self._res[0].numpy().copy()
+            if c == 1:
+                return self._res[0].numpy().copy()
+            r = self._res.numpy().astype(np.float64)
+            r[1, [0, 3]] *= -1
+            return (0.5 * (r[0] + r[1])).astype(np.float32)
 
     def _p0_into(self, h, local) -> None:
-        """P0 (metres) from the P0 branch's FC output ``h`` (1, F) and point features ``local``."""
+        """P0 (metres) from the P0 branch's FC output ``h`` (c, F) and point features ``local``."""
         import torch
 
         if self.vote is None:
             w, b = self._out_t[0]
             torch.addmm(b, h, w, out=self._res[:, :3])
             return
+        n, c = self.n_points, self.copies
         wl, bl, wc, wo, bo = self._vote_t
         ctx, hid, o = self._vote_buf
         torch.addmm(bl[None], h, wc, out=ctx)
-        torch.addmm(ctx, local, wl, out=hid)
-        hid.relu_()
+        torch.mm(local, wl, out=hid)
+        hid.view(c, n, -1).add_(ctx[:, None, :]).relu_()
         torch.addmm(bo, hid, wo, out=o)
-        wgt = torch.softmax(o[:, 0], dim=0)
+        o3 = o.view(c, n, 4)
+        wgt = torch.softmax(o3[:, :, 0], dim=1)
         o[:, 1:] += self._x
-        torch.mv(o[:, 1:].T, wgt, out=self._res[0, :3])
+        self._res[:, :3].copy_(torch.bmm(wgt[:, None, :], o3[:, :, 1:])[:, 0])
 
     def predict(self, points: np.ndarray) -> np.ndarray:
         """(n_points, 3) -> (6,) ``[P0 m, unit nz]`` float64 in the crop frame."""
@@ -191,6 +203,7 @@ class FusedPlaneNet:
                     self.f.append(nn.ModuleList([_lin(w, b) for w, b in (f_layers or [])]))
                     self.fc.append(nn.ModuleList([_lin(w, b) for w, b in fc_layers]))
                 self.vote = fused.vote is not None
+                self.mirror = fused.copies == 2
                 self.o = nn.ModuleList([nn.Identity() if o is None else _lin(*o) for o in fused.out])
                 if self.vote:
                     wl, bl, wc, wo, bo = fused.vote
@@ -207,6 +220,12 @@ class FusedPlaneNet:
 
             def forward(self, x):
                 x = x[0]
+                if not self.mirror:
+                    return self.one(x)
+                m = torch.tensor([-1.0, 1.0, 1.0, -1.0, 1.0, 1.0])
+                return 0.5 * (self.one(x) + self.one(x * m[:3]) * m)
+
+            def one(self, x):
                 outs, g, local = [], None, None
                 for k in range(2):
                     if len(self.f[k]):

@@ -18,6 +18,12 @@ P0 heads (``p0_head``):
   A global max-pool feature says *what* is there but only coarsely *where*; the vote ties P0 to
   the points: 21–43 % lower position error than ``fc`` on the synthetic paper-sized set and on
   the real ears (docs/model.md). Initialised to P0 = the centroid of the points.
+
+Mirror mean (``mirror_mean``): in eval mode the prediction is the mean of the crop's and of its
+x-mirrored crop's (mirrored back; :func:`annotator.model.data.mirror`), which makes the
+prediction exactly mirror-equivariant. Training (train mode) sees one crop at a time, mirrored
+half of the time by the augmentation. On the real ears this lowers the angle error by 0.6°
+(docs/model.md); it costs a second pass, which inference runs as one batch.
 """
 
 from __future__ import annotations
@@ -29,11 +35,12 @@ from torch import nn
 
 from annotator.model.crop import DEFAULT_RADIUS_M
 
-__all__ = ["ARCHS", "P0_HEADS", "VOTE_WIDTH", "NetConfig", "PlaneNet", "build_network", "decode"]
+__all__ = ["ARCHS", "MIRROR", "P0_HEADS", "VOTE_WIDTH", "NetConfig", "PlaneNet", "build_network", "decode"]
 
 ARCHS = ("full", "early", "late")
 P0_HEADS = ("fc", "vote")
 VOTE_WIDTH = 64
+MIRROR = (-1.0, 1.0, 1.0)  # the crop frame's x mirror (annotator.model.data.mirror)
 
 
 @dataclass
@@ -46,6 +53,7 @@ class NetConfig:
     dropout: float = 0.3
     scale: float = DEFAULT_RADIUS_M
     p0_head: str = "fc"
+    mirror_mean: bool = False
 
     def __post_init__(self) -> None:
         if self.arch not in ARCHS:
@@ -158,6 +166,14 @@ class PlaneNet(nn.Module):
 
     def forward(self, points: torch.Tensor) -> torch.Tensor:
         """(B, n, 3) metres -> (B, 6) ``[P0 / scale, nz]`` (raw, unnormalised)."""
+        if not self.config.mirror_mean or self.training:
+            return self._forward(points)
+        b = points.shape[0]
+        m = points.new_tensor(MIRROR)
+        out = self._forward(torch.cat([points, points * m]))
+        return 0.5 * (out[:b] + out[b:] * m.repeat(2))
+
+    def _forward(self, points: torch.Tensor) -> torch.Tensor:
         x = (points / self.config.scale).transpose(1, 2)
         arch = self.config.arch
         if arch == "full":

@@ -50,12 +50,15 @@ class TrainConfig:
     fc: tuple[int, ...] = (256, 128)
     dropout: float = 0.3
     p0_head: str = "vote"
+    mirror_mean: bool = True
     epochs: int = 150
     batch_size: int = 16
     lr: float = 1e-3
     weight_decay: float = 1e-4
     warmup_epochs: int = 5
     nz_weight: float = 1.0
+    p0_loss: str = "l1"
+    nz_loss: str = "angle"
     jitter_m: float = 0.02
     mirror: bool = True
     resample: bool = True
@@ -73,7 +76,9 @@ class TrainConfig:
                   ("warmup_epochs", self.warmup_epochs >= 0, "0 or more"),
                   ("nz_weight", math.isfinite(self.nz_weight) and self.nz_weight >= 0, "a non-negative number"),
                   ("jitter", math.isfinite(self.jitter_m) and self.jitter_m >= 0, "a non-negative number of metres"),
-                  ("threads", self.threads >= 0, "0 (automatic) or more")]
+                  ("threads", self.threads >= 0, "0 (automatic) or more"),
+                  ("p0_loss", self.p0_loss in P0_LOSSES, " or ".join(P0_LOSSES)),
+                  ("nz_loss", self.nz_loss in NZ_LOSSES, " or ".join(NZ_LOSSES))]
         for name, ok, want in checks:
             if not ok:
                 value = self.jitter_m if name == "jitter" else getattr(self, name)
@@ -81,7 +86,9 @@ class TrainConfig:
 
     def net_dict(self, scale: float) -> dict:
         return {"arch": self.arch, "mlp": list(self.mlp), "fc": list(self.fc), "dropout": self.dropout, "scale": scale,
-                "p0_head": self.p0_head}
+                "p0_head": self.p0_head,
+                # the mean with the mirrored pass needs a network trained on mirrored crops
+                "mirror_mean": self.mirror_mean and self.mirror}
 
 
 def set_threads(threads: int = 0, default: int = 2) -> int:
@@ -96,12 +103,30 @@ def set_threads(threads: int = 0, default: int = 2) -> int:
     return n
 
 
-def plane_loss(raw, target, scale: float, nz_weight: float = 1.0):
-    """MSE on P0 / scale plus ``nz_weight`` x MSE on the (raw) normal. ``target`` in metres."""
+P0_LOSSES = ("mse", "l1")
+NZ_LOSSES = ("mse", "cos", "angle")
+
+
+def plane_loss(raw, target, scale: float, nz_weight: float = 1.0, p0_loss: str = "mse", nz_loss: str = "mse"):
+    """P0 term plus ``nz_weight`` x normal term; ``target`` in metres.
+
+    P0 (in units of ``scale``): ``mse`` (squared distance per coordinate) or ``l1`` (the mean
+    Euclidean distance, the metric itself). Normal: ``mse`` on the raw vector, ``cos`` = 1 - cos
+    of the angle to the target, ``angle`` = the angle in radians (geodesic)."""
     import torch
 
-    lp = torch.mean((raw[:, :3] - target[:, :3] / scale) ** 2)
-    ln = torch.mean((raw[:, 3:] - target[:, 3:]) ** 2)
+    d = raw[:, :3] - target[:, :3] / scale
+    lp = torch.mean(d ** 2) if p0_loss == "mse" else torch.mean(torch.sqrt((d ** 2).sum(1) + 1e-8))
+    if nz_loss == "mse":
+        ln = torch.mean((raw[:, 3:] - target[:, 3:]) ** 2)
+    else:
+        n = raw[:, 3:] / raw[:, 3:].norm(dim=1, keepdim=True).clamp_min(1e-8)
+        cos = (n * target[:, 3:]).sum(1)
+        if nz_loss == "cos":
+            ln = torch.mean(1 - cos)
+        else:
+            sin = torch.cross(n, target[:, 3:].expand_as(n), dim=1).norm(dim=1)
+            ln = torch.mean(torch.atan2(sin + 1e-8, cos))
     return lp + nz_weight * ln
 
 
@@ -222,7 +247,7 @@ def _evaluate_loss(model, ts, idx, cfg, scale, device) -> tuple[float, float, fl
             pts, lab = ts.batch(b)
             raw = model(torch.from_numpy(pts).to(device))
             t = torch.from_numpy(lab).to(device)
-            losses.append(float(plane_loss(raw, t, scale, cfg.nz_weight)) * len(b))
+            losses.append(float(plane_loss(raw, t, scale, cfg.nz_weight, cfg.p0_loss, cfg.nz_loss)) * len(b))
             preds.append(decode(raw, scale).cpu().numpy())
     model.train()
     pred = np.concatenate(preds)
@@ -371,7 +396,7 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
                 mine = perm[rank: rank + 2] if len(perm) >= rank + 2 else perm[:2]
             pts, lab = ts.batch(mine, rng, aug)
             raw = ddp(torch.from_numpy(pts).to(device))
-            loss = plane_loss(raw, torch.from_numpy(lab).to(device), scale, cfg.nz_weight)
+            loss = plane_loss(raw, torch.from_numpy(lab).to(device), scale, cfg.nz_weight, cfg.p0_loss, cfg.nz_loss)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
