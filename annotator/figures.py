@@ -7,6 +7,8 @@
   app all print it through here.
 - :func:`histogram_figure` / :func:`save_histogram` / :func:`figure_to_rgb`: error histograms,
   one row per split or comparison (matplotlib's object API, no pyplot: thread safe).
+- :func:`plane_views_figure`: crops with a demonstrated and a predicted plane side by side, one
+  row per crop (the camera's view and an edge-on view of the demonstrated plane).
 
 Selection and pairing live in :mod:`annotator.compare`, which imports no matplotlib; this module
 imports it only inside the figure functions.
@@ -34,6 +36,7 @@ __all__ = [
     "SummaryTable",
     "figure_to_rgb",
     "histogram_figure",
+    "plane_views_figure",
     "html_table",
     "markdown_table",
     "save_histogram",
@@ -234,3 +237,74 @@ def save_histogram(
     fig = histogram_figure(comparisons, **kwargs)
     FigureCanvasAgg(fig).print_png(str(path))
     return path
+
+
+# --- crops with planes -----------------------------------------------------------------------
+
+
+def _edge_basis(nz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(across, up): unit vectors of a view that sees the plane of normal ``nz`` edge-on, ``up``
+    = nz and ``across`` the in-plane direction nearest the camera's x axis."""
+    up = np.asarray(nz, dtype=np.float64) / np.linalg.norm(nz)
+    across = np.array([1.0, 0.0, 0.0]) - up[0] * up
+    if np.linalg.norm(across) < 1e-6:
+        across = np.array([0.0, 1.0, 0.0]) - up[1] * up
+    return across / np.linalg.norm(across), up
+
+
+def plane_views_figure(
+    crops: Sequence[tuple[str, np.ndarray, np.ndarray, np.ndarray]],
+    *,
+    width_in: float = 9.0,
+    row_height_in: float = 3.2,
+    dpi: int = 100,
+) -> "Figure":
+    """One row per ``(title, points (n,3) m, demonstrated (6,), predicted (6,))``, planes ``[P0, nz]``
+    in the points' frame (camera axes: x right, y down, z forward).
+
+    Left: the camera's view (x, y), points coloured by the side of the demonstrated plane they
+    lie on, P0 demonstrated (black x) and predicted (magenta +). Right: the demonstrated plane
+    edge-on (its normal up, the in-plane axis nearest camera x across, depth dropped), where
+    it is the black line and the predicted plane's slice through the predicted P0 the magenta
+    one. Returns a matplotlib Figure (no pyplot).
+    """
+    from matplotlib.figure import Figure
+
+    if not crops:
+        raise ValueError("plane_views_figure needs at least one crop")
+    fig = Figure(figsize=(width_in, row_height_in * len(crops)), dpi=dpi)
+    axes = fig.subplots(len(crops), 2, squeeze=False)
+    for r, (title, pts, demo, pred) in enumerate(crops):
+        pts = np.asarray(pts, dtype=np.float64)
+        demo, pred = np.asarray(demo, dtype=np.float64), np.asarray(pred, dtype=np.float64)
+        side = (pts - demo[:3]) @ demo[3:] > 0
+        colors = np.where(side, "#dd8452", "#4c72b0")
+        ax = axes[r][0]
+        ax.scatter(pts[:, 0] * 1000, pts[:, 1] * 1000, s=2, c=colors, linewidths=0)
+        ax.plot(*(demo[:2] * 1000), "kx", ms=9, mew=2)
+        ax.plot(*(pred[:2] * 1000), "m+", ms=11, mew=2)
+        ax.set_title(f"{title}: camera view", fontsize=9)
+        ax.invert_yaxis()
+        across, up = _edge_basis(demo[3:])
+        a, u = (pts - demo[:3]) @ across, (pts - demo[:3]) @ up
+        ax2 = axes[r][1]
+        ax2.scatter(a * 1000, u * 1000, s=2, c=colors, linewidths=0)
+        span = np.array([a.min(), a.max()])
+        ax2.plot(span * 1000, [0, 0], "k-", lw=1.5, label="demonstrated")
+        # the predicted plane where it meets the view's plane through the predicted P0
+        pa, pu = (pred[:3] - demo[:3]) @ across, (pred[:3] - demo[:3]) @ up
+        na, nu = pred[3:] @ across, pred[3:] @ up
+        if abs(nu) > 1e-6:
+            ax2.plot(span * 1000, (pu - na / nu * (span - pa)) * 1000, "m-", lw=1.5, label="predicted")
+        ax2.plot(0, 0, "kx", ms=9, mew=2)
+        ax2.plot(pa * 1000, pu * 1000, "m+", ms=11, mew=2)
+        ax2.set_title(f"{title}: demonstrated plane edge-on", fontsize=9)
+        ax2.set_aspect("equal", adjustable="datalim")
+        if r == 0:
+            ax2.legend(fontsize=7, loc="lower right")
+        for x in (ax, ax2):
+            x.tick_params(labelsize=7)
+            x.set_xlabel("mm", fontsize=7)
+        ax.set_aspect("equal", adjustable="datalim")
+    fig.tight_layout()
+    return fig

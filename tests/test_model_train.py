@@ -15,6 +15,7 @@ from annotator.errors import AnnotatorError
 from annotator.geometry import compare_planes, summarize_errors, tool_pose
 from annotator.model.data import load_trainset
 from annotator.model.evaluate import evaluate
+from annotator.model.network import NetConfig, build_network
 from annotator.model.crop import CropSpec
 from annotator.model.export import SampleSource, build_trainset, export_store
 from toy_frames import toy_frame
@@ -26,14 +27,14 @@ from tests.test_export import make_store
 TINY = dict(mlp=(32, 64, 128), fc=(64, 32), dropout=0.0)
 
 
-def _toy_trainset(path, n_frames: int, n_points: int = 128, seed: int = 0):
+def _toy_trainset(path, n_frames: int, n_points: int = 128, seed: int = 0, radius_m: float = 0.15):
     rng = np.random.default_rng(seed)
     src = []
     for i in range(n_frames):
         frame, ears = toy_frame(rng)
         for k, (c, plane) in enumerate(ears):
             src.append(SampleSource(f"f{i}", f"ear{k}", f"g{i}", "train", frame.points, c, plane.p0, plane.nz))
-    built, _ = build_trainset(src, CropSpec(n_points=n_points))
+    built, _ = build_trainset(src, CropSpec(radius_m=radius_m, n_points=n_points))
     built.write(path)
     return path
 
@@ -78,6 +79,9 @@ def test_plane_loss_variants_measure_what_they_say():
     perfect = torch.tensor([[0.0, 0.0, 0.0, 0.0, 0.0, 1.0]], requires_grad=True)
     plane_loss(perfect, t[:1], scale, p0_loss="l1", nz_loss="angle").backward()
     assert torch.isfinite(perfect.grad).all()
+    # the mirror mean is the recipe's, but only for a network trained on mirrored crops
+    assert TrainConfig().net_dict(0.15)["mirror_mean"] is True
+    assert TrainConfig(mirror=False).net_dict(0.15)["mirror_mean"] is False
     with pytest.raises(TrainError, match="--nz-loss must be mse or cos or angle"):
         TrainConfig(nz_loss="huber").validate()
 
@@ -100,6 +104,35 @@ def test_seeded_runs_are_identical_and_resumable(tmp_path):
     rows = (tmp_path / "r" / "log.csv").read_text().strip().splitlines()
     assert rows[0].startswith("epoch,train_loss") and len(rows) == 4
     assert (tmp_path / "r" / "loss.png").stat().st_size > 1000
+
+
+def test_p0_jitter_trains_each_branch_as_a_run_with_that_jitter(tmp_path):
+    """The full arch's P0 network on crops jittered by --p0-jitter and its normal network on
+    --jitter crops: bit for bit the P0 branch of a run with p0 jitter for both and the normal
+    branch of a run with the wider jitter for both (the branches are separate networks)."""
+    # a crop sphere smaller than the ear patches, so that the jitter changes what is cropped
+    ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64, radius_m=0.04)
+    cfg = dict(**TINY, epochs=2, batch_size=4, p0_head="vote")
+    train(ts_path, tmp_path / "narrow", TrainConfig(**cfg, jitter_m=0.01, p0_jitter_m=0.01), progress=False)
+    train(ts_path, tmp_path / "wide", TrainConfig(**cfg, jitter_m=0.025, p0_jitter_m=0.025), progress=False)
+    train(ts_path, tmp_path / "both", TrainConfig(**cfg, jitter_m=0.025, p0_jitter_m=0.01), progress=False)
+    narrow, wide, both = (load_model(tmp_path / n, "last")[0].state_dict() for n in ("narrow", "wide", "both"))
+    p0_keys = [k for k in both if k.startswith(("feat_p.", "fc_p.", "vote_p."))]
+    nz_keys = [k for k in both if k.startswith(("feat_n.", "fc_n.", "out_n."))]
+    assert p0_keys and nz_keys and len(p0_keys) + len(nz_keys) == len(both)
+    for k in p0_keys:
+        assert torch.equal(both[k], narrow[k]), k
+    for k in nz_keys:
+        assert torch.equal(both[k], wide[k]), k
+    # the jitter matters, to both branches
+    assert not torch.equal(narrow["fc_n.0.weight"], wide["fc_n.0.weight"])
+    assert not torch.equal(narrow["fc_p.0.weight"], wide["fc_p.0.weight"])
+    # a shared-feature arch has one crop per sample: separate P0 crops are refused by the network
+    net = load_model(tmp_path / "both")[0]
+    early = build_network(NetConfig(arch="early", p0_head="vote", **TINY))
+    with pytest.raises(ValueError, match="separate P0 crops need the full arch"):
+        early(torch.zeros(2, 16, 3), p0_points=torch.zeros(2, 16, 3))
+    assert net.config.arch == "full"
 
 
 def test_init_from_and_resume_refuse_another_network(tmp_path):

@@ -80,6 +80,7 @@ def train(
     p0_loss: Literal["mse", "l1"] = "l1",
     nz_loss: Literal["mse", "cos", "angle"] = "angle",
     jitter: float = 0.02,
+    p0_jitter: float = 0.01,
     no_mirror: bool = False,
     no_mirror_mean: bool = False,
     width: int = 256,
@@ -110,6 +111,8 @@ def train(
         p0_loss: P0 loss: mse (squared error) or l1 (the distance itself).
         nz_loss: Normal loss: mse (on the raw vector), cos (1 - cos of the angle) or angle (radians).
         jitter: Load-time crop-centre jitter radius, metres (at most the export's --jitter).
+        p0_jitter: The same for the crops the P0 network sees (arch full, whose P0 and normal
+            networks are separate; the other archs use --jitter for both).
         no_mirror: Switch off mirror augmentation (x axis).
         no_mirror_mean: Predict from the crop alone, not the mean of the crop's and its mirror's
             prediction (half the inference time; about 0.6 degrees more angle error on the real ears).
@@ -130,7 +133,7 @@ def train(
 
     cfg = TrainConfig(arch=arch, epochs=epochs, batch_size=batch_size, lr=lr, warmup_epochs=warmup_epochs,
                       nz_weight=nz_weight, p0_loss=p0_loss, nz_loss=nz_loss, p0_head=p0_head, dropout=dropout,
-                      jitter_m=jitter, mirror=not no_mirror, mirror_mean=not no_mirror_mean, seed=seed, device=device, threads=threads,
+                      jitter_m=jitter, p0_jitter_m=p0_jitter, mirror=not no_mirror, mirror_mean=not no_mirror_mean, seed=seed, device=device, threads=threads,
                       init_from=str(init_from) if init_from else "")
     cfg.mlp = cfg.mlp[:-1] + (width,)
     cfg.fc = tuple(fc)

@@ -164,21 +164,28 @@ class PlaneNet(nn.Module):
     def _p0(self, x: torch.Tensor, local: torch.Tensor, h: torch.Tensor) -> torch.Tensor:
         return self.vote_p(x, local, h) if self.config.p0_head == "vote" else self.out_p(h)
 
-    def forward(self, points: torch.Tensor) -> torch.Tensor:
-        """(B, n, 3) metres -> (B, 6) ``[P0 / scale, nz]`` (raw, unnormalised)."""
-        if not self.config.mirror_mean or self.training:
-            return self._forward(points)
+    def forward(self, points: torch.Tensor, p0_points: torch.Tensor | None = None) -> torch.Tensor:
+        """(B, n, 3) metres -> (B, 6) ``[P0 / scale, nz]`` (raw, unnormalised).
+
+        ``p0_points``: other crops of the same samples for the P0 branch (``full`` only; training
+        gives the two branches differently jittered crops, see :class:`annotator.model.train.TrainConfig`)."""
+        if p0_points is not None and self.config.arch != "full":
+            raise ValueError(f"separate P0 crops need the full arch (two networks), not {self.config.arch!r}")
+        if self.training or not self.config.mirror_mean:
+            return self._forward(points, p0_points)
         b = points.shape[0]
         m = points.new_tensor(MIRROR)
-        out = self._forward(torch.cat([points, points * m]))
+        both = None if p0_points is None else torch.cat([p0_points, p0_points * m])
+        out = self._forward(torch.cat([points, points * m]), both)
         return 0.5 * (out[:b] + out[b:] * m.repeat(2))
 
-    def _forward(self, points: torch.Tensor) -> torch.Tensor:
+    def _forward(self, points: torch.Tensor, p0_points: torch.Tensor | None = None) -> torch.Tensor:
         x = (points / self.config.scale).transpose(1, 2)
         arch = self.config.arch
         if arch == "full":
-            g, local = self.feat_p(x, per_point=True)
-            p = self._p0(x, local, self.fc_p(g))
+            xp = x if p0_points is None else (p0_points / self.config.scale).transpose(1, 2)
+            g, local = self.feat_p(xp, per_point=True)
+            p = self._p0(xp, local, self.fc_p(g))
             n = self.out_n(self.fc_n(self.feat_n(x)))
         elif arch == "early":
             g, local = self.feat(x, per_point=True)

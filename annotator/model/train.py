@@ -60,6 +60,7 @@ class TrainConfig:
     p0_loss: str = "l1"
     nz_loss: str = "angle"
     jitter_m: float = 0.02
+    p0_jitter_m: float = 0.01
     mirror: bool = True
     resample: bool = True
     seed: int = 0
@@ -76,12 +77,14 @@ class TrainConfig:
                   ("warmup_epochs", self.warmup_epochs >= 0, "0 or more"),
                   ("nz_weight", math.isfinite(self.nz_weight) and self.nz_weight >= 0, "a non-negative number"),
                   ("jitter", math.isfinite(self.jitter_m) and self.jitter_m >= 0, "a non-negative number of metres"),
+                  ("p0_jitter", math.isfinite(self.p0_jitter_m) and self.p0_jitter_m >= 0,
+                   "a non-negative number of metres"),
                   ("threads", self.threads >= 0, "0 (automatic) or more"),
                   ("p0_loss", self.p0_loss in P0_LOSSES, " or ".join(P0_LOSSES)),
                   ("nz_loss", self.nz_loss in NZ_LOSSES, " or ".join(NZ_LOSSES))]
         for name, ok, want in checks:
             if not ok:
-                value = self.jitter_m if name == "jitter" else getattr(self, name)
+                value = getattr(self, f"{name}_m" if name.endswith("jitter") else name)
                 raise TrainError(f"--{name.replace('_', '-')} must be {want}, got {value}")
 
     def net_dict(self, scale: float) -> dict:
@@ -352,6 +355,11 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     aug = Augment(jitter_m=min(cfg.jitter_m, ts.jitter_m), mirror=cfg.mirror, resample=cfg.resample)
     if not (aug.jitter_m > 0 or aug.mirror or aug.resample):
         aug = None  # no augmentation: train on the exported fixed samples
+    # the full arch's P0 network gets its own crops, jittered less (docs/model.md: P0 is more
+    # precise on crops centred like the test crops; the normal gains from the wider jitter)
+    aug_p = None
+    if aug is not None and cfg.arch == "full" and cfg.p0_jitter_m != cfg.jitter_m:
+        aug_p = Augment(jitter_m=min(cfg.p0_jitter_m, ts.jitter_m), mirror=cfg.mirror, resample=cfg.resample)
     per_rank = max(2, cfg.batch_size // world)
     crop = ts.spec.as_dict()  # the run inherits the set's crop spec
     meta = {"config": {**asdict(cfg), "mlp": list(cfg.mlp), "fc": list(cfg.fc)}, "trainset": str(trainset),
@@ -388,6 +396,9 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
         if n_batches == 0:
             n_batches = 1
         rng = np.random.default_rng([cfg.seed, epoch, rank, 7])
+        # the P0 crops' stream is seeded alike, so that each branch trains exactly as it would
+        # in a run with its jitter for both
+        rng_p = np.random.default_rng([cfg.seed, epoch, rank, 7])
         tot, cnt = 0.0, 0
         for b in range(n_batches):
             chunk = perm[b * per_rank * world: (b + 1) * per_rank * world]
@@ -395,7 +406,12 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
             if len(mine) < 2:
                 mine = perm[rank: rank + 2] if len(perm) >= rank + 2 else perm[:2]
             pts, lab = ts.batch(mine, rng, aug)
-            raw = ddp(torch.from_numpy(pts).to(device))
+            if aug_p is None:
+                raw = ddp(torch.from_numpy(pts).to(device))
+            else:
+                pts_p, lab_p = ts.batch(mine, rng_p, aug_p)
+                raw = ddp(torch.from_numpy(pts).to(device), p0_points=torch.from_numpy(pts_p).to(device))
+                lab = np.concatenate([lab_p[:, :3], lab[:, 3:]], axis=1)
             loss = plane_loss(raw, torch.from_numpy(lab).to(device), scale, cfg.nz_weight, cfg.p0_loss, cfg.nz_loss)
             opt.zero_grad(set_to_none=True)
             loss.backward()
