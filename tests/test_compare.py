@@ -204,3 +204,28 @@ def test_compare_imports_no_matplotlib_and_holds_no_figures() -> None:
     assert callable(figures.histogram_figure)
     for name in ("histogram_figure", "figure_to_rgb", "save_histogram"):
         assert not hasattr(compare_module, name), name
+
+def test_plane_views_figure_draws_each_crop_with_both_planes():
+    """One row per crop; in the edge-on panel the demonstrated plane is the line u = 0 and the
+    predicted plane, tilted by a known angle about the view's depth axis, the line of that slope."""
+    from annotator.figures import _edge_basis, plane_views_figure
+
+    rng = np.random.default_rng(0)
+    pts = rng.uniform(-0.1, 0.1, size=(500, 3))
+    nz = np.array([0.2, -0.9, 0.3])
+    nz /= np.linalg.norm(nz)
+    across, up = _edge_basis(nz)
+    assert abs(across @ up) < 1e-12 and abs(np.linalg.norm(across) - 1) < 1e-12 and np.allclose(up, nz)
+    demo = np.r_[0.01, 0.0, 0.02, nz]
+    tilt = np.radians(10.0)
+    pred = np.r_[demo[:3], np.cos(tilt) * up + np.sin(tilt) * across]  # tilted within the view plane
+    fig = plane_views_figure([("ear A", pts, demo, pred), ("ear B", pts, demo, demo)])
+    axes = fig.axes
+    assert len(axes) == 4
+    (demo_line, pred_line) = [ln for ln in axes[1].get_lines() if len(ln.get_xdata()) == 2]
+    assert np.allclose(demo_line.get_ydata(), 0.0)
+    x, y = pred_line.get_xdata(), pred_line.get_ydata()
+    assert abs((y[1] - y[0]) / (x[1] - x[0]) + np.tan(tilt)) < 1e-9  # the plane normal tilts by 10 degrees
+    assert figure_to_rgb(fig).shape[2] == 3
+    with pytest.raises(ValueError, match="at least one crop"):
+        plane_views_figure([])

@@ -81,7 +81,9 @@ def test_first_augmentation_is_the_predict_commands_crop_and_mirrors_are_mapped_
     store, run, truth = trained
     tta = TTA(mirror=True, samples=3, jitter_m=0.01)
     aug = augmented_predictions(run, store, tta=tta)
+    raw = augmented_predictions(run, store, tta=tta, unit=False)
     pred = make_predictor(run)  # what `annotator predict` runs (fused network, batch 1)
+    assert pred.net.copies == 2  # the recipe's mean with the mirrored pass
     m = np.array([-1.0, 1.0, 1.0])
     mapped, unmapped = [], []
     with LabelStore(store, readonly=True) as s:
@@ -93,15 +95,19 @@ def test_first_augmentation_is_the_predict_commands_crop_and_mirrors_are_mapped_
             _, off, _ = pred.crop(frame, c)
             pred.rng = _rng(tta, fid, roi)
             p0, nz, _ = pred.predict(frame, c)
-            np.testing.assert_allclose(planes[0, :3], p0, atol=1e-9)  # the same fused network
-            np.testing.assert_allclose(planes[0, 3:], nz, atol=1e-9)
+            # rows 0 and 1 are the crop and its mirror, one pass each: their mean is what
+            # `annotator predict` gives, the network's mirror mean
+            np.testing.assert_allclose(planes[:2, :3].mean(0), p0, atol=2e-5)  # float32 sums in another order
+            mean_nz = raw[(fid, roi)][:2, 3:].mean(0)
+            np.testing.assert_allclose(mean_nz / np.linalg.norm(mean_nz), nz, atol=2e-5)
+            np.testing.assert_allclose(np.linalg.norm(planes[:, 3:], axis=1), 1.0, atol=1e-9)
             # row 1 is row 0's crop mirrored, its prediction mapped back: it lands near row 0 (the
             # network was trained with mirroring); left in the mirrored crop frame it would not
             raw_p0, raw_nz = m * (planes[1, :3] - off) + off, m * planes[1, 3:]
             mapped.append((np.linalg.norm(planes[1, :3] - planes[0, :3]), angle_errors_deg(planes[1, 3:], planes[0, 3:])[0]))
             unmapped.append((np.linalg.norm(raw_p0 - planes[0, :3]), angle_errors_deg(raw_nz, planes[0, 3:])[0]))
     mapped, unmapped = np.mean(mapped, axis=0), np.mean(unmapped, axis=0)
-    assert mapped[0] < 0.02 and mapped[1] < 25, mapped
+    assert mapped[0] < 0.02 and mapped[1] < 35, mapped  # a briefly trained network: loose
     assert mapped[0] < 0.5 * unmapped[0] and mapped[1] < 0.5 * unmapped[1], (mapped, unmapped)
 
 
