@@ -115,7 +115,7 @@ def train(
             networks are separate; the other archs use --jitter for both).
         no_mirror: Switch off mirror augmentation (x axis).
         no_mirror_mean: Predict from the crop alone, not the mean of the crop's and its mirror's
-            prediction (half the inference time; about 0.6 degrees more angle error on the real ears).
+            prediction (about 1.2 ms less per ear; 0.26 mm more position error on the real ears).
         width: Width of the last point layer (the paper: 1024; 256 is as accurate here and 4x faster).
         fc: Widths of the fully connected layers (the paper: 512 256).
         p0_head: How P0 comes out: vote (a softmax-weighted mean of per-point votes; 21-43 %

@@ -23,9 +23,10 @@ import numpy as np
 from annotator.model.crop import DEFAULT_MIN_POINTS, CropSpec, bbox_center, sample_indices, sphere_points
 from annotator.model.trainset import TrainSetError, read_trainset
 
-__all__ = ["MIRROR_AXIS", "TrainSet", "TrainSetError", "load_trainset", "mirror", "Augment"]
+__all__ = ["MIRROR", "MIRROR_AXIS", "TrainSet", "TrainSetError", "load_trainset", "mirror", "Augment"]
 
 MIRROR_AXIS = 0  # x
+MIRROR = (-1.0, 1.0, 1.0)  # the reflection's diagonal: x -> -x
 
 
 def mirror(points: np.ndarray, p0: np.ndarray, nz: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -33,7 +34,7 @@ def mirror(points: np.ndarray, p0: np.ndarray, nz: np.ndarray) -> tuple[np.ndarr
 
     ``points`` (..., n, 3), ``p0`` (..., 3), ``nz`` (..., 3); returns new arrays.
     """
-    sign = np.array([-1.0, 1.0, 1.0], dtype=np.float32)
+    sign = np.array(MIRROR, dtype=np.float32)
     return points * sign, p0 * sign, nz * sign
 
 

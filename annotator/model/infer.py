@@ -123,7 +123,9 @@ class FusedPlaneNet:
             v = self.vote[0].shape[1]
             self._vote_buf = (torch.empty(c, v), torch.empty(c * n_points, v), torch.empty(c * n_points, 4))
         self._res = torch.empty(c, 6)
-        self._mirror = torch.tensor([-1.0, 1.0, 1.0])
+        from annotator.model.data import MIRROR
+
+        self._mirror = torch.tensor(MIRROR)
 
     def forward_raw(self, points: np.ndarray) -> np.ndarray:
         """(n_points, 3) float32 metres, crop frame -> (6,) ``[P0 m, nz (unnormalised)]``."""
@@ -222,7 +224,7 @@ class FusedPlaneNet:
                 x = x[0]
                 if not self.mirror:
                     return self.one(x)
-                m = torch.tensor([-1.0, 1.0, 1.0, -1.0, 1.0, 1.0])
+                m = torch.tensor(fused._mirror.tolist() * 2)
                 return 0.5 * (self.one(x) + self.one(x * m[:3]) * m)
 
             def one(self, x):

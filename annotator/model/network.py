@@ -22,8 +22,8 @@ P0 heads (``p0_head``):
 Mirror mean (``mirror_mean``): in eval mode the prediction is the mean of the crop's and of its
 x-mirrored crop's (mirrored back; :func:`annotator.model.data.mirror`), which makes the
 prediction exactly mirror-equivariant. Training (train mode) sees one crop at a time, mirrored
-half of the time by the augmentation. On the real ears this lowers the angle error by 0.6°
-(docs/model.md); it costs a second pass, which inference runs as one batch.
+half of the time by the augmentation. On the real ears this lowers the position error by
+0.26 mm (docs/model.md); it costs a second pass, which inference runs as one batch.
 """
 
 from __future__ import annotations
@@ -34,13 +34,13 @@ import torch
 from torch import nn
 
 from annotator.model.crop import DEFAULT_RADIUS_M
+from annotator.model.data import MIRROR
 
-__all__ = ["ARCHS", "MIRROR", "P0_HEADS", "VOTE_WIDTH", "NetConfig", "PlaneNet", "build_network", "decode"]
+__all__ = ["ARCHS", "P0_HEADS", "VOTE_WIDTH", "NetConfig", "PlaneNet", "build_network", "decode"]
 
 ARCHS = ("full", "early", "late")
 P0_HEADS = ("fc", "vote")
 VOTE_WIDTH = 64
-MIRROR = (-1.0, 1.0, 1.0)  # the crop frame's x mirror (annotator.model.data.mirror)
 
 
 @dataclass
