@@ -112,9 +112,8 @@ def evaluate(run: str | Path, trainset: str | Path, splits: list[str] | None = N
     """Per split: ``n, position_mae_m, position_std_m, angle_mae_deg, angle_std_deg`` (from
     ``samples``, the rows of :func:`evaluate_samples`, where given)."""
     from annotator.geometry import summarize_errors
-    from annotator.model.data import load_trainset
 
     rows = samples if samples is not None else evaluate_samples(run, trainset, splits, which, device, tta)
-    order = splits or load_trainset(trainset).splits()
+    order = splits or list(dict.fromkeys(r["split"] for r in rows))  # the rows come in the set's split order
     return {sp: summarize_errors([r["position_m"] for r in rows if r["split"] == sp],
                                  [r["angle_deg"] for r in rows if r["split"] == sp]).as_dict() for sp in order}
