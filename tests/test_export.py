@@ -9,30 +9,8 @@ import pytest
 from annotator.cli import main
 from annotator.model.crop import CropSpec
 from annotator.model.export import ExportError, assign_splits, export_store
-from toy_frames import toy_frame
+from toy_frames import make_store
 from annotator.store import LabelStore
-
-
-def make_store(path, n_groups: int = 6, views: int = 2, seed: int = 0, noise: float = 0.0):
-    """Store with n_groups animals x views camera views x 2 ears; demonstrations (expert round 1,
-    plus a second round for the first group) and references; returns {(frame, roi): plane}."""
-    rng = np.random.default_rng(seed)
-    truth = {}
-    with LabelStore(path) as s:
-        for g in range(n_groups):
-            for v in range(views):
-                frame, ears = toy_frame(rng)
-                fid = s.add_frame(frame, group=f"pig{g:02d}")
-                for k, (c, plane) in enumerate(ears):
-                    roi = f"ear{k}"
-                    s.add_roi(fid, roi, center=tuple(c + rng.normal(scale=0.01, size=3)))
-                    s.add_reference(fid, roi, plane)
-                    p0 = plane.p0 + rng.normal(scale=noise, size=3)
-                    s.add_demonstration(fid, roi, p0, plane.nz, annotator="expert", round=1)
-                    if g == 0:
-                        s.add_demonstration(fid, roi, plane.p0 + [0.01, 0, 0], plane.nz, annotator="expert", round=2)
-                    truth[(fid, roi)] = plane
-    return truth
 
 
 @pytest.fixture(scope="module")

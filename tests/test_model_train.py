@@ -22,7 +22,7 @@ from toy_frames import toy_frame
 from annotator.model.train import TrainConfig, TrainError, load_model, train
 from annotator.store import LabelStore
 
-from tests.test_export import make_store
+from toy_frames import make_store
 
 TINY = dict(mlp=(32, 64, 128), fc=(64, 32), dropout=0.0)
 

@@ -24,7 +24,7 @@ from annotator.model.suggest import (
 from annotator.model.train import TrainConfig, train
 from annotator.store import LabelStore
 
-from tests.test_export import make_store
+from toy_frames import make_store
 
 TINY = dict(mlp=(32, 64, 128), fc=(64, 32), dropout=0.0)
 

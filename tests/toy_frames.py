@@ -13,8 +13,9 @@ import numpy as np
 from annotator.clouds.camera import KINECT_V2, CameraIntrinsics, depth_to_points
 from annotator.clouds.frame import Frame
 from annotator.geometry import CuttingPlane
+from annotator.store import LabelStore
 
-__all__ = ["toy_frame"]
+__all__ = ["make_store", "toy_frame"]
 
 
 def toy_frame(rng: np.random.Generator, n_ears: int = 2, intrinsics: CameraIntrinsics = KINECT_V2,
@@ -48,3 +49,25 @@ def toy_frame(rng: np.random.Generator, n_ears: int = 2, intrinsics: CameraIntri
     depth[drop] = np.nan
     pts = depth_to_points(depth, intrinsics).reshape(-1, 3).astype(np.float32)
     return Frame(points=pts, shape=(h, w), intrinsics=intrinsics, source="toy"), ears
+
+
+def make_store(path, n_groups: int = 6, views: int = 2, seed: int = 0, noise: float = 0.0):
+    """Store with n_groups animals x views camera views x 2 ears; demonstrations (expert round 1,
+    plus a second round for the first group) and references; returns {(frame, roi): plane}."""
+    rng = np.random.default_rng(seed)
+    truth = {}
+    with LabelStore(path) as s:
+        for g in range(n_groups):
+            for v in range(views):
+                frame, ears = toy_frame(rng)
+                fid = s.add_frame(frame, group=f"pig{g:02d}")
+                for k, (c, plane) in enumerate(ears):
+                    roi = f"ear{k}"
+                    s.add_roi(fid, roi, center=tuple(c + rng.normal(scale=0.01, size=3)))
+                    s.add_reference(fid, roi, plane)
+                    p0 = plane.p0 + rng.normal(scale=noise, size=3)
+                    s.add_demonstration(fid, roi, p0, plane.nz, annotator="expert", round=1)
+                    if g == 0:
+                        s.add_demonstration(fid, roi, plane.p0 + [0.01, 0, 0], plane.nz, annotator="expert", round=2)
+                    truth[(fid, roi)] = plane
+    return truth
