@@ -244,8 +244,9 @@ def test_no_previous_checkpoint_says_to_restore_from_a_backup(tmp_path: Path) ->
     path = tmp_path / "S.h5"
     with LabelStore(path) as s:
         s.add_cloudless_frame("a")
-    assert not path.with_name("S.h5.prev").exists() or True
-    path.with_name("S.h5.prev").unlink(missing_ok=True)
+    # the close checkpointed, keeping the checkpoint before as the fallback: take it away
+    assert path.with_name("S.h5.prev").is_file()
+    path.with_name("S.h5.prev").unlink()
     flip(path, 8 * 600)
     with pytest.raises(StoreDamagedError, match="restore S.h5 from a backup"):
         LabelStore(path, readonly=True)
