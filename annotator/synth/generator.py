@@ -153,6 +153,15 @@ def camera_pose(position: np.ndarray, target: np.ndarray, roll_deg: float = 0.0)
     return pose
 
 
+def _reproducible(a: np.ndarray) -> np.ndarray:
+    """``a`` rounded to float32 precision (still float64), so that the same seed writes the same
+    bytes on any CPU. The float64 pose differs between CPUs in its last 1-2 bits (OpenBLAS picks
+    its matmul and dot kernels by CPU, numpy its SIMD trig); such values round to the same float32
+    unless they straddle a float32 rounding boundary, a chance of about 2**-28 per element.
+    Precision kept: 1e-7 relative (0.1 um at 1 m)."""
+    return np.asarray(a, dtype=np.float64).astype(np.float32).astype(np.float64)
+
+
 def _place_head(head: PigHead, rng: np.random.Generator, cfg: SceneConfig, hanging: bool) -> tuple[np.ndarray, np.ndarray]:
     """Head-to-world rotation and translation."""
     yaw = np.radians(rng.uniform(-cfg.head_yaw_deg, cfg.head_yaw_deg))
@@ -195,7 +204,7 @@ def generate_scene(seed: int, config: SceneConfig = SceneConfig()) -> list[Synth
         az = np.radians(side * (90.0 - rng.uniform(*config.camera_azimuth_deg)))
         target = roots_w.mean(axis=0) + rng.normal(0, config.aim_jitter_m, 3)
         pos = target + d * np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
-        pose = camera_pose(pos, target, rng.normal(0, config.camera_roll_deg))
+        pose = _reproducible(camera_pose(pos, target, rng.normal(0, config.camera_roll_deg)))
         r_cw, t_cw = pose[:3, :3], pose[:3, 3]
         # world -> camera: p_c = R^T (p_w - t)
         r_wc = r_cw.T
