@@ -353,7 +353,7 @@ def test_vr_round2_page_receives_no_round1_label(tmp_path: Path):
 
                 # The other buttons, and the session's messages on the panel.
                 p.press("right", "trigger")  # nothing placed yet
-                p.wait("() => document.getElementById('info').textContent.includes('place the tool first')")
+                p.wait("() => document.getElementById('info').textContent.includes('place the tool on')")
                 fid, roi = p.state["frame_id"], p.state["selected"]
                 p.grab_and_move("right", (0.01, 0.0, 0.02), 10.0)
                 p.press("right", "b-button")  # B: unsure

@@ -5,9 +5,12 @@ bundle is what its source builds to."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
+import re
 import shutil
 import ssl
+import string
 import subprocess
 import urllib.error
 import urllib.request
@@ -27,15 +30,30 @@ REPO = Path(__file__).resolve().parent.parent
 SAMPLE = REPO / "datasets" / "sample" / "sample.h5"
 
 
-def _store(path: Path, n: int = 2) -> list[str]:
-    """The first ``n`` frames of the committed sample dataset with their ROIs, no labels."""
+def _store(path: Path, n: int = 2, crop_m: float | None = None) -> list[str]:
+    """The first ``n`` frames of the committed sample dataset with their ROIs, no labels;
+    with ``crop_m``, each frame cut to that radius round its ROIs (:func:`cropped`)."""
     with LabelStore(path) as out, LabelStore(SAMPLE, readonly=True) as src:
         ids = src.frame_ids()[:n]
         for fid in ids:
-            out.add_frame(src.load_frame(fid), frame_id=fid)
-            for roi in src.rois(fid):
+            frame, rois = src.load_frame(fid), src.rois(fid)
+            if crop_m is not None:
+                frame = cropped(frame, [r.center for r in rois], crop_m)
+            out.add_frame(frame, frame_id=fid)
+            for roi in rois:
                 out.add_roi(fid, roi.roi_id, center=tuple(roi.center))
     return ids
+
+
+def cropped(frame, centers, radius_m: float):
+    """``frame`` with every point further than ``radius_m`` from all ``centers`` set to NaN (it
+    stays organized). The browser tests draw a few thousand points instead of the whole cloud:
+    in the emulated headset, chromium renders every XR frame on the CPU (SwiftShader)."""
+    c = np.asarray(centers, dtype=np.float64).reshape(-1, 3)
+    far = np.min(np.linalg.norm(frame.points[:, None, :] - c[None], axis=2), axis=1) > radius_m  # NaN: False
+    pts = frame.points.copy()
+    pts[far] = np.nan
+    return dataclasses.replace(frame, points=pts)
 
 
 @pytest.fixture
@@ -92,7 +110,9 @@ def test_protocol_label_save_next_and_errors(served):
         # saving an untouched ROI writes nothing, and the page is told why
         c.send(json.dumps({"op": "save"}))
         st = _recv_state(c)
-        assert any("place the tool first" in m["text"] for m in st["messages"])
+        (m,) = st["messages"]
+        assert m["kind"] == "not_placed" and m["params"] == {"roi": roi} and m["level"] == "warning"
+        assert m["text"] == f"nothing saved: place the tool on {roi} first (grab the scissors with the grip)"
         with ws.lock:
             assert ws.store.latest(ids[0], roi, "alice", 1) is None
 
@@ -299,3 +319,107 @@ def test_committed_bundle_is_built_from_source(tmp_path):
     cmd = [str(esbuild)] + [a if not a.startswith("--outfile=") else f"--outfile={out}" for a in cmd[1:]]
     subprocess.run(cmd, cwd=REPO, check=True, capture_output=True, timeout=120)
     assert out.read_bytes() == (STATIC_DIR / "vr.js").read_bytes(), "static/vr.js is stale: run `make vr` and commit it"
+
+
+# ---- messages worded for the headset, suggestions, ROI switching, skip / unsure ------------------
+
+_DESKTOP_WORDS = re.compile(r"\bclick|\bkey|\bdrag|\bmouse|\bEnter\b|\(P\)|\(Z\b|\bZ undoes|\bpress P\b", re.I)
+
+
+def _sample_params(template: str) -> dict:
+    """A value for every field of a str.format template (numbers where a format spec asks)."""
+    out = {}
+    for _, name, spec, _ in string.Formatter().parse(template):
+        if name:
+            out[name] = 1.5 if spec else "x"
+    return out
+
+
+def test_every_message_kind_is_worded_for_each_front_end():
+    """Each kind of session message has a desktop and a VR wording; the VR one names the
+    headset's controls and never a click, a drag or a key."""
+    from annotator.app.state import Message, Say
+    from annotator.app.vr.wording import VR, vr_text
+    from annotator.app.wording import DESKTOP, desktop_text
+
+    assert set(DESKTOP) == set(Say) and set(VR) == set(Say)
+    for kind in Say:
+        params = _sample_params(DESKTOP[kind]) | _sample_params(VR[kind])
+        m = Message("info", kind, params)
+        assert m.text == desktop_text(m)
+        assert not _DESKTOP_WORDS.search(vr_text(m)), (kind, vr_text(m))
+    # where the desktop names a click, a drag or a key, the headset names its own controls
+    for kind in Say:
+        if _DESKTOP_WORDS.search(DESKTOP[kind]):
+            assert re.search(r"trigger|grip|thumbstick|\b[ABXY]\b|\bray\b|controller", VR[kind]), (kind, VR[kind])
+    # the desktop keeps its words
+    m = Message("warning", Say.SUGGESTION_NOT_ACCEPTED, {"roi": "ear_left", "model": "m1"})
+    assert m.text == "nothing saved: ear_left shows m1's suggestion; accept it (P) or move the tool first"
+    assert "pull the trigger to accept it" in vr_text(m)
+
+
+def _suggesting(tmp_path: Path, spread: float = float("nan")):
+    from annotator.model.suggest import Suggestion
+
+    path = tmp_path / "sug.h5"
+    ids = _store(path)
+    sug = {}
+    with LabelStore(path, readonly=True) as s:
+        for fid in ids:
+            for r in s.rois(fid):
+                sug[(fid, r.roi_id)] = Suggestion(np.asarray(r.center, float), np.array([0.0, 0.0, -1.0]), spread, spread, "m1")
+    return path, ids, LabelingWorkspace(path, suggestions=sug)
+
+
+def test_protocol_suggestion_roi_switch_skip_and_messages(tmp_path):
+    """The state carries the suggestion (no NaN in the JSON), each message's kind, parameters
+    and VR wording; accept_suggestion saves it as accepted; select_roi / next_roi switch ROIs;
+    mark skip / unsure answer in the headset's words."""
+    path, ids, ws = _suggesting(tmp_path)
+    vr = VRFrontEnd(ws, "alice").start()
+    try:
+        with _client(vr) as c:
+            c.recv(timeout=20)  # the cloud
+            raw = c.recv(timeout=20)
+            st = json.loads(raw, parse_constant=lambda s: pytest.fail(f"{s} in the state JSON"))
+            first, second = [r["roi_id"] for r in st["rois"]]
+            assert st["selected"] == first and not st["tool_placed"]
+            assert st["suggestion"] == {"model": "m1", "spread_m": None, "spread_deg": None}
+
+            c.send(json.dumps({"op": "save"}))  # an untouched suggestion is not saved by save
+            st = _recv_state(c)
+            (m,) = st["messages"]
+            assert m["kind"] == "suggestion_not_accepted" and m["params"] == {"roi": first, "model": "m1"}
+            assert "trigger" in m["text"] and "(P)" not in m["text"]
+            c.send(json.dumps({"op": "mark", "status": "unsure"}))  # unsure needs a plane someone gave
+            m = _recv_state(c)["messages"][0]
+            assert m["kind"] == "unsure_needs_plane" and "(Y)" in m["text"] and "grip" in m["text"]
+            with ws.lock:
+                assert ws.store.latest(ids[0], first, "alice", 1) is None
+
+            c.send(json.dumps({"op": "accept_suggestion"}))
+            st = _recv_state(c)
+            assert st["messages"][0]["kind"] == "suggestion_accepted" and st["suggestion"] is None
+            r0 = next(r for r in st["rois"] if r["roi_id"] == first)
+            assert r0["status"] == "ok" and r0["p0"] is not None
+            with ws.lock:
+                d = ws.store.latest(ids[0], first, "alice", 1)
+            assert d.status == "ok" and d.provenance == "suggest:m1 accepted"
+
+            c.send(json.dumps({"op": "next_roi"}))
+            st = _recv_state(c)
+            assert st["selected"] == second and st["suggestion"]["model"] == "m1"
+            c.send(json.dumps({"op": "mark", "status": "skip"}))
+            st = _recv_state(c)
+            assert st["messages"][0]["kind"] == "marked" and st["messages"][0]["params"] == {"roi": second, "status": "skip"}
+            with ws.lock:
+                d = ws.store.latest(ids[0], second, "alice", 1)
+            assert d.status == "skip" and not d.has_plane
+            c.send(json.dumps({"op": "select_roi", "roi_id": first}))
+            assert _recv_state(c)["selected"] == first
+            c.send(json.dumps({"op": "select_roi", "roi_id": "nope"}))
+            m = _recv_state(c)["messages"][0]
+            assert m["kind"] == "no_such_roi" and m["level"] == "warning"
+    finally:
+        vr.stop()
+        ws.close()

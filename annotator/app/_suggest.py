@@ -6,6 +6,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from annotator.app._undo import Working
+from annotator.app.state import Say
 
 if TYPE_CHECKING:  # pragma: no cover
     from annotator.app.state import SessionState
@@ -30,12 +31,12 @@ class Suggestions:
         self.end_move()
         w = self.working.get(self.selected) if self.selected else None
         if w is None or not w.suggested:
-            self._say("no model suggestion on this ROI to accept", "warning")
+            self._say(Say.NO_SUGGESTION, "warning")
             return self._publish()
         if w.placed:
-            self._say(f"{self.selected}: you moved the suggested tool: save (Enter) keeps your plane", "warning")
+            self._say(Say.SUGGESTION_MOVED, "warning", roi=self.selected)
             return self._publish()
         self._write(self.selected, "ok", accepted=True)
         w.placed = True
-        self._say(f"accepted {w.suggested}'s suggestion for {self.selected}")
+        self._say(Say.SUGGESTION_ACCEPTED, model=w.suggested, roi=self.selected)
         return self._publish()

@@ -10,6 +10,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from annotator.app.state import Say
+
 if TYPE_CHECKING:  # pragma: no cover
     from annotator.app.state import SessionState
 
@@ -57,7 +59,7 @@ class UndoRedo:
         self.end_move()
         stack = self._undo[self.frame_id]
         if not stack:
-            self._say("nothing to undo on this frame")
+            self._say(Say.NOTHING_TO_UNDO)
             return self._publish()
         e = stack.pop()
         if e.kind == "edit":
@@ -71,7 +73,7 @@ class UndoRedo:
             self.working[e.roi_id] = self._from_store(e.roi_id, self.ws.rois(self.frame_id)[e.roi_id])
         self._redo[self.frame_id].append(e)
         self.selected = e.roi_id if e.roi_id in self.working else self.selected
-        self._say(f"undid {'the edit' if e.kind == 'edit' else 'the save'} of {e.roi_id}")
+        self._say(Say.UNDID, what=e.kind, roi=e.roi_id)
         return self._publish()
 
     def redo(self) -> SessionState:
@@ -79,7 +81,7 @@ class UndoRedo:
         self.end_move()
         stack = self._redo[self.frame_id]
         if not stack:
-            self._say("nothing to redo on this frame")
+            self._say(Say.NOTHING_TO_REDO)
             return self._publish()
         e = stack.pop()
         if e.kind == "edit":
@@ -93,7 +95,7 @@ class UndoRedo:
             self.working[e.roi_id] = self._from_store(e.roi_id, self.ws.rois(self.frame_id)[e.roi_id])
         self._undo[self.frame_id].append(e)
         self.selected = e.roi_id
-        self._say(f"redid {'the edit' if e.kind == 'edit' else 'the save'} of {e.roi_id}")
+        self._say(Say.REDID, what=e.kind, roi=e.roi_id)
         return self._publish()
 
     def _restore_version(self, roi_id: str, previous: Any) -> None:

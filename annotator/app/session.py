@@ -34,7 +34,7 @@ from annotator.app._security import BadMessage, valid_comment, valid_name
 from annotator.app.frames import PreparedFrame
 from annotator.app._suggest import Suggestions
 from annotator.app._undo import Edit, UndoRedo, Working
-from annotator.app.state import Message, RoiView, SessionState
+from annotator.app.state import Message, RoiView, Say, SessionState
 from annotator.app.tool import nearest_point_on_ray, roi_center_near
 from annotator.app.workspace import DECIDED, LabelingWorkspace
 from annotator.errors import AnnotatorError
@@ -96,8 +96,8 @@ class LabelingSession(UndoRedo, Suggestions):
             raise AnnotatorError("no frame open: call open() first")
         return self._state
 
-    def _say(self, text: str, level: str = "info") -> None:
-        self._messages.append(Message(level, text))
+    def _say(self, kind: Say, level: str = "info", **params: Any) -> None:
+        self._messages.append(Message(level, kind, params))
 
     def _publish(self) -> SessionState:
         assert self.frame is not None and self.frame_id is not None
@@ -116,10 +116,8 @@ class LabelingSession(UndoRedo, Suggestions):
             and float(np.linalg.norm(w.p0 - center)) > self.ws.crop_radius_m
         )
         if outside and not self._was_outside:  # once per crossing, not on every drag update
-            self._say(
-                f"P0 is {np.linalg.norm(w.p0 - center) * 1000:.0f} mm from the ROI centre, outside the "
-                f"{self.ws.crop_radius_m:.2f} m crop sphere the model sees", "warning",
-            )
+            self._say(Say.OUTSIDE_CROP, "warning", mm=float(np.linalg.norm(w.p0 - center)) * 1000,
+                      radius_m=float(self.ws.crop_radius_m))
         self._was_outside = outside
         done, total = self.ws.progress(self.annotator)
         self._state = SessionState(
@@ -181,7 +179,7 @@ class LabelingSession(UndoRedo, Suggestions):
             if (not st and "unlabeled" in want) or any(s in want for s in st.values()):
                 return self.open(i)
         what = " or ".join(sorted(want))
-        self._say(f"no frame with an ROI {what} left for {self.annotator} in round {self.ws.round}")
+        self._say(Say.NONE_LEFT, what=what, annotator=self.annotator, round=int(self.ws.round))
         return self._publish()
 
     def _from_store(self, roi_id: str, center: np.ndarray) -> Working:
@@ -216,10 +214,10 @@ class LabelingSession(UndoRedo, Suggestions):
             o = np.asarray(origin, dtype=np.float64).reshape(3)
             d = np.asarray(direction, dtype=np.float64).reshape(3)
         except (TypeError, ValueError):
-            self._say("ignored a malformed click (ray not 3 numbers)", "error")
+            self._say(Say.BAD_RAY, "error", why="ray not 3 numbers")
             return self._publish()
         if not (np.all(np.isfinite(o)) and np.all(np.isfinite(d))) or not np.linalg.norm(d) > 0:
-            self._say("ignored a malformed click (ray not finite)", "error")
+            self._say(Say.BAD_RAY, "error", why="ray not finite")
             return self._publish()
         hit = self._pick(o, d)
         if hit is None:
@@ -233,10 +231,10 @@ class LabelingSession(UndoRedo, Suggestions):
             self._undo[self.frame_id].append(Edit("edit", roi_id, None, self.working[roi_id].copy(), extra={"new_roi": True}))
             self._redo[self.frame_id].clear()
             self.selected = roi_id
-            self._say(f"added {roi_id}; P0 on the clicked point")
+            self._say(Say.ROI_ADDED, roi=roi_id)
             return self._publish()
         if self.selected is None:
-            self._say("select an ROI first")
+            self._say(Say.NO_SELECTION)
             return self._publish()
         w = self.working[self.selected]
         self._edit(self.selected, point, w.nz)
@@ -248,17 +246,14 @@ class LabelingSession(UndoRedo, Suggestions):
         assert self.frame is not None
         i = nearest_point_on_ray(self.frame.points, o, d)
         if i is None:
-            self._say("no cloud point in front of the camera there: nothing moved", "warning")
+            self._say(Say.PICK_NOTHING_AHEAD, "warning")
             return None
         p = self.frame.points[i].astype(np.float64) - o
         u = d / np.linalg.norm(d)
         miss = float(np.linalg.norm(p - (p @ u) * u))
         tol = CLICK_SPACINGS * self.frame.spacing
         if miss > tol:
-            self._say(
-                f"the click missed the cloud (nearest point {miss * 1000:.0f} mm from the ray, more than "
-                f"{CLICK_SPACINGS:g} point spacings = {tol * 1000:.1f} mm): nothing moved", "warning",
-            )
+            self._say(Say.PICK_MISSED, "warning", miss_mm=miss * 1000, spacings=CLICK_SPACINGS, tol_mm=tol * 1000)
             return None
         return i
 
@@ -267,22 +262,22 @@ class LabelingSession(UndoRedo, Suggestions):
         are one undo step until :meth:`end_move`."""
         self._require_frame()
         if self.selected is None:
-            self._say("no ROI on this frame: click an ear to add one", "warning")
+            self._say(Say.NO_ROI_TO_MOVE, "warning")
             return self._publish()
         try:
             p = np.asarray(p0, dtype=np.float64).reshape(3)
             n = np.asarray(nz, dtype=np.float64).reshape(3)
         except (TypeError, ValueError):
-            self._say("ignored a malformed tool pose (not 3 numbers each)", "error")
+            self._say(Say.BAD_POSE, "error", why="not 3 numbers each")
             return self._publish()
         norm = float(np.linalg.norm(n)) if np.all(np.isfinite(n)) else 0.0
         if not np.all(np.isfinite(p)) or not norm > 1e-9:
-            self._say("ignored a malformed tool pose (not finite)", "error")
+            self._say(Say.BAD_POSE, "error", why="not finite")
             return self._publish()
         assert self.frame is not None
         lo, hi = self.frame.bounds
         if np.any(p < lo - MAX_TOOL_DISTANCE_M) or np.any(p > hi + MAX_TOOL_DISTANCE_M):
-            self._say(f"ignored a tool pose more than {MAX_TOOL_DISTANCE_M:g} m from the cloud", "error")
+            self._say(Say.POSE_TOO_FAR, "error", max_m=MAX_TOOL_DISTANCE_M)
             return self._publish()
         w = self.working[self.selected]
         n = n / norm
@@ -316,7 +311,7 @@ class LabelingSession(UndoRedo, Suggestions):
         try:
             text = valid_comment(text)
         except BadMessage as exc:
-            self._say(f"comment not taken: {exc}", "error")
+            self._say(Say.COMMENT_REFUSED, "error", reason=str(exc))
             return self._publish()
         if self.selected is not None:
             w = self.working[self.selected]
@@ -356,22 +351,17 @@ class LabelingSession(UndoRedo, Suggestions):
         self._require_frame()
         saved = self._autosave()
         if saved:
-            self._say(f"saved {', '.join(saved)}")
+            self._say(Say.SAVED, rois=", ".join(saved))
         elif not self.working:
-            self._say("nothing to save: this frame has no ROI yet (click an ear to add one)", "warning")
+            self._say(Say.NOTHING_TO_SAVE_NO_ROI, "warning")
         else:
             w = self.working.get(self.selected) if self.selected else None
             if w is not None and w.status in DECIDED:
-                self._say(f"nothing to save: {self.selected} is saved ({w.status}) and unchanged")
+                self._say(Say.NOTHING_TO_SAVE_UNCHANGED, roi=self.selected, status=w.status)
             elif w is not None and w.suggested:
-                self._say(
-                    f"nothing saved: {self.selected} shows {w.suggested}'s suggestion; accept it (P) or move the tool first",
-                    "warning",
-                )
+                self._say(Say.SUGGESTION_NOT_ACCEPTED, "warning", roi=self.selected, model=w.suggested)
             else:
-                self._say(
-                    f"nothing saved: place the tool first (click the ear or drag the tool) on {self.selected}", "warning"
-                )
+                self._say(Say.NOT_PLACED, "warning", roi=self.selected)
         return self._publish()
 
     def save_and_next(self) -> SessionState:
@@ -397,20 +387,20 @@ class LabelingSession(UndoRedo, Suggestions):
             raise AnnotatorError(f"mark: status must be 'skip' or 'unsure', got {status!r}")
         self.end_move()
         if self.selected is None:
-            self._say("no ROI selected: add or select an ROI first", "warning")
+            self._say(Say.NO_ROI_SELECTED, "warning")
             return self._publish()
         w = self.working[self.selected]
         if comment is not None:
             try:
                 w.comment = valid_comment(comment)
             except BadMessage as exc:
-                self._say(f"not marked {status}: {exc}", "error")
+                self._say(Say.MARK_REFUSED, "error", status=status, reason=str(exc))
                 return self._publish()
         if status == "unsure" and not w.placed:
-            self._say(f"not marked unsure: place the tool first on {self.selected} (or mark it skip)", "warning")
+            self._say(Say.UNSURE_NEEDS_PLANE, "warning", roi=self.selected)
             return self._publish()
         self._write(self.selected, status, planeless=not w.placed)
-        self._say(f"{self.selected} marked {status}")
+        self._say(Say.MARKED, roi=self.selected, status=status)
         return self._publish()
 
     def delete_label(self) -> SessionState:
@@ -426,14 +416,14 @@ class LabelingSession(UndoRedo, Suggestions):
             self._write(rid, "deleted", planeless=True)
             center = self.ws.rois(self.frame_id)[rid]
             self.working[rid] = Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
-            self._say(f"deleted your label of {rid} (Z undoes)")
+            self._say(Say.LABEL_DELETED, roi=rid)
         elif self.ws.delete_empty_roi(self.frame_id, rid):
             del self.working[rid]
             self._undo[self.frame_id] = [e for e in self._undo[self.frame_id] if e.roi_id != rid]
             self.selected = next(iter(self.working), None)
-            self._say(f"removed the empty ROI {rid}")
+            self._say(Say.ROI_REMOVED, roi=rid)
         else:
-            self._say(f"not deleted: {rid} has labels by others or in another state; nothing changed", "warning")
+            self._say(Say.NOT_DELETED, "warning", roi=rid)
         return self._publish()
 
     # ---- ROIs ---------------------------------------------------------------------------------
@@ -441,7 +431,7 @@ class LabelingSession(UndoRedo, Suggestions):
         """The next click on the cloud adds an ROI (an ear) there."""
         self._require_frame()
         self.adding_roi = True
-        self._say("click the cloud to place the new ROI")
+        self._say(Say.ADD_ROI_ARMED)
         return self._publish()
 
     def select_roi(self, roi_id: str) -> SessionState:
@@ -450,7 +440,7 @@ class LabelingSession(UndoRedo, Suggestions):
         if roi_id in self.working:
             self.selected = roi_id
         else:
-            self._say(f"no ROI {roi_id!r} on this frame", "warning")
+            self._say(Say.NO_SUCH_ROI, "warning", roi=str(roi_id))
         return self._publish()
 
     def next_roi(self) -> SessionState:
@@ -471,7 +461,7 @@ class LabelingSession(UndoRedo, Suggestions):
             self._redo.clear()
             self.frame_id = None  # nothing left to autosave
             st = self.open(max(self.index, 0))
-            self._say(f"labeling as {name!r}, round {self.ws.round}")
+            self._say(Say.LABELING_AS, annotator=name, round=int(self.ws.round))
             return self._publish() if st else st
         return self._publish()
 

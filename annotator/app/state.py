@@ -1,24 +1,78 @@
 """What a labeling session returns for a front end to draw: :class:`SessionState` (the frame,
-its ROIs and their statuses, the tool, unsaved changes, messages), free of any UI."""
+its ROIs and their statuses, the tool, unsaved changes, messages), free of any UI.
+
+A :class:`Message` says *what* happened (a :class:`Say` kind and its parameters), not how to put
+it: each front end words it for its own controls (the desktop app: :mod:`annotator.app.wording`,
+clicks and keys; the VR page: :mod:`annotator.app.vr.wording`, trigger, grip and buttons)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import enum
+from dataclasses import dataclass, field
+from typing import Any, Mapping
 
 import numpy as np
 
 from annotator.app.frames import PreparedFrame
 from annotator.app.workspace import DECIDED
 
-__all__ = ["Message", "RoiView", "SessionState"]
+__all__ = ["Message", "RoiView", "Say", "SessionState"]
+
+
+class Say(str, enum.Enum):
+    """What a session call has to say, one kind per situation; the parameters each kind carries
+    are named in its comment (lengths in mm, radii in m)."""
+
+    OUTSIDE_CROP = "outside_crop"  # mm, radius_m: P0 left the crop sphere
+    NONE_LEFT = "none_left"  # what ("unlabeled", "skip or unsure" ...), annotator, round
+    BAD_RAY = "bad_ray"  # why: a malformed click / controller ray
+    ROI_ADDED = "roi_added"  # roi: a pick on a frame without ROIs (or armed) added one
+    NO_SELECTION = "no_selection"  # a pick with no ROI selected
+    PICK_NOTHING_AHEAD = "pick_nothing_ahead"  # no cloud point in front of the ray's origin
+    PICK_MISSED = "pick_missed"  # miss_mm, spacings, tol_mm: the ray passed no point closely enough
+    NO_ROI_TO_MOVE = "no_roi_to_move"  # the tool moved on a frame without ROIs
+    BAD_POSE = "bad_pose"  # why: a malformed tool pose
+    POSE_TOO_FAR = "pose_too_far"  # max_m: a tool pose far from the cloud
+    COMMENT_REFUSED = "comment_refused"  # reason
+    SAVED = "saved"  # rois (comma-separated ids)
+    NOTHING_TO_SAVE_NO_ROI = "nothing_to_save_no_roi"
+    NOTHING_TO_SAVE_UNCHANGED = "nothing_to_save_unchanged"  # roi, status
+    SUGGESTION_NOT_ACCEPTED = "suggestion_not_accepted"  # roi, model: save on an untouched suggestion
+    NOT_PLACED = "not_placed"  # roi: save on an ROI nobody placed
+    NO_ROI_SELECTED = "no_roi_selected"  # a mark with no ROI selected
+    MARK_REFUSED = "mark_refused"  # status, reason
+    UNSURE_NEEDS_PLANE = "unsure_needs_plane"  # roi
+    MARKED = "marked"  # roi, status
+    LABEL_DELETED = "label_deleted"  # roi
+    ROI_REMOVED = "roi_removed"  # roi
+    NOT_DELETED = "not_deleted"  # roi
+    ADD_ROI_ARMED = "add_roi_armed"
+    NO_SUCH_ROI = "no_such_roi"  # roi
+    LABELING_AS = "labeling_as"  # annotator, round
+    NOTHING_TO_UNDO = "nothing_to_undo"
+    UNDID = "undid"  # what ("edit" or "save"), roi
+    NOTHING_TO_REDO = "nothing_to_redo"
+    REDID = "redid"  # what, roi
+    NO_SUGGESTION = "no_suggestion"  # accept with no suggestion shown
+    SUGGESTION_MOVED = "suggestion_moved"  # roi: accept after the labeler moved the suggested tool
+    SUGGESTION_ACCEPTED = "suggestion_accepted"  # model, roi
 
 
 @dataclass(frozen=True)
 class Message:
-    """What a call has to say: ``level`` "info", "warning" or "error"."""
+    """What a call has to say: ``level`` "info", "warning" or "error"; ``kind`` and ``params``
+    (JSON-ready numbers and text) for a front end to word."""
 
     level: str
-    text: str
+    kind: Say
+    params: Mapping[str, Any] = field(default_factory=dict)
+
+    @property
+    def text(self) -> str:
+        """The desktop app's wording (:func:`annotator.app.wording.desktop_text`)."""
+        from annotator.app.wording import desktop_text
+
+        return desktop_text(self)
 
 
 @dataclass(frozen=True)

@@ -33,6 +33,7 @@ import numpy as np
 
 from annotator.app._guard import ServerGuard, _peer
 from annotator.app._security import LOOPBACK_NAMES, MAX_COORD, RejectLog, valid_comment
+from annotator.app.vr.wording import vr_text
 from annotator.errors import AnnotatorError
 
 __all__ = ["CLOUD_MAGIC", "OPS", "STATIC_DIR", "VRFrontEnd", "decode_cloud", "encode_cloud", "state_message"]
@@ -88,6 +89,8 @@ def state_message(state: Any, cloud_seq: int) -> dict:
                 "status": r.status,
                 "dirty": bool(r.dirty),
                 "comment": r.comment,
+                "p0": _vec(r.p0),  # its working plane: placed or saved by this labeler, else None
+                "nz": _vec(r.nz),
             }
             for r in state.rois
         ],
@@ -103,8 +106,20 @@ def state_message(state: Any, cloud_seq: int) -> dict:
         "total": int(state.total),
         "can_undo": bool(state.can_undo),
         "can_redo": bool(state.can_redo),
-        "messages": [{"level": m.level, "text": m.text} for m in state.messages],
+        "suggestion": _suggestion(state.suggestion),
+        # each message's kind and parameters, and its wording for a headset (annotator.app.vr.wording)
+        "messages": [{"level": m.level, "kind": m.kind.value, "params": dict(m.params), "text": vr_text(m)}
+                     for m in state.messages],
     }
+
+
+def _suggestion(s: Any) -> dict | None:
+    """The selected ROI's model suggestion, spreads None where unknown (JSON has no NaN)."""
+    if s is None:
+        return None
+    model, spread_m, spread_deg = s
+    num = lambda v: None if not np.isfinite(v) else float(v)  # noqa: E731
+    return {"model": str(model), "spread_m": num(spread_m), "spread_deg": num(spread_deg)}
 
 
 def _vec3(msg: dict, key: str) -> np.ndarray:
@@ -165,6 +180,7 @@ OPS: dict[str, Callable[[Any, dict], Any]] = {
     "redo": lambda s, m: s.redo(),
     "select_roi": lambda s, m: s.select_roi(_str(m, "roi_id")),
     "next_roi": lambda s, m: s.next_roi(),
+    "accept_suggestion": lambda s, m: s.accept_suggestion(),
 }
 
 
