@@ -6,7 +6,9 @@ by a known angle, release, pull the trigger: the store holds the label we expect
 1 mm, nz within 0.5 deg), by the right annotator and round, with VR provenance. A goes to the
 next frame; X back, autosaving an edit; a round-2 page receives nothing of round 1; every
 request of the page goes to our own server. Leaves screenshots in test-artifacts/
-(docs/img/vr_emulated.png and docs/img/vr_fallback.png are copies).
+(docs/img/vr_emulated.png and docs/img/vr_fallback.png are copies). The frames are the
+committed sample's cut to 0.3 m round their ROIs: in the emulated headset chromium draws every
+XR frame on the CPU, and a few thousand points draw many times faster than the whole cloud.
 """
 
 from __future__ import annotations
@@ -22,13 +24,14 @@ import pytest
 from annotator.app.workspace import LabelingWorkspace
 from annotator.app.vr.server import CLOUD_MAGIC, VRFrontEnd, decode_cloud
 from annotator.store import LabelStore
-from test_vr_server import _store
+from test_vr_server import _store, cropped
 from viser_client import CHROMIUM, CHROMIUM_ARGS
 
 REPO = Path(__file__).resolve().parent.parent
 SAMPLE = REPO / "datasets" / "sample" / "sample.h5"
 IWER = REPO / "node_modules" / "iwer" / "build" / "iwer.min.js"
 ANNOTATOR = "vr-expert"
+CROP_M = 0.3  # the frames are cut to this radius round their ROIs (test_vr_server.cropped)
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
 
@@ -75,8 +78,8 @@ def _angle_deg(a, b) -> float:
 class Page:
     """A chromium page on the VR server, recording its requests and what its websocket receives."""
 
-    def __init__(self, browser, url: str, xr: bool):
-        self.page = browser.new_page(viewport={"width": 1280, "height": 720})
+    def __init__(self, browser, url: str, xr: bool, viewport=(1280, 720), stereo: bool = True):
+        self.page = browser.new_page(viewport={"width": viewport[0], "height": viewport[1]})
         self.requests: list[str] = []
         self.ws_urls: list[str] = []
         self.received: list[str | bytes] = []
@@ -86,7 +89,7 @@ class Page:
         self.page.on("websocket", self._on_ws)
         if xr:
             self.page.add_init_script(path=str(IWER))
-            self.page.add_init_script(script=INSTALL_IWER)
+            self.page.add_init_script(script=INSTALL_IWER.replace("stereoEnabled: true", f"stereoEnabled: {str(stereo).lower()}"))
         self.page.goto(url)
         self.wait("() => window.annotatorVR && window.annotatorVR.state && window.annotatorVR.pointCount > 0")
 
@@ -143,6 +146,18 @@ class Page:
                         [c.quaternion.x, c.quaternion.y, c.quaternion.z, c.quaternion.w]]; }""", hand)
         return np.asarray(p, float), tuple(q)
 
+    def put_grip(self, hand: str, target, quat) -> None:
+        """Move the controller so that its grip (what the hand holds; IWER adds a grip offset to
+        the controller's pose) is at ``target`` (world, m), turned by ``quat``."""
+        target = np.asarray(target, float)
+        c, q = self.controller(hand)
+        if np.abs(np.subtract(q, quat)).max() > 1e-12:
+            self.set_controller(hand, c, quat)
+        g = _m4(self.js("(h) => window.annotatorVR.gripMatrixWorld(h)", hand))[:3, 3]
+        self.set_controller(hand, target - (g - c), quat)  # the offset turns with the controller only
+        g = _m4(self.js("(h) => window.annotatorVR.gripMatrixWorld(h)", hand))[:3, 3]
+        assert np.linalg.norm(g - target) < 1e-5, (g, target)
+
     def states_received(self) -> list[dict]:
         out = []
         for m in self.received:
@@ -162,8 +177,8 @@ class Page:
         p_w = (w @ np.r_[st["tool_p0"], 1.0])[:3]
         z_w = w[:3, :3] @ np.asarray(st["tool_nz"])
         _, q0 = self.controller(hand)
-        c = p_w + np.array([0.0, 0.0, 0.03])  # at the tool (3 cm behind P0)
-        self.set_controller(hand, c, q0)
+        self.put_grip(hand, p_w + np.array([0.0, 0.0, 0.03]), q0)  # the hand at the tool, 3 cm from P0
+        c, _ = self.controller(hand)
         self.button(hand, "squeeze", 1.0)
         self.wait("() => window.annotatorVR.grabbingTool")
         half = math.radians(turn_deg) / 2
@@ -198,7 +213,7 @@ def _only_own_server(page: Page, base: str) -> None:
 def test_vr_label_with_emulated_quest(tmp_path: Path, artifacts_dir: Path):
     sync_api = _need_browser()
     path = tmp_path / "vr.h5"
-    ids = _store(path)
+    ids = _store(path, crop_m=CROP_M)
     ws = LabelingWorkspace(path, round=1)
     vr = VRFrontEnd(ws, ANNOTATOR).start()
     try:
@@ -313,7 +328,7 @@ def test_vr_label_with_emulated_quest(tmp_path: Path, artifacts_dir: Path):
 def test_vr_round2_page_receives_no_round1_label(tmp_path: Path):
     sync_api = _need_browser()
     path = tmp_path / "vr2.h5"
-    ids = _store(path)
+    ids = _store(path, crop_m=CROP_M)
     # Round-1 labels by this annotator (and by another) on every ROI.
     planted = []
     with LabelStore(path) as s:
@@ -363,7 +378,7 @@ def test_vr_round2_page_receives_no_round1_label(tmp_path: Path):
                 p.press("right", "thumbstick")  # undo the save
                 p.wait("(r) => window.annotatorVR.state.rois.find(x => x.roi_id === r).status === null", roi)
                 assert _latest(ws, fid, roi, ANNOTATOR, 2).status == "deleted"
-                p.press("left", "y-button")  # Y: next unlabeled frame
+                p.press("left", "thumbstick")  # left stick press: next unlabeled frame
                 p.wait("(f) => window.annotatorVR.state.frame_id !== f", fid)
                 assert not p.errors, p.errors
                 _only_own_server(p, vr.url())
@@ -378,7 +393,9 @@ def test_vr_trigger_adds_an_roi_where_the_ray_meets_the_cloud(tmp_path: Path):
     sync_api = _need_browser()
     path = tmp_path / "noroi.h5"
     with LabelStore(path) as out, LabelStore(SAMPLE, readonly=True) as src:
-        fid = out.add_frame(src.load_frame(src.frame_ids()[0]), frame_id="bare")  # no ROI
+        first = src.frame_ids()[0]
+        frame = cropped(src.load_frame(first), [r.center for r in src.rois(first)], CROP_M)
+        fid = out.add_frame(frame, frame_id="bare")  # no ROI
     ws = LabelingWorkspace(path)
     pts = ws.prepared(fid).points.astype(np.float64)
     # a point on the surface the sensor saw: nearest to the sensor near the cloud's middle

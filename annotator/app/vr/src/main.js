@@ -7,18 +7,41 @@
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { PALETTE } from './palette.js';
+import { GRAB_REACH, ToolReach } from './reach.js';
+import { RoiMarkers, circleOutline } from './rois.js';
 
-const GRAB_RADIUS = 0.12; // m (world): a grip squeezed this close to P0 grabs the tool
 const VIEW_POINT = new THREE.Vector3(0, 1.3, -0.7); // where the cloud's centroid is placed
-const POINT_SIZE = 0.003; // m, about the Kinect's pixel spacing at 1.5 m
+const POINT_SIZE = 0.003; // m, about the Kinect's pixel spacing at 1.5 m; the left stick changes it
+const POINT_SIZE_STEP = 1.25; // per flick of the left stick
+const POINT_SIZE_RANGE = [0.0005, 0.02]; // m
+const DISC_RADIUS = 0.05; // m
 // Camera frame -> three.js (y up, z back): half a turn about x.
 const CAM_TO_THREE = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(1, 0, 0), Math.PI);
 const Z = new THREE.Vector3(0, 0, 1);
 // xr-standard gamepad buttons
 const TRIGGER = 0, SQUEEZE = 1, STICK = 3, BTN_LOWER = 4, BTN_UPPER = 5; // A/X, B/Y
+const AXIS_X = 2, AXIS_Y = 3; // the thumbstick (y < 0: pushed forward)
+const FLICK_ON = 0.7, FLICK_OFF = 0.3; // a stick flick counts once past ON, again after back under OFF
 
 // ---- scene -----------------------------------------------------------------------------------
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+function softwareRenderer() {
+  // WebGL drawn on the CPU (no GPU: SwiftShader, llvmpipe)? Multisampling there halves the frame
+  // rate (measured in headless chromium); a headset's GPU does it for free.
+  try {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    if (!gl) return false;
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    const lose = gl.getExtension('WEBGL_lose_context');
+    if (lose) lose.loseContext();
+    return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+  } catch (e) {
+    return false;
+  }
+}
+const antialias = !softwareRenderer();
+const renderer = new THREE.WebGLRenderer({ antialias, preserveDrawingBuffer: true });
 renderer.setPixelRatio(window.devicePixelRatio);
 renderer.setSize(window.innerWidth, window.innerHeight);
 renderer.xr.enabled = true;
@@ -52,6 +75,7 @@ world.add(cloud);
 
 const pointsGeom = new THREE.BufferGeometry();
 const points = new THREE.Points(pointsGeom, new THREE.PointsMaterial({ size: POINT_SIZE, vertexColors: true }));
+let pointSize = POINT_SIZE;
 points.frustumCulled = false;
 cloud.add(points);
 
@@ -67,21 +91,29 @@ const tool = new THREE.Group();
 tool.visible = false;
 cloud.add(tool);
 const disc = new THREE.Mesh(
-  new THREE.CircleGeometry(0.05, 48),
-  new THREE.MeshBasicMaterial({ color: 0x3399ff, transparent: true, opacity: 0.35, side: THREE.DoubleSide, depthWrite: false }),
+  new THREE.CircleGeometry(DISC_RADIUS, 48),
+  new THREE.MeshBasicMaterial({ color: PALETTE.start, transparent: true, opacity: 0.35, side: THREE.DoubleSide, depthWrite: false }),
 );
-const dot = new THREE.Mesh(new THREE.SphereGeometry(0.004, 16, 12), new THREE.MeshBasicMaterial({ color: 0xe62828 }));
-const arrow = new THREE.ArrowHelper(Z, new THREE.Vector3(), 0.06, 0x28c83c, 0.015, 0.008);
-tool.add(disc, dot, arrow);
-new GLTFLoader().load('scissors.glb', (gltf) => { tool.add(gltf.scene); setToolLook(); redraw(); });
+const dot = new THREE.Mesh(new THREE.SphereGeometry(0.004, 16, 12), new THREE.MeshBasicMaterial({ color: PALETTE.p0 }));
+const arrow = new THREE.ArrowHelper(Z, new THREE.Vector3(), 0.06, PALETTE.nz, 0.015, 0.008);
+const discEdge = circleOutline(DISC_RADIUS, PALETTE.start);
+tool.add(disc, discEdge, dot, arrow);
+const reach = new ToolReach(tool, DISC_RADIUS);
+new GLTFLoader().load('scissors.glb', (gltf) => {
+  tool.add(gltf.scene);
+  reach.setModel(gltf.scene);
+  setToolLook();
+  redraw();
+});
+const roiMarkers = new RoiMarkers(cloud);
 
 // ---- the status panel (a canvas texture, floating to the left of the cloud) -------------------
 const panelCanvas = document.createElement('canvas');
-panelCanvas.width = 640;
-panelCanvas.height = 360;
+panelCanvas.width = 960;
+panelCanvas.height = 660;
 const panelTex = new THREE.CanvasTexture(panelCanvas);
 panelTex.colorSpace = THREE.SRGBColorSpace;
-const panel = new THREE.Mesh(new THREE.PlaneGeometry(0.48, 0.27), new THREE.MeshBasicMaterial({ map: panelTex, transparent: true }));
+const panel = new THREE.Mesh(new THREE.PlaneGeometry(0.48, 0.33), new THREE.MeshBasicMaterial({ map: panelTex, transparent: true }));
 panel.position.set(-0.38, 1.68, -0.8);
 panel.lookAt(0, 1.5, 0);
 scene.add(panel);
@@ -103,7 +135,7 @@ const grips = [0, 1].map((i) => {
   tip.rotation.x = -Math.PI / 2;
   tip.position.z = -0.065;
   grip.add(body, tip);
-  grip.userData = { source: null, prev: [] };
+  grip.userData = { source: null, prev: [], stick: [0, 0], body };
   grip.addEventListener('connected', (e) => { grip.userData.source = e.data; });
   grip.addEventListener('disconnected', () => { endGrab(grip); grip.userData.source = null; });
   scene.add(grip);
@@ -117,6 +149,7 @@ let state = null; // the last state the server sent
 let cloudSeq = 0; // sequence number of the cloud on screen
 let placedSeq = -1; // cloud placed in front of the user for this sequence number
 let lastError = '';
+let movedSinceState = false; // a grab's pose was sent and its state has not come back yet
 const sent = []; // every op sent (read by the tests)
 
 function send(op, fields = {}) {
@@ -139,7 +172,7 @@ function connect() {
   socket.onmessage = (ev) => {
     if (ev.data instanceof ArrayBuffer) { showCloud(ev.data); return; }
     const msg = JSON.parse(ev.data);
-    if (msg.type === 'state') { state = msg; lastError = ''; showState(); }
+    if (msg.type === 'state') { state = msg; lastError = ''; movedSinceState = false; showState(); }
     else if (msg.type === 'error') { lastError = msg.text; drawPanel(); }
   };
 }
@@ -186,6 +219,8 @@ function showState() {
     cropSphere.scale.setScalar(state.crop_radius_m);
     cropSphere.visible = true;
   } else cropSphere.visible = false;
+  // Another frame or ROI (a button pressed mid-grab): the grab was of the tool that left.
+  if (toolGrab && (state.frame_id !== toolGrab.frame || state.selected !== toolGrab.roi)) toolGrab = null;
   if (state.tool_p0 && state.tool_nz) {
     if (!toolGrab) {
       tool.position.set(...state.tool_p0);
@@ -195,30 +230,49 @@ function showState() {
     }
     tool.visible = true;
   } else tool.visible = false;
+  roiMarkers.update(state);
   setToolLook();
   drawPanel();
 }
 
+let toolLit = false; // a hand is within reach of the scissors (or holds them)
+
 function setToolLook() {
   const placed = !!(state && state.tool_placed);
-  const outside = !!(state && state.outside_crop);
-  dot.material.color.set(outside ? 0xffa000 : 0xe62828);
+  const suggested = !!(state && state.suggestion) && !placed;
+  dot.material.color.set(state && state.outside_crop ? PALETTE.outside : PALETTE.p0);
+  disc.material.color.set(placed ? PALETTE.placed : suggested ? PALETTE.suggested : PALETTE.start);
+  discEdge.material.color.copy(disc.material.color);
+  disc.material.opacity = placed || suggested ? 0.4 : 0.25;
   tool.traverse((o) => {
     if (!o.isMesh || o === disc) return;
     o.material.transparent = !placed;
     o.material.opacity = placed ? 1.0 : 0.45;
+    if (o.material.emissive) o.material.emissive.set(toolLit ? PALETTE.reach : 0x000000);
   });
+}
+
+function fmtSpread(s) {
+  return s.spread_m == null ? '' : ` (spread ${(s.spread_m * 1000).toFixed(1)} mm, ${s.spread_deg.toFixed(1)}°)`;
 }
 
 function panelLines() {
   if (!state) return [[connected ? 'waiting for the server…' : 'connecting…', '#ddd']];
-  const roi = state.rois.find((r) => r.roi_id === state.selected);
+  const i = state.rois.findIndex((r) => r.roi_id === state.selected);
+  const roi = state.rois[i];
+  const others = state.rois.filter((r) => r !== roi).map((r) => `${r.roi_id}: ${r.status ?? 'not labeled'}`);
   const lines = [
     [`Frame ${state.index + 1} / ${state.n_frames}   ${state.frame_id}`, '#fff'],
     [`${state.annotator} · round ${state.round} · done ${state.done} / ${state.total}`, '#bbb'],
-    [roi ? `ROI ${roi.roi_id}: ${roi.status ?? 'not labeled'}` : 'no ROI on this frame', '#fff'],
-    [state.dirty ? 'unsaved changes' : 'no unsaved changes', state.dirty ? '#f0c040' : '#70d070'],
+    [roi ? `ROI ${i + 1} of ${state.rois.length}: ${roi.roi_id}, ${roi.status ?? 'not labeled'}` : 'no ROI on this frame: aim at an ear, pull the trigger', '#fd4'],
   ];
+  if (others.length) lines.push([`   ${others.join(' · ')}  (right stick left / right)`, '#bbb']);
+  if (state.suggestion && !state.tool_placed) {
+    lines.push([`suggested by ${state.suggestion.model}${fmtSpread(state.suggestion)}`, '#8af']);
+    lines.push(['   trigger accepts it; or grab the scissors (grip) to adjust', '#8af']);
+  } else if (roi && !state.tool_placed) lines.push(['grey scissors: a starting pose; grab them (grip) to place', '#bbb']);
+  if (toolGrab) lines.push(['holding the scissors: let go of the grip to put them there', '#8cf']);
+  lines.push([state.dirty ? 'unsaved changes' : 'no unsaved changes', state.dirty ? '#f0c040' : '#70d070']);
   if (state.outside_crop) lines.push(['P0 is outside the crop sphere', '#ffa000']);
   for (const m of state.messages) lines.push([m.text, { info: '#9cf', warning: '#fc6', error: '#f77' }[m.level] || '#ddd']);
   if (lastError) lines.push([lastError, '#f77']);
@@ -226,25 +280,32 @@ function panelLines() {
   return lines;
 }
 
+const CONTROLS = [
+  'trigger save / accept suggestion · grip grab · A / X next / prev frame · B unsure · Y skip',
+  `right stick: left / right ROI, press undo · left stick: up / down point size (${(1000 * POINT_SIZE).toFixed(1)} mm), press next unlabeled`,
+];
+
 function drawPanel() {
   const lines = panelLines();
   const g = panelCanvas.getContext('2d');
   g.clearRect(0, 0, panelCanvas.width, panelCanvas.height);
   g.fillStyle = 'rgba(15,18,22,0.85)';
   g.fillRect(0, 0, panelCanvas.width, panelCanvas.height);
-  g.font = '26px sans-serif';
-  lines.slice(0, 9).forEach(([text, color], i) => { g.fillStyle = color; g.fillText(text, 18, 42 + 38 * i); });
-  g.font = '18px sans-serif';
-  g.fillStyle = '#889';
-  g.fillText('trigger save · A/X next/prev · B unsure · Y next unlabeled · stick undo', 18, panelCanvas.height - 14);
+  g.font = '36px sans-serif';
+  lines.slice(0, 10).forEach(([text, color], k) => { g.fillStyle = color; g.fillText(text, 26, 56 + 50 * k, panelCanvas.width - 44); });
+  g.font = '23px sans-serif';
+  g.fillStyle = '#99a';
+  const controls = [CONTROLS[0], CONTROLS[1].replace(/\([\d.]+ mm\)/, `(${(1000 * pointSize).toFixed(1)} mm)`)];
+  controls.forEach((t, k) => g.fillText(t, 26, panelCanvas.height - 54 + 33 * k, panelCanvas.width - 44));
   panelTex.needsUpdate = true;
   redraw();
-  document.getElementById('info').textContent = lines.map(([t]) => t).join('\n');
+  document.getElementById('info').textContent = [...lines.map(([t]) => t), ...controls].join('\n');
 }
 
 // ---- grabbing ----------------------------------------------------------------------------------
-let toolGrab = null; // {grip, offset: tool's matrixWorld in the grip's frame}
+let toolGrab = null; // {grip, offset: tool's matrixWorld in the grip's frame, frame, roi: what it holds}
 const worldGrabs = new Map(); // grip -> {grip0: Matrix4, world0: Matrix4}
+const gripPos = (grip) => new THREE.Vector3().setFromMatrixPosition(grip.matrixWorld);
 
 function anchorWorldGrabs() {
   for (const [grip, g] of worldGrabs) {
@@ -253,11 +314,14 @@ function anchorWorldGrabs() {
   }
 }
 
+function inReach(grip) {
+  return tool.visible && reach.distance(gripPos(grip)) < GRAB_REACH;
+}
+
 function startGrab(grip) {
-  const gripPos = new THREE.Vector3().setFromMatrixPosition(grip.matrixWorld);
-  const toolPos = new THREE.Vector3().setFromMatrixPosition(tool.matrixWorld);
-  if (!toolGrab && tool.visible && gripPos.distanceTo(toolPos) < GRAB_RADIUS) {
-    toolGrab = { grip, offset: grip.matrixWorld.clone().invert().multiply(tool.matrixWorld) };
+  if (!toolGrab && inReach(grip)) {
+    toolGrab = { grip, offset: grip.matrixWorld.clone().invert().multiply(tool.matrixWorld), frame: state.frame_id, roi: state.selected };
+    drawPanel();
     return;
   }
   worldGrabs.set(grip, {});
@@ -269,7 +333,20 @@ function endGrab(grip) {
     toolGrab = null;
     const nz = Z.clone().applyQuaternion(tool.quaternion).normalize();
     send('move_tool', { p0: tool.position.toArray(), nz: nz.toArray(), end: true });
+    movedSinceState = true;
+    drawPanel();
   } else if (worldGrabs.delete(grip)) anchorWorldGrabs();
+}
+
+function updateReach() {
+  // The scissors glow while a free hand could grab them (or one holds them); so does that hand.
+  let lit = !!toolGrab;
+  for (const grip of grips) {
+    const near = !!grip.userData.source && !worldGrabs.has(grip) && (toolGrab ? toolGrab.grip === grip : inReach(grip));
+    grip.userData.body.material.emissive.set(near ? PALETTE.reach : 0x000000);
+    lit = lit || near;
+  }
+  if (lit !== toolLit) { toolLit = lit; setToolLook(); }
 }
 
 function updateGrabs() {
@@ -307,6 +384,40 @@ function sendClick(ray) {
 }
 
 // ---- buttons -----------------------------------------------------------------------------------
+function trigger(grip) {
+  if (!state) return;
+  // No ROI on this frame yet: the trigger adds one where the ray meets the cloud.
+  if (!state.selected) sendClick(rays[grips.indexOf(grip)]);
+  // A model's suggestion nobody moved: the trigger accepts it as it is (the panel says so).
+  else if (state.suggestion && !state.tool_placed && !movedSinceState && !toolGrab) send('accept_suggestion');
+  else send('save');
+}
+
+function selectRoi(step) {
+  if (!state || !state.rois.length) return;
+  const ids = state.rois.map((r) => r.roi_id);
+  const i = ids.indexOf(state.selected);
+  send('select_roi', { roi_id: ids[(i + step + ids.length) % ids.length] });
+}
+
+function setPointSize(size) {
+  pointSize = Math.min(POINT_SIZE_RANGE[1], Math.max(POINT_SIZE_RANGE[0], size));
+  points.material.size = pointSize;
+  drawPanel();
+}
+
+function flicks(grip, axes) {
+  // -1 / +1 on the frame a stick axis is pushed past FLICK_ON, 0 otherwise
+  const out = [0, 0];
+  [AXIS_X, AXIS_Y].forEach((a, k) => {
+    const v = axes[a] || 0;
+    const latched = grip.userData.stick[k];
+    if (!latched && Math.abs(v) > FLICK_ON) { grip.userData.stick[k] = Math.sign(v); out[k] = Math.sign(v); }
+    else if (latched && Math.abs(v) < FLICK_OFF) grip.userData.stick[k] = 0;
+  });
+  return out;
+}
+
 function pollButtons() {
   for (const grip of grips) {
     const src = grip.userData.source;
@@ -318,14 +429,13 @@ function pollButtons() {
     const released = (k) => !now[k] && prev[k];
     if (pressed(SQUEEZE)) startGrab(grip);
     if (released(SQUEEZE)) endGrab(grip);
-    if (pressed(TRIGGER)) {
-      // No ROI on this frame yet: the trigger adds one where the ray meets the cloud.
-      if (state && !state.selected) sendClick(rays[grips.indexOf(grip)]);
-      else send('save');
-    }
+    if (pressed(TRIGGER)) trigger(grip);
     if (pressed(BTN_LOWER)) send(left ? 'prev' : 'next');
-    if (pressed(BTN_UPPER)) (left ? send('next_unlabeled') : send('mark', { status: 'unsure' }));
-    if (pressed(STICK)) send('undo');
+    if (pressed(BTN_UPPER)) send('mark', { status: left ? 'skip' : 'unsure' });
+    if (pressed(STICK)) send(left ? 'next_unlabeled' : 'undo');
+    const [fx, fy] = flicks(grip, src.gamepad.axes);
+    if (left && fy) setPointSize(pointSize * (fy < 0 ? POINT_SIZE_STEP : 1 / POINT_SIZE_STEP));
+    if (!left && fx) selectRoi(fx);
     grip.userData.prev = now;
   }
 }
@@ -371,6 +481,7 @@ renderer.setAnimationLoop(() => {
   if (xr) {
     pollButtons();
     updateGrabs();
+    updateReach();
   }
   renderer.render(scene, camera);
   window.annotatorVR.framesRendered += 1;
@@ -385,6 +496,9 @@ window.annotatorVR = {
   get connected() { return connected; },
   get presenting() { return renderer.xr.isPresenting; },
   get grabbingTool() { return !!toolGrab; },
+  get toolLit() { return toolLit; }, // a hand is within reach of the scissors, or holds them
+  get pointSize() { return pointSize; },
+  antialias, // false on a software renderer
   get pointCount() { return pointsGeom.getAttribute('position') ? pointsGeom.getAttribute('position').count : 0; },
   get sent() { return sent.slice(); },
   toolMatrixWorld: () => tool.matrixWorld.toArray(),
@@ -393,6 +507,10 @@ window.annotatorVR = {
   gripMatrixWorld: (hand) => {
     const g = grips.find((x) => x.userData.source && x.userData.source.handedness === hand);
     return g ? g.matrixWorld.toArray() : null;
+  },
+  toolDistance: (hand) => { // m (world), from the hand's grip to the scissors
+    const g = grips.find((x) => x.userData.source && x.userData.source.handedness === hand);
+    return g ? reach.distance(gripPos(g)) : null;
   },
 };
 
