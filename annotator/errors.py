@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-__all__ = ["AnnotatorError", "CloudReadError", "StoreError", "StoreLockedError", "SchemaError", "StoreDamagedError", "display_path"]
+__all__ = ["AnnotatorError", "CloudReadError", "StoreError", "StoreLockedError", "SchemaError", "NewerSchemaError", "StoreDamagedError", "display_path"]
 
 
 class AnnotatorError(Exception):
@@ -42,6 +42,11 @@ class StoreLockedError(StoreError):
 
 class SchemaError(StoreError):
     """The store file has a schema version this code cannot open."""
+
+
+class NewerSchemaError(SchemaError):
+    """The store was written by a newer annotator (a schema version above the one this code
+    reads): not damage, so recovery never rewrites it."""
 
 
 class StoreDamagedError(StoreError):

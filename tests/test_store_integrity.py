@@ -240,16 +240,23 @@ def test_damaged_label_file_is_recovered_from_the_previous_checkpoint_and_journa
     assert recover_store(path).healthy
 
 
-def test_no_previous_checkpoint_says_to_restore_from_a_backup(tmp_path: Path) -> None:
+def test_no_previous_checkpoint_names_the_rebuild_from_the_journals(tmp_path: Path) -> None:
+    """Without S.h5.prev the message names ``annotator recover`` (which rebuilds from the journals
+    and frame files, issue 24) and a backup; the journals hold frame "a", so it comes back."""
     path = tmp_path / "S.h5"
     with LabelStore(path) as s:
         s.add_cloudless_frame("a")
-    # the close checkpointed, keeping the checkpoint before as the fallback: take it away
+    # the close checkpointed, keeping the checkpoint before (the creation one) as the fallback: take it away
     assert path.with_name("S.h5.prev").is_file()
     path.with_name("S.h5.prev").unlink()
     flip(path, 8 * 600)
-    with pytest.raises(StoreDamagedError, match="restore S.h5 from a backup"):
+    with pytest.raises(StoreDamagedError, match=r"rebuild the store from its journal and frame files with: annotator "
+                                                r"recover .*S\.h5 .*or restore S\.h5 from a backup"):
         LabelStore(path, readonly=True)
+    report = recover_store(path)
+    assert not report.skipped, report
+    with LabelStore(path, readonly=True) as s:
+        assert s.frame_ids() == ["a"]
 
 
 def test_truncated_journal_is_reported_and_the_cut_bytes_kept(tmp_path: Path) -> None:

@@ -75,7 +75,8 @@ def read_verified(path: Path, what: str) -> tuple[bytes, bool]:
     head = data[:HEADER_SIZE]
     m = _HEADER_RE.match(head) if len(head) == HEADER_SIZE else None
     if m is None:
-        looks_ours = data[HEADER_SIZE:HEADER_SIZE + 8] == _HDF5_SIG or _bit_distance(data[: len(_MAGIC)], _MAGIC) <= 8
+        looks_ours = (data[HEADER_SIZE:HEADER_SIZE + 8] == _HDF5_SIG or _bit_distance(data[: len(_MAGIC)], _MAGIC) <= 8
+                      or (len(head) == HEADER_SIZE and not head.strip(b"\x00")))  # a zeroed block
         if looks_ours:
             raise StoreDamagedError(f"{path}: the {what} is damaged (its checksum header is unreadable)", path)
         raise SchemaError(f"{path}: not a readable HDF5 file (no HDF5 signature)")

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from annotator.atomic import fsync_path, read_fd
-from annotator.errors import SchemaError, StoreDamagedError, StoreError
+from annotator.errors import NewerSchemaError, SchemaError, StoreDamagedError, StoreError
 from annotator.store.layout import SCHEMA_VERSION
 
 __all__ = ["JournalRead", "encode_line", "decode_line", "repair_line", "read_journal", "append_lines", "create_journal"]
@@ -166,7 +166,7 @@ def _check_schema(path: Path, schema: object) -> None:
     if not isinstance(schema, int) or schema < 1:
         raise SchemaError(f"{path}: unknown journal schema version {schema!r}")
     if schema > SCHEMA_VERSION:
-        raise SchemaError(
+        raise NewerSchemaError(
             f"{path}: journal schema version {schema} is newer than this annotator reads ({SCHEMA_VERSION}); upgrade annotator"
         )
 

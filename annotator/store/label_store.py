@@ -269,8 +269,9 @@ class LabelStore:
         if p.prev.exists():
             return (f"Recover it from the previous checkpoint {p.prev.name} and the journal with: {cmd} "
                     "(Python: annotator.store.recover_store); the damaged file is kept")
-        return (f"No previous checkpoint ({p.prev.name}) is kept for it: restore {p.label.name} from a backup "
-                f"({cmd} says what it can rebuild)")
+        return (f"No previous checkpoint ({p.prev.name}) is kept for it: rebuild the store from its journal and "
+                f"frame files with: {cmd} (it lists anything it cannot bring back), or restore {p.label.name} from a "
+                "backup")
 
     def _refuse_if_damaged(self) -> None:
         """Writers stop at a damaged journal: a checkpoint would rewrite it without the damaged
@@ -540,7 +541,8 @@ class LabelStore:
             p = self.paths
             self._make_frames_dir()
             name = p.cloud_name(fid)
-            encoding = write_cloud(p.frames / name, frame, fid)
+            added_at = time.time()
+            encoding = write_cloud(p.frames / name, frame, fid, {"group": group, "split": split, "added_at": added_at})
             if self._batch is not None:
                 self._batch_files.append(p.frames / name)
             self._emit({
@@ -549,7 +551,7 @@ class LabelStore:
                 "camera_id": frame.camera_id, "source": frame.source, "group": group, "split": split,
                 "metadata": {str(k): str(v) for k, v in frame.metadata.items()},
                 "capture_time": frame.capture_time if frame.capture_time is not None and math.isfinite(frame.capture_time) else None,
-                "added_at": time.time(), "digest": frame_digest(frame),
+                "added_at": added_at, "digest": frame_digest(frame),
             })
             return fid
 

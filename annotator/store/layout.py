@@ -37,7 +37,7 @@ import numpy as np
 from annotator.atomic import fsync_path
 from annotator.clouds.camera import CameraIntrinsics, depth_to_points
 from annotator.clouds.frame import Frame
-from annotator.errors import SchemaError, StoreDamagedError, StoreError
+from annotator.errors import NewerSchemaError, SchemaError, StoreDamagedError, StoreError
 from annotator.store.integrity import frame_image, read_verified, write_file
 from annotator.store.records import Demonstration, pred_to_dict
 from annotator.store.state import StoreState
@@ -52,6 +52,7 @@ __all__ = [
     "read_checkpoint",
     "write_cloud",
     "read_cloud",
+    "frame_record_from_cloud",
 ]
 
 #: Version of the label-file layout written by this code. History: 0 = prototype layout
@@ -344,7 +345,7 @@ def _read_checkpoint_file(f: h5py.File, path: Path) -> tuple[StoreState, dict]:
     except (TypeError, ValueError):
         raise SchemaError(f"{path}: unknown schema version {raw!r}") from None
     if version > SCHEMA_VERSION:
-        raise SchemaError(
+        raise NewerSchemaError(
             f"{path}: schema version {version} is newer than this annotator reads (up to "
             f"{SCHEMA_VERSION}); upgrade annotator to open it"
         )
@@ -429,8 +430,10 @@ def _z_from_u16(d16: np.ndarray, scale: np.float32) -> np.ndarray:
     return np.where(d16 > 0, z, np.float32(np.nan)).astype(np.float32)
 
 
-def write_cloud(path: Path, frame: Frame, frame_id: str) -> str:
-    """Write one frame's cloud file atomically, with its checksum; returns the encoding used."""
+def write_cloud(path: Path, frame: Frame, frame_id: str, record: dict | None = None) -> str:
+    """Write one frame's cloud file atomically, with its checksum; returns the encoding used.
+    ``record``: the frame record's ``group``, ``split`` and ``added_at``, kept as attributes so
+    recovery can rebuild the frame from this file alone (:func:`frame_record_from_cloud`)."""
     encoding, data = choose_encoding(frame)
     tmp = path.with_name(path.name + ".tmp")
     n = len(frame.points)
@@ -446,6 +449,9 @@ def write_cloud(path: Path, frame: Frame, frame_id: str) -> str:
         f.attrs["capture_time"] = np.nan if frame.capture_time is None else float(frame.capture_time)
         f.attrs["metadata"] = json.dumps(frame.metadata, sort_keys=True)
         f.attrs["intrinsics"] = json.dumps(frame.intrinsics.as_dict() if frame.intrinsics else None)
+        for key in ("group", "split", "added_at"):
+            if record and key in record:
+                f.attrs[key] = record[key]
         if encoding == "xyz":
             rows = max(1, min(n, 65536))
             f.create_dataset("points", data=data, chunks=(rows, 3) if n else None, **(_GZIP if n else {}))
@@ -508,6 +514,29 @@ def _frame_from_file(f: h5py.File, path: Path) -> Frame:
         source=str(f.attrs["source"]), camera_id=str(f.attrs["camera_id"]),
         capture_time=None if np.isnan(ct) else ct, metadata=json.loads(f.attrs["metadata"]),
     )
+
+
+def frame_record_from_cloud(path: Path) -> dict:
+    """The frame record (journal form) of a verified cloud file, for recovery when the label
+    file that listed it is lost. ``group``, ``split`` and ``added_at`` come from the file's
+    attributes (files written before they were kept give "" and the file's mtime)."""
+    image, _ = read_verified(Path(path), "frame cloud file")
+    try:
+        with _open_image(image) as f:
+            frame = _frame_from_file(f, path)
+            attrs = {k: f.attrs[k] for k in ("frame_id", "encoding", "group", "split", "added_at") if k in f.attrs}
+    except (*_PARSE_ERRORS, SchemaError) as exc:
+        raise StoreError(f"{path}: damaged frame cloud file ({type(exc).__name__}: {exc})") from exc
+    ct = frame.capture_time
+    return {
+        "k": "frame", "frame_id": str(attrs["frame_id"]), "has_cloud": True, "cloud_file": Path(path).name,
+        "encoding": str(attrs["encoding"]), "n_points": frame.n_points, "n_valid": frame.n_valid,
+        "shape": list(frame.shape) if frame.shape else None, "camera_id": frame.camera_id, "source": frame.source,
+        "group": str(attrs.get("group", "")), "split": str(attrs.get("split", "")),
+        "metadata": {str(k): str(v) for k, v in frame.metadata.items()},
+        "capture_time": ct if ct is not None and np.isfinite(ct) else None,
+        "added_at": float(attrs.get("added_at", os.stat(path).st_mtime)), "digest": frame_digest(frame),
+    }
 
 
 def new_gen() -> str:

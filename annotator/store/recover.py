@@ -2,10 +2,15 @@
 
 What it uses, in order: the label file ``S.h5`` if it verifies, else the previous checkpoint
 ``S.h5.prev`` plus the journal that followed it (``S.h5.journal.prev``); then the current
-journal. Journal lines that fail their checksum are repaired when exactly one flipped bit
+journal. When neither checkpoint is intact (a store never checkpointed since it was created, or
+a double fault), it rebuilds from the journals alone, with the frames they do not define rebuilt
+from the frames directory's checksummed cloud files (listed: what such a frame had before the
+journals began was only in the lost label files). Journal lines that fail their checksum are repaired when exactly one flipped bit
 explains the damage (CRC-32 pins it down), otherwise skipped and listed. Nothing is deleted:
 the damaged label file is renamed to ``S.h5.damaged-STAMP`` and damaged journals are copied
 to ``S.h5.journal.damaged-STAMP`` before the rebuilt checkpoint and a fresh journal replace them.
+The rebuilt checkpoint and its journal are then kept as ``S.h5.prev`` / ``S.h5.journal.prev``
+as copies, not hard links, so a second fault in ``S.h5`` cannot reach its fallback.
 A healthy store is left untouched.
 """
 
@@ -16,11 +21,15 @@ import shutil
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Iterator
 
 from annotator.atomic import fsync_path
-from annotator.errors import StoreDamagedError, StoreError
+from annotator.errors import NewerSchemaError, StoreDamagedError, StoreError
+from annotator.store.integrity import read_verified, write_file
 from annotator.store.journal import create_journal, decode_line, repair_line
-from annotator.store.layout import SCHEMA_VERSION, StorePaths, keep_previous, new_gen, read_checkpoint, write_checkpoint
+from annotator.store.layout import (SCHEMA_VERSION, StorePaths, frame_record_from_cloud, new_gen, read_checkpoint,
+                                    write_checkpoint)
+from annotator.store.records import cloudless_frame_record
 from annotator.store.lock import DEFAULT_LOCK_TIMEOUT_S, WriteLock
 from annotator.store.state import StoreState
 
@@ -140,31 +149,109 @@ def _apply(state: StoreState, recs: list[tuple[int, dict]], start: int = 0) -> i
     return n
 
 
+def _read_base(path: Path) -> tuple[StoreState | None, dict | None, Exception | None]:
+    """(state, meta, None) for a checkpoint that reads, else (None, None, why). A file written by a
+    newer annotator is not damage: NewerSchemaError propagates and nothing is rewritten."""
+    try:
+        state, meta = read_checkpoint(path)
+    except NewerSchemaError:
+        raise
+    except StoreError as exc:  # damaged, unreadable, missing, or not HDF5 any more (a zeroed header)
+        return None, None, exc
+    return state, meta, None
+
+
+def _journal_only(paths: StorePaths, cur: _Scan, report: RecoveryReport) -> list[tuple[_Scan, int]]:
+    """The journals to rebuild from when no checkpoint is intact: the previous journal, then the
+    current one (past the previous one's end when they are the same generation)."""
+    jp = _scan(paths.journal_prev)
+    chain: list[tuple[_Scan, int]] = []
+    usable = [sc for sc in (jp, cur) if sc.exists and (sc.header_ok or sc.records)]
+    if not usable:
+        return chain
+    if jp in usable:
+        chain.append((jp, 0))
+    if cur in usable:
+        chain.append((cur, jp.end if jp in usable and cur.header_ok and cur.gen == jp.gen else 0))
+    names = " + ".join(sc.path.name for sc, _ in chain)
+    report.base = f"the journal alone ({names}; no intact checkpoint)"
+    return chain
+
+
+def _records(recs: list[tuple[int, dict]], start: int) -> Iterator[dict]:
+    for off, r in recs:
+        if off >= start:
+            yield from (r.get("records") or []) if r.get("k") == "batch" else [r]
+
+
+def _complete_from_frames(paths: StorePaths, state: StoreState, chain: list[tuple[_Scan, int]],
+                          report: RecoveryReport) -> None:
+    """After a journal-only rebuild: frames the journals do not define are rebuilt from their
+    checksummed cloud files (or re-created without a cloud), and each is listed as NOT RECOVERED
+    history: it was added before the surviving journals began, so what it had before them was
+    only in the damaged label files. A frame the journals define was added after they began, so
+    they hold everything about it."""
+    in_journals = {r["frame_id"] for sc, start in chain for r in _records(sc.records, start) if r.get("k") == "frame"}
+    rebuilt: dict[str, dict] = {}
+    for f in sorted(paths.frames.glob("*.h5")) if paths.frames.is_dir() else []:
+        try:
+            rec = frame_record_from_cloud(f)
+        except (StoreError, OSError) as exc:
+            report.skipped.append(f"{paths.frames.name}/{f.name}: not used ({exc})")
+            continue
+        if rec["frame_id"] not in state.frames and rec["frame_id"] not in rebuilt:
+            rebuilt[rec["frame_id"]] = rec
+    referenced = {d.frame_id for d in state.demos} | {k[0] for k in state.rois} | {k[0] for k in state.refs} \
+        | {k[0] for by_roi in state.preds.values() for k in by_roi}
+    for fid in sorted(referenced - set(state.frames) - set(rebuilt)):
+        rebuilt[fid] = cloudless_frame_record(fid, "", 0.0, "", "")
+    if not rebuilt:
+        return
+    journal_frames = dict(state.frames)
+    state.frames.clear()
+    state.infos.clear()
+    for rec in sorted(rebuilt.values(), key=lambda r: (r["added_at"], r["frame_id"])) + list(journal_frames.values()):
+        state.apply(rec)
+    for fid, rec in rebuilt.items():
+        where = f"from its cloud file {paths.frames.name}/{rec['cloud_file']}" if rec["has_cloud"] else \
+            "without a cloud (its record and cloud file are gone; only its labels name it)"
+        report.repaired.append(f"frame {fid}: rebuilt {where}")
+        if fid not in in_journals:
+            report.skipped.append(f"frame {fid}: added before the surviving journals, so its ROIs and labels from "
+                                  "before them were only in the damaged label files (restore one from a backup and "
+                                  "merge it to get them back)")
+
+
+def _keep_independent(paths: StorePaths) -> None:
+    """Keep the rebuilt checkpoint and its journal as ``S.h5.prev`` / ``S.h5.journal.prev`` as
+    COPIES (own inodes, own blocks), not hard links: right after a media fault a second one is
+    likely, and a link would share it. Label first, journal second, so the pair always chains."""
+    read_verified(paths.label, "label file")  # what was just written reads back
+    data = paths.label.read_bytes()
+    for src, dst in ((paths.label, paths.prev), (paths.journal, paths.journal_prev)):
+        tmp = dst.with_name(dst.name + ".tmp")
+        write_file(tmp, data if src == paths.label else src.read_bytes())
+        os.replace(tmp, dst)
+    fsync_path(paths.label.parent)
+
+
 def recover_store(path: str | os.PathLike, *, lock_timeout: float = DEFAULT_LOCK_TIMEOUT_S) -> RecoveryReport:
     """Rebuild a damaged store at ``path`` in place (see the module docstring). Holds the write
-    lock throughout. Raises StoreDamagedError when no intact checkpoint is left."""
+    lock throughout. Raises StoreDamagedError when neither a checkpoint nor a journal is left."""
     paths = StorePaths(path)
-    if not paths.label.exists() and not paths.prev.exists():
-        raise StoreError(f"{paths.label}: no such store (and no previous checkpoint {paths.prev.name})")
+    if not any(p.exists() for p in (paths.label, paths.prev, paths.journal, paths.journal_prev)):
+        raise StoreError(f"{paths.label}: no such store (and no previous checkpoint {paths.prev.name} or journal)")
     report = RecoveryReport(str(paths.label))
     lock = WriteLock(paths.lock, str(path), lock_timeout)
     lock.acquire()
     try:
-        label_err: Exception | None = None
-        try:
-            state, meta = read_checkpoint(paths.label)
-        except StoreDamagedError as exc:
-            label_err = exc
-        except StoreError as exc:
-            if not paths.label.exists():
-                label_err = exc
-            else:
-                raise
+        state, meta, label_err = _read_base(paths.label)
         cur = _scan(paths.journal)
         if label_err is None and not cur.damaged:
             report.healthy = True
             return report
         chain: list[tuple[_Scan, int]] = []  # (journal, start offset)
+        prev_err: Exception | None = None
         if label_err is None:
             report.base = paths.label.name
             if cur.exists:
@@ -179,13 +266,8 @@ def recover_store(path: str | os.PathLike, *, lock_timeout: float = DEFAULT_LOCK
                     report.skipped.append(f"{cur.path.name}: generation {cur.gen} does not follow {paths.label.name}; "
                                           "not applied")
         else:
-            try:
-                state, meta = read_checkpoint(paths.prev)
-            except (StoreError, FileNotFoundError) as exc:
-                raise StoreDamagedError(
-                    f"{paths.label}: cannot recover: the label file is damaged ({label_err}) and there is no intact "
-                    f"previous checkpoint ({paths.prev.name}: {exc}); restore {paths.label.name} from a backup",
-                    paths.label) from exc
+            state, meta, prev_err = _read_base(paths.prev)
+        if label_err is not None and prev_err is None:
             report.base = paths.prev.name
             jp = _scan(paths.journal_prev)
             follows_prev = True
@@ -211,16 +293,27 @@ def recover_store(path: str | os.PathLike, *, lock_timeout: float = DEFAULT_LOCK
                 else:
                     report.skipped.append(f"{cur.path.name}: generation {cur.gen} does not follow "
                                           f"{paths.journal_prev.name}; not applied")
+        elif label_err is not None:
+            chain = _journal_only(paths, cur, report)
+            if not chain:
+                raise StoreDamagedError(
+                    f"{paths.label}: cannot recover: the label file is damaged ({label_err}), there is no intact "
+                    f"previous checkpoint ({paths.prev.name}: {prev_err}) and no journal to rebuild from; restore "
+                    f"{paths.label.name} from a backup", paths.label)
+            state = StoreState()
         for sc, start in chain:
             report.applied[str(sc.path)] = _apply(state, sc.records, start)
             report.repaired += sc.repaired
             report.skipped += sc.skipped
+        if label_err is not None and prev_err is not None:
+            _complete_from_frames(paths, state, chain, report)
         # keep copies, then write the rebuilt store
         stamp = time.strftime("%Y%m%dT%H%M%S")
-        if label_err is not None and paths.label.exists():
-            dst = paths.label.with_name(f"{paths.label.name}.damaged-{stamp}")
-            os.replace(paths.label, dst)
-            report.kept.append(dst.name)
+        for err, p in ((label_err, paths.label), (prev_err, paths.prev)):
+            if err is not None and p.exists():
+                dst = p.with_name(f"{p.name}.damaged-{stamp}")
+                os.replace(p, dst)
+                report.kept.append(dst.name)
         for sc, _ in chain:
             if sc.damaged and sc.path.exists():
                 dst = sc.path.with_name(f"{sc.path.name}.damaged-{stamp}")
@@ -230,7 +323,7 @@ def recover_store(path: str | os.PathLike, *, lock_timeout: float = DEFAULT_LOCK
         nxt = new_gen()
         write_checkpoint(paths, state, "", 0, nxt, keep_prev=False)
         create_journal(paths.journal, nxt, SCHEMA_VERSION, "")
-        keep_previous(paths)  # the rebuilt checkpoint and its (empty) journal are the new fallback
+        _keep_independent(paths)  # the rebuilt checkpoint and its (empty) journal are the new fallback
         report.demonstration_versions = len(state.demos)
         return report
     finally:
