@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import json
 import shutil
+import time
 from pathlib import Path
 
 import numpy as np
@@ -299,3 +300,36 @@ def test_a_damaged_label_file_names_the_recovery_and_recover_restores_it(tmp_pat
         np.testing.assert_array_equal(d.p0, [0.02, 0.0, 0.9])
     rc, out, err = run(["info", str(store)], capsys)
     assert rc == 0 and "problem:" not in out
+
+
+def test_merge_follows_what_each_store_saw_not_its_clock(tmp_path: Path, monkeypatch) -> None:
+    """Issue 24 item 5. B is a copy of A on a machine whose clock is an hour behind; B edits 10
+    labels. Before: ordering by created_at demoted all 10 later edits to history, 0 conflicts.
+    A label both edited after the copy is a conflict, whatever the clocks."""
+    import types
+
+    from annotator.store import label_store
+    from annotator.store.merge import merge_stores
+
+    a, b = tmp_path / "a.h5", tmp_path / "b.h5"
+    with LabelStore(a) as s:
+        for i in range(10):
+            s.add_cloudless_frame(f"f{i}")
+            s.add_roi(f"f{i}", "r")
+            s.add_demonstration(f"f{i}", "r", (0, 0, 0), (0, 0, 1), "ann", 1, comment="A")
+    copy_store(a, b)
+    with LabelStore(a) as s:  # A edits label 0 after the copy too
+        s.add_demonstration("f0", "r", (0, 0, 0.5), (0, 0, 1), "ann", 1, comment="A again")
+    real = time.time
+    monkeypatch.setattr(label_store, "time", types.SimpleNamespace(time=lambda: real() - 3600.0, sleep=time.sleep))
+    with LabelStore(b) as s:
+        for i in range(10):
+            s.add_demonstration(f"f{i}", "r", (0, 0, 0.1), (0, 0, 1), "ann", 1, comment="B")
+    monkeypatch.undo()
+    for order, out in (((a, b), tmp_path / "ab.h5"), ((b, a), tmp_path / "ba.h5")):
+        report = merge_stores(list(order), out)
+        assert [c.key for c in report.conflicts if c.kind == "demonstration"] == [("f0", "r", "ann", 1)], report
+        with LabelStore(out, readonly=True) as m:
+            assert [m.latest(f"f{i}", "r", "ann", 1).comment for i in range(1, 10)] == ["B"] * 9
+            assert [h.comment for h in m.history("f1", "r", "ann", 1)] == ["A", "B"]
+            assert {h.comment for h in m.history("f0", "r", "ann", 1)} == {"A", "A again", "B"}

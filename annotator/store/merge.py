@@ -1,13 +1,16 @@
 """Merging stores that annotators filled on different machines.
 
 Deterministic: frames, ROIs and references in the order the inputs first give them;
-demonstration versions deduplicated by uid and ordered by (created_at, uid), so the latest
-version of each label is the most recently made one whatever the input order. Nothing is
+demonstration versions deduplicated by uid and ordered by what each input had seen: a version
+comes after every version that precedes it in any input's history of that label (the version it
+replaced), so the latest of each label is the last edit whatever the machines' clocks said.
+Clocks (created_at, then uid) only order what no input orders: independent edits, which are
+reported as conflicts, and the interleaving of different labels. Nothing is
 dropped silently: every version of every input is kept in the merged history, and each
 disagreement is listed in the report:
 
 - ``demonstration``: two inputs' latest versions of one (frame, roi, annotator, round) differ and
-  neither input has seen the other's (independent edits). Both stay in history; the newer is latest.
+  neither input has seen the other's (independent edits). Both stay in history; the newer by clock is latest.
 - ``roi`` / ``reference`` / ``frame``: the same id with different content; the first input's is kept
   (a frame whose cloud differs refuses the merge: labels on it would point at the wrong cloud).
 - ``prediction``: the same model, frame and ROI predicted differently; the newer is kept.
@@ -20,6 +23,7 @@ killed merge leaves no ``out`` behind, only a ``.OUT.merge-*`` directory the nex
 from __future__ import annotations
 
 import errno
+import heapq
 import json
 import os
 import shutil
@@ -145,7 +149,7 @@ def merge_stores(inputs: list[str | os.PathLike], out: str | os.PathLike) -> Mer
         # labels whose ROI was deleted (after its labels were) get the ROI back for the import,
         # then it is deleted again
         orphan_rois = sorted({d.key[:2] for _, d in versions.values()} - set(rois))
-        ordered = sorted((d for _, d in versions.values()), key=lambda d: (d.created_at, d.uid))
+        ordered = _causal_order(stores, versions)
         # independent latest versions per label
         latest_of: dict[tuple, dict[int, Demonstration]] = {}
         uids_of: dict[tuple, dict[int, set[str]]] = {}
@@ -199,6 +203,44 @@ def merge_stores(inputs: list[str | os.PathLike], out: str | os.PathLike) -> Mer
         for s in stores:
             s.close()
     return report
+
+
+def _causal_order(stores: list[LabelStore], versions: dict[str, tuple[int, Demonstration]]) -> list[Demonstration]:
+    """Every version once, in an order that keeps each input's own order of each label's versions
+    (a store appends a version after the ones it had seen), so a later edit follows the version it
+    replaced even when its machine's clock is behind. Clocks only order what no input orders:
+    independent edits (reported as conflicts) and different labels, by (created_at, uid)."""
+    succ: dict[str, set[str]] = {u: set() for u in versions}
+    indeg = dict.fromkeys(versions, 0)
+    for s in stores:
+        last: dict[tuple, str] = {}
+        for d in s.demonstrations(latest=False, include_deleted=True):
+            p = last.get(d.key)
+            if p is not None and p != d.uid and d.uid not in succ[p]:
+                succ[p].add(d.uid)
+                indeg[d.uid] += 1
+            last[d.key] = d.uid
+
+    def rank(u: str) -> tuple[float, str]:
+        return (versions[u][1].created_at, u)
+
+    heap = [rank(u) for u, n in indeg.items() if n == 0]
+    heapq.heapify(heap)
+    out: list[Demonstration] = []
+    done: set[str] = set()
+    while len(out) < len(versions):
+        if not heap:  # the inputs order some versions differently (a cycle): break it at the oldest by clock
+            heapq.heappush(heap, min(rank(u) for u in versions if u not in done))
+        _, u = heapq.heappop(heap)
+        if u in done:
+            continue
+        done.add(u)
+        out.append(versions[u][1])
+        for v in sorted(succ[u]):
+            indeg[v] -= 1
+            if indeg[v] == 0 and v not in done:
+                heapq.heappush(heap, rank(v))
+    return out
 
 
 def _write_merged(tmp_out: Path, stores, frames, rois, refs, orphan_rois, ordered, preds, names, report) -> None:
