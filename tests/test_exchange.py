@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import json
 import os
+import shutil
 import stat
 from pathlib import Path
 
@@ -296,6 +297,94 @@ def test_a_failed_paper_export_changes_nothing_in_out(tmp_path: Path) -> None:
         with pytest.raises(StoreError, match="run1_kinect_points_2"):  # names the damaged file
             export_paper(s, out)
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+
+
+def _files(d: Path) -> dict[str, bytes]:
+    return {p.name: p.read_bytes() for p in d.iterdir() if p.is_file()}
+
+
+def _export_killed_at(store: Path, out: Path, k: int) -> int:
+    """Re-export into ``out`` in a forked child that SIGKILLs itself at its k-th file-system step
+    (fsync, rename or replace); returns the number of steps when it was not killed."""
+    import signal
+
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # pragma: no cover - the child
+        os.close(r)
+        calls = [0]
+
+        def hook(fn):
+            def step(*a, **kw):
+                calls[0] += 1
+                if calls[0] == k:
+                    os.kill(os.getpid(), signal.SIGKILL)
+                return fn(*a, **kw)
+            return step
+
+        os.fsync, os.rename, os.replace = hook(os.fsync), hook(os.rename), hook(os.replace)
+        try:
+            with LabelStore(store, readonly=True) as s:
+                export_paper(s, out)
+            os.write(w, str(calls[0]).encode())
+        finally:
+            os._exit(0)
+    os.close(w)
+    got = os.read(r, 64)
+    os.close(r)
+    os.waitpid(pid, 0)
+    return int(got) if got else -1
+
+
+def test_a_killed_paper_re_export_leaves_the_old_export_or_the_new_one(tmp_path: Path) -> None:
+    """Issue 24 item 11. Before: the samples were moved into OUT one by one, so a re-export killed
+    among them left old and new samples mixed, and its ``.export-*`` folder inside OUT. Now the
+    directory is built aside and swapped in whole: killed at its file-system steps, OUT
+    holds exactly the old export or exactly the new one, and the next export cleans up."""
+    store, _ = _bag_store(tmp_path)
+    out = tmp_path / "paper"
+    with LabelStore(store, readonly=True) as s:
+        export_paper(s, out)
+    old = _files(out)
+    with LabelStore(store) as s:
+        for fid in s.frame_ids():
+            s.add_demonstration(fid, "ear", (0, 0, 0.4), (0, 1, 0), "=cmd|' /C calc'!A0", 1)  # new planes
+    with LabelStore(store, readonly=True) as s:
+        export_paper(s, tmp_path / "ref")
+    new = _files(tmp_path / "ref")
+    assert old.keys() == new.keys() and old != new
+    saved = tmp_path / "saved"
+    shutil.copytree(out, saved)
+    steps = _export_killed_at(store, out, 0)
+    assert steps > 3
+    shutil.rmtree(out)
+    shutil.copytree(saved, out)
+    seen = set()
+    # the samples are written first (atomic file writes), the directory is published last: kill
+    # at the first step and at each of the last 8 (the old code's 7 moves into OUT among them)
+    for k in sorted({1, *range(max(1, steps - 7), steps + 1)}):
+        assert _export_killed_at(store, out, k) == -1  # killed
+        got = _files(out)
+        assert got in (old, new), (k, sorted(n for n in got if got[n] != old.get(n)))
+        seen.add("new" if got == new else "old")
+        shutil.rmtree(out)
+        shutil.copytree(saved, out)  # the next kill starts from the old export again
+    assert seen == {"old", "new"}
+    with LabelStore(store, readonly=True) as s:
+        export_paper(s, out)
+    assert _files(out) == new
+    assert [p.name for p in out.iterdir() if p.is_dir()] == []
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".paper")) == []
+
+
+def test_a_paper_export_never_replaces_a_directory_of_other_files(tmp_path: Path) -> None:
+    store, _ = _bag_store(tmp_path)
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "notes.txt").write_text("mine")
+    with LabelStore(store, readonly=True) as s, pytest.raises(StoreError, match="notes.txt.*new or empty"):
+        export_paper(s, out)
+    assert _files(out) == {"notes.txt": b"mine"}
 
 
 def test_paper_export_refuses_mixed_sources_with_the_table(tmp_path: Path, capsys) -> None:

@@ -21,7 +21,6 @@ import json
 import os
 import re
 import shutil
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Literal, Optional, Sequence, Union
@@ -751,16 +750,35 @@ def safe_names(frame_ids: Sequence[str]) -> dict[str, str]:
     return out
 
 
+def _check_export_dir(out: Path) -> None:
+    """A paper export replaces ``out`` whole: refuse a directory that holds anything else than
+    a previous export's ``.ply`` / ``.json`` files (and the ``.export-*`` folders a killed export
+    of older versions left inside it, which the swap removes)."""
+    if not out.exists():
+        return
+    if not out.is_dir():
+        raise StoreError(f"{out}: exists and is not a directory; a paper export writes a directory")
+    foreign = sorted(p.name for p in out.iterdir()
+                     if not ((p.is_file() and not p.is_symlink() and p.suffix.lower() in (".ply", ".json"))
+                             or (p.is_dir() and p.name.startswith(".export-"))))
+    if foreign:
+        raise StoreError(f"{out}: holds files that are not a paper export ({', '.join(foreign[:5])}"
+                         f"{', ...' if len(foreign) > 5 else ''}); the export replaces the whole directory, so "
+                         "choose a new or empty one")
+
+
 def export_paper(store, out: PathLike, *, annotator: Optional[str] = None, round: Optional[int] = None) -> PaperExport:
     """Write ``NAME.ply`` + ``NAME.json`` per labelled frame with a cloud (planes with status
     ok or unsure, in ROI order) into ``out``, and ``frame_ids.json`` mapping each NAME to its
-    frame id (ids such as ``bag/topic/0`` are no file names). All files are built in a
-    temporary folder inside ``out`` and moved in only when every sample was written, with the
-    umask's mode; a failed export changes nothing in ``out``. Labels of several annotators or
+    frame id (ids such as ``bag/topic/0`` are no file names). The whole directory is built
+    beside ``out`` and swapped in as one step only when every sample was written (files with the
+    umask's mode): a failed or killed re-export leaves the previous export as it was, never a mix
+    of old and new samples, and the next export removes what a killed one left. ``out`` must be
+    new, empty or a previous paper export (only ``.ply`` / ``.json`` files). Labels of several annotators or
     rounds on one ROI raise :class:`LabelConflictError` (choose with ``annotator``/``round``).
     Every latest demonstration counts, a reviewer's accepted model prediction included (the
     layout records no provenance)."""
-    from annotator.atomic import fsync_path
+    from annotator.atomic import aside_dir, fsync_path, publish_dir, remove_dir_leftovers
     from annotator.clouds import write_paper_sample
 
     sel = select_labels(store, annotator=annotator, round=round, include_models=True, statuses=("ok", "unsure"))
@@ -777,10 +795,11 @@ def export_paper(store, out: PathLike, *, annotator: Optional[str] = None, round
             continue
         frames.append(fid)
     names = safe_names(frames)
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = Path(os.path.realpath(out))
+    _check_export_dir(out)
+    remove_dir_leftovers(out)
     mode = _umask_mode()
-    tmp = Path(tempfile.mkdtemp(prefix=".export-", dir=out))
+    tmp = aside_dir(out)
     try:
         for fid in frames:
             rois = by_frame[fid]
@@ -791,13 +810,11 @@ def export_paper(store, out: PathLike, *, annotator: Optional[str] = None, round
                 raise StoreError(f"frame {fid!r}: cannot write it in the paper layout: {exc}") from exc
         mapping = {names[f]: f for f in frames}
         (tmp / FRAME_IDS_FILE).write_text(json.dumps(mapping, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
-        files = sorted(tmp.iterdir())
-        for f in files:
+        for f in sorted(tmp.iterdir()):
             os.chmod(f, mode)
             fsync_path(f)
-        for f in files:
-            os.replace(f, out / f.name)
-        fsync_path(out)
+        os.chmod(tmp, out.stat().st_mode & 0o7777 if out.is_dir() else mode | ((mode & 0o444) >> 2))
+        publish_dir(tmp, out)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return PaperExport(out, mapping, notes)
