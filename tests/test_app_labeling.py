@@ -732,6 +732,95 @@ def test_a_token_bound_to_a_name_labels_only_under_that_name(store):
         app.stop()
 
 
+def test_an_unbound_token_cannot_label_under_a_bound_name(store):
+    """Issue 24 item 4. Before: with --token alice=A --token BARE, the BARE browser typed
+    "alice" in its name box and saved as alice. Bound names are reserved for their tokens."""
+    from annotator.errors import AnnotatorError
+
+    path, ids = store
+    alice, bare = "alices-secret-0123456789", "bare-secret-0123456789ab"
+    with pytest.raises(AnnotatorError, match="--annotator 'alice' is bound to a token"):
+        LabelingApp(path, "alice", 1, port=0, tokens=(f"alice={alice}", bare))
+    app = LabelingApp(path, "guest", 1, port=0, tokens=(f"alice={alice}", bare))
+    try:
+        c = ViserTestClient(app.port, token=bare)
+        try:
+            c.wait_for(lambda: "### Frame" in status_text(c), what="the panel")
+            c.set_value("Annotator", "alice")
+            c.click_button("Label as this name")
+            c.wait_for(lambda: any("bound to another person's token" in str(n) for n in c.notifications), what="refusal")
+            c.drag("/tool", position=(0.0101, 0.0, 0.91))
+            c.hotkey("Save")
+            (d,) = eventually(lambda: labels(path), what="the label")
+            assert d.annotator == "guest"
+        finally:
+            c.close()
+    finally:
+        app.stop()
+
+
+def test_serve_with_repeated_tokens_and_origins_and_sighup(tmp_path):
+    """Issue 24 items 3 and 6. Before: tyro kept only the last --token / --allow-origin (alice
+    was locked out), and SIGHUP (a closed terminal) killed the server without the autosave.
+    Now both people get a URL that works on the desktop and the VR port, both origins are
+    admitted, and SIGHUP saves a headset's unsaved move before the server exits 0."""
+    import json
+    import re as _re
+    import signal
+    import subprocess
+
+    from websockets.sync.client import connect
+    from websockets.exceptions import InvalidStatus
+    from test_security import http_status
+    from test_vr_server import _store
+
+    path = tmp_path / "s.h5"
+    ids = _store(path, 1)
+    alice, bob = "alices-secret-0123456789", "bobs-secret-0123456789ab"
+    origins = ("https://a.example.org", "https://b.example.org")
+    exe = Path(sys.executable).parent / "annotator"
+    proc = subprocess.Popen([str(exe), "serve", str(path), "--annotator", "guest", "--port", "0",
+                             "--token", f"alice={alice}", "--token", f"bob={bob}",
+                             "--allow-origin", origins[0], "--allow-origin", origins[1]],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    killer = threading.Timer(60.0, proc.kill)
+    killer.start()
+    try:
+        urls: dict[tuple[str, str], str] = {}
+        for line in proc.stdout:
+            if m := _re.search(r"annotator: (\w+): (open|VR \(WebXR\) page) (http://\S+)", line):
+                urls[(m.group(1), "vr" if m.group(2) != "open" else "desk")] = m.group(3)
+            if "stops the server" in line:
+                break
+        assert set(urls) == {(n, k) for n in ("alice", "bob") for k in ("desk", "vr")}, urls
+        for (name, kind), url in urls.items():
+            assert f"?token={alice if name == 'alice' else bob}" in url
+            assert http_status(url)[0] == 200, url
+            assert http_status(url.split("?")[0])[0] == 403
+        vr = urls[("bob", "vr")].split("?")[0].replace("http://", "ws://") + "ws?token=" + bob
+        for origin in origins:
+            with connect(vr, origin=origin, open_timeout=10, max_size=None) as c:
+                assert json.loads(next(m for m in iter(lambda: c.recv(timeout=20), None) if isinstance(m, str)))["annotator"] == "bob"
+        with pytest.raises(InvalidStatus):
+            connect(vr, origin="https://evil.example.org", open_timeout=10).close()
+        c = connect(vr, open_timeout=10, max_size=None)
+        st = next(json.loads(m) for m in iter(lambda: c.recv(timeout=20), None) if isinstance(m, str))
+        p0 = (np.asarray(st["tool_p0"]) + [0.0, 0.01, 0.0]).tolist()
+        c.send(json.dumps({"op": "move_tool", "p0": p0, "nz": st["tool_nz"]}))
+        assert next(json.loads(m) for m in iter(lambda: c.recv(timeout=20), None) if isinstance(m, str))["dirty"]
+        proc.send_signal(signal.SIGHUP)
+        assert proc.wait(timeout=30) == 0
+        c.close()
+        with LabelStore(path, readonly=True) as s:
+            d = s.latest(ids[0], st["selected"], "bob", 1)
+        assert d is not None and d.status == "ok"
+        np.testing.assert_allclose(d.p0, p0, atol=1e-12)
+    finally:
+        killer.cancel()
+        if proc.poll() is None:
+            proc.kill()
+
+
 def test_serve_also_serves_the_vr_page_on_the_same_store(store):
     import re as _re
     import signal

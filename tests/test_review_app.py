@@ -554,3 +554,7 @@ def test_a_token_bound_to_a_name_saves_that_browsers_reviews_under_it(tmp_path: 
             assert _labels_of(path, "bob")[0].frame_id == max(err, key=err.get)
         finally:
             app_.stop()
+        # a bound name is reserved (issue 24 item 4): the bare token's browsers may not review as bob
+        with pytest.raises(Exception, match="'bob' is bound to a token"):
+            ReviewApp(ReviewData(store, "m1", "alice/1", reviewer="bob"), port=0,
+                      tokens=(f"bob={secret}", "bare-secret-0123456789ab"))

@@ -245,3 +245,22 @@ def test_real_ear_crops_open_in_a_view_outside_the_cloud(shared_data: Path):
         assert nearest > 0.2, f"{ply.name}: the camera is {nearest * 1000:.0f} mm from the cloud"
         x, y = np.array([project(view, p, 16 / 9) for p in pts]).T
         assert np.mean((np.abs(x - (-0.25)) < 0.75) & (np.abs(y) < 1.0)) > 0.95  # the cloud is in view
+
+
+def test_names_bound_to_tokens_are_reserved(ws):
+    """Issue 24 item 4: a session without a bound token cannot switch to a bound name, and a
+    bound session cannot switch at all."""
+    from annotator.errors import AnnotatorError
+
+    w, ids = ws
+    w.reserved_names = frozenset({"alice"})
+    s = w.open_session("guest")
+    s.open(0)
+    with pytest.raises(AnnotatorError, match="'alice' is bound to another person's token"):
+        s.set_annotator("alice")
+    assert s.annotator == "guest"
+    bound = w.open_session("alice", bound=True)
+    bound.open(0)
+    with pytest.raises(AnnotatorError, match="your token binds the name 'alice'"):
+        bound.set_annotator("mallory")
+    assert s.set_annotator("carol").annotator == "carol"

@@ -176,6 +176,20 @@ class ServerGuard:
             return None
         return self.who(self.request_token(conn.request)) or default
 
+    @property
+    def bound_names(self) -> frozenset[str]:
+        """The annotator names tokens are bound to: reserved for their tokens' browsers."""
+        return frozenset(n for n in self.tokens.values() if n)
+
+    def check_default(self, default: str, option: str = "--annotator") -> None:
+        """Refuse a default name that is bound to a token while browsers without a bound token
+        (a bare ``--token``, or none needed) would write under it."""
+        unbound = None in self.tokens.values() or not self.token_required
+        if default in self.bound_names and unbound:
+            raise SecurityConfigError(
+                f"{option} {default!r} is bound to a token (--token {default}=...), but browsers with the unbound "
+                f"token would label under it too: give {option} another name")
+
     def url(self, name: str | None = None, host: str | None = None) -> str:
         """The URL to open: ``http://HOST:PORT/`` plus ``?token=`` (the token bound to ``name``,
         else the unbound one) where a token is needed. ``host`` defaults to the bound host, a

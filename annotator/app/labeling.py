@@ -101,6 +101,8 @@ class LabelingApp:
             #: The Origin / token gate (docs/security.md): foreign pages get no websocket, a
             #: network bind needs a token, a token bound to a name writes only under it.
             self.guard = secure_server(self.server, host=host, allow_origins=allow_origins, tokens=named, token=bare)
+            self.guard.check_default(self.annotator)
+            self.workspace.reserved_names = self.guard.bound_names  # no other browser may label under them
         except BaseException:
             if getattr(self, "server", None) is not None:
                 self.server.stop()
@@ -170,7 +172,7 @@ class DesktopClient:
         self.app = app
         self.client = client
         self.worker = ClientWorker(client, f"annotator-client{client.client_id}")
-        self.session: LabelingSession = app.workspace.open_session(annotator or app.annotator)
+        self.session: LabelingSession = app.workspace.open_session(annotator or app.annotator, bound=bound)
         #: The browser's token binds its name: it cannot label as anyone else.
         self.bound = bound
         self.state: SessionState | None = None

@@ -408,6 +408,7 @@ class ReviewApp(FrameCache):
         try:
             self.server = make_server(host, port, verbose=verbose, hooks=hooks)
             self.guard = secure_server(self.server, host=host, allow_origins=allow_origins, tokens=named, token=bare)
+            self.guard.check_default(data.reviewer)
         except BaseException:
             if self.server is not None:
                 self.server.stop()

@@ -88,6 +88,7 @@ class LabelingSession(UndoRedo, Suggestions):
         self._version = 0
         self._state: SessionState | None = None
         self.closed = False
+        self.bound = False  # the browser's token binds self.annotator (set by open_session)
 
     # ---- state ------------------------------------------------------------------------------
     @property
@@ -455,6 +456,10 @@ class LabelingSession(UndoRedo, Suggestions):
         labels of this round are shown from then on."""
         name = check_annotator(name)
         if name != self.annotator:
+            if self.bound:
+                raise AnnotatorError(f"your token binds the name {self.annotator!r}: you cannot label as {name!r}")
+            if name in getattr(self.ws, "reserved_names", ()):
+                raise AnnotatorError(f"the name {name!r} is bound to another person's token: choose another name")
             self._autosave()
             self.annotator = name
             self._undo.clear()

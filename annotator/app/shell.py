@@ -14,6 +14,7 @@ from __future__ import annotations
 import asyncio
 import http
 import inspect
+import os
 import signal
 import sys
 import threading
@@ -129,14 +130,19 @@ def make_server(host: str, port: int, *, verbose: bool = False, hooks: Sequence[
 
 
 def serve_until_stopped(server: Any, stop: Callable[[], None], ready: Callable[[], None] | None = None) -> None:
-    """Block until SIGINT (Ctrl+C) or SIGTERM (``kill``, ``docker stop``, systemd), then call
-    ``stop`` (the apps autosave there). ``ready`` runs once both signals are handled (say
-    "serving" there, so nobody signals too early). Call from the main thread."""
+    """Block until SIGINT (Ctrl+C), SIGTERM (``kill``, ``docker stop``, systemd) or SIGHUP (the
+    terminal or ssh session closed), then call ``stop`` (the apps autosave there). ``ready`` runs
+    once the signals are handled (say "serving" there, so nobody signals too early). Call from
+    the main thread."""
+    hung_up = []
 
-    def on_term(signum: int, frame: Any) -> None:
+    def on_signal(signum: int, frame: Any) -> None:
+        if signum == signal.SIGHUP:
+            hung_up.append(signum)
         raise KeyboardInterrupt
 
-    previous = signal.signal(signal.SIGTERM, on_term)
+    stops = (signal.SIGTERM, signal.SIGHUP)
+    previous = {sig: signal.signal(sig, on_signal) for sig in stops}
     try:
         if ready is not None:
             ready()
@@ -144,11 +150,30 @@ def serve_until_stopped(server: Any, stop: Callable[[], None], ready: Callable[[
     except KeyboardInterrupt:
         pass
     finally:
-        signal.signal(signal.SIGTERM, signal.SIG_IGN)  # a second TERM must not cut the autosave short
+        for sig in stops:  # a second signal must not cut the autosave short
+            signal.signal(sig, signal.SIG_IGN)
+        if hung_up:
+            _detach_closed_terminal()
         try:
             stop()
         finally:
-            signal.signal(signal.SIGTERM, previous)
+            for sig, old in previous.items():
+                signal.signal(sig, old)
+
+
+def _detach_closed_terminal() -> None:
+    """After SIGHUP a write to the closed terminal fails (EIO) and would abort the autosave:
+    point stdout and stderr that are terminals at /dev/null (pipes and files stay)."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        for fd in (1, 2):
+            try:
+                if os.isatty(fd):
+                    os.dup2(devnull, fd)
+            except OSError:
+                pass
+    finally:
+        os.close(devnull)
 
 
 class ClientWorker:

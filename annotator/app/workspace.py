@@ -100,14 +100,19 @@ class LabelingWorkspace(FrameCache):
         except BaseException:
             self.store.close()
             raise
+        #: Names bound to tokens (``--token NAME=SECRET``): only their own browsers label under them.
+        self.reserved_names: frozenset[str] = frozenset()
         self.closed = False
 
-    def open_session(self, annotator: str, *, source: str = "desktop") -> "LabelingSession":
+    def open_session(self, annotator: str, *, source: str = "desktop", bound: bool = False) -> "LabelingSession":
         """A new session labeling as ``annotator``; ``source`` names the front end in the
-        labels' provenance ("annotator serve" for the desktop, "annotator serve (vr)" ...)."""
+        labels' provenance ("annotator serve" for the desktop, "annotator serve (vr)" ...);
+        ``bound``: the browser's token binds it to ``annotator`` (it may not switch names)."""
         from annotator.app.session import LabelingSession
 
-        return LabelingSession(self, annotator, source=source)
+        session = LabelingSession(self, annotator, source=source)
+        session.bound = bool(bound)
+        return session
 
     # ---- the store's state (shared by all sessions) -----------------------------------------
     def _reindex(self) -> None:

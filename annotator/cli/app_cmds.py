@@ -9,6 +9,10 @@ import tyro
 
 __all__ = ["COMMANDS", "review", "serve"]
 
+#: An option given once per value (``--token alice=A --token bob=B``): each one is kept (a plain
+#: tuple option would keep only the last ``--token``).
+_Repeated = Annotated[tuple[str, ...], tyro.conf.UseAppendAction]
+
 
 def serve(
     store: tyro.conf.Positional[Path],
@@ -19,8 +23,8 @@ def serve(
     seed: int = 0,
     crop_radius: float = 0.15,
     crop_from: Path | None = None,
-    token: tuple[str, ...] = (),
-    allow_origin: tuple[str, ...] = (),
+    token: _Repeated = (),
+    allow_origin: _Repeated = (),
     vr_port: int | None = None,
     vr: bool = True,
     https: bool = False,
@@ -168,8 +172,8 @@ def review(
     round: int = 1,
     host: str = "127.0.0.1",
     port: int = 8080,
-    token: tuple[str, ...] = (),
-    allow_origin: tuple[str, ...] = (),
+    token: _Repeated = (),
+    allow_origin: _Repeated = (),
 ) -> int:
     """Review a model's predictions against demonstrations in the browser; accept or correct them.
 
