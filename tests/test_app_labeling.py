@@ -186,7 +186,7 @@ def test_last_of_many_rapid_updates_wins(store, app_factory):
     start, connect = app_factory
     app = start(path, "alice", 1)
     c = connect(app)
-    positions = [(0.001 * i, -0.002 * i, 0.9 + 0.0005 * i) for i in range(60)]
+    positions = [(-0.05 + 0.001 * i, -0.001 * i, 0.9 + 0.0005 * i) for i in range(60)]  # inside the crop sphere
     for p in positions:
         c.drag("/tool", position=p, start_end=False)
     c.hotkey("Save")
@@ -291,17 +291,17 @@ def test_two_clients_do_not_interfere(store, app_factory):
     b.wait_for(lambda: "Frame 2 / 4" in status_text(b), what="b on frame 2")
     assert "Frame 1 / 4" in status_text(a)
     n_a = a.message_count()
-    b.drag("/tool", position=(0.3, 0.3, 0.3))
-    a.drag("/tool", position=(0.1, 0.1, 0.1))
+    b.drag("/tool", position=(-0.02, 0.03, 0.95))  # both inside ear_left's crop sphere
+    a.drag("/tool", position=(-0.04, 0.01, 0.9))
     a.hotkey("Save")
     b.hotkey("Save")
     eventually(lambda: labels(path, frame_id=ids[0]) and labels(path, frame_id=ids[1]), what="both saved")
-    np.testing.assert_array_equal(labels(path, frame_id=ids[0])[0].p0, [0.1, 0.1, 0.1])
-    np.testing.assert_array_equal(labels(path, frame_id=ids[1])[0].p0, [0.3, 0.3, 0.3])
+    np.testing.assert_array_equal(labels(path, frame_id=ids[0])[0].p0, [-0.04, 0.01, 0.9])
+    np.testing.assert_array_equal(labels(path, frame_id=ids[1])[0].p0, [-0.02, 0.03, 0.95])
     time.sleep(0.2)
     # Nothing of b's drag reached a: no pose message carrying b's position.
     for m in a.messages_since(n_a):
-        assert tuple(m.get("position", ())) != (0.3, 0.3, 0.3)
+        assert tuple(m.get("position", ())) != (-0.02, 0.03, 0.95)
     assert "Frame 1 / 4" in status_text(a)
 
 

@@ -587,6 +587,31 @@ def test_malformed_messages_are_dropped_and_the_connection_stays(capfd):
         w.close()
 
 
+def test_booleans_are_no_coordinates():
+    """Issue 24 item 10. Before: viser's decoder turned ``true`` into 1.0 before the filter
+    looked, so a gizmo position [true, 0, 0.9] or a click ray of booleans reached the app."""
+    w = Widgets(secured=True)
+    try:
+        c = ViserTestClient(w.server.get_port())
+        with c:
+            owner = c.wait_for(lambda: c.node("/tool"), what="gizmo")["owner"]
+            eventually(lambda: w.server.get_clients(), what="client registered")
+            _raw(c, type="TransformControlsUpdateMessage", name="/tool", owner=owner, position=[True, 0, 0.9],
+                 wxyz=[1, 0, 0, 0])
+            _raw(c, type="ScenePointerMessage", event_type="click", ray_origin=[False, 0, 0], ray_direction=[0, 0, True],
+                 screen_pos=[[0.5, 0.5]], modifier=None)
+            c.drag("/tool", position=(0.01, 0.02, 0.93), wxyz=(1.0, 0.0, 0.0, 0.0))
+            c.click_scene((0.0, 0.0, 0.0), (0.0, 0.0, 1.0))
+            eventually(lambda: w.poses and w.rays, what="the good messages")
+            time.sleep(0.3)
+            assert w.poses == [([0.01, 0.02, 0.93], [1.0, 0.0, 0.0, 0.0])]
+            assert w.rays == [([0.0, 0.0, 0.0], [0.0, 0.0, 1.0])]
+            assert w.guard.messages.rejected == 2
+            assert sum("a boolean where a number belongs" in line for line in w.lines) == 2, w.lines
+    finally:
+        w.close()
+
+
 @pytest.mark.filterwarnings("ignore:.*does not match annotation")
 def test_unguarded_viser_passes_malformed_messages_to_the_app():
     """The hole: without the filter the app sees a position of 1e308 m, a zero quaternion, a

@@ -264,3 +264,48 @@ def test_names_bound_to_tokens_are_reserved(ws):
     with pytest.raises(AnnotatorError, match="your token binds the name 'alice'"):
         bound.set_annotator("mallory")
     assert s.set_annotator("carol").annotator == "carol"
+
+
+def test_a_label_outside_its_rois_crop_sphere_is_refused(ws):
+    """Issue 24 item 9. Before: a crafted move 0.5 m (up to 2 m) off the ROI saved as a label,
+    from either front end. The rule lives in the session: save, mark, autosave on a frame
+    switch or close all refuse a P0 outside the crop sphere, with a message."""
+    w, ids = ws
+    s = w.open_session("alice")
+    st = s.open(0)
+    center = np.asarray(next(r.center for r in st.rois if r.roi_id == st.selected))
+    far = center + [0.0, 0.0, 0.5]
+    s.move_tool(far, (0.0, 0.0, -1.0))
+    st = s.save()
+    assert any("not saved" in m.text and "outside the 0.15 m crop sphere" in m.text for m in st.messages), st.messages
+    st = s.mark("unsure")
+    assert not any("marked" in m.text for m in st.messages)
+    s.next_frame()  # the autosave refuses it too
+    s.close()
+    assert demos(w, include_deleted=True) == []
+    s = w.open_session("alice")
+    s.open(0)
+    inside = center + [0.0, 0.0, 0.149]
+    s.move_tool(inside, (0.0, 0.0, -1.0))
+    s.save()
+    (d,) = demos(w)
+    np.testing.assert_allclose(d.p0, inside, atol=1e-12)
+
+
+def test_a_damaged_frame_file_is_skipped_with_a_notice(ws):
+    """Issue 24 item 13. Before: N on the frame before a damaged frame file showed the error and
+    stayed put, every time. Now N and B step over it, saying which frame was skipped and why."""
+    w, ids = ws
+    with w.lock:
+        cloud = w.store.paths.frames / w.store._state.frames[w.order[1]]["cloud_file"]
+    data = bytearray(cloud.read_bytes())
+    data[len(data) // 2] ^= 0x10
+    cloud.write_bytes(bytes(data))
+    s = w.open_session("alice")
+    s.open(0)
+    st = s.next_frame()
+    assert st.index == 2 and st.frame_id == w.order[2]
+    (note,) = [m for m in st.messages if "skipped" in m.text]
+    assert note.level == "warning" and w.order[1] in note.text and "damaged" in note.text
+    assert s.prev_frame().index == 0
+    assert s.open(1).index == 2

@@ -177,6 +177,21 @@ def test_disconnect_autosaves(served):
     np.testing.assert_allclose(d.p0, p0, atol=1e-12)
 
 
+def test_vr_obeys_the_crop_sphere_rule_too(served):
+    """Issue 24 item 9: the same session rule refuses a headset's P0 outside the crop sphere."""
+    ws, vr, ids = served
+    with _client(vr) as c:
+        st = _recv_state(c)
+        center = next(r["center"] for r in st["rois"] if r["roi_id"] == st["selected"])
+        c.send(json.dumps({"op": "move_tool", "p0": (np.asarray(center) + [0.3, 0.0, 0.0]).tolist(), "nz": st["tool_nz"]}))
+        _recv_state(c)
+        c.send(json.dumps({"op": "save"}))
+        st = _recv_state(c)
+        assert any("outside the" in m["text"] and "crop sphere" in m["text"] for m in st["messages"]), st["messages"]
+    with ws.lock:
+        assert ws.store.demonstrations(include_deleted=True) == []
+
+
 def test_busy_port_is_a_clear_error(served):
     import socket
 
@@ -423,3 +438,112 @@ def test_protocol_suggestion_roi_switch_skip_and_messages(tmp_path):
     finally:
         vr.stop()
         ws.close()
+
+
+def _raw_ws(port: int, source: str = "127.0.0.1") -> tuple[object, bytes]:
+    """A websocket handshake from ``source`` on a socket that then never reads (a 4 KB receive
+    buffer): (socket, the status line the server answered)."""
+    import base64
+    import os
+    import socket
+
+    s = socket.socket()
+    s.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+    s.bind((source, 0))
+    s.connect(("127.0.0.1", port))
+    key = base64.b64encode(os.urandom(16)).decode()
+    s.sendall((f"GET /ws HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+               f"Sec-WebSocket-Key: {key}\r\nSec-WebSocket-Version: 13\r\n\r\n").encode())
+    head = b""
+    s.settimeout(10)
+    while b"\r\n\r\n" not in head:
+        chunk = s.recv(1)
+        if not chunk:
+            break
+        head += chunk
+    return s, head.split(b"\r\n", 1)[0]
+
+
+@pytest.fixture(scope="module")
+def big_cloud_ws(tmp_path_factory):
+    """A workspace on one frame of 700,000 points (a 10.5 MB cloud message: more than loopback's
+    socket buffers hold, so a client that does not read blocks the send)."""
+    from annotator.clouds import Frame
+
+    path = tmp_path_factory.mktemp("big") / "big.h5"
+    pts = np.random.default_rng(0).uniform((-0.3, -0.3, 0.8), (0.3, 0.3, 1.0), (700_000, 3)).astype(np.float32)
+    with LabelStore(path) as s:
+        s.add_frame(Frame(points=pts), "big")
+        s.add_roi("big", "ear", (0.0, 0.0, 0.9))
+    ws = LabelingWorkspace(path, prefetch=False)
+    yield ws
+    ws.close()
+
+
+def test_connections_are_capped_per_address_and_in_all(big_cloud_ws):
+    """Issue 24 item 10. Before: 80 connections that never read grew the server from 77 to
+    483 MB with 85 threads. Beyond the limits a handshake gets 503."""
+    from annotator.app.vr._limits import ConnectionLimits
+
+    vr = VRFrontEnd(big_cloud_ws, "alice", limits=ConnectionLimits(max_connections=3, max_per_address=2, send_timeout_s=60)).start()
+    import time
+
+    socks = []
+    try:
+        for source, want in (("127.0.0.1", b"101"), ("127.0.0.1", b"101"), ("127.0.0.1", b"503"),
+                             ("127.0.0.2", b"101"), ("127.0.0.2", b"503")):
+            s, status = _raw_ws(vr.port, source)
+            assert want in status, (source, status)
+            if want == b"503":  # refused: it counts until it is gone
+                s.close()
+                deadline = time.monotonic() + 10
+                while len(vr._server.handlers) > len(socks) and time.monotonic() < deadline:
+                    time.sleep(0.02)
+            else:
+                socks.append(s)
+    finally:
+        for s in socks:
+            s.close()
+        vr.stop()
+
+
+def test_a_client_that_does_not_read_is_dropped(big_cloud_ws):
+    lines = []
+    from annotator.app._security import RejectLog
+
+    from annotator.app.vr._limits import ConnectionLimits
+
+    vr = VRFrontEnd(big_cloud_ws, "alice", limits=ConnectionLimits(send_timeout_s=0.5))
+    vr.rejects = RejectLog(emit=lines.append)
+    vr.start()
+    try:
+        s, status = _raw_ws(vr.port)
+        assert b"101" in status
+        import time
+
+        deadline = time.monotonic() + 15
+        while (not lines or vr.clients) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert vr.clients == [] and any("did not read for 0.5 s: dropped" in x for x in lines), lines
+        s.close()
+        with _client(vr) as c:  # a client that reads is served as before
+            assert _recv_state(c)["frame_id"] == "big"
+    finally:
+        vr.stop()
+
+
+def test_malformed_messages_leave_the_headset_connected(served):
+    """Issue 24 item 10. Before: a deeply nested message (an array or an object) raised inside
+    the handler, which logged a traceback and closed the connection; a boolean was a number."""
+    ws, vr, ids = served
+    with _client(vr) as c:
+        st = _recv_state(c)
+        for raw in ("[" * 100_000 + "]" * 100_000, '{"op": "next", "x": ' + '{"a": ' * 5000 + "1" + "}" * 5000 + "}"):
+            c.send(raw)
+            reply = _recv_state(c)
+            assert reply["type"] == "error" and "nested too deeply" in reply["text"], reply
+        c.send(json.dumps({"op": "move_tool", "p0": [True, 0, 0.9], "nz": st["tool_nz"]}))
+        reply = _recv_state(c)
+        assert reply["type"] == "error" and "list of 3 numbers" in reply["text"], reply
+        c.send(json.dumps({"op": "next"}))
+        assert _recv_state(c)["index"] == 1  # still connected, still served

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import gc
 import math
-from typing import Any, Callable, Iterable
+from typing import Any, Callable, Iterable, Union, get_args, get_origin, get_type_hints
 
 
 
@@ -186,14 +186,48 @@ class UndecodableMessage:
         self.reason = reason
 
 
+def _bool_for_number(value: Any, annotation: Any) -> bool:
+    """Whether ``value`` holds a boolean where ``annotation`` wants a number (viser's decoder
+    would turn ``true`` into 1.0 before any check could see it)."""
+    if isinstance(value, bool):
+        return annotation in (float, int) or (get_origin(annotation) is Union and bool not in get_args(annotation)
+                                              and any(a in (float, int) for a in get_args(annotation)))
+    if isinstance(value, (list, tuple)):
+        if get_origin(annotation) is Union:
+            return any(_bool_for_number(value, a) for a in get_args(annotation) if get_origin(a) is tuple)
+        if get_origin(annotation) is tuple:
+            args = get_args(annotation)
+            if len(args) == 2 and args[1] is Ellipsis:
+                args = (args[0],) * len(value)
+            return any(_bool_for_number(v, a) for v, a in zip(value, args))
+    return False
+
+
 class _SafeDecoder:
     """What viser's consumer loop calls ``deserialize`` on, for one server."""
 
     def __init__(self, inner: Any) -> None:
         self.inner = inner
+        self._hints: dict[type, dict[str, Any]] = {}
+
+    def _booleans(self, raw: bytes) -> str | None:
+        """The first field of ``raw`` that holds a boolean where a number belongs, else None."""
+        import msgspec
+
+        mapping = msgspec.msgpack.decode(raw)
+        cls = self.inner._subclass_from_type_string().get(mapping.get("type")) if isinstance(mapping, dict) else None
+        if cls is None:
+            return None
+        hints = self._hints.get(cls)
+        if hints is None:
+            hints = self._hints[cls] = get_type_hints(cls)
+        return next((k for k, v in mapping.items() if k in hints and _bool_for_number(v, hints[k])), None)
 
     def deserialize(self, raw: bytes) -> Any:
         try:
+            field = self._booleans(raw)
+            if field is not None:
+                return UndecodableMessage(f"{field}: a boolean where a number belongs")
             return self.inner.deserialize(raw)
         except Exception as exc:
             return UndecodableMessage(_plain(f"{type(exc).__name__}: {exc}", 200))

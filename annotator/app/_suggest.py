@@ -36,7 +36,8 @@ class Suggestions:
         if w.placed:
             self._say(Say.SUGGESTION_MOVED, "warning", roi=self.selected)
             return self._publish()
-        self._write(self.selected, "ok", accepted=True)
+        if self._write(self.selected, "ok", accepted=True) is None:  # refused (outside the crop sphere)
+            return self._publish()
         w.placed = True
         self._say(Say.SUGGESTION_ACCEPTED, model=w.suggested, roi=self.selected)
         return self._publish()

@@ -143,15 +143,17 @@ class LabelingSession(UndoRedo, Suggestions):
         """The first frame not fully labeled by this annotator (0 if all are)."""
         return next((i for i, f in enumerate(self.ws.order) if not self.ws.is_labeled(f, self.annotator)), 0)
 
-    def open(self, index: int) -> SessionState:
-        """Open frame ``index`` of the order, autosaving the current one first."""
+    def open(self, index: int, step: int = 1) -> SessionState:
+        """Open frame ``index`` of the order, autosaving the current one first. A frame whose
+        cloud cannot be read (a damaged frame file) is skipped towards ``step``, with a notice."""
         if self.frame_id is not None:
             self._autosave()
         self.ws.refresh()
         n = len(self.ws.order)
-        index = max(0, min(int(index), n - 1))
+        index, self.frame, skipped = self.ws.readable(max(0, min(int(index), n - 1)), step)
         fid = self.ws.order[index]
-        self.frame = self.ws.prepared(fid)
+        for frame_id, reason in skipped:
+            self._say(Say.FRAME_SKIPPED, "warning", frame=frame_id, reason=reason)
         self.index, self.frame_id = index, fid
         self.working = {rid: self._from_store(rid, c) for rid, c in self.ws.rois(fid).items()}
         self.selected = next((r for r, w in self.working.items() if w.status not in DECIDED), next(iter(self.working), None))
@@ -165,7 +167,7 @@ class LabelingSession(UndoRedo, Suggestions):
         return self.open(min(self.index + 1, len(self.ws.order) - 1))
 
     def prev_frame(self) -> SessionState:
-        return self.open(max(self.index - 1, 0))
+        return self.open(max(self.index - 1, 0), step=-1)
 
     def next_unlabeled(self, statuses: Iterable[str] = ("unlabeled",)) -> SessionState:
         """The next frame (after this one, wrapping) with an ROI whose status is in
@@ -327,6 +329,9 @@ class LabelingSession(UndoRedo, Suggestions):
     def _write(self, roi_id: str, status: str, *, planeless: bool = False, accepted: bool = False) -> Any:
         assert self.frame_id is not None
         w = self.working[roi_id]
+        if not planeless and (far := self.ws.outside_crop(self.frame_id, roi_id, w.p0)) is not None:
+            self._say(Say.NOT_SAVED_OUTSIDE_CROP, "error", roi=roi_id, mm=far * 1000, radius_m=self.ws.crop_radius_m)
+            return None
         previous = self.ws.label(self.frame_id, roi_id, self.annotator)
         p0, nz = (None, None) if planeless else (w.p0, w.nz)
         prov = self.provenance
@@ -341,10 +346,8 @@ class LabelingSession(UndoRedo, Suggestions):
     def _autosave(self) -> list[str]:
         """Save every unsaved edit of the frame as ok; returns the ROIs saved."""
         self.end_move()
-        saved = [r for r, w in self.working.items() if w.dirty and w.placed]
-        for r in saved:
-            self._write(r, "ok")
-        return saved
+        dirty = [r for r, w in self.working.items() if w.dirty and w.placed]
+        return [r for r in dirty if self._write(r, "ok") is not None]
 
     def save(self) -> SessionState:
         """Save the frame's unsaved edits (status ok). An ROI nobody placed or moved is never
@@ -400,8 +403,8 @@ class LabelingSession(UndoRedo, Suggestions):
         if status == "unsure" and not w.placed:
             self._say(Say.UNSURE_NEEDS_PLANE, "warning", roi=self.selected)
             return self._publish()
-        self._write(self.selected, status, planeless=not w.placed)
-        self._say(Say.MARKED, roi=self.selected, status=status)
+        if self._write(self.selected, status, planeless=not w.placed) is not None:
+            self._say(Say.MARKED, roi=self.selected, status=status)
         return self._publish()
 
     def delete_label(self) -> SessionState:

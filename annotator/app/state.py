@@ -56,6 +56,8 @@ class Say(str, enum.Enum):
     NO_SUGGESTION = "no_suggestion"  # accept with no suggestion shown
     SUGGESTION_MOVED = "suggestion_moved"  # roi: accept after the labeler moved the suggested tool
     SUGGESTION_ACCEPTED = "suggestion_accepted"  # model, roi
+    NOT_SAVED_OUTSIDE_CROP = "not_saved_outside_crop"  # roi, mm, radius_m: a label's P0 outside its crop sphere
+    FRAME_SKIPPED = "frame_skipped"  # frame, reason: its cloud cannot be read (a damaged frame file)
 
 
 @dataclass(frozen=True)

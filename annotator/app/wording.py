@@ -50,6 +50,11 @@ DESKTOP: dict[Say, str] = {
     Say.NO_SUGGESTION: "no model suggestion on this ROI to accept",
     Say.SUGGESTION_MOVED: "{roi}: you moved the suggested tool: save (Enter) keeps your plane",
     Say.SUGGESTION_ACCEPTED: "accepted {model}'s suggestion for {roi}",
+    Say.NOT_SAVED_OUTSIDE_CROP: (
+        "{roi} not saved: P0 is {mm:.0f} mm from the ROI centre, outside the {radius_m:.2f} m crop sphere; "
+        "move the tool inside it"
+    ),
+    Say.FRAME_SKIPPED: "frame {frame} skipped: {reason}",
 }
 
 

@@ -104,6 +104,29 @@ class LabelingWorkspace(FrameCache):
         self.reserved_names: frozenset[str] = frozenset()
         self.closed = False
 
+    def readable(self, index: int, step: int = 1) -> tuple[int, Any, list[tuple[str, str]]]:
+        """(index, prepared frame, skipped): frame ``index`` of the order, or, when its cloud
+        cannot be read (a damaged or missing frame file), the next readable one towards ``step``
+        (wrapping), with (frame id, why) of each frame skipped."""
+        notes: list[tuple[str, str]] = []
+        n = len(self.order)
+        for k in range(n):
+            i = (index + k * (1 if step >= 0 else -1)) % n
+            try:
+                return i, self.prepared(self.order[i]), notes
+            except AnnotatorError as exc:
+                notes.append((self.order[i], str(exc)))
+        raise AnnotatorError(f"no frame of {self.store_path} can be read: {'; '.join(w for _, w in notes[:3])}")
+
+    def outside_crop(self, frame_id: str, roi_id: str, p0: Any) -> float | None:
+        """How far (m) ``p0`` lies from its ROI's centre when that is outside the crop sphere
+        (the model never sees a cut there, so no label may be saved there); None when inside."""
+        center = self.rois(frame_id).get(roi_id)
+        if center is None:
+            return None
+        far = float(np.linalg.norm(np.asarray(p0, dtype=np.float64) - center))
+        return far if far > self.crop_radius_m + 1e-9 else None
+
     def open_session(self, annotator: str, *, source: str = "desktop", bound: bool = False) -> "LabelingSession":
         """A new session labeling as ``annotator``; ``source`` names the front end in the
         labels' provenance ("annotator serve" for the desktop, "annotator serve (vr)" ...);

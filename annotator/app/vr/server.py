@@ -34,6 +34,7 @@ import numpy as np
 from annotator.app._guard import ServerGuard, _peer
 from annotator.app._security import LOOPBACK_NAMES, MAX_COORD, RejectLog, valid_comment
 from annotator.app.vr.wording import vr_text
+from annotator.app.vr._limits import ConnectionLimits, SlowReader, send_or_drop
 from annotator.errors import AnnotatorError
 
 __all__ = ["CLOUD_MAGIC", "OPS", "STATIC_DIR", "VRFrontEnd", "decode_cloud", "encode_cloud", "state_message"]
@@ -124,7 +125,7 @@ def _suggestion(s: Any) -> dict | None:
 
 def _vec3(msg: dict, key: str) -> np.ndarray:
     v = msg.get(key)
-    if not isinstance(v, list) or len(v) != 3 or not all(isinstance(x, (int, float)) for x in v):
+    if not isinstance(v, list) or len(v) != 3 or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v):
         raise ValueError(f"field {key!r} must be a list of 3 numbers, got {v!r}")
     a = np.asarray(v, dtype=np.float64)
     if not np.isfinite(a).all() or np.abs(a).max() > MAX_COORD:
@@ -235,7 +236,8 @@ class VRFrontEnd:
     :class:`~annotator.app._guard.ServerGuard` (from ``secure_server``): this port then asks
     for the same tokens. A websocket whose Origin is not this port's own page is refused (403),
     as are extra origins not in ``allow_origins``; on a loopback bind only loopback Host names
-    are answered at all (DNS rebinding).
+    are answered at all (DNS rebinding). ``limits``: connections in all and per address, and a
+    client that does not read is dropped (:class:`~annotator.app.vr._limits.ConnectionLimits`).
     """
 
     def __init__(
@@ -249,6 +251,7 @@ class VRFrontEnd:
         guard: ServerGuard | None = None,
         allow_origins: tuple[str, ...] | list[str] = (),
         static_dir: Path = STATIC_DIR,
+        limits: ConnectionLimits = ConnectionLimits(),
     ) -> None:
         self.workspace = workspace
         self.annotator = annotator
@@ -270,6 +273,8 @@ class VRFrontEnd:
         self._error: BaseException | None = None
         self._files: dict[str, tuple[bytes, str]] = {}
         self._guarded: Callable[..., Any] | None = None
+        self.limits = limits
+        self._server: Any = None
 
     # ---- lifecycle -------------------------------------------------------------------------
     def start(self, timeout: float = 10.0) -> "VRFrontEnd":
@@ -373,6 +378,9 @@ class VRFrontEnd:
             return _reply(http.HTTPStatus.FORBIDDEN, b"annotator: refused: this server answers loopback host names only\n")
         if self._guarded is None:  # bound, not ready yet
             return _reply(http.HTTPStatus.SERVICE_UNAVAILABLE, b"starting\n")
+        if (why := self.limits.over(self._server, connection)) is not None:
+            self.rejects.reject(_peer(connection), "VR connection", why)
+            return _reply(http.HTTPStatus.SERVICE_UNAVAILABLE, b"annotator: too many connections; try again later\n")
         return self._guarded(connection, request)
 
     # ---- websocket -------------------------------------------------------------------------
@@ -389,11 +397,11 @@ class VRFrontEnd:
             self.clients.append(client)
             first = await loop.run_in_executor(worker, lambda: client.messages_for(_current_state(session)))
             for m in first:
-                await ws.send(m)
+                await send_or_drop(ws, m, self.limits, self.rejects, _peer(ws))
             async for raw in ws:
                 out = await loop.run_in_executor(worker, self._run_op, client, raw)
                 for m in out:
-                    await ws.send(m)
+                    await send_or_drop(ws, m, self.limits, self.rejects, _peer(ws))
         except Exception as exc:  # the connection dropped, or the session could not open
             if not _is_closed(exc):
                 log.exception("VR client failed")
@@ -415,7 +423,10 @@ class VRFrontEnd:
         try:
             if isinstance(raw, bytes):
                 raise ValueError("binary messages are not accepted from the page")
-            msg = json.loads(raw)
+            try:
+                msg = json.loads(raw)
+            except RecursionError:
+                raise ValueError("the message is nested too deeply") from None
             if not isinstance(msg, dict) or not isinstance(msg.get("op"), str):
                 raise ValueError('a message must be a JSON object with a string "op"')
             op = msg["op"]
@@ -428,6 +439,9 @@ class VRFrontEnd:
         except (ValueError, AnnotatorError) as exc:
             self.rejects.reject(client.session.annotator, "VR message", exc)
             return [json.dumps({"type": "error", "text": str(exc)})]
+        except Exception as exc:  # a bug, not the page's fault: logged, and the headset stays connected
+            log.exception("VR message failed")
+            return [json.dumps({"type": "error", "text": f"internal error ({type(exc).__name__})"})]
 
     def _run(self) -> None:
         try:
@@ -451,6 +465,7 @@ class VRFrontEnd:
             max_size=1 << 20,  # the page only sends small JSON
             ping_interval=20,
         ) as server:
+            self._server = server
             self.port = server.sockets[0].getsockname()[1]
             self.guard = self._make_guard()
             self._guarded = self.guard.process_request(self._serve_file)
@@ -477,4 +492,4 @@ def _current_state(session: Any) -> Any:
 def _is_closed(exc: BaseException) -> bool:
     from websockets.exceptions import ConnectionClosed
 
-    return isinstance(exc, (ConnectionClosed, asyncio.CancelledError))
+    return isinstance(exc, (ConnectionClosed, asyncio.CancelledError, SlowReader))

@@ -13,7 +13,7 @@ _SAME = (  # kinds whose desktop wording names no control
     Say.OUTSIDE_CROP, Say.NONE_LEFT, Say.BAD_POSE, Say.POSE_TOO_FAR, Say.COMMENT_REFUSED, Say.SAVED,
     Say.NOTHING_TO_SAVE_UNCHANGED, Say.MARK_REFUSED, Say.MARKED, Say.ROI_REMOVED, Say.NOT_DELETED,
     Say.NO_SUCH_ROI, Say.LABELING_AS, Say.NOTHING_TO_UNDO, Say.UNDID, Say.NOTHING_TO_REDO, Say.REDID,
-    Say.NO_SUGGESTION, Say.SUGGESTION_ACCEPTED,
+    Say.NO_SUGGESTION, Say.SUGGESTION_ACCEPTED, Say.NOT_SAVED_OUTSIDE_CROP, Say.FRAME_SKIPPED,
 )
 
 #: Say kind -> template (str.format with the message's params).
