@@ -313,6 +313,34 @@ def test_self_signed_certificate_and_https(tmp_path):
         ws.close()
 
 
+def test_a_damaged_mismatched_or_symlinked_key_is_remade(tmp_path):
+    """Issue 24 item 12. Before: a damaged key, or a key that is not the certificate's, was
+    reused, so --https refused to start until someone deleted the files by hand; and the key
+    was written through a symlink at its path (the private key landed wherever it pointed)."""
+    pytest.importorskip("cryptography.x509", reason="cryptography is not installed")
+    d = tmp_path / "tls"
+    cert, key = self_signed_certificate(d)
+    good = key.read_bytes()
+    key.write_bytes(good[:40] + b"garbage" + good[47:])  # damaged
+    cert2, key2 = self_signed_certificate(d)
+    server_ssl_context(cert2, key2)  # loads: the pair was remade
+    other = tmp_path / "other"
+    _, other_key = self_signed_certificate(other)
+    key.write_bytes(other_key.read_bytes())  # a valid key, but not the certificate's
+    server_ssl_context(*self_signed_certificate(d))
+    elsewhere = tmp_path / "elsewhere.pem"
+    elsewhere.write_text("someone else's file\n")
+    key.unlink()
+    key.symlink_to(elsewhere)
+    cert3, key3 = self_signed_certificate(d)
+    assert elsewhere.read_text() == "someone else's file\n" and not key3.is_symlink()
+    assert (key3.stat().st_mode & 0o777) == 0o600
+    server_ssl_context(cert3, key3)
+    before = cert3.read_bytes()
+    assert self_signed_certificate(d)[0].read_bytes() == before  # a good pair is kept ...
+    assert self_signed_certificate(d, force=True)[0].read_bytes() != before  # ... unless --regenerate-cert
+
+
 def test_bad_certificate_is_a_clear_error(tmp_path):
     from annotator.errors import AnnotatorError
 

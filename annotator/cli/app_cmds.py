@@ -28,6 +28,7 @@ def serve(
     vr_port: int | None = None,
     vr: bool = True,
     https: bool = False,
+    regenerate_cert: bool = False,
     suggest: Path | None = None,
     suggest_model: str | None = None,
     order: Literal["store", "uncertainty"] = "store",
@@ -50,6 +51,7 @@ def serve(
         suggest: A trained run: each ROI you have not labelled opens with the tool at its predicted cut (blue); P accepts it, moving the tool adjusts it. Round 1 only.
         suggest_model: Like --suggest, from predictions already in the store (`annotator predict ... --model-id ID`).
         order: Frame order: the store's, or `uncertainty` (the model's most uncertain ears first; needs --suggest).
+        regenerate_cert: With --https: make a new self-signed certificate and key even if the kept pair is good (a damaged or mismatched pair is remade anyway).
         https: Serve the VR page over https with a self-signed certificate (made once) so a headset on the network has the secure context WebXR needs; a Quest on USB can use `adb reverse` and plain http://localhost instead (docs/vr.md).
     """
     from annotator.app.labeling import LabelingApp
@@ -77,7 +79,7 @@ def serve(
                 from annotator.app.vr.tls import self_signed_certificate, server_ssl_context
 
                 extra = _certificate_hosts(host)
-                cert, key = self_signed_certificate(hosts=extra)
+                cert, key = self_signed_certificate(hosts=extra, force=regenerate_cert)
                 ssl_ctx = server_ssl_context(cert, key)
                 print(f"annotator: --https: self-signed certificate {cert} (accept it once in the headset's browser)", flush=True)
             # The second front end on the same workspace: one store, one set of rules.

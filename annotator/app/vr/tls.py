@@ -2,8 +2,11 @@
 
 Made with the ``cryptography`` library: an ECDSA P-256 key and an X.509 certificate whose
 subject alternative names list the host names and IP addresses the headset will use. The key
-file is written with mode 0600. An existing pair is reused while it is valid and covers the
-hosts asked for, so the headset's browser only has to accept it once.
+file is written with mode 0600, as a new file renamed into place (a symlink there is replaced,
+never followed). An existing pair is reused while it is valid, covers the hosts asked for and its
+key is the certificate's, so the headset's browser only has to accept it once; a damaged,
+mismatched or symlinked pair is regenerated (it is the one ``--https`` made), and
+``annotator serve --https --regenerate-cert`` makes a new one on demand.
 """
 
 from __future__ import annotations
@@ -54,13 +57,20 @@ def _san_entries(hosts: tuple[str, ...]):
 
 
 def _reusable(cert_path: Path, key_path: Path, hosts: tuple[str, ...]) -> bool:
-    if not (cert_path.is_file() and key_path.is_file()):
+    """Whether the pair on disk is ours and good: regular files (not symlinks), a certificate
+    that parses, is valid for another day and covers ``hosts``, and a key that loads and is
+    the certificate's. Anything else is regenerated (the pair in this directory is ours)."""
+    if any(p.is_symlink() or not p.is_file() for p in (cert_path, key_path)):
         return False
-    x509 = _crypto()[0]
+    x509, _, serialization, _, _ = _crypto()
     try:
         cert = x509.load_pem_x509_certificate(cert_path.read_bytes())
         san = cert.extensions.get_extension_for_class(x509.SubjectAlternativeName).value
-    except (ValueError, x509.ExtensionNotFound):
+        key = serialization.load_pem_private_key(key_path.read_bytes(), password=None)
+        raw = serialization.Encoding.DER, serialization.PublicFormat.SubjectPublicKeyInfo
+        if key.public_key().public_bytes(*raw) != cert.public_key().public_bytes(*raw):
+            return False  # a key that is not the certificate's
+    except (ValueError, TypeError, OSError, x509.ExtensionNotFound):
         return False
     now = _dt.datetime.now(_dt.timezone.utc)
     if not (cert.not_valid_before_utc <= now < cert.not_valid_after_utc - _dt.timedelta(days=1)):
@@ -109,18 +119,36 @@ def self_signed_certificate(
         .sign(key, hashes.SHA256())
     )
     try:
-        d.mkdir(parents=True, exist_ok=True)
+        d.mkdir(mode=0o700, parents=True, exist_ok=True)
         key_bytes = key.private_bytes(
             serialization.Encoding.PEM, serialization.PrivateFormat.PKCS8, serialization.NoEncryption()
         )
-        fd = os.open(key_path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
-        with os.fdopen(fd, "wb") as f:
-            f.write(key_bytes)
-        os.chmod(key_path, 0o600)
-        cert_path.write_bytes(cert.public_bytes(serialization.Encoding.PEM))
+        _replace(key_path, key_bytes, 0o600)  # never through a symlink: a new file renamed over the name
+        _replace(cert_path, cert.public_bytes(serialization.Encoding.PEM), 0o644)
     except OSError as exc:
         raise AnnotatorError(f"{d}: cannot write the TLS certificate ({exc.strerror})") from exc
     return cert_path, key_path
+
+
+def _replace(path: Path, data: bytes, mode: int) -> None:
+    """Write ``data`` to a new file beside ``path`` (O_EXCL | O_NOFOLLOW, ``mode``) and rename it
+    over ``path``: a symlink at ``path`` is replaced, never followed."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        tmp.unlink()
+    except FileNotFoundError:
+        pass
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), mode)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, mode)
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
 
 
 def server_ssl_context(cert_path: Path | str, key_path: Path | str) -> ssl.SSLContext:
