@@ -241,3 +241,54 @@ def test_bad_run_or_store_is_a_clear_error_naming_it(trained, tmp_path):
     with pytest.raises(SuggestError, match="batch must be at least 1"):
         suggest(run, store, batch=0)
     assert issubclass(SuggestError, AnnotatorError)
+
+
+def test_a_mis_scaled_run_offers_no_suggestion_outside_the_crop_sphere(trained, tmp_path, capsys):
+    """Issue 24 item 8. Before: a run whose scale was off put the suggestion 673 m from the ROI,
+    and one P keypress saved it. Now a suggestion outside the run's crop sphere around its ROI's
+    crop centre is never offered; a run with none left is refused."""
+    import shutil
+
+    import torch
+
+    store, run, truth = trained
+    bad = tmp_path / "misscaled"
+    shutil.copytree(run, bad)
+    for pt in bad.glob("*.pt"):
+        ck = torch.load(pt, weights_only=True)
+        ck["net"]["scale"] = float(ck["net"]["scale"]) * 1000.0
+        torch.save(ck, pt)
+    with pytest.raises(SuggestError, match=r"of 16 suggestions lie outside the 0\.15 m crop sphere.*mis-scaled"):
+        suggest(bad, store)
+    # predictions stored by such a model: the ones outside are left out, with a warning
+    copy = tmp_path / "P.h5"
+    make_store(copy, n_groups=4, views=2)
+    with LabelStore(copy) as s:
+        fid, roi = next(iter(truth))
+        c = next(r.center for r in s.rois(fid) if r.roi_id == roi)
+        from annotator.store import PredictionIn
+
+        s.add_predictions("far", [PredictionIn(fid, roi, c + [0.0, 0.0, 0.5], (0, 0, 1))]
+                          + [PredictionIn(f, r, truth[(f, r)].p0, truth[(f, r)].nz) for f, r in list(truth)[1:]])
+    sug = suggestions_from_predictions(copy, "far")
+    assert (fid, roi) not in sug and len(sug) == len(truth) - 1
+    assert "1 of 16 suggestions lie outside the 0.15 m crop sphere" in capsys.readouterr().err
+
+
+def test_a_run_whose_crop_asks_for_too_many_points_is_refused_at_load(trained, tmp_path):
+    """Issue 24 item 8. Before: a crop of 2e8 points allocated 2.5 GB, then failed."""
+    import json
+    import shutil
+
+    from annotator.model.crop import CropError, CropSpec, crop_spec_of
+
+    store, run, _ = trained
+    bad = tmp_path / "huge"
+    shutil.copytree(run, bad)
+    cfg = json.loads((bad / "config.json").read_text())
+    cfg["crop"]["n_points"] = 200_000_000
+    (bad / "config.json").write_text(json.dumps(cfg))
+    with pytest.raises(AnnotatorError, match="points per crop must be a whole number from 1 to 65536, got 200000000"):
+        crop_spec_of(bad)
+    with pytest.raises(CropError, match="up to 1"):
+        CropSpec(radius_m=50.0)

@@ -61,7 +61,7 @@ def serve(
         from annotator.model.crop import crop_spec_of
 
         crop_radius = crop_spec_of(crop_from).radius_m
-    suggestions = _suggestions(store, round, suggest, suggest_model)
+    suggestions = _suggestions(store, round, suggest, suggest_model, crop_radius)
     if suggest is not None and crop_from is None:
         from annotator.model.crop import crop_spec_of
 
@@ -138,7 +138,7 @@ def _certificate_hosts(host: str) -> list[str]:
     return [n for n in dict.fromkeys(names) if n and not n.startswith("127.")]
 
 
-def _suggestions(store: Path, round: int, run: Path | None, model_id: str | None) -> dict | None:
+def _suggestions(store: Path, round: int, run: Path | None, model_id: str | None, radius_m: float) -> dict | None:
     """The model's suggestions for every ROI of ``store``, computed once at start-up (a batch;
     opening a frame then only looks them up)."""
     import time
@@ -160,7 +160,7 @@ def _suggestions(store: Path, round: int, run: Path | None, model_id: str | None
 
     t0 = time.perf_counter()
     with LabelStore(store, readonly=True) as s:
-        out = suggestions_from_predictions(s, model_id) if model_id is not None else run_suggest(run, s)
+        out = suggestions_from_predictions(s, model_id, radius_m) if model_id is not None else run_suggest(run, s)
     print(f"annotator: {len(out)} suggestions by {model_id or Path(run).name} in {time.perf_counter() - t0:.1f} s", flush=True)
     return out
 

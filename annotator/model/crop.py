@@ -30,6 +30,8 @@ __all__ = [
     "DEFAULT_MIN_POINTS",
     "DEFAULT_N_POINTS",
     "DEFAULT_RADIUS_M",
+    "MAX_N_POINTS",
+    "MAX_RADIUS_M",
     "SAMPLINGS",
     "Crop",
     "CropError",
@@ -48,6 +50,11 @@ __all__ = [
 DEFAULT_RADIUS_M = 0.15
 DEFAULT_N_POINTS = 1024
 DEFAULT_MIN_POINTS = 32
+#: The largest crop spec accepted (from a training set, a run's config or checkpoint): more
+#: points than any crop of a Kinect ear holds, a sphere wider than a pig's head; a spec beyond
+#: them is a damaged or foreign file (a run asking for 2e8 points allocated 2.5 GB, then failed).
+MAX_N_POINTS = 1 << 16
+MAX_RADIUS_M = 1.0
 SAMPLINGS = ("random", "fps")
 
 
@@ -69,10 +76,10 @@ class CropSpec:
             r, n = float(self.radius_m), int(self.n_points)
         except (TypeError, ValueError) as exc:
             raise CropError(f"crop spec: radius and points must be numbers ({exc})") from exc
-        if not (math.isfinite(r) and r > 0):
-            raise CropError(f"crop radius must be a positive number of metres, got {self.radius_m}")
-        if n < 1 or n != self.n_points:
-            raise CropError(f"points per crop must be a positive whole number, got {self.n_points}")
+        if not (math.isfinite(r) and 0 < r <= MAX_RADIUS_M):
+            raise CropError(f"crop radius must be a positive number of metres up to {MAX_RADIUS_M:g}, got {self.radius_m}")
+        if n < 1 or n != self.n_points or n > MAX_N_POINTS:
+            raise CropError(f"points per crop must be a whole number from 1 to {MAX_N_POINTS}, got {self.n_points}")
         if self.sampling not in SAMPLINGS:
             raise CropError(f"unknown sampling {self.sampling!r} (random or fps)")
         object.__setattr__(self, "radius_m", r)

@@ -188,13 +188,14 @@ def _targets(store, keys: Iterable[Key] | None) -> list[tuple[str, list]]:
 
 def augmented_predictions(run_dir: str | Path, store, keys: Iterable[Key] | None = None, *,
                           tta: TTA = DEFAULT_TTA, batch: int = 1, threads: int = 1,
-                          unit: bool = True) -> dict[Key, np.ndarray]:
+                          unit: bool = True, centres: dict[Key, np.ndarray] | None = None) -> dict[Key, np.ndarray]:
     """Every augmented prediction: ``(frame_id, roi_id) -> (tta.n, 6)`` float64 ``[P0 m camera
     frame, unit nz]``, row 0 the unaugmented crop; mirrored rows (already mirrored back) follow
     their crop's row. ROIs whose crop holds too few points are left out (a warning names them);
     frames without a cloud are skipped. ``threads``: torch's thread count (0: min(2, cores)).
     ``unit=False``: the network's raw normals, not normalised (an MSE regressor's normal comes out
-    shorter where the plausible normals of a crop disagree)."""
+    shorter where the plausible normals of a crop disagree). ``centres``, when given, receives
+    each ROI's crop centre (3,) m."""
     import torch
 
     from annotator.model.crop import CropError, crop_center, frame_center
@@ -256,6 +257,8 @@ def augmented_predictions(run_dir: str | Path, store, keys: Iterable[Key] | None
                 if fallback is None and not np.all(np.isfinite(np.asarray(roi.center, float))):
                     fallback = frame_center(frame)
                 c = crop_center(frame, roi, fallback)
+                if centres is not None:
+                    centres[(fid, roi.roi_id)] = c
                 cropper.rng = _rng(tta, fid, roi.roi_id)
                 try:
                     first = cropper.crop(frame, c, what)
@@ -321,17 +324,43 @@ def suggest(run_dir: str | Path, store, keys: Iterable[Key] | None = None, *, tt
     or only ``keys``; see the module docstring. ``model`` names the suggestions (default: the
     run directory's name). ROIs whose crop holds too few points get none (a warning names them)."""
     name = model or _run_name(run_dir)
+    centres: dict[Key, np.ndarray] = {}
+    planes = augmented_predictions(run_dir, store, keys, tta=tta, batch=batch, threads=threads, centres=centres)
     out = {}
-    for key, planes in augmented_predictions(run_dir, store, keys, tta=tta, batch=batch, threads=threads).items():
-        p0, nz, sm, sd = aggregate(planes)
+    for key, rows in planes.items():
+        p0, nz, sm, sd = aggregate(rows)
         out[key] = Suggestion(p0, nz, sm, sd, name)
-    return out
+    from annotator.model.crop import crop_spec_of
+
+    return _inside_crop(out, centres, crop_spec_of(run_dir).radius_m, str(run_dir))
 
 
-def suggestions_from_predictions(store, model_id: str) -> dict[Key, Suggestion]:
+def _inside_crop(sugs: dict[Key, Suggestion], centres: dict[Key, np.ndarray], radius_m: float,
+                 source: str) -> dict[Key, Suggestion]:
+    """The suggestions whose P0 lies within ``radius_m`` of their ROI's crop centre (the labeling
+    app refuses a label outside it: one P keypress must never offer one). The others are left
+    out with a warning; SuggestError when none is left (a mis-scaled or mismatched model)."""
+    keep = {k: s for k, s in sugs.items()
+            if k not in centres or float(np.linalg.norm(s.p0 - centres[k])) <= radius_m + 1e-9}
+    dropped = sorted(set(sugs) - set(keep))
+    if dropped:
+        worst = max(float(np.linalg.norm(sugs[k].p0 - centres[k])) for k in dropped)
+        msg = (f"{source}: {len(dropped)} of {len(sugs)} suggestions lie outside the {radius_m:g} m crop sphere of "
+               f"their ROI (up to {worst:.3g} m from its centre; first: frame {dropped[0][0]} roi {dropped[0][1]})")
+        if not keep:
+            raise SuggestError(f"{msg}: none is usable; is the model mis-scaled or trained on other data?")
+        print(f"annotator: warning: {msg}; they get no suggestion", file=sys.stderr)
+    return keep
+
+
+def suggestions_from_predictions(store, model_id: str, radius_m: float | None = None) -> dict[Key, Suggestion]:
     """Suggestions from the predictions ``annotator predict --model-id ID`` wrote into the store
-    (no uncertainty: NaN spreads). SuggestError naming the store and its models where it holds
-    none of ``model_id``."""
+    (no uncertainty: NaN spreads), those outside the ``radius_m`` crop sphere of their ROI left
+    out (default: the default crop radius). SuggestError naming the store and its models where
+    it holds none of ``model_id``."""
+    from annotator.model.crop import DEFAULT_RADIUS_M
+
+    radius_m = DEFAULT_RADIUS_M if radius_m is None else float(radius_m)
     st, opened = _open_store(store)
     try:
         preds = st.predictions(model_id)
@@ -340,8 +369,11 @@ def suggestions_from_predictions(store, model_id: str) -> dict[Key, Suggestion]:
             listed = ", ".join(map(repr, have)) if have else "none"
             raise SuggestError(f"{st.path}: no predictions of model {model_id!r} (models in the store: {listed}; "
                                "write some with `annotator predict RUN STORE --model-id ID`)")
-        return {(p.frame_id, p.roi_id): Suggestion(np.asarray(p.p0, float).copy(), np.asarray(p.nz, float).copy(),
+        sugs = {(p.frame_id, p.roi_id): Suggestion(np.asarray(p.p0, float).copy(), np.asarray(p.nz, float).copy(),
                                                    math.nan, math.nan, model_id) for p in preds}
+        rois = {(r.frame_id, r.roi_id): np.asarray(r.center, float) for r in st.rois()}
+        centres = {k: rois[k] for k in sugs if k in rois and np.all(np.isfinite(rois[k]))}
+        return _inside_crop(sugs, centres, radius_m, f"model {model_id!r}")
     finally:
         if opened:
             st.close()
