@@ -707,10 +707,16 @@ def test_every_frame_switch_refits_the_view(tmp_path, app_factory):
 
 def test_a_token_bound_to_a_name_labels_only_under_that_name(store):
     """On a network bind every browser needs a token; --token bob=SECRET makes bob's browser
-    write as bob whatever --annotator says, and hides the name box's switch."""
+    write as bob whatever --annotator says, and hides the name box's switch. Bound names are
+    reserved (issue 24 item 4; before, a browser with the bare token typed "bob" in its name box
+    and saved as bob), and --annotator may not be one while a bare token exists."""
+    from annotator.errors import AnnotatorError
+
     path, ids = store
-    secret = "bobs-secret-0123456789"
-    app = LabelingApp(path, "alice", 1, host="127.0.0.2", port=0, tokens=(f"bob={secret}",))
+    secret, bare = "bobs-secret-0123456789", "bare-secret-0123456789ab"
+    with pytest.raises(AnnotatorError, match="--annotator 'bob' is bound to a token"):
+        LabelingApp(path, "bob", 1, port=0, tokens=(f"bob={secret}", bare))
+    app = LabelingApp(path, "alice", 1, host="127.0.0.2", port=0, tokens=(f"bob={secret}", bare))
     try:
         assert app.url("bob") == f"http://127.0.0.2:{app.port}/?token={secret}"
         from websockets.exceptions import InvalidStatus
@@ -728,31 +734,17 @@ def test_a_token_bound_to_a_name_labels_only_under_that_name(store):
             assert d.annotator == "bob"
         finally:
             c.close()
-    finally:
-        app.stop()
-
-
-def test_an_unbound_token_cannot_label_under_a_bound_name(store):
-    """Issue 24 item 4. Before: with --token alice=A --token BARE, the BARE browser typed
-    "alice" in its name box and saved as alice. Bound names are reserved for their tokens."""
-    from annotator.errors import AnnotatorError
-
-    path, ids = store
-    alice, bare = "alices-secret-0123456789", "bare-secret-0123456789ab"
-    with pytest.raises(AnnotatorError, match="--annotator 'alice' is bound to a token"):
-        LabelingApp(path, "alice", 1, port=0, tokens=(f"alice={alice}", bare))
-    app = LabelingApp(path, "guest", 1, port=0, tokens=(f"alice={alice}", bare))
-    try:
-        c = ViserTestClient(app.port, token=bare)
+        c = ViserTestClient(app.port, host="127.0.0.2", token=bare)
         try:
-            c.wait_for(lambda: "### Frame" in status_text(c), what="the panel")
-            c.set_value("Annotator", "alice")
+            c.wait_for(lambda: "### Frame" in status_text(c), what="the bare token's panel")
+            c.set_value("Annotator", "bob")
             c.click_button("Label as this name")
             c.wait_for(lambda: any("bound to another person's token" in str(n) for n in c.notifications), what="refusal")
+            c.hotkey("Next frame")
             c.drag("/tool", position=(0.0101, 0.0, 0.91))
             c.hotkey("Save")
-            (d,) = eventually(lambda: labels(path), what="the label")
-            assert d.annotator == "guest"
+            eventually(lambda: labels(path, annotator="alice"), what="the bare token's label")
+            assert [d.annotator for d in labels(path)] == ["bob", "alice"]
         finally:
             c.close()
     finally:

@@ -187,3 +187,128 @@ def test_store_refuses_text_that_is_not_utf8(tmp_path: Path) -> None:
         with pytest.raises(StoreError, match="frame_id is not valid UTF-8"):
             s.add_cloudless_frame(os.fsdecode(b"ear\xff"))
         assert s.frame_ids() == []
+
+
+# ---------------------------------------------------------------- issue 24 item 7: every reader bounded
+
+
+@pytest.fixture
+def limits():
+    """set_read_limits for one test; the defaults are restored afterwards."""
+    from annotator.clouds import set_read_limits
+
+    before = set_read_limits()
+    yield set_read_limits
+    set_read_limits(**vars(before))
+
+
+def _refused_within(fn, seconds: float) -> str:
+    """fn() must raise CloudReadError within ``seconds`` (run in a thread: a hang stays a hang)."""
+    import threading
+
+    out: dict = {}
+
+    def go() -> None:
+        t0 = time.monotonic()
+        try:
+            fn()
+            out["error"] = None
+        except CloudReadError as exc:
+            out["error"] = str(exc)
+        out["s"] = time.monotonic() - t0
+
+    t = threading.Thread(target=go, daemon=True)
+    t.start()
+    t.join(max(5.0, 5 * seconds))
+    assert not t.is_alive(), "hung"
+    assert out["error"] is not None, "not refused"
+    assert out["s"] < seconds, out
+    return out["error"]
+
+
+def test_special_files_are_refused_within_a_second_by_every_reader(tmp_path: Path) -> None:
+    """Before: a FIFO named .bag or .db3 hung the import, a .bag symlinked to /dev/zero read
+    5.9 GB first, a paper sample's NAME.json that is a FIFO blocked its reading."""
+    cases = []
+    for suffix in (".bag", ".db3", ".mcap"):
+        os.mkfifo(tmp_path / f"fifo{suffix}")
+        cases.append((tmp_path / f"fifo{suffix}", "is a FIFO"))
+        (tmp_path / f"zero{suffix}").symlink_to("/dev/zero")
+        cases.append((tmp_path / f"zero{suffix}", "is a character device"))
+    ros2 = tmp_path / "ros2"
+    ros2.mkdir()
+    os.mkfifo(ros2 / "metadata.yaml")
+    cases.append((ros2, "metadata.yaml: is a FIFO"))
+    paper = tmp_path / "paper"
+    paper.mkdir()
+    from annotator.clouds import Frame, write_ply
+
+    write_ply(paper / "ear.ply", Frame(points=np.zeros((3, 3), np.float32)))
+    os.mkfifo(paper / "ear.json")
+    cases.append((paper, "ear.json: cannot read label file: is a FIFO"))
+    for path, why in cases:
+        assert why in _refused_within(lambda: read_path(path), 1.0), path
+
+
+def _pcd_lzf(path: Path, n: int) -> None:
+    from pypcd4 import Encoding, PointCloud
+
+    pts = np.zeros((n, 3), np.float32)
+    PointCloud.from_xyz_points(pts).save(path, encoding=Encoding.BINARY_COMPRESSED)
+
+
+def _lz4_bag(path: Path, n: int) -> None:
+    """A ROS 1 bag with lz4-compressed chunks and one PointCloud2 of ``n`` points."""
+    from rosbags.rosbag1 import Writer
+    from rosbags.typesys import Stores, get_typestore
+
+    from annotator.clouds import Frame
+    from annotator.clouds.bags import frame_to_pointcloud2
+
+    ts = get_typestore(Stores.ROS1_NOETIC)
+    w = Writer(path)
+    w.set_compression(Writer.CompressionFormat.LZ4)
+    with w:
+        conn = w.add_connection("/points", "sensor_msgs/msg/PointCloud2", typestore=ts)
+        msg = frame_to_pointcloud2(Frame(points=np.ones((n, 3), np.float32)), ts)
+        w.write(conn, 1, ts.serialize_ros1(msg, "sensor_msgs/msg/PointCloud2"))
+
+
+def test_decoded_sizes_are_bounded_before_decoding(tmp_path: Path, limits) -> None:
+    """Before: a 111 KB depth PNG imported at 3.0 GB RSS, a 6.7 MB LZF PCD at 2.0 GB, a 3.2 MB
+    NPZ at 1.4 GB, and a bag's compressed chunks unpacked without any bound. Each reader now
+    checks what a file declares (and a bag each chunk it unpacks) against the limits; here
+    small limits stand in for the defaults (benchmarks/bench_import_limits.py runs those)."""
+    from annotator.clouds import read_limits
+
+    assert read_limits().max_points == 10_000_000 and read_limits().max_decoded_bytes == 128 << 20
+    np.savez_compressed(tmp_path / "a.npz", points=np.zeros((200_000, 3), np.float32))  # 2.4 MB unpacked
+    _pcd_lzf(tmp_path / "a.pcd", 200_000)
+    _lz4_bag(tmp_path / "a.bag", 200_000)
+    from PIL import Image
+
+    Image.fromarray(np.full((600, 600), 900, np.uint16)).save(tmp_path / "a.png")
+    (tmp_path / "a.intrinsics.json").write_text('{"fx": 500, "fy": 500, "cx": 300, "cy": 300, "width": 600, "height": 600}')
+    for f in ("a.npz", "a.pcd", "a.bag", "a.png"):  # within the defaults: read
+        assert read_path(tmp_path / f)[0].frame.n_points in (200_000, 360_000)
+    limits(max_decoded_bytes=1 << 20)
+    assert "would decode to 2400128 bytes, more than the limit of 1048576" in _refused_within(
+        lambda: read_path(tmp_path / "a.npz"), 1.0)
+    assert "PCD data (200000 points x 12 bytes) would decode to 2400000 bytes" in _refused_within(
+        lambda: read_path(tmp_path / "a.pcd"), 1.0)
+    assert "unpacks to more than 1048576 bytes" in _refused_within(lambda: read_path(tmp_path / "a.bag"), 2.0)
+    limits(max_decoded_bytes=128 << 20, max_points=100_000)
+    assert "image of 600x600 pixels declares 360000 points, more than the limit of 100000" in _refused_within(
+        lambda: read_path(tmp_path / "a.png"), 1.0)
+    assert "PointCloud2 declares 200000 points" in _refused_within(lambda: read_path(tmp_path / "a.bag"), 2.0)
+
+
+def test_import_limits_are_stated_and_overridable_on_the_cli(tmp_path: Path, limits, capsys) -> None:
+    from annotator.cli import main
+
+    np.save(tmp_path / "a.npy", np.ones((5000, 3), np.float32))
+    assert main(["import", str(tmp_path / "a.npy"), "--store", str(tmp_path / "S.h5"), "--max-points", "1000"]) == 1
+    assert "declares 5000 points, more than the limit of 1000 (annotator import --max-points)" in capsys.readouterr().out
+    assert main(["import", str(tmp_path / "a.npy"), "--store", str(tmp_path / "S.h5"), "--max-points", "5000"]) == 0
+    assert main(["import", str(tmp_path / "a.npy"), "--store", str(tmp_path / "T.h5"), "--max-points", "0"]) == 2
+    assert "max_points must be a positive whole number" in capsys.readouterr().err

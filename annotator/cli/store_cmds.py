@@ -38,6 +38,9 @@ def import_clouds(
     split: str = "",
     format: Optional[str] = None,
     intrinsics: Optional[Path] = None,
+    max_points: Optional[int] = None,
+    max_decoded_mb: Optional[int] = None,
+    max_file_mb: Optional[int] = None,
 ) -> int:
     """Import clouds into a label store (created if missing), all or nothing per file.
 
@@ -58,8 +61,19 @@ def import_clouds(
         format: Force a reader (pcd, ply, png, npy, npz, bag, paper) instead of the suffix.
         intrinsics: Camera intrinsics JSON (fx, fy, cx, cy[, width, height, depth_scale]) for depth
             PNGs that have no NAME.intrinsics.json beside them.
+        max_points: Most points per frame (default 10,000,000; docs/clouds.md, "Limits").
+        max_decoded_mb: Most MiB a reader decodes per frame or compressed chunk (default 128).
+        max_file_mb: Largest cloud file read into memory, MiB (default 1024).
     """
+    from annotator.clouds import set_read_limits
     from annotator.store.exchange import import_clouds as _import
+
+    given = {"max_points": max_points, "max_decoded_bytes": None if max_decoded_mb is None else max_decoded_mb << 20,
+             "max_file_bytes": None if max_file_mb is None else max_file_mb << 20}
+    try:
+        set_read_limits(**{k: v for k, v in given.items() if v is not None})
+    except ValueError as exc:
+        raise AnnotatorError(str(exc)) from None
 
     rep = _import(paths, store, annotator=annotator, round=round, group=group, split=split,
                   format=format, intrinsics=intrinsics)

@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from annotator.clouds._common import MAX_POINTS, check_points, finish_frame, library_boundary, read_bytes, unpack_rgb
+from annotator.clouds._common import (check_decoded, check_points, finish_frame, library_boundary, read_bytes,
+                                      read_limits, unpack_rgb)
 from annotator.clouds.frame import Frame, colors_to_uint8
 from annotator.errors import CloudReadError
 
@@ -82,6 +83,7 @@ def read_npy(path: str | Path) -> Frame:
             mm = np.load(path, mmap_mode="r", allow_pickle=False)
             rows = int(np.prod(mm.shape[:-1], dtype=np.int64)) if mm.ndim > 1 and not mm.dtype.names else mm.size
             check_points(path, rows, ".npy array")
+            check_decoded(path, int(mm.nbytes), ".npy array")
             arr = np.array(mm)
     with library_boundary(path, "bad .npy array"):
         pts, cols, shape = _split_array(path, arr, "array")
@@ -97,15 +99,13 @@ _BOMB_FLOOR = 64 << 20
 
 def _check_npz_members(path: Path) -> None:
     """Before anything is decompressed: refuse members whose header claims more data than the
-    member holds, more than MAX_POINTS points' worth of data, or that expand more than
+    member holds, more than the ``max_decoded_bytes`` limit, or that expand more than
     MAX_EXPANSION times past 64 MB (a zip bomb: 4.7 MB reaching 5.6 GB)."""
     total = 0
-    limit = MAX_POINTS * 6 * 8  # (N,6) float64 at the point limit
+    limit = read_limits().max_decoded_bytes
     with zipfile.ZipFile(path) as zf:
         for info in zf.infolist():
-            if info.file_size > limit:
-                raise CloudReadError(path, f"member {info.filename!r} unpacks to {info.file_size} bytes, more than "
-                                           f"{MAX_POINTS} points can need (annotator.clouds.MAX_POINTS)")
+            check_decoded(path, info.file_size, f"member {info.filename!r}")
             if info.file_size > _BOMB_FLOOR and info.file_size > MAX_EXPANSION * max(1, info.compress_size):
                 raise CloudReadError(path, f"member {info.filename!r} would expand from {info.compress_size} to "
                                            f"{info.file_size} bytes (more than {MAX_EXPANSION}x): refused as a zip bomb")

@@ -11,11 +11,12 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator
 
 import numpy as np
 
-from annotator.clouds._common import finish_frame, library_boundary, unpack_rgb
+from annotator.clouds._common import (check_points, check_regular, finish_frame, library_boundary, read_limits,
+                                      unpack_rgb)
 from annotator.clouds.frame import Frame
 from annotator.errors import CloudReadError
 
@@ -35,9 +36,10 @@ def bag_root(path: str | Path) -> Path:
 
 
 def decode_pointcloud2(msg: Any, where: object = "<PointCloud2>") -> tuple[np.ndarray, np.ndarray | None, tuple[int, int] | None]:
-    """A PointCloud2 message -> (points (N,3) float64, colours (N,3) uint8 | None, (H,W) | None).
+    """A PointCloud2 message -> (points (N,3) float32, colours (N,3) uint8 | None, (H,W) | None).
 
-    Honours ``point_step``, ``row_step`` padding and ``is_bigendian``.
+    Honours ``point_step``, ``row_step`` padding and ``is_bigendian``; the point count is held to
+    the ``max_points`` read limit, and the message's data is read in place (no copy of it).
     """
     height, width = int(msg.height), int(msg.width)
     step, row_step = int(msg.point_step), int(msg.row_step)
@@ -61,16 +63,21 @@ def decode_pointcloud2(msg: Any, where: object = "<PointCloud2>") -> tuple[np.nd
     n_points = height * width
     if n_points == 0:
         raise CloudReadError(where, "PointCloud2 has no points (width or height 0)")
+    check_points(where, n_points, "PointCloud2")
     if row_step < width * step:
         raise CloudReadError(where, f"PointCloud2 row_step {row_step} < width {width} x point_step {step}")
     data = msg.data
-    buf = data.tobytes() if isinstance(data, np.ndarray) else bytes(data)
+    buf = np.ascontiguousarray(data, dtype=np.uint8).reshape(-1) if isinstance(data, np.ndarray) else bytes(data)
     need = (height - 1) * row_step + width * step
     if len(buf) < need:
         raise CloudReadError(where, f"truncated PointCloud2: {height}x{width} points need {need} bytes, data has {len(buf)}")
     dtype = np.dtype({"names": names, "formats": formats, "offsets": offsets, "itemsize": step})
-    rec = np.ndarray((height, width), dtype=dtype, buffer=buf, strides=(row_step, step)).reshape(-1)
-    pts = np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
+    rec = np.ndarray((height, width), dtype=dtype, buffer=buf, strides=(row_step, step))
+    pts = np.empty((n_points, 3), dtype=np.float32)
+    with np.errstate(over="ignore", invalid="ignore"):  # float64 beyond float32 range: inf, then NaN in finish_frame
+        for i, a in enumerate("xyz"):
+            pts[:, i] = rec[a].reshape(-1)
+    rec = rec.reshape(-1)
     colors = None
     for c in ("rgb", "rgba"):
         if c in names and rec[c].dtype.itemsize == 4:
@@ -95,9 +102,85 @@ def _default_typestore(root: Path):
     return get_typestore(Stores.ROS1_NOETIC if root.suffix == ".bag" else Stores.ROS2_HUMBLE)
 
 
+class _Unbounded(ValueError):
+    """A compressed part of a bag unpacks to more than the ``max_decoded_bytes`` limit."""
+
+
+def _bounded(make: Callable[[], Any], data: bytes, declared: int = 0) -> bytes:
+    """Decompress ``data`` with a fresh decompressor from ``make`` (bz2, lz4 frame, zstd: each
+    takes ``max_length``), refusing output beyond the ``max_decoded_bytes`` limit (at once when
+    the ``declared`` size is beyond it)."""
+    limit = read_limits().max_decoded_bytes
+    out = b"" if declared > limit else make().decompress(data, max_length=limit + 1)
+    if declared > limit or len(out) > limit:
+        raise _Unbounded(f"a compressed part of the bag unpacks to more than {limit} bytes, the limit "
+                         "(annotator import --max-decoded-mb)")
+    return out
+
+
+def _lz4(data: bytes) -> bytes:
+    import lz4.frame
+
+    try:
+        declared = int(lz4.frame.get_frame_info(data).get("content_size") or 0)
+    except RuntimeError:  # not an lz4 frame: the decompressor says so
+        declared = 0
+    return _bounded(lz4.frame.LZ4FrameDecompressor, data, declared)
+
+
+class _BoundedZstd:
+    """rosbags' zstd module, with ``decompress`` bounded (ROS 2 message compression)."""
+
+    def __init__(self, real: Any) -> None:
+        self._real = real
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._real, name)
+
+    def decompress(self, data: bytes) -> bytes:
+        return _bounded(self._real.ZstdDecompressor, data)
+
+
+def _bound_rosbags() -> None:
+    """Make rosbags' decompression of ROS 1 chunks (bz2, lz4), MCAP chunks (lz4, zstd) and ROS 2
+    messages (zstd) stop at the ``max_decoded_bytes`` limit: it decompresses whole chunks in
+    memory, and a 10 MB bag of bz2 chunks could otherwise unpack to many GB. Idempotent."""
+    import bz2
+
+    import lz4.frame
+    import rosbags.rosbag1.reader as r1
+    import rosbags.rosbag2.reader as r2
+    import rosbags.rosbag2.storage_mcap as mcap
+
+    if getattr(r1, "_annotator_bounded", False):
+        return
+    r1.decompressors.update({"bz2": lambda d: _bounded(bz2.BZ2Decompressor, d), "lz4": _lz4})
+    zstd = r2.zstd
+    mcap.DECOMPRESSORS.update({"lz4": lambda d, size: _bounded(lz4.frame.LZ4FrameDecompressor, d, size),
+                               "zstd": lambda d, size: _bounded(zstd.ZstdDecompressor, d, size)})
+    if not isinstance(zstd, _BoundedZstd):
+        r2.zstd = _BoundedZstd(zstd)
+    r1._annotator_bounded = True
+
+
+def _check_bag_files(root: Path) -> None:
+    """What rosbags will open must be regular files (a FIFO would block it, a symlink to
+    /dev/zero feed it forever): the .bag file, or the directory's metadata.yaml and storage
+    files. Only stat: nothing is opened."""
+    if not root.is_dir():
+        check_regular(root)
+        return
+    check_regular(root / "metadata.yaml")
+    for f in root.iterdir():
+        if f.suffix.lower() in (".db3", ".mcap", ".zstd", ".yaml"):
+            check_regular(f)
+
+
 def _open_reader(root: Path):
     from rosbags.highlevel import AnyReader
 
+    _check_bag_files(root)
+    _bound_rosbags()
     with library_boundary(root, "cannot read bag"):
         reader = AnyReader([root], default_typestore=_default_typestore(root))
         reader.open()
@@ -137,6 +220,7 @@ def read_bag(path: str | Path, topic: str | None = None) -> Iterator[Frame]:
     root = bag_root(path)
     if not root.exists():
         raise CloudReadError(root, "no such file or directory")
+    _check_bag_files(root)
     if root.is_file() and root.stat().st_size == 0:
         raise CloudReadError(root, "empty file")
     reader = _open_reader(root)
@@ -168,11 +252,15 @@ def _iter_bag(root: Path, topic: str | None) -> Iterator[Frame]:
                 stamp = msg.header.stamp
                 capture_time = float(stamp.sec) + float(stamp.nanosec) * 1e-9
                 frame_id = str(msg.header.frame_id)
-            yield finish_frame(
-                where, pts, colors, shape,
+            del msg, raw  # the message's data: not held while the frame is used
+            frame = finish_frame(
+                where, pts, colors, shape, owned=True,
                 source=where, camera_id=frame_id, capture_time=capture_time,
                 metadata={"format": "bag", "topic": conn.topic, "index": str(index), "bag_time_ns": str(bag_time)},
             )
+            del pts, colors
+            yield frame
+            del frame
     finally:
         _close(reader)
 

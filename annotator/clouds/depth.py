@@ -20,7 +20,7 @@ from typing import Union
 
 import numpy as np
 
-from annotator.clouds._common import finish_frame, library_boundary, read_bytes
+from annotator.clouds._common import check_decoded, check_points, finish_frame, library_boundary, read_bytes
 from annotator.clouds.camera import KINECT_V2, CameraIntrinsics, depth_to_points
 from annotator.clouds.frame import Frame
 from annotator.errors import CloudReadError
@@ -29,7 +29,6 @@ __all__ = ["IntrinsicsLike", "find_color_image", "load_intrinsics", "read_depth_
 
 IntrinsicsLike = Union[CameraIntrinsics, dict, str, Path, None]
 ColorLike = Union[str, Path, np.ndarray, None]
-_MAX_PIXELS = 64_000_000  # refuse decompression bombs
 
 
 def load_intrinsics(source: CameraIntrinsics | dict | str | Path, size: tuple[int, int] | None = None) -> CameraIntrinsics:
@@ -87,8 +86,10 @@ def _open_image(path: Path):
     read_bytes(path)  # missing / empty -> a clear error first
     with library_boundary(path, "bad image"):
         img = Image.open(path)  # lazy: reads the header only
-        if img.width * img.height > _MAX_PIXELS:
-            raise CloudReadError(path, f"image of {img.width}x{img.height} pixels is too large")
+        n = img.width * img.height
+        check_points(path, n, f"image of {img.width}x{img.height} pixels")
+        deep = 4 if img.mode in ("I", "F", "RGBA", "CMYK") else 2 if "16" in img.mode else len(img.getbands())
+        check_decoded(path, n * max(deep, len(img.getbands())), f"image of {img.width}x{img.height} pixels")
         img.load()
     return img
 
@@ -150,4 +151,4 @@ def read_depth_png(path: str | Path, intrinsics: IntrinsicsLike = None, color: C
     if color is not None:
         colors, where = _color_array(color, (w, h))
         meta["color_source"] = where
-    return finish_frame(path, points, colors, (h, w), intrinsics=intr, metadata=meta)
+    return finish_frame(path, points, colors, (h, w), intrinsics=intr, metadata=meta, owned=True)

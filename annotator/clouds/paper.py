@@ -18,6 +18,7 @@ from typing import Iterable
 import numpy as np
 
 from annotator.atomic import atomic_write
+from annotator.clouds._common import read_bytes
 from annotator.clouds.frame import Frame
 from annotator.clouds.ply import read_ply, write_ply
 from annotator.errors import CloudReadError
@@ -63,13 +64,20 @@ def _vec(path: Path, entry: dict, key: str, i: int) -> list[float]:
     return out
 
 
+#: Largest paper-layout label file read (a few planes take a few hundred bytes).
+_MAX_LABEL_BYTES = 16 << 20
+
+
 def read_paper_json(path: str | Path) -> tuple[CuttingPlane, ...]:
     """The planes of one ``NAME.json`` label file (CloudReadError for anything malformed)."""
     path = Path(path)
     try:
-        text = path.read_bytes()
-    except OSError as exc:
-        raise CloudReadError(path, f"cannot read label file: {exc.strerror or exc}") from exc
+        text = read_bytes(path, _MAX_LABEL_BYTES)  # never a FIFO or a device
+    except CloudReadError as exc:
+        if exc.problem == "empty file":
+            text = b""
+        else:
+            raise CloudReadError(path, f"cannot read label file: {exc.problem}") from exc
     if not text.strip():
         raise CloudReadError(path, "empty label file")
     try:
@@ -111,7 +119,7 @@ def read_paper_dir(path: str | Path) -> list[LabeledFrame]:
     out = []
     for ply in plys:
         label = ply.with_suffix(".json")
-        if not label.is_file():
+        if not (label.exists() or label.is_symlink()):
             raise CloudReadError(ply, f"no label file {label.name} beside it (the paper layout pairs NAME.ply with NAME.json)")
         planes = read_paper_json(label)
         out.append(LabeledFrame(ply.stem, read_ply(ply), planes))

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from annotator.clouds._common import check_points, finish_frame, library_boundary, read_bytes, unpack_rgb
+from annotator.clouds._common import check_decoded, check_points, finish_frame, library_boundary, read_bytes, unpack_rgb
 from annotator.clouds.frame import Frame
 from annotator.errors import CloudReadError
 
@@ -157,6 +157,7 @@ def read_pcd(path: str | Path) -> Frame:
         raise CloudReadError(path, "cloud has no points (POINTS 0)")
     body = len(data) - offset
     need = meta.points * dtype.itemsize
+    check_decoded(path, need, f"PCD data ({meta.points} points x {dtype.itemsize} bytes)")
     encoding = meta.data.value
     if encoding == "binary" and body < need:
         raise CloudReadError(path, f"truncated: {meta.points} points need {need} bytes of data, found {body}")
@@ -200,5 +201,5 @@ def read_pcd(path: str | Path) -> Frame:
         "fields": " ".join(meta.fields),
         "viewpoint": " ".join(f"{v:g}" for v in meta.viewpoint),
     }
-    return finish_frame(path, pts, colors, shape, metadata=metadata)
+    return finish_frame(path, pts, colors, shape, metadata=metadata, owned=True)
 

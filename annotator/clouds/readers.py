@@ -15,6 +15,7 @@ suffix unless ``format=`` says otherwise.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Iterator
 
 from annotator.clouds._common import check_name
 from annotator.clouds.arrays import read_npy, read_npz
@@ -26,7 +27,7 @@ from annotator.clouds.pcd import read_pcd
 from annotator.clouds.ply import read_ply
 from annotator.errors import CloudReadError
 
-__all__ = ["FORMATS", "detect_format", "read_cloud", "read_path"]
+__all__ = ["FORMATS", "detect_format", "iter_path", "read_cloud", "read_path"]
 
 #: The names ``format=`` accepts.
 FORMATS: tuple[str, ...] = ("pcd", "ply", "png", "npy", "npz", "bag", "paper")
@@ -46,7 +47,7 @@ def detect_format(path: str | Path) -> str:
     """The format of ``path`` from its suffix (or, for a directory, its contents)."""
     p = Path(path)
     if p.is_dir():
-        return "bag" if (p / "metadata.yaml").is_file() else "paper"
+        return "bag" if (p / "metadata.yaml").exists() or (p / "metadata.yaml").is_symlink() else "paper"
     if p.name == "metadata.yaml":
         return "bag"
     fmt = _SUFFIXES.get(p.suffix.lower())
@@ -109,26 +110,37 @@ def read_path(
     - a bag -> one LabeledFrame per PointCloud2 message, named ``bagstem/topic/index`` (topic
       without its leading slash, index per topic from 0);
     - a paper-layout directory -> ``read_paper_dir`` (sorted by name).
+
+    :func:`iter_path` gives the same frames one at a time (a long bag need not fit in memory).
     """
+    return list(iter_path(path, format, intrinsics=intrinsics))
+
+
+def iter_path(
+    path: str | Path,
+    format: str | None = None,  # noqa: A002 - the public keyword
+    *,
+    intrinsics: IntrinsicsLike = None,
+) -> Iterator[LabeledFrame]:
+    """:func:`read_path`, one frame at a time: a bag's frames are decoded as they are taken.
+    Checks the path (exists, format) when called, reads when iterated."""
     p = Path(path)
     check_name(p)
     if not p.exists():
         raise CloudReadError(p, "no such file or directory")
     fmt = _check_format(p, format) if format is not None else detect_format(p)
     if fmt == "paper":
-        return read_paper_dir(p)
+        return iter(read_paper_dir(p))
     if fmt == "bag":
         root = bag_root(p)
         stem = root.stem if root.is_file() else root.name
-        return [
-            LabeledFrame(f"{stem}/{f.metadata['topic'].strip('/')}/{f.metadata['index']}", f, ())
-            for f in read_bag(root)
-        ]
+        frames = read_bag(root)
+        return (LabeledFrame(f"{stem}/{f.metadata['topic'].strip('/')}/{f.metadata['index']}", f, ()) for f in frames)
     if fmt == "png":
-        return [LabeledFrame(p.stem, read_cloud(p, "png", intrinsics=intrinsics, color=find_color_image(p)), ())]
+        return iter([LabeledFrame(p.stem, read_cloud(p, "png", intrinsics=intrinsics, color=find_color_image(p)), ())])
     frame = read_cloud(p, fmt)
     planes = ()
     label = p.with_suffix(".json")
     if fmt == "ply" and label.is_file():
         planes = read_paper_json(label)
-    return [LabeledFrame(p.stem, frame, planes)]
+    return iter([LabeledFrame(p.stem, frame, planes)])

@@ -14,6 +14,7 @@ Units: P0 and positions in metres, nz unit normals, both in the camera frame of 
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import hashlib
 import io
@@ -254,7 +255,7 @@ def import_clouds(
     already in the store with the same cloud is skipped, with another cloud refused.
     ``intrinsics``: for depth PNGs without NAME.intrinsics.json (as ``read_cloud`` takes them).
     """
-    from annotator.clouds import read_path
+    from annotator.clouds.readers import iter_path
     from annotator.store.layout import frame_digest
 
     paths = [Path(p) for p in paths]
@@ -265,35 +266,40 @@ def import_clouds(
     try:
         for path, names in [q for p in paths for q in _expand(p)]:
             try:
-                items = read_path(path, format, intrinsics=intrinsics)
-                if not items:
-                    raise AnnotatorError("no clouds in it")
-                n_planes = sum(len(it.planes) for it in items)
-                if n_planes and not annotator:
-                    raise AnnotatorError(f"has {n_planes} demonstrated planes: name who made them with --annotator NAME")
-                s = lazy.store
-                todo = []
-                for it in items:
-                    fid = names.get(it.name, it.name)
-                    if s is not None and s.has_frame(fid):
-                        if s.frame_info(fid).digest == frame_digest(it.frame):
-                            rep.skipped.append((path, fid))
-                            continue
-                        raise AnnotatorError(f"frame id {fid!r} is already in the store with a different cloud")
-                    todo.append((fid, it))
-                if not todo:
-                    continue
-                s = lazy.get()
-                with s.batch():
-                    for fid, it in todo:
+                # One frame at a time (a bag's frames are decoded as they are stored: memory holds
+                # one frame, not the bag), all of the file's frames in one batch: all or nothing.
+                seen, todo, n_planes = 0, [], 0
+                with contextlib.ExitStack() as batch:
+                    for it in iter_path(path, format, intrinsics=intrinsics):
+                        seen += 1
+                        if it.planes and not annotator:
+                            raise AnnotatorError(f"has {len(it.planes)} demonstrated planes: name who made them with "
+                                                 "--annotator NAME")
+                        fid = names.get(it.name, it.name)
+                        s = lazy.store
+                        if s is not None and s.has_frame(fid):
+                            if s.frame_info(fid).digest == frame_digest(it.frame):
+                                rep.skipped.append((path, fid))
+                                continue
+                            raise AnnotatorError(f"frame id {fid!r} is already in the store with a different cloud")
+                        if not todo:
+                            s = lazy.get()
+                            batch.enter_context(s.batch())
                         s.add_frame(it.frame, fid, group=group, split=split)
                         center = roi_center(it.frame.points)
                         for k, plane in enumerate(it.planes):
                             s.add_roi(fid, f"roi{k}", center)
                             s.add_demonstration(fid, f"roi{k}", plane.p0, plane.nz, annotator, round,
                                                 provenance=f"import:{path.name}")
+                        todo.append(fid)
+                        n_planes += len(it.planes)
+                        del it
+                if not seen:
+                    raise AnnotatorError("no clouds in it")
+                if not todo:
+                    continue
                 lazy.wrote = True
-                rep.imported.append(ImportedFile(path, [fid for fid, _ in todo], sum(len(it.planes) for _, it in todo)))
+                rep.imported.append(ImportedFile(path, todo, n_planes))
             except AnnotatorError as exc:
                 rep.refused.append((path, str(exc)))
             except UnicodeError as exc:

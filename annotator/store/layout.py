@@ -388,9 +388,10 @@ def _read_checkpoint_file(f: h5py.File, path: Path) -> tuple[StoreState, dict]:
 
 
 def frame_digest(frame: Frame) -> str:
-    h = hashlib.sha1(frame.points.tobytes())
+    """SHA-1 of the points' and colours' bytes (C order), hashed in place (no copy of a cloud)."""
+    h = hashlib.sha1(memoryview(np.ascontiguousarray(frame.points)).cast("B"))
     if frame.colors is not None:
-        h.update(frame.colors.tobytes())
+        h.update(memoryview(np.ascontiguousarray(frame.colors)).cast("B"))
     return h.hexdigest()
 
 
