@@ -116,7 +116,7 @@ def serve(
     if vr_page is not None:
         print(f"annotator: a Quest on USB: adb reverse tcp:{vr_page.port} tcp:{vr_page.port} (docs/vr.md)", flush=True)
     serve_until_stopped(
-        app.server, stop, ready=lambda: print("annotator: Ctrl+C (or SIGTERM) stops the server; unsaved edits are saved first", flush=True)
+        app.server, stop, ready=lambda: print("annotator: Ctrl+C (or SIGTERM, SIGHUP) stops the server; unsaved edits are saved first", flush=True)
     )
     return 0
 
