@@ -288,7 +288,7 @@ def test_a_run_whose_crop_asks_for_too_many_points_is_refused_at_load(trained, t
     cfg = json.loads((bad / "config.json").read_text())
     cfg["crop"]["n_points"] = 200_000_000
     (bad / "config.json").write_text(json.dumps(cfg))
-    with pytest.raises(AnnotatorError, match="points per crop must be a whole number from 1 to 65536, got 200000000"):
+    with pytest.raises(AnnotatorError, match="points per crop must be a positive whole number up to 65536, got 200000000"):
         crop_spec_of(bad)
     with pytest.raises(CropError, match="up to 1"):
         CropSpec(radius_m=50.0)

@@ -79,7 +79,7 @@ class CropSpec:
         if not (math.isfinite(r) and 0 < r <= MAX_RADIUS_M):
             raise CropError(f"crop radius must be a positive number of metres up to {MAX_RADIUS_M:g}, got {self.radius_m}")
         if n < 1 or n != self.n_points or n > MAX_N_POINTS:
-            raise CropError(f"points per crop must be a whole number from 1 to {MAX_N_POINTS}, got {self.n_points}")
+            raise CropError(f"points per crop must be a positive whole number up to {MAX_N_POINTS}, got {self.n_points}")
         if self.sampling not in SAMPLINGS:
             raise CropError(f"unknown sampling {self.sampling!r} (random or fps)")
         object.__setattr__(self, "radius_m", r)
