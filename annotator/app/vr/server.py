@@ -464,6 +464,9 @@ class VRFrontEnd:
             compression=None,  # clouds are float32: deflate costs more than it saves on loopback
             max_size=1 << 20,  # the page only sends small JSON
             ping_interval=20,
+            # how long a stop waits for a peer's closing handshake; a client holding a refused
+            # (403) connection open made every stop wait the 10 s default
+            close_timeout=2,
         ) as server:
             self._server = server
             self.port = server.sockets[0].getsockname()[1]
