@@ -542,7 +542,7 @@ class LabelStore:
             self._make_frames_dir()
             name = p.cloud_name(fid)
             added_at = time.time()
-            encoding = write_cloud(p.frames / name, frame, fid, {"group": group, "split": split, "added_at": added_at})
+            encoding = write_cloud(p.frames / name, frame, fid, {"group": group, "split": split})
             if self._batch is not None:
                 self._batch_files.append(p.frames / name)
             self._emit({

@@ -433,8 +433,10 @@ def _z_from_u16(d16: np.ndarray, scale: np.float32) -> np.ndarray:
 
 def write_cloud(path: Path, frame: Frame, frame_id: str, record: dict | None = None) -> str:
     """Write one frame's cloud file atomically, with its checksum; returns the encoding used.
-    ``record``: the frame record's ``group``, ``split`` and ``added_at``, kept as attributes so
-    recovery can rebuild the frame from this file alone (:func:`frame_record_from_cloud`)."""
+    ``record``: the frame record's ``group`` and ``split``, kept as attributes so recovery can
+    rebuild the frame from this file alone (:func:`frame_record_from_cloud`). No time is kept: the
+    same frame must give the same bytes (the bundled sample regenerates byte for byte), and the
+    file's mtime is when it was added."""
     encoding, data = choose_encoding(frame)
     tmp = path.with_name(path.name + ".tmp")
     n = len(frame.points)
@@ -450,7 +452,7 @@ def write_cloud(path: Path, frame: Frame, frame_id: str, record: dict | None = N
         f.attrs["capture_time"] = np.nan if frame.capture_time is None else float(frame.capture_time)
         f.attrs["metadata"] = json.dumps(frame.metadata, sort_keys=True)
         f.attrs["intrinsics"] = json.dumps(frame.intrinsics.as_dict() if frame.intrinsics else None)
-        for key in ("group", "split", "added_at"):
+        for key in ("group", "split"):
             if record and key in record:
                 f.attrs[key] = record[key]
         if encoding == "xyz":
@@ -519,13 +521,13 @@ def _frame_from_file(f: h5py.File, path: Path) -> Frame:
 
 def frame_record_from_cloud(path: Path) -> dict:
     """The frame record (journal form) of a verified cloud file, for recovery when the label
-    file that listed it is lost. ``group``, ``split`` and ``added_at`` come from the file's
-    attributes (files written before they were kept give "" and the file's mtime)."""
+    file that listed it is lost. ``group`` and ``split`` come from the file's attributes (""
+    in files written before they were kept), ``added_at`` is the file's mtime."""
     image, _ = read_verified(Path(path), "frame cloud file")
     try:
         with _open_image(image) as f:
             frame = _frame_from_file(f, path)
-            attrs = {k: f.attrs[k] for k in ("frame_id", "encoding", "group", "split", "added_at") if k in f.attrs}
+            attrs = {k: f.attrs[k] for k in ("frame_id", "encoding", "group", "split") if k in f.attrs}
     except (*_PARSE_ERRORS, SchemaError) as exc:
         raise StoreError(f"{path}: damaged frame cloud file ({type(exc).__name__}: {exc})") from exc
     ct = frame.capture_time
@@ -536,7 +538,7 @@ def frame_record_from_cloud(path: Path) -> dict:
         "group": str(attrs.get("group", "")), "split": str(attrs.get("split", "")),
         "metadata": {str(k): str(v) for k, v in frame.metadata.items()},
         "capture_time": ct if ct is not None and np.isfinite(ct) else None,
-        "added_at": float(attrs.get("added_at", os.stat(path).st_mtime)), "digest": frame_digest(frame),
+        "added_at": os.stat(path).st_mtime, "digest": frame_digest(frame),
     }
 
 
