@@ -45,10 +45,15 @@ $(NPM_STAMP): package.json package-lock.json
 vr: $(NPM_STAMP)
 	npm run --silent build
 
+# Then the tests marked numerics once more with torch, numpy and their BLAS at their portable
+# baseline kernels (tests/numerics_margins.py BASELINE): a result that hangs on the CPU fails here
+# on any machine, not only on one unlike this.
 test: $(STAMP) chromium $(NPM_STAMP)
 	# pytest exits 5 when it collected no test: that is a failure here.
-	$(BIN)/python -m pytest -q; rc=$$?; \
-	if [ $$rc -eq 5 ]; then echo "no tests were collected"; exit 1; fi; exit $$rc
+	$(BIN)/python -m pytest -q --durations=15; rc=$$?; \
+	if [ $$rc -eq 5 ]; then echo "no tests were collected"; exit 1; fi; [ $$rc -eq 0 ] || exit $$rc
+	@echo "== the numerics tests again, at the portable baseline kernels"
+	$(BIN)/python tests/numerics_margins.py --baseline-pass
 
 # The speed and memory targets (minutes). The training studies (benchmarks/cv_real_ears.py,
 # benchmarks/study_synth_paper.py) take much longer and are run by hand; see docs/model.md.

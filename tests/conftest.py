@@ -29,3 +29,29 @@ def artifacts_dir() -> Path:
     out = REPO / "test-artifacts"
     out.mkdir(exist_ok=True)
     return out
+
+
+# ------------------------------------------------------------------ numerics-sensitive tests
+# Tests whose outcome hangs on floating-point kernels (trainings, float sums) are marked
+# `numerics`. `make test` runs them a second time with every library at its portable baseline
+# (tests/numerics_margins.py BASELINE), and tests/numerics_margins.py reruns them on other seeds
+# and kernel levels and tabulates the figures they record with `margin`.
+
+
+@pytest.fixture(scope="session")
+def numerics_seed() -> int:
+    """The seed of the numerics tests' data and trainings: ANNOTATOR_TEST_SEED, 0 by default."""
+    return int(os.environ.get("ANNOTATOR_TEST_SEED", "0"))
+
+
+@pytest.fixture
+def margin(record_property):
+    """``margin(name, value, limit)``: assert ``value < limit`` and record both, for
+    tests/numerics_margins.py to report how close each seed and kernel level came."""
+
+    def check(name: str, value: float, limit: float) -> None:
+        value = float(value)
+        record_property(f"margin:{name}", f"{value!r}/{float(limit)!r}")
+        assert value < limit, f"{name} = {value:.6g}, limit {limit:g}"
+
+    return check

@@ -18,6 +18,10 @@ from toy_frames import toy_frame
 
 TINY = dict(mlp=(16, 16, 32), fc=(32, 16), dropout=0.0)
 
+# Paths that must agree (fused vs plain, ONNX vs torch, mirrored vs not) agree only to float32
+# rounding, which differs by kernel: make test checks the tolerances at the baseline kernels too.
+pytestmark = pytest.mark.numerics
+
 
 def _trained_like(arch: str, seed: int = 0, p0_head: str = "fc", mirror_mean: bool = False):
     """A tiny net with non-trivial batch-norm statistics (a few train-mode passes) and, for the

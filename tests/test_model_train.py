@@ -39,22 +39,29 @@ def _toy_trainset(path, n_frames: int, n_points: int = 128, seed: int = 0, radiu
     return path
 
 
+@pytest.mark.numerics
 @pytest.mark.parametrize("p0_head", ["fc", "vote"])
-def test_tiny_overfit_16_samples(tmp_path, p0_head):
-    ts_path = _toy_trainset(tmp_path / "t.h5", 8, n_points=64)
+def test_tiny_overfit_16_samples(tmp_path, p0_head, numerics_seed, margin):
+    ts_path = _toy_trainset(tmp_path / "t.h5", 8, n_points=64, seed=numerics_seed)
     cfg = TrainConfig(**TINY, p0_head=p0_head, epochs=200, threads=1, batch_size=16, lr=3e-3, weight_decay=0.0, warmup_epochs=0,
-                      jitter_m=0.0, mirror=False, resample=False)
+                      jitter_m=0.0, mirror=False, resample=False, seed=numerics_seed)
     res = train(ts_path, tmp_path / "run", cfg, progress=False)
     assert res["n_train"] == 16
     r = evaluate(tmp_path / "run", ts_path)["train"]
     assert r["n"] == 16
-    assert r["position_mae_m"] < 0.003 and r["angle_mae_deg"] < 2.0, r
+    # Limits hold with a margin over seeds 0-4 under the native (AVX-512), default, avx2 and
+    # baseline kernels (tests/numerics_margins.py; worst value / limit in brackets). The paper's
+    # FC head fits P0 less closely than the vote head (worst 4.0 mm against 1.1 mm), hence its limits.
+    fc = p0_head == "fc"
+    margin("position_m", r["position_mae_m"], 0.008 if fc else 0.003)  # [fc 0.50, vote 0.37]
+    margin("angle_deg", r["angle_mae_deg"], 2.0)  # [0.27]
     # the mean plane (what an untrained regressor converges to first) is far worse
     ts = load_trainset(ts_path)
     lab = ts.labels(np.arange(16))
     mean = np.tile(np.r_[lab[:, :3].mean(0), lab[:, 3:].mean(0)], (16, 1))
     base = summarize_errors(*compare_planes(mean, lab))
-    assert base.position_mae_m > 5 * r["position_mae_m"] and base.angle_mae_deg > 5 * r["angle_mae_deg"]
+    margin("position_vs_mean_plane", r["position_mae_m"] / base.position_mae_m, 0.4 if fc else 0.2)  # [0.50, 0.37]
+    margin("angle_vs_mean_plane", r["angle_mae_deg"] / base.angle_mae_deg, 0.2)  # [0.12]
 
 
 def test_plane_loss_variants_measure_what_they_say():

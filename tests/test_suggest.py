@@ -28,18 +28,23 @@ from toy_frames import make_store
 
 TINY = dict(mlp=(32, 64, 128), fc=(64, 32), dropout=0.0)
 
+pytestmark = pytest.mark.numerics  # every test here reads the tiny training's outcome
+
 
 @pytest.fixture(scope="module")
-def trained(tmp_path_factory):
+def trained(tmp_path_factory, numerics_seed):
     """(store path, run dir, {(frame, roi): true plane}): toy frames (4 animals x 2 views x 2
-    ears), a tiny network trained on them until it predicts their planes."""
+    ears), a tiny network trained on them until it predicts their planes. The toy ears are
+    egg-shaped, so a mirrored crop keeps a label the shape shows; with elliptical ears the
+    mirrored crops contradicted the plain ones and the outcome hung on the seed (20-50 deg mean
+    angle on 4 of seeds 0-4; seed 0 passed on one CPU and failed on another)."""
     d = tmp_path_factory.mktemp("suggest")
     store = d / "S.h5"
-    truth = make_store(store, n_groups=4, views=2)
+    truth = make_store(store, n_groups=4, views=2, seed=numerics_seed)
     ts = d / "t.h5"
     assert main(["export", str(store), "--out", str(ts), "--points", "128", "--round", "1", "--split", "train"]) == 0
     cfg = TrainConfig(**TINY, epochs=120, threads=1, batch_size=16, lr=3e-3, weight_decay=0.0, warmup_epochs=0,
-                      jitter_m=0.01, mirror=True, resample=True)
+                      jitter_m=0.01, mirror=True, resample=True, seed=numerics_seed)
     train(ts, d / "tiny", cfg, progress=False)
     return store, d / "tiny", truth
 
@@ -53,7 +58,7 @@ def _default_start(store, fid, roi):
     return c, v / np.linalg.norm(v)
 
 
-def test_suggests_every_roi_near_its_plane_and_better_than_the_default_start(trained):
+def test_suggests_every_roi_near_its_plane_and_better_than_the_default_start(trained, margin):
     store, run, truth = trained
     sug = suggest(run, store)
     assert set(sug) == set(truth)
@@ -69,11 +74,15 @@ def test_suggests_every_roi_near_its_plane_and_better_than_the_default_start(tra
         ang_s.append(angle_errors_deg(s.nz, t.nz)[0])
         ang_d.append(angle_errors_deg(n, t.nz)[0])
     # the network learned the planes: the suggestion starts much nearer than the app's default
-    assert np.mean(ang_s) < 20 and np.mean(ang_s) < 0.5 * np.mean(ang_d), (np.mean(ang_s), np.mean(ang_d))
-    assert np.mean(pos_s) < 0.02 and np.mean(pos_s) < 0.5 * np.mean(pos_d), (np.mean(pos_s), np.mean(pos_d))
+    # worst value / limit over seeds 0-4 under the native, default, avx2 and baseline kernels
+    # (tests/numerics_margins.py) in brackets
+    margin("angle_deg", np.mean(ang_s), 20)  # [0.12]
+    margin("angle_vs_default", np.mean(ang_s) / np.mean(ang_d), 0.5)  # [0.05]
+    margin("position_m", np.mean(pos_s), 0.02)  # [0.21]
+    margin("position_vs_default", np.mean(pos_s) / np.mean(pos_d), 0.5)  # [0.14]
 
 
-def test_first_augmentation_is_the_predict_commands_crop_and_mirrors_are_mapped_back(trained):
+def test_first_augmentation_is_the_predict_commands_crop_and_mirrors_are_mapped_back(trained, margin):
     from annotator.model.crop import crop_center
     from annotator.model.predict import make_predictor
     from annotator.model.suggest import _rng
@@ -107,8 +116,11 @@ def test_first_augmentation_is_the_predict_commands_crop_and_mirrors_are_mapped_
             mapped.append((np.linalg.norm(planes[1, :3] - planes[0, :3]), angle_errors_deg(planes[1, 3:], planes[0, 3:])[0]))
             unmapped.append((np.linalg.norm(raw_p0 - planes[0, :3]), angle_errors_deg(raw_nz, planes[0, 3:])[0]))
     mapped, unmapped = np.mean(mapped, axis=0), np.mean(unmapped, axis=0)
-    assert mapped[0] < 0.02 and mapped[1] < 35, mapped  # a briefly trained network: loose
-    assert mapped[0] < 0.5 * unmapped[0] and mapped[1] < 0.5 * unmapped[1], (mapped, unmapped)
+    # a briefly trained network: loose limits (worst value / limit over seeds and kernels)
+    margin("mirror_position_m", mapped[0], 0.02)  # [0.22]
+    margin("mirror_angle_deg", mapped[1], 35)  # [0.10]
+    margin("mirror_position_vs_unmapped", mapped[0] / unmapped[0], 0.5)  # [0.10]
+    margin("mirror_angle_vs_unmapped", mapped[1] / unmapped[1], 0.5)  # [0.05]
 
 
 def test_suggestions_do_not_depend_on_which_rois_are_asked_or_the_batch(trained):

@@ -97,6 +97,7 @@ def test_sample_dataset_is_small_enough():
     assert _dir_bytes(folder) <= 10_000_000
 
 
+@pytest.mark.numerics  # bytes from float kernels: make test reruns it at the baseline kernels
 def test_make_sample_regenerates_the_sample_bit_for_bit(tmp_path, sample_store):
     out = tmp_path / "sample.h5"
     assert main(["synth", "--preset", "sample", "--out", str(out), "--no-progress"]) == 0

@@ -1,7 +1,7 @@
 """Toy organized frames with ear-like patches and known cutting planes (test and benchmark data).
 
 Not a substitute for the synthetic generator (``annotator synth``): each "ear" is a tilted,
-curved elliptical patch in front of a background wall, and its cutting plane is tied to the
+curved egg-shaped patch in front of a background wall, and its cutting plane is tied to the
 patch's pose (P0 a few cm from the patch centre along its long axis, nz along that axis,
 tilted with the patch), so a network can learn it from the shape alone.
 """
@@ -36,7 +36,9 @@ def toy_frame(rng: np.random.Generator, n_ears: int = 2, intrinsics: CameraIntri
         Y = (v - intrinsics.cy) * c[2] / intrinsics.fy - c[1]
         s = np.cos(ang) * X + np.sin(ang) * Y
         t = -np.sin(ang) * X + np.cos(ang) * Y
-        r2 = (s / a) ** 2 + (t / b) ** 2
+        # egg-shaped: wider towards +s, so the patch shows which way its axis points (an ellipse
+        # would look the same turned by 180 deg, or mirrored, with the opposite label)
+        r2 = (s / a) ** 2 + (t / (b * np.clip(1.0 + 0.4 * s / a, 0.2, None))) ** 2
         m = r2 <= 1.0
         z = c[2] + tilt * s - 0.02 * (1 - r2)
         depth[m] = np.minimum(depth[m], z[m])
