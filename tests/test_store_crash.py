@@ -60,6 +60,12 @@ def read_acks(acks: Path) -> dict[str, str]:
     return out
 
 
+def wait_for_first_ack(path: Path, timeout: float = 30.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not (path.exists() and path.stat().st_size) and time.monotonic() < deadline:
+        time.sleep(0.005)
+
+
 @pytest.mark.parametrize("checkpoint_every", [4, 1000])
 def test_sigkill_at_random_moments_loses_no_acknowledged_label(tmp_path: Path, checkpoint_every: int) -> None:
     path = tmp_path / "S.h5"
@@ -72,12 +78,19 @@ def test_sigkill_at_random_moments_loses_no_acknowledged_label(tmp_path: Path, c
         stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1,
     )
     kills = mid_checkpoint = 0
-    t0 = time.monotonic()
+    # At least 60 kills, more than 60 labels acked and (with frequent checkpoints) 3 kills inside
+    # a checkpoint's file writes. How many of each 60 kills give depends on the machine's speed
+    # and load (a writer slow to open the store acks nothing before its kill), so it kills until
+    # they are reached; every other writer is killed only after its first ack.
     try:
-        for k in range(60):
+        for k in range(300):
+            if kills >= 60 and len(read_acks(acks)) > 60 and (checkpoint_every >= 10 or mid_checkpoint >= 3):
+                break
             helper.stdin.write(f"spawn t{k}\n")
             helper.stdin.flush()
             pid = int(helper.stdout.readline().split()[1])
+            if k % 2:
+                wait_for_first_ack(acks / f"t{k}")
             time.sleep(rng.uniform(0.0, 0.2))
             os.kill(pid, signal.SIGKILL)
             helper.stdin.write(f"reap {pid}\n")
@@ -92,14 +105,13 @@ def test_sigkill_at_random_moments_loses_no_acknowledged_label(tmp_path: Path, c
                 p.unlink()
             if k % 15 == 14:  # the store opens after a crash, and holds what was acked so far
                 check_labels(path, read_acks(acks))
-            assert time.monotonic() - t0 < 40, "crash test ran too long"
     finally:
         helper.stdin.write("quit\n")
         helper.stdin.close()
         helper.wait(10)
     assert kills >= 50
     if checkpoint_every < 10:
-        assert mid_checkpoint >= 3, f"only {mid_checkpoint} kills landed inside a checkpoint"
+        assert mid_checkpoint >= 3, f"only {mid_checkpoint} of {kills} kills landed inside a checkpoint"
     acked = read_acks(acks)
     assert len(acked) > 60, f"only {len(acked)} labels acked: writers barely ran"
     counts = check_labels(path, acked)
