@@ -7,6 +7,7 @@ import platform
 import subprocess
 import sys
 from pathlib import Path
+from typing import Callable
 
 
 def machine() -> str:
@@ -31,6 +32,14 @@ def machine() -> str:
     if "torch" in sys.modules:
         simd = f", torch kernels {sys.modules['torch'].backends.cpu.get_cpu_capability()}"
     return f"{model}, {os.cpu_count()} cores{mem}{simd}"
+
+
+def with_machine(main: Callable[[], int]) -> int:
+    """Run a benchmark's ``main`` and name the machine it ran on, on stderr (the JSON on stdout
+    stays clean)."""
+    rc = main()
+    print(f"machine: {machine()}", file=sys.stderr, flush=True)
+    return rc
 
 
 def rss_mib() -> float:

@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from _common import rss_mib  # benchmarks/ is the script's folder, first on sys.path
+from _common import rss_mib, with_machine  # benchmarks/ is the script's folder, first on sys.path
 
 TARGET_MS = 50.0
 
@@ -204,4 +204,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(with_machine(main))

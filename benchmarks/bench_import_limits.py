@@ -28,6 +28,8 @@ from pathlib import Path
 
 import numpy as np
 
+from _common import with_machine  # benchmarks/ is the script's folder, first on sys.path
+
 RSS_LIMIT_MB = 1024
 SPECIAL_LIMIT_S = 1.0
 FILE_LIMIT_BYTES = 10 * 1000 * 1000
@@ -194,4 +196,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(with_machine(main))

@@ -21,6 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
+from _common import with_machine  # benchmarks/ is the script's folder, first on sys.path
+
 REPO = Path(__file__).resolve().parent.parent
 
 
@@ -102,4 +104,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(with_machine(main))

@@ -20,6 +20,8 @@ import sys
 import time
 from pathlib import Path
 
+from _common import with_machine  # benchmarks/ is the script's folder, first on sys.path
+
 TARGET_S = 0.3
 REPO = Path(__file__).resolve().parent.parent
 
@@ -82,4 +84,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(with_machine(main))

@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from _common import rss_mib  # benchmarks/ is the script's folder, first on sys.path
+from _common import rss_mib, with_machine  # benchmarks/ is the script's folder, first on sys.path
 
 TARGET_MS = 150.0
 
@@ -220,4 +220,4 @@ def main_() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main_())
+    sys.exit(with_machine(main_))

@@ -27,6 +27,8 @@ from tqdm import tqdm
 from annotator.clouds import KINECT_V2, Frame, depth_to_points
 from annotator.store import LabelStore
 
+from _common import with_machine  # benchmarks/ is the script's folder, first on sys.path
+
 TARGETS = {"open_s": 1.0, "add_p99_ms": 20.0, "load_frame_p95_ms": 50.0}
 
 
@@ -159,4 +161,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(with_machine(main))

@@ -47,7 +47,7 @@ from pathlib import Path
 
 import numpy as np
 
-from _common import annotator_cli as run  # benchmarks/ is the script's folder, first on sys.path
+from _common import annotator_cli as run, with_machine  # benchmarks/ is the script's folder, first on sys.path
 
 from annotator.model.suggest import DEFAULT_TTA, HUMAN_ANGLE_DEG, HUMAN_POSITION_M, TTA, aggregate, augmented_predictions, suggest
 
@@ -386,4 +386,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(with_machine(main))

@@ -19,6 +19,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from _common import with_machine  # benchmarks/ is the script's folder, first on sys.path
+
 TARGET_FPS = 2.0
 
 
@@ -79,4 +81,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(with_machine(main))

@@ -29,6 +29,8 @@ from pathlib import Path
 
 from bench_frame_switch import kinect_frame
 
+from _common import with_machine  # benchmarks/ is the script's folder, first on sys.path
+
 TARGET_MS = 500.0
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--enable-unsafe-swiftshader", "--disable-gpu",
@@ -157,4 +159,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    raise SystemExit(with_machine(main))
