@@ -41,6 +41,20 @@ CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--enable-unsafe-swiftshader", "-
                  "--disable-background-networking", "--no-first-run"]
 
 
+def dismiss_notices(page: Any, timeout_ms: float = 15_000) -> int:
+    """Close every Mantine notification on a Playwright ``page`` (e.g. viser's "software WebGL"
+    notice, which covers part of the view) and wait until they have left the page; returns how
+    many. Clicked from the page's own script: a Playwright click waits for the toast to be stable
+    and retries for its whole timeout when the toast animates away or closes itself meanwhile."""
+    closed = int(page.evaluate(
+        "() => { const b = [...document.querySelectorAll('.mantine-Notification-closeButton')];"
+        " b.forEach(x => x.click()); return b.length; }"
+    ))
+    if closed:
+        page.wait_for_function("() => !document.querySelector('.mantine-Notification-closeButton')", timeout=timeout_ms)
+    return closed
+
+
 def eventually(pred: Callable[[], Any], timeout: float = 8.0, what: str = "condition", interval: float = 0.02) -> Any:
     """Poll ``pred`` until it returns something truthy (returned); AssertionError after ``timeout`` s."""
     deadline = time.monotonic() + timeout

@@ -55,3 +55,29 @@ def margin(record_property):
         assert value < limit, f"{name} = {value:.6g}, limit {limit:g}"
 
     return check
+
+
+# ------------------------------------------------------------------ one browser at a time
+# A headless chromium draws with SwiftShader on the CPU, every animation frame, as long as a page
+# is open. Two at once on a 2-core machine (make test runs two pytest-xdist workers) starve each
+# other and everything else, and the browsers' waits time out. Tests marked `browser` therefore
+# take turns: an exclusive lock on a file all workers of the run share.
+
+
+@pytest.fixture(autouse=True)
+def _one_browser_at_a_time(request, tmp_path_factory):
+    if request.node.get_closest_marker("browser") is None:
+        yield
+        return
+    import fcntl
+
+    # workers' base temps are popen-gwN/ under the run's own directory; without xdist, its own
+    root = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        root = root.parent
+    with open(root / "browser.lock", "a") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)

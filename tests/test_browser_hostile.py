@@ -15,7 +15,7 @@ from annotator.store import LabelStore
 from test_app_labeling import bump_frame
 from viser_client import CHROMIUM, CHROMIUM_ARGS, eventually
 
-pytestmark = [pytest.mark.timeout(180)]
+pytestmark = [pytest.mark.timeout(400)]  # a hang guard; includes waiting for the browser lock (conftest)
 
 IFRAME = '<iframe srcdoc="<img src=x onerror=parent.alert(1)>"></iframe>'
 STYLE = "<style>body{display:none !important}</style>"

@@ -17,11 +17,11 @@ import pytest
 from annotator.app.labeling import LabelingApp
 from annotator.geometry import quaternion_to_matrix
 from annotator.store import LabelStore
-from viser_client import CHROMIUM, CHROMIUM_ARGS, eventually
+from viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices, eventually
 
 SAMPLE = Path(__file__).resolve().parent.parent / "datasets" / "sample" / "sample.h5"
 
-pytestmark = [pytest.mark.browser, pytest.mark.timeout(120)]
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(400)]  # a hang guard; includes waiting for the browser lock (conftest)
 
 
 def _store(path: Path) -> list[str]:
@@ -78,9 +78,7 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
             canvas = page.locator("canvas").first
             box = wait(lambda: canvas.bounding_box(), what="canvas")
             time.sleep(1.0)  # the camera preset reaches the browser and comes back
-            close = page.locator(".mantine-Notification-closeButton")
-            for i in range(close.count()):  # "software WebGL" notice: not part of the app
-                close.nth(i).click()
+            dismiss_notices(page)  # "software WebGL" notice: not part of the app
 
             # Click on the cloud: aim at a real cloud point ~60 px from the tool, up-left first
             # (the gizmo's handles sit right and below it, and it keeps clicks for itself).

@@ -18,9 +18,9 @@ import numpy as np
 import pytest
 
 from annotator.store import LabelStore
-from viser_client import CHROMIUM, CHROMIUM_ARGS
+from viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices
 
-pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(400)]  # a hang guard; includes waiting for the browser lock (conftest)
 
 ANNOTATOR = Path(sys.executable).parent / "annotator"
 PANEL_PX = 400  # viser's control panel, on the right (annotator.app.views.PANEL_WIDTH_PX)
@@ -115,9 +115,7 @@ def test_first_minute_on_real_data(real_store, artifacts_dir: Path):
             page.goto(url)
             page.get_by_text("Frame 1 /").first.wait_for(timeout=30_000)
             time.sleep(2.5)  # the first view reaches the browser and renders
-            close = page.locator(".mantine-Notification-closeButton")
-            for i in range(close.count()):  # "software WebGL" notice: not part of the app
-                close.nth(i).click()
+            dismiss_notices(page)  # "software WebGL" notice: not part of the app
             time.sleep(0.5)
             page.screenshot(path=str(artifacts_dir / f"first_view_{name}.png"))
 
@@ -140,8 +138,7 @@ def test_first_minute_on_real_data(real_store, artifacts_dir: Path):
 
             # A click on empty background moves nothing; Enter after it saves nothing. (Not in
             # the top-left corner, where the app's notices pop up.)
-            for i in range(close.count()):
-                close.nth(i).click()
+            dismiss_notices(page)
             free[:200, :360] = False
             background = _pick(~_drawn(img) & free, None, 0, solid=40)
             assert background, "no empty background in view"
@@ -154,13 +151,17 @@ def test_first_minute_on_real_data(real_store, artifacts_dir: Path):
 
             # A click on the cloud (away from the tool's gizmo in the middle) shows "unsaved".
             centre = (free_w * 0.5, img.shape[0] * 0.5)
+            unsaved = page.get_by_text("unsaved changes").first
             for x, y in _pick(drawn, centre, 150, solid=4):
+                dismiss_notices(page)
                 page.mouse.click(x, y)
+                # the server's answer: the tool placed, or a refusal (or none: a handle caught it)
                 try:
-                    page.get_by_text("unsaved changes").first.wait_for(timeout=3_000)
-                    break
+                    unsaved.or_(page.get_by_text("missed the cloud")).first.wait_for(timeout=5_000)
                 except sync_api.TimeoutError:
                     continue
+                if unsaved.is_visible():
+                    break
             else:
                 pytest.fail("no click on the cloud placed the tool")
             time.sleep(0.5)

@@ -12,13 +12,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from viser_client import CHROMIUM, CHROMIUM_ARGS, eventually
+from viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices, eventually
 
 from annotator.app.review import ReviewApp, ReviewData
 from annotator.clouds.paper import read_paper_dir
 from annotator.store import LabelStore, PredictionIn
 
-pytestmark = [pytest.mark.browser, pytest.mark.timeout(120)]
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(400)]  # a hang guard; includes waiting for the browser lock (conftest)
 
 
 
@@ -88,11 +88,11 @@ def test_review_in_chromium(shared_data: Path, tmp_path: Path, artifacts_dir: Pa
                     return [d for d in s.demonstrations(annotator="rita", round=1) if d.frame_id == worst]
 
             assert eventually(saved, timeout=10, what="the accepted label in the store", interval=0.1)[0].provenance == "model:perturbed"
-            page.get_by_text("accepted by rita", exact=False).first.wait_for(timeout=10_000)
+            eventually(lambda: "accepted by rita" in ui.info.content, timeout=10, what="the panel saying so (server)")
+            page.get_by_text("accepted by rita", exact=False).first.wait_for(timeout=30_000)
             eventually(lambda: np.allclose(ui.client.camera.position, ui.last_view.position, atol=1e-3),
                        what="the browser's camera at the worst sample's view")
-            for close in page.locator(".mantine-Notification-closeButton").all():  # "software WebGL" notice
-                close.click()
+            dismiss_notices(page)  # "software WebGL" notice: not part of the app
             time.sleep(1.5)  # let the WebGL canvas draw the cloud and the planes
             shot = artifacts_dir / "review.png"
             page.screenshot(path=str(shot))

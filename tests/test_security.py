@@ -690,7 +690,7 @@ def _load_hostile(sync_api, url: str) -> tuple[dict[str, Any], list[str]]:
 
 
 @pytest.mark.browser
-@pytest.mark.timeout(180)
+@pytest.mark.timeout(400)
 def test_hostile_ids_run_no_script_and_keep_the_style_in_chromium(servers):
     """A token-guarded network bind (127.0.0.2), opened as the printed URL, so the token cookie
     reaching the websocket is checked too; the raw version shows the attacks are real."""
@@ -727,7 +727,7 @@ _ATTACK_JS = """async ([url, proto]) => new Promise(resolve => {
 
 
 @pytest.mark.browser
-@pytest.mark.timeout(180)
+@pytest.mark.timeout(400)
 def test_page_on_another_site_cannot_open_the_websocket_in_chromium(servers):
     """Cross-site websocket hijacking from a real browser: a page served by http://evil.example
     (resolved to this machine) opens ws://127.0.0.1:PORT. Unguarded viser sends it the scene;

@@ -171,7 +171,7 @@ def test_frame_switch_with_suggestions_costs_little(store):
 
 
 @pytest.mark.browser
-@pytest.mark.timeout(120)
+@pytest.mark.timeout(400)
 def test_accept_a_suggestion_with_the_hotkey_in_chromium(store):
     if not CHROMIUM.exists():
         pytest.skip("/usr/bin/chromium is missing: install Debian's chromium (make test does, with apt)")

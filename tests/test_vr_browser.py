@@ -33,7 +33,7 @@ IWER = REPO / "node_modules" / "iwer" / "build" / "iwer.min.js"
 ANNOTATOR = "vr-expert"
 CROP_M = 0.3  # the frames are cut to this radius round their ROIs (test_vr_server.cropped)
 
-pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(400)]  # a hang guard; includes waiting for the browser lock (conftest)
 
 # The emulated headset, installed before the page's own scripts run.
 INSTALL_IWER = """

@@ -26,7 +26,7 @@ from test_vr_browser import ANNOTATOR, CROP_M, Page, _angle_deg, _latest, _m4, _
 from test_vr_server import _store
 from viser_client import CHROMIUM, CHROMIUM_ARGS
 
-pytestmark = [pytest.mark.browser, pytest.mark.timeout(240)]
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(400)]  # a hang guard; includes waiting for the browser lock (conftest)
 
 # A point on the scissors 25 cm behind P0, in the tool's frame (-x runs back along the tool to
 # the handle; annotator/assets/make_scissor_mesh.py): inside the hydraulic body, in front of the
