@@ -78,7 +78,7 @@ def _angle_deg(a, b) -> float:
 class Page:
     """A chromium page on the VR server, recording its requests and what its websocket receives."""
 
-    def __init__(self, browser, url: str, xr: bool, viewport=(1280, 720), stereo: bool = True):
+    def __init__(self, browser, url: str, xr: bool, viewport=(640, 360), stereo: bool = True):
         self.page = browser.new_page(viewport={"width": viewport[0], "height": viewport[1]})
         self.requests: list[str] = []
         self.ws_urls: list[str] = []

@@ -48,7 +48,7 @@ class Hands(Page):
     frame on the CPU), two frames per step (a button or pose set now is read on the next one)."""
 
     def __init__(self, browser, url: str):
-        super().__init__(browser, url, xr=True, viewport=(960, 540), stereo=False)
+        super().__init__(browser, url, xr=True, viewport=(640, 360), stereo=False)
 
     def frames(self, n: int = 2) -> None:
         super().frames(n)
