@@ -56,7 +56,7 @@ test: $(STAMP) chromium $(NPM_STAMP)
 	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadfile --durations=15; rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "no tests were collected"; exit 1; fi; [ $$rc -eq 0 ] || exit $$rc
 	@echo "== the numerics tests again, at the portable baseline kernels"
-	$(BIN)/python tests/numerics_margins.py --baseline-pass
+	$(BIN)/python tests/numerics_margins.py --baseline-pass --jobs $(or $(filter-out 0,$(TEST_JOBS)),1)
 
 # The speed and memory targets (minutes). The training studies (benchmarks/cv_real_ears.py,
 # benchmarks/study_synth_paper.py) take much longer and are run by hand; see docs/model.md.

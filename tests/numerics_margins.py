@@ -55,12 +55,14 @@ def main() -> int:
     ap.add_argument("--seeds", type=int, default=5, help="seeds 0 .. N-1 (default 5)")
     ap.add_argument("--levels", nargs="+", default=list(LEVELS), choices=list(LEVELS))
     ap.add_argument("-k", default="", help="pytest -k expression")
-    ap.add_argument("--jobs", type=int, default=2, help="pytest runs at a time (default 2)")
+    ap.add_argument("--jobs", type=int, default=2,
+                    help="pytest runs at a time; with --baseline-pass, pytest-xdist workers (default 2)")
     ap.add_argument("--baseline-pass", action="store_true",
                     help="run the numerics tests once at the portable baseline, output shown (make test's second pass)")
     a = ap.parse_args()
     if a.baseline_pass:
-        cmd = [sys.executable, "-m", "pytest", "-q", "-m", "numerics", "-p", "no:cacheprovider"] + (["-k", a.k] if a.k else [])
+        cmd = [sys.executable, "-m", "pytest", "-q", "-m", "numerics", "-p", "no:cacheprovider", "--durations=5"]
+        cmd += (["-n", str(a.jobs), "--dist", "loadfile"] if a.jobs > 1 else []) + (["-k", a.k] if a.k else [])
         rc = subprocess.run(cmd, cwd=REPO, env={**os.environ, **BASELINE}).returncode
         return 1 if rc == 5 else rc  # 5: nothing collected, a failure here too
     worst: dict[tuple[str, str], tuple[float, float, str]] = {}
