@@ -630,13 +630,18 @@ class LabelStore:
             raise StoreError(f"unknown roi_id {roi_id!r} on frame {frame_id!r}")
         return roi
 
-    def add_roi(self, frame_id: str, roi_id: str, center: object = (0.0, 0.0, 0.0)) -> Roi:
-        """Add (or move) a region of interest; ``center`` (3,) metres in the frame's camera frame."""
+    def add_roi(self, frame_id: str, roi_id: str, center: object = (0.0, 0.0, 0.0), provenance: str = "") -> Roi:
+        """Add (or move) a region of interest; ``center`` (3,) metres in the frame's camera frame;
+        ``provenance`` who placed it (``model:NAME`` for a detector's; "" for a person or an import)."""
         check_id(roi_id, "roi_id")
         c = check_vec3(center, "center")
+        prov = check_text(provenance, "provenance")
         with self._write():
             self._frame(frame_id)
-            self._emit({"k": "roi", "frame_id": frame_id, "roi_id": roi_id, "center": c.tolist()})
+            rec = {"k": "roi", "frame_id": frame_id, "roi_id": roi_id, "center": c.tolist()}
+            if prov:  # only then: a store without detector ROIs stays as older versions wrote it
+                rec["provenance"] = prov
+            self._emit(rec)
             return self._state.rois[(frame_id, roi_id)]
 
     def rois(self, frame_id: str | None = None) -> list[Roi]:

@@ -91,7 +91,9 @@ FRAME_COLUMNS = [
     ("group", "str"), ("split", "str"), ("metadata", "json"), ("capture_time", "f8"), ("added_at", "f8"),
     ("digest", "str"),
 ]
-ROI_COLUMNS = [("frame_id", "str"), ("roi_id", "str"), ("center", "vec3")]
+ROI_COLUMNS = [("frame_id", "str"), ("roi_id", "str"), ("center", "vec3"), ("provenance", "str")]
+#: Columns a label file written before them lacks; read as empty (older readers skip them).
+OPTIONAL_COLUMNS = {("rois", "provenance")}
 REF_COLUMNS = [("frame_id", "str"), ("roi_id", "str"), ("p0", "vec3"), ("nz", "vec3")]
 DEMO_COLUMNS = [
     ("frame_id", "str"), ("roi_id", "str"), ("annotator", "str"), ("round", "i8"), ("p0", "vec3"),
@@ -144,6 +146,9 @@ def _read_table(f: h5py.File, name: str, columns: list[tuple[str, str]], where: 
     n = int(g.attrs.get("n_rows", 0))
     cols: dict[str, list] = {}
     for col, kind in columns:
+        if col not in g and (name, col) in OPTIONAL_COLUMNS:
+            cols[col] = [""] * n
+            continue
         if col not in g:
             raise SchemaError(f"{where}: missing dataset /{name}/{col}")
         ds = g[col]
@@ -265,7 +270,8 @@ def checkpoint_bytes(paths: StorePaths, state: StoreState, journal_gen: str, jou
         f.attrs["frames_dir"] = paths.frames.name
         _write_table(f, "frames", FRAME_COLUMNS, list(state.frames.values()))
         _write_table(f, "rois", ROI_COLUMNS, [
-            {"frame_id": r.frame_id, "roi_id": r.roi_id, "center": r.center.tolist()} for r in state.rois.values()
+            {"frame_id": r.frame_id, "roi_id": r.roi_id, "center": r.center.tolist(), "provenance": r.provenance}
+            for r in state.rois.values()
         ])
         _write_table(f, "references", REF_COLUMNS, [
             {"frame_id": r.frame_id, "roi_id": r.roi_id, "p0": r.p0.tolist(), "nz": r.nz.tolist()}

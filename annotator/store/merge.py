@@ -249,7 +249,7 @@ def _write_merged(tmp_out: Path, stores, frames, rois, refs, orphan_rois, ordere
             for fid, (i, _) in frames.items():
                 dst.copy_frame_from(stores[i], fid)
             for (fid, rid), (_, r) in rois.items():
-                dst.add_roi(fid, rid, r.center)
+                dst.add_roi(fid, rid, r.center, provenance=r.provenance)
             for (fid, rid), (_, r) in refs.items():
                 dst.add_reference(fid, rid, r.plane)
             for fid, rid in orphan_rois:

@@ -51,11 +51,13 @@ def _arr_eq(a: np.ndarray | None, b: np.ndarray | None) -> bool:
 
 @dataclass(frozen=True, eq=False)
 class Roi:
-    """A region of interest on a frame (e.g. one ear): ``center`` (3,) float64 metres, camera frame."""
+    """A region of interest on a frame (e.g. one ear): ``center`` (3,) float64 metres, camera frame;
+    ``provenance`` who placed it ("" = a person or an import; ``model:NAME`` = a detector run)."""
 
     frame_id: str
     roi_id: str
     center: np.ndarray
+    provenance: str = ""
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Roi):
@@ -331,7 +333,7 @@ def cloudless_frame_record(frame_id: str, source: str, added_at: float, group: s
 
 
 def roi_from_dict(d: dict) -> Roi:
-    return Roi(frame_id=d["frame_id"], roi_id=d["roi_id"], center=_ro(d["center"]))
+    return Roi(frame_id=d["frame_id"], roi_id=d["roi_id"], center=_ro(d["center"]), provenance=d.get("provenance") or "")
 
 
 def ref_from_dict(d: dict) -> Reference:
