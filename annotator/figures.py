@@ -9,6 +9,7 @@
   one row per split or comparison (matplotlib's object API, no pyplot: thread safe).
 - :func:`plane_views_figure`: crops with a demonstrated and a predicted plane side by side, one
   row per crop (the camera's view and an edge-on view of the demonstrated plane).
+- :func:`detector_loss_figure`: the ear detector's training loss per epoch (its run's loss.png).
 
 Selection and pairing live in :mod:`annotator.compare`, which imports no matplotlib; this module
 imports it only inside the figure functions.
@@ -34,6 +35,7 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = [
     "SummaryRow",
     "SummaryTable",
+    "detector_loss_figure",
     "figure_to_rgb",
     "histogram_figure",
     "plane_views_figure",
@@ -308,3 +310,27 @@ def plane_views_figure(
         ax.set_aspect("equal", adjustable="datalim")
     fig.tight_layout()
     return fig
+
+
+# --- the ear detector ------------------------------------------------------------------------
+
+
+def detector_loss_figure(history: Sequence[Mapping[str, float]], path: "str | Path") -> Path:
+    """Write the detector's training loss per epoch (``history`` rows with ``epoch``, ``loss``,
+    ``heat_loss``, ``offset_loss``) as a PNG (log scale); returns the path."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    path = Path(path)
+    fig = Figure(figsize=(6, 4), dpi=100)
+    ax = fig.subplots()
+    ep = [h["epoch"] + 1 for h in history]
+    for key, label in (("loss", "total"), ("heat_loss", "heat-map (focal)"), ("offset_loss", "offsets (L1)")):
+        ax.plot(ep, [max(h[key], 1e-6) for h in history], label=label)
+    ax.set_yscale("log")
+    ax.set_xlabel("epoch")
+    ax.set_ylabel("training loss")
+    ax.legend()
+    fig.tight_layout()
+    FigureCanvasAgg(fig).print_png(str(path))
+    return path

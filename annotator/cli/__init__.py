@@ -16,10 +16,10 @@ __all__ = ["main", "all_commands"]
 
 
 def all_commands() -> dict[str, Callable]:
-    from annotator.cli import app_cmds, data_cmds, model_cmds, report_cmds, store_cmds
+    from annotator.cli import app_cmds, data_cmds, detect_cmds, model_cmds, report_cmds, store_cmds
 
     commands: dict[str, Callable] = {"version": version}
-    for module in (store_cmds, data_cmds, app_cmds, model_cmds, report_cmds):
+    for module in (store_cmds, data_cmds, app_cmds, model_cmds, detect_cmds, report_cmds):
         for name, fn in module.COMMANDS.items():
             if name in commands:
                 raise RuntimeError(f"subcommand {name!r} is defined twice")

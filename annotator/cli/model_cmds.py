@@ -1,4 +1,4 @@
-"""Subcommands of the learning side: export, train, evaluate, predict, study-size, export-onnx."""
+"""Subcommands of the learning side: export, train, evaluate, study-size, export-onnx (predict: detect_cmds)."""
 
 from __future__ import annotations
 
@@ -183,51 +183,6 @@ def evaluate(
     return 0
 
 
-def predict(
-    run: Pos[Path],
-    store: Pos[Path],
-    model_id: str,
-    roi_from: Literal["demonstrations", "references", "detections"] = "demonstrations",
-    detections: Optional[Path] = None,
-    rob: tuple[float, float, float] = DEFAULT_ROB,
-    backend: Literal["torch", "onnx"] = "torch",
-    poses: Optional[Path] = None,
-    json: bool = False,
-) -> int:
-    """Predict the cutting plane of every ROI and write the predictions into the store.
-
-    Each prediction carries its per-ear time (crop + sample + forward). The 6-DoF tool pose
-    (P0 + quaternion w x y z from nz and --rob) goes to --poses (JSON) and to --json output.
-
-    Args:
-        run: Run directory from `annotator train`.
-        store: The label store to write predictions into.
-        model_id: Name of this model's predictions in the store.
-        roi_from: Which ROIs: those with demonstrations, with references, or YOLO detections.
-        detections: YOLO boxes: a directory of FRAME_ID.txt or one file of "FRAME_ID class cx cy w h".
-        rob: Robot-cell vector fixing the tool roll (camera frame).
-        backend: torch (fused, preallocated) or onnx (ONNX Runtime).
-        poses: Also write the planes and tool poses to this JSON file.
-        json: Print the results as JSON.
-    """
-    import numpy as np
-
-    from annotator.model.predict import predict_store
-
-    res = predict_store(run, store, model_id, roi_from, detections, rob, backend)
-    rows = [r.as_dict() for r in res]
-    if poses:
-        Path(poses).parent.mkdir(parents=True, exist_ok=True)
-        Path(poses).write_text(_json.dumps(rows, indent=1))
-    if json:
-        print(_json.dumps(rows, indent=1))
-    else:
-        ms = np.array([r.inference_ms for r in res])
-        print(f"wrote {len(res)} predictions as {model_id!r} to {store}; per ear median "
-              f"{np.median(ms):.1f} ms, p90 {np.percentile(ms, 90):.1f} ms")
-    return 0
-
-
 def study_size(
     trainset: Pos[Path],
     out: Path,
@@ -293,7 +248,6 @@ COMMANDS: dict[str, Callable] = {
     "export": export,
     "train": train,
     "evaluate": evaluate,
-    "predict": predict,
     "study-size": study_size,
     "export-onnx": export_onnx,
 }

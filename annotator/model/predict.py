@@ -12,6 +12,10 @@ The crop is the run's (:func:`annotator.model.train.run_crop_spec`: the training
 points and sampling). Crop centres: ``demonstrations`` / ``references`` take the ROIs that carry
 such labels (:func:`annotator.model.crop.crop_center`: the ROI's centre, or the frame's
 bounding-box centre where it has none, as in export);
+``detector`` runs an ear detector (``annotator train-detector``; :mod:`annotator.model.detector`)
+on every organized frame without ROIs, adds its detections as ROIs (provenance ``model:NAME``,
+:func:`annotator.model.detect_store.write_detections`) and predicts those: frames in, cuts out,
+with the time of each stage (detect per frame, crop and plane per ear) in ``stages``.
 ``detections`` reads YOLO boxes (``class cx cy w h``, normalised to the image) for the organized
 frames and takes the 3D centre as the median of the valid points in the central part of the box
 (NaN pixels ignored; the window grows up to the whole box until it finds valid points).
@@ -48,13 +52,16 @@ class PoseResult:
     crop_center: np.ndarray
     resampled: bool
     pose_error: str | None = None
+    crop_ms: float | None = None
+    plane_ms: float | None = None
 
     def as_dict(self) -> dict:
         return {"frame_id": self.frame_id, "roi_id": self.roi_id, "p0": self.p0.tolist(), "nz": self.nz.tolist(),
                 "position": None if self.position is None else self.position.tolist(),
                 "quaternion_wxyz": None if self.quaternion_wxyz is None else self.quaternion_wxyz.tolist(),
                 "inference_ms": self.inference_ms, "crop_center": self.crop_center.tolist(),
-                "resampled": self.resampled, **({"pose_error": self.pose_error} if self.pose_error else {})}
+                "resampled": self.resampled, **({"pose_error": self.pose_error} if self.pose_error else {}),
+                **({"crop_ms": self.crop_ms, "plane_ms": self.plane_ms} if self.crop_ms is not None else {})}
 
 
 def read_yolo(path: str | Path, frame_ids: list[str]) -> dict[str, list[tuple[int, float, float, float, float]]]:
@@ -131,6 +138,22 @@ def make_predictor(run: str | Path, backend: str = "torch", threads: int = 0, se
     return EarPredictor(net, spec, seed)
 
 
+def _detector_targets(store, detector, stages: dict) -> list[tuple[str, str, np.ndarray]]:
+    """Detect the ears of the organized frames without ROIs, add them as ROIs, return them."""
+    from annotator.model.detect_store import detect_store, skip_notice, write_detections
+    from annotator.model.detector import Detector
+
+    det = detector if isinstance(detector, Detector) else Detector(detector)
+    rep = detect_store(det, store, only_without_rois=True)
+    if rep.skipped:
+        print(skip_notice(rep.skipped))
+    stages.setdefault("detect", []).extend(rep.ms.values())
+    added = write_detections(store, rep)
+    if not added:
+        raise PredictError(f"{store.path}: the detector found no ear in the {len(rep.ms)} organized frames without ROIs")
+    return [(fid, rid, np.asarray(c, float)) for fid, rid, c in added]
+
+
 def _targets(store, roi_from: str, detections: str | Path | None) -> list[tuple[str, str, np.ndarray | None]]:
     if roi_from in ("demonstrations", "references"):
         keys = ({(d.frame_id, d.roi_id) for d in store.demonstrations() if d.status == "ok"}
@@ -153,13 +176,17 @@ def _targets(store, roi_from: str, detections: str | Path | None) -> list[tuple[
             for k, b in enumerate(boxes.get(fid, [])):
                 out.append((fid, f"det{k}", ("box", b)))
         return out
-    raise PredictError(f"unknown --roi-from {roi_from!r} (demonstrations, references or detections)")
+    raise PredictError(f"unknown --roi-from {roi_from!r} (demonstrations, references, detections or detector)")
 
 
 def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_from: str = "demonstrations",
                   detections: str | Path | None = None, rob=None, backend: str = "torch",
-                  progress: bool = True) -> list[PoseResult]:
-    """Predict every target ROI of the store and write the predictions under ``model_id``."""
+                  progress: bool = True, detector=None, stages: dict | None = None) -> list[PoseResult]:
+    """Predict every target ROI of the store and write the predictions under ``model_id``.
+
+    ``detector`` (a run or a Detector, with ``roi_from="detector"``): the ROIs come from it (see
+    the module docstring); ``stages`` (a dict) gets the per-stage times in ms: ``detect`` per
+    frame (detector only), ``crop`` and ``plane`` per ear."""
     from tqdm import tqdm
 
     from annotator.geometry import DEFAULT_ROB, RollUndefinedError, as_vec3, tool_pose
@@ -177,7 +204,13 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
     results: list[PoseResult] = []
     rows = []
     with LabelStore(str(store_path)) as store:
-        targets = _targets(store, roi_from, detections)
+        stages = {} if stages is None else stages
+        if roi_from == "detector":
+            if detector is None:
+                raise PredictError("--roi-from detector needs --detector RUN")
+            targets = _detector_targets(store, detector, stages)
+        else:
+            targets = _targets(store, roi_from, detections)
         existing = {(r.frame_id, r.roi_id) for r in store.rois()}
         frame, frame_id = None, None
         for fid, roi, c in tqdm(targets, desc="predict", unit="ear", disable=not progress):
@@ -193,18 +226,25 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
             c = crop_center(frame, c)
             t0 = time.perf_counter()
             try:
-                p0, nz, resampled = pred.predict(frame, c, what=f"frame {fid} roi {roi}")
+                pts, off, resampled = pred.crop(frame, c, what=f"frame {fid} roi {roi}")
             except CropError as exc:
                 print(f"annotator: warning: {exc}; skipped")
                 continue
-            ms = (time.perf_counter() - t0) * 1000.0
+            t1 = time.perf_counter()
+            r = pred.net.predict(pts)
+            p0, nz = r[:3] + off, r[3:]
+            t2 = time.perf_counter()
+            ms = (t2 - t0) * 1000.0
+            stages.setdefault("crop", []).append((t1 - t0) * 1000.0)
+            stages.setdefault("plane", []).append((t2 - t1) * 1000.0)
             pos = quat = why = None
             try:
                 pos, quat = tool_pose(p0, nz, rob)
             except RollUndefinedError as exc:  # the geometry policy: the plane stands, no pose
                 why = str(exc)
                 print(f"annotator: warning: frame {fid} roi {roi}: no tool pose: {why}")
-            results.append(PoseResult(fid, roi, p0, nz, pos, quat, ms, np.asarray(c, float), resampled, why))
+            results.append(PoseResult(fid, roi, p0, nz, pos, quat, ms, np.asarray(c, float), resampled, why,
+                                      (t1 - t0) * 1000.0, (t2 - t1) * 1000.0))
             rows.append(PredictionIn(frame_id=fid, roi_id=roi, p0=p0, nz=nz, inference_ms=ms,
                                      crop_center=tuple(float(v) for v in c)))
         if not rows:

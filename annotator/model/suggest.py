@@ -163,11 +163,12 @@ def _ball(rng: np.random.Generator, radius: float) -> np.ndarray:
     return v * (radius * rng.random() ** (1 / 3) / max(float(np.linalg.norm(v)), 1e-12))
 
 
-def _targets(store, keys: Iterable[Key] | None) -> list[tuple[str, list]]:
+def _targets(store, keys: Iterable[Key] | None, extra: Iterable = ()) -> list[tuple[str, list]]:
     """[(frame_id, [Roi, ...])] in store order: every ROI of the frames with a cloud, or ``keys``
-    (SuggestError naming an unknown one)."""
+    (SuggestError naming an unknown one); ``extra``: ROIs not in the store (a detector's
+    proposals) treated as if they were."""
     by_frame: dict[str, list] = {}
-    for r in store.rois():
+    for r in [*store.rois(), *extra]:
         by_frame.setdefault(r.frame_id, []).append(r)
     if keys is None:
         want = None
@@ -188,14 +189,16 @@ def _targets(store, keys: Iterable[Key] | None) -> list[tuple[str, list]]:
 
 def augmented_predictions(run_dir: str | Path, store, keys: Iterable[Key] | None = None, *,
                           tta: TTA = DEFAULT_TTA, batch: int = 1, threads: int = 1,
-                          unit: bool = True, centres: dict[Key, np.ndarray] | None = None) -> dict[Key, np.ndarray]:
+                          unit: bool = True, centres: dict[Key, np.ndarray] | None = None,
+                          extra: Iterable = ()) -> dict[Key, np.ndarray]:
     """Every augmented prediction: ``(frame_id, roi_id) -> (tta.n, 6)`` float64 ``[P0 m camera
     frame, unit nz]``, row 0 the unaugmented crop; mirrored rows (already mirrored back) follow
     their crop's row. ROIs whose crop holds too few points are left out (a warning names them);
     frames without a cloud are skipped. ``threads``: torch's thread count (0: min(2, cores)).
     ``unit=False``: the network's raw normals, not normalised (an MSE regressor's normal comes out
     shorter where the plausible normals of a crop disagree). ``centres``, when given, receives
-    each ROI's crop centre (3,) m."""
+    each ROI's crop centre (3,) m. ``extra``: ROIs (``frame_id``, ``roi_id``, ``center``) not in
+    the store, e.g. a detector's proposals, predicted as well."""
     import torch
 
     from annotator.model.crop import CropError, crop_center, frame_center
@@ -246,7 +249,7 @@ def augmented_predictions(run_dir: str | Path, store, keys: Iterable[Key] | None
 
     try:
         used = 0
-        for fid, rois in _targets(st, keys):
+        for fid, rois in _targets(st, keys, extra):
             frame = st.load_frame(fid)
             fallback = None
             for roi in rois:
@@ -318,14 +321,16 @@ def _run_name(run_dir: str | Path) -> str:
 
 
 def suggest(run_dir: str | Path, store, keys: Iterable[Key] | None = None, *, tta: TTA = DEFAULT_TTA,
-            batch: int = 1, threads: int = 1, model: str | None = None) -> dict[Key, Suggestion]:
+            batch: int = 1, threads: int = 1, model: str | None = None, extra: Iterable = ()) -> dict[Key, Suggestion]:
     """Suggestions ``(frame_id, roi_id) -> Suggestion`` from a trained run (a run directory or
     its ``.pt``) for every ROI of ``store`` (a LabelStore, or the path of one, opened read-only)
     or only ``keys``; see the module docstring. ``model`` names the suggestions (default: the
-    run directory's name). ROIs whose crop holds too few points get none (a warning names them)."""
+    run directory's name). ROIs whose crop holds too few points get none (a warning names them).
+    ``extra``: ROIs not in the store (a detector's proposals) suggested as well."""
     name = model or _run_name(run_dir)
     centres: dict[Key, np.ndarray] = {}
-    planes = augmented_predictions(run_dir, store, keys, tta=tta, batch=batch, threads=threads, centres=centres)
+    planes = augmented_predictions(run_dir, store, keys, tta=tta, batch=batch, threads=threads, centres=centres,
+                                    extra=extra)
     out = {}
     for key, rows in planes.items():
         p0, nz, sm, sd = aggregate(rows)

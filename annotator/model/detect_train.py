@@ -1,0 +1,469 @@
+"""Training the ear-centre detector from a store's own ROIs (``annotator train-detector``).
+
+**What it learns from** (:func:`select_frames`). ``rois``:
+
+- ``labeled`` (default): ROIs with a decided label (status ok or unsure; of ``annotator`` /
+  ``round`` where given) are ears; a person looked at them;
+- ``references``: ROIs with a reference plane (the synthetic generator's ears);
+- ``all``: every ROI, except those a detector proposed (provenance ``model:*``) that nobody
+  labelled.
+
+A frame with at least one such ear is a training frame; everywhere else on it counts as
+background, except around its other ROIs (not decided, skipped, a detector's), which are left
+out of the loss (neither ear nor background). Frames without ROIs are background only when
+named in ``negatives`` (marked as having no ear): an unlabelled frame may hold ears nobody
+marked. Unorganized frames (no pixel grid) are skipped with a notice naming them.
+
+**Targets** (CenterNet): per ear, a Gaussian bump on the heat-map at its centre's pixel
+(sigma 1.5 cells at 1.5 m, scaled with the apparent size), the sub-cell offset and the depth
+offset (:func:`annotator.model.detector.center_from_window`) at its peak cell. Loss: the
+penalty-reduced focal loss on the heat-map plus L1 on the offsets, per ear.
+
+**Augmentation**, drawn per sample: the scene moved away or closer (points x k, k 0.8-1.25 log-
+uniform, the image shrunk by 1/k) and an extra image zoom (0.9-1.1), a shift (up to 12 % of
+each side), a horizontal flip (x mirrored), depth noise along each pixel's ray (sigma 0-4 mm),
+dropped pixels (0-5 %), a cut-out rectangle away from the ears, brightness / contrast / colour
+gains, and no colour at all (20 % of the samples, so the detector also works without colour).
+
+**Clutter** (:mod:`annotator.model.detect_clutter`): 7 samples in 10 get random objects (walls,
+boxes, spheres, cylinders, some skin-coloured) drawn in, never in front of an ear: a store of
+heads on a belt alone teaches that anything sticking out is an ear.
+
+**Cost**: each sample is a 128x160 window of the input grid (around an ear 3 times in 4), and the
+batches are made by ``workers`` forked processes (default 1: the second core of a 2-core
+machine) while the step runs; the batches are the same either way (each is seeded by (seed,
+epoch, step)), so a run is deterministic on CPU for one seed. One torch thread by default.
+
+The weights saved are the mean of the weights at the end of each of the last ``average``
+(a quarter) of the epochs (stochastic weight averaging; not with batch norm, whose statistics
+would not match them).
+
+The run holds ``detector.pt``, ``config.json``, ``log.csv`` and ``loss.png``.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from annotator.errors import AnnotatorError
+from annotator.model.detector import DetectError, organized_grid, pinhole
+
+__all__ = ["ROI_SOURCES", "DetectTrainConfig", "FrameTargets", "select_frames", "train_detector"]
+
+ROI_SOURCES = ("labeled", "references", "all")
+_SIGMA_CELLS = 1.5
+_MAX_DZ = 3.0  # depth-offset targets beyond 3 units (15 cm) are left out
+_LOG_FIELDS = ["epoch", "loss", "heat_loss", "offset_loss", "lr", "seconds"]
+
+
+@dataclass
+class DetectTrainConfig:
+    """Training settings; the defaults are the recipe measured in docs/detector.md."""
+
+    epochs: int = 200
+    batch_size: int = 8
+    lr: float = 3e-3
+    weight_decay: float = 1e-4
+    warmup_epochs: int = 3
+    widths: tuple[int, int, int] = (16, 32, 64)
+    sub: int = 2
+    norm: str = "none"
+    offset_weight: float = 1.0
+    augment: bool = True
+    crop: tuple[int, int] = (128, 160)
+    workers: int = 1
+    average: float = 0.25
+    seed: int = 0
+    threads: int = 0
+    name: str = ""
+    extra: dict = field(default_factory=dict)
+
+    def validate(self) -> None:
+        for key, ok, want in (("epochs", self.epochs >= 1, "at least 1"), ("batch_size", self.batch_size >= 1, "at least 1"),
+                              ("lr", math.isfinite(self.lr) and self.lr > 0, "a positive number"),
+                              ("threads", self.threads >= 0, "0 (automatic) or more")):
+            if not ok:
+                raise DetectError(f"--{key.replace('_', '-')} must be {want}, got {getattr(self, key)}")
+
+
+@dataclass
+class FrameTargets:
+    """One training frame: ``ears`` (k, 3) and ``ignore`` (m, 3) centres, m camera frame;
+    ``ear_ids`` the ROI ids of the ears."""
+
+    frame_id: str
+    ears: np.ndarray
+    ignore: np.ndarray
+    ear_ids: tuple[str, ...] = ()
+
+
+def _is_model(provenance: str) -> bool:
+    return provenance.startswith("model:")
+
+
+def select_frames(store, rois: str = "labeled", annotator: str | None = None, round: int | None = None,
+                  negatives: tuple[str, ...] = ()) -> tuple[list[FrameTargets], list[str]]:
+    """(training frames, ids of the unorganized frames skipped); see the module docstring."""
+    if rois not in ROI_SOURCES:
+        raise DetectError(f"unknown --rois {rois!r} ({', '.join(ROI_SOURCES)})")
+    if rois != "labeled" and (annotator is not None or round is not None):
+        raise DetectError("--annotator/--round select labels: they go with --rois labeled")
+    known = set(store.frame_ids())
+    bad = [f for f in negatives if f not in known]
+    if bad:
+        raise DetectError(f"--negatives: no frame {bad[0]!r} in {store.path}")
+    if rois == "labeled":
+        ok = {(d.frame_id, d.roi_id) for d in store.demonstrations(annotator=annotator, round=round)
+              if d.status in ("ok", "unsure")}
+    elif rois == "references":
+        ok = {(r.frame_id, r.roi_id) for r in store.references()}
+    else:
+        decided = {(d.frame_id, d.roi_id) for d in store.demonstrations() if d.status in ("ok", "unsure")}
+        ok = {(r.frame_id, r.roi_id) for r in store.rois()
+              if not _is_model(r.provenance) or (r.frame_id, r.roi_id) in decided}
+    by_frame: dict[str, list] = {}
+    for r in store.rois():
+        by_frame.setdefault(r.frame_id, []).append(r)
+    out, skipped, neg = [], [], set(negatives)
+    for fid in store.frame_ids():
+        info = store.frame_info(fid)
+        rs = by_frame.get(fid, [])
+        ear_rois = [r for r in rs if (fid, r.roi_id) in ok and np.all(np.isfinite(r.center))]
+        ears = [r.center for r in ear_rois]
+        if not ears and not (fid in neg and not rs):
+            continue
+        if not info.has_cloud or info.shape is None:
+            skipped.append(fid)
+            continue
+        ign = [r.center for r in rs if (fid, r.roi_id) not in ok and np.all(np.isfinite(r.center))]
+        out.append(FrameTargets(fid, np.array(ears, float).reshape(-1, 3), np.array(ign, float).reshape(-1, 3),
+                                tuple(r.roi_id for r in ear_rois)))
+    return out, skipped
+
+
+class _Frames:
+    """The training frames in memory on the detector's input grid, with their ears' pixels."""
+
+    def __init__(self, store, targets: list[FrameTargets], sub: int) -> None:
+        self.grids, self.colors, self.items, self.intr = [], [], [], []
+        for t in targets:
+            frame = store.load_frame(t.frame_id)
+            pts, cols = organized_grid(frame, f"frame {t.frame_id}")
+            fx, fy, cx, cy = pinhole(frame)
+            self.intr.append((fx / sub, fy / sub, cx / sub, cy / sub))
+            self.grids.append(np.ascontiguousarray(pts[::sub, ::sub]))
+            self.colors.append(None if cols is None else np.ascontiguousarray(cols[::sub, ::sub]))
+
+            def pix(c: np.ndarray) -> np.ndarray:  # (k, 3) -> (k, 3): u, v on the grid, z
+                c = c.reshape(-1, 3)
+                z = np.maximum(c[:, 2], 1e-3)
+                return np.stack([(fx * c[:, 0] / z + cx) / sub, (fy * c[:, 1] / z + cy) / sub, c[:, 2]], axis=1)
+
+            self.items.append((t.ears.copy(), pix(t.ears), pix(t.ignore)))
+
+
+def _augment(grid, colors, intr, ears, ears_pix, ign_pix, rng, on: bool, crop: tuple[int, int] | None):
+    """One augmented sample: (grid (h, w, 3), colours float (h, w, 3) or None, ears (k, 3) m,
+    ears' (u, v, zoom) (k, 3), ignored (u, v, zoom) (m, 3)); see the module docstring.
+    ``crop``: (rows, cols) of the window cut out (around an ear 3 times in 4); only the window's
+    pixels are made (the zoom, shift and flip are a mapping of pixel indices)."""
+    from annotator.model.detect_clutter import add_clutter
+
+    h, w = grid.shape[:2]
+    ears = ears.copy()
+    if not on:
+        ones = np.ones((len(ears_pix), 1))
+        col = None if colors is None else colors.astype(np.float32) / 255.0
+        return grid, col, ears, np.hstack([ears_pix[:, :2], ones]), np.hstack([ign_pix[:, :2], np.ones((len(ign_pix), 1))])
+    k = float(np.exp(rng.uniform(np.log(0.8), np.log(1.25))))
+    zoom = rng.uniform(0.9, 1.1) / k
+    tu, tv = rng.uniform(-0.12, 0.12) * w, rng.uniform(-0.12, 0.12) * h
+    flip = rng.random() < 0.5
+    cu, cv = (w - 1) / 2.0, (h - 1) / 2.0
+    fx, fy = intr[0] * zoom, intr[1] * zoom
+    cx, cy = zoom * (intr[2] - cu) + cu + tu, zoom * (intr[3] - cv) + cv + tv
+
+    def move(pix):  # source grid pixels -> output pixels
+        u = (pix[:, 0] - cu) * zoom + cu + tu
+        v = (pix[:, 1] - cv) * zoom + cv + tv
+        return np.stack([w - 1 - u if flip else u, v, np.full(len(pix), zoom * k)], axis=1)
+
+    ep, ip = move(ears_pix), move(ign_pix)
+    ears *= k
+    if flip:
+        ears[:, 0] *= -1
+        cx = w - 1 - cx
+    r0, c0, ch, cw = 0, 0, h, w
+    if crop is not None and crop[0] < h and crop[1] < w:
+        ch, cw = crop
+        if len(ep) and rng.random() < 0.75:
+            u, v = ep[rng.integers(len(ep)), :2] + rng.uniform(-0.35, 0.35, 2) * (cw, ch)
+            c0, r0 = int(np.clip(u - cw / 2, 0, w - cw)), int(np.clip(v - ch / 2, 0, h - ch))
+        else:
+            c0, r0 = int(rng.integers(0, w - cw + 1)), int(rng.integers(0, h - ch + 1))
+        ep, ip = ep - [c0, r0, 0], ip - [c0, r0, 0]
+        cx, cy = cx - c0, cy - r0
+    cols_out = np.arange(c0, c0 + cw)
+    if flip:
+        cols_out = w - 1 - cols_out
+    uu = np.round((cols_out - cu - tu) / zoom + cu).astype(np.int64)
+    vv = np.round((np.arange(r0, r0 + ch) - cv - tv) / zoom + cv).astype(np.int64)
+    ou, ov = (uu < 0) | (uu >= w), (vv < 0) | (vv >= h)
+    rows, cols = np.clip(vv, 0, h - 1), np.clip(uu, 0, w - 1)
+    g = grid[rows][:, cols] * np.float32(k)
+    g[ov] = np.nan
+    g[:, ou] = np.nan
+    if flip:
+        g[..., 0] *= -1
+    col = None
+    if colors is not None and rng.random() > 0.2:
+        col = colors[rows][:, cols].astype(np.float32) / 255.0
+    if rng.random() < 0.7:
+        yy, xx = np.mgrid[0:ch, 0:cw]
+        protect = np.zeros((ch, cw), bool)
+        for c, (u, v, _) in zip(ears, ep):
+            r = 0.12 * fx / max(c[2], 0.3)
+            protect |= (xx - u) ** 2 + (yy - v) ** 2 <= r * r
+        g, col = add_clutter(g, col, (fx, fy, cx, cy), protect, rng)
+    if col is not None:
+        col = col * rng.uniform(0.9, 1.1, 3).astype(np.float32) * np.float32(rng.uniform(0.6, 1.4))
+        col = (col - col.mean()) * np.float32(rng.uniform(0.7, 1.3)) + col.mean()
+        col = np.clip(col + rng.normal(0, 0.02, col.shape).astype(np.float32), 0.0, 1.0)
+    sigma = rng.uniform(0.0, 0.004)
+    if sigma > 0:
+        zz = g[..., 2:3]
+        g = g * (1.0 + rng.normal(0, sigma, zz.shape).astype(np.float32) / np.where(np.isfinite(zz), zz, 1.0))
+    g[rng.random((ch, cw)) < rng.uniform(0.0, 0.05)] = np.nan  # dropped pixels
+    if rng.random() < 0.5:  # a cut-out away from the ears
+        bh, bw = int(rng.uniform(0.1, 0.3) * ch), int(rng.uniform(0.1, 0.3) * cw)
+        b0, a0 = int(rng.integers(0, ch - bh)), int(rng.integers(0, cw - bw))
+        near = (ep[:, 0] > a0 - 8) & (ep[:, 0] < a0 + bw + 8) & (ep[:, 1] > b0 - 8) & (ep[:, 1] < b0 + bh + 8)
+        if not near.any():
+            g[b0:b0 + bh, a0:a0 + bw] = np.nan
+    return np.ascontiguousarray(g), None if col is None else np.ascontiguousarray(col), ears, ep, ip
+
+
+def _targets(grid, ears, ep, ip, ho: int, wo: int):
+    """Heat-map (ho, wo), loss weight (ho, wo), and per ear: peak cell, offset and depth targets."""
+    from annotator.model.detect_net import DZ_SCALE_M, OUT_STRIDE
+    from annotator.model.detector import center_from_window
+
+    heat = np.zeros((ho, wo), np.float32)
+    weight = np.ones((ho, wo), np.float32)
+    yy, xx = np.mgrid[0:ho, 0:wo].astype(np.float32)
+    regs = []
+    for c, (u, v, z) in zip(ears, ep):
+        cu, cv = u / OUT_STRIDE, v / OUT_STRIDE
+        i, j = int(round(cv)), int(round(cu))
+        s = np.clip(_SIGMA_CELLS * z * 1.5 / max(c[2], 0.3), 0.8, 4.0)
+        if not (0 <= i < ho and 0 <= j < wo):  # outside the window: its visible part is no background
+            weight[(xx - cu) ** 2 + (yy - cv) ** 2 <= (3 * s) ** 2] = 0.0
+            continue
+        heat = np.maximum(heat, np.exp(-((xx - cu) ** 2 + (yy - cv) ** 2) / (2 * s * s)))
+        heat[i, j] = 1.0
+        m = center_from_window(grid, u, v)
+        dz = np.nan if m is None else (c[2] - m[2]) / DZ_SCALE_M
+        if abs(dz) > _MAX_DZ:  # the window's median lies on something else (the belt behind): no target
+            dz = np.nan
+        regs.append((i, j, float(cu - j), float(cv - i), float(dz)))
+    for u, v, z in ip:
+        cu, cv = u / OUT_STRIDE, v / OUT_STRIDE
+        r = 3.0 * np.clip(_SIGMA_CELLS * z, 0.8, 4.0)
+        weight[(xx - cu) ** 2 + (yy - cv) ** 2 <= r * r] = 0.0
+    return heat, weight, regs
+
+
+def _loss(out, heat, weight, regs, offset_weight: float):
+    """(total, heat part, offset part): the focal loss and the L1 offsets, per ear."""
+    import torch
+
+    p = torch.sigmoid(out[:, 0]).clamp(1e-4, 1 - 1e-4)
+    pos = heat.eq(1.0).float()
+    neg_w = (1 - heat) ** 4 * weight
+    lh = -(pos * (1 - p) ** 2 * torch.log(p) + (1 - pos) * neg_w * p ** 2 * torch.log(1 - p)).sum()
+    n = max(1.0, float(pos.sum()))
+    lo = out.new_zeros(())
+    k = 0
+    for b, rs in enumerate(regs):
+        for i, j, du, dv, dz in rs:
+            lo = lo + (out[b, 1, i, j] - du).abs() + (out[b, 2, i, j] - dv).abs()
+            if math.isfinite(dz):
+                lo = lo + (out[b, 3, i, j] - float(dz)).abs()
+            k += 1
+    lh, lo = lh / n, lo / max(k, 1)
+    return lh + offset_weight * lo, lh, lo
+
+
+def _batch(frames: _Frames, idx, rng, cfg: DetectTrainConfig):
+    """(features (B, N_FEATURES, h, w), heat (B, ho, wo), weight (B, ho, wo), per-ear targets)."""
+    import torch
+
+    from annotator.model.detect_net import OUT_STRIDE, features
+
+    grids, cols, heats, weights, regs = [], [], [], [], []
+    for i in idx:
+        ears, ep, ip = frames.items[i]
+        g, c, e, ep2, ip2 = _augment(frames.grids[i], frames.colors[i], frames.intr[i], ears, ep, ip, rng, cfg.augment,
+                                     tuple(cfg.crop) if cfg.crop else None)
+        h, w = g.shape[:2]
+        ho, wo = -(-h // OUT_STRIDE), -(-w // OUT_STRIDE)
+        hm, wt, rg = _targets(g, e, ep2, ip2, ho, wo)
+        grids.append(g)
+        cols.append(np.zeros_like(g) if c is None else c)
+        heats.append(hm)
+        weights.append(wt)
+        regs.append(rg)
+    t = lambda a: torch.from_numpy(np.stack(a))  # noqa: E731
+    return features(t(grids), t(cols)), t(heats), t(weights), regs
+
+
+class _Steps:
+    """Step ``it`` -> its batch: the frames of epoch ``it // steps`` in a permutation seeded by
+    (seed, epoch), augmented with a generator seeded by (seed, epoch, step): the same batches
+    whether made here or in a worker process (a torch Dataset, one batch per item)."""
+
+    def __init__(self, frames: _Frames, cfg: DetectTrainConfig, steps: int) -> None:
+        self.frames, self.cfg, self.steps = frames, cfg, steps
+
+    def __len__(self) -> int:
+        return self.cfg.epochs * self.steps
+
+    def __getitem__(self, it: int):
+        epoch, b = divmod(int(it), self.steps)
+        n, bs = len(self.frames.grids), self.cfg.batch_size
+        perm = np.random.default_rng([self.cfg.seed, epoch]).permutation(n)
+        idx = perm[b * bs:(b + 1) * bs]
+        if len(idx) < 2 and n >= 2:  # a last batch of one: make it two
+            idx = np.concatenate([idx, perm[:2 - len(idx)]])
+        return _batch(self.frames, idx, np.random.default_rng([self.cfg.seed, epoch, b]), self.cfg)
+
+
+def _loader(frames: _Frames, cfg: DetectTrainConfig, steps: int):
+    """The batches in order; with ``cfg.workers`` made by that many forked processes ahead of
+    the training step (augmentation costs about as much as the step itself)."""
+    if cfg.workers <= 0:
+        ds = _Steps(frames, cfg, steps)
+        return (ds[i] for i in range(len(ds)))
+    import multiprocessing
+
+    from torch.utils.data import DataLoader
+
+    return DataLoader(_Steps(frames, cfg, steps), batch_size=None, shuffle=False, num_workers=cfg.workers,
+                      multiprocessing_context=multiprocessing.get_context("fork"), prefetch_factor=4)
+
+
+def train_detector(store_path: str | Path, out: str | Path, cfg: DetectTrainConfig | None = None, *,
+                   rois: str = "labeled", annotator: str | None = None, round: int | None = None,
+                   negatives: tuple[str, ...] = (), overwrite: bool = False, progress: bool = True) -> dict:
+    """Train a detector on ``store_path``'s ROIs (see the module docstring) into run ``out``."""
+    import torch
+
+    from annotator.atomic import atomic_write
+    from annotator.model.detect_net import CenterNet, DetectorConfig
+    from annotator.model.train import set_threads
+    from annotator.store import LabelStore
+
+    cfg = cfg or DetectTrainConfig()
+    cfg.validate()
+    out = Path(out)
+    if (out / "detector.pt").exists() and not overwrite:
+        raise DetectError(f"{out} already holds a detector; pass --overwrite to replace it")
+    if not Path(store_path).exists():
+        raise DetectError(f"{store_path}: no such store")
+    with LabelStore(store_path, readonly=True) as store:
+        targets, skipped = select_frames(store, rois, annotator, round, negatives)
+        if skipped:
+            print(f"annotator: {len(skipped)} unorganized frames skipped (the detector needs a pixel grid): "
+                  f"{', '.join(skipped[:10])}{' ...' if len(skipped) > 10 else ''}", file=sys.stderr)
+        if not targets:
+            hint = (" (a store without labels: --rois references or --rois all learns from its ROIs as they are)"
+                    if rois == "labeled" else "")
+            raise DetectError(f"{store_path}: no organized frame with an ROI to learn from (--rois {rois}){hint}")
+        frames = _Frames(store, targets, cfg.sub)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise DetectError(f"{out}: cannot create the run directory ({exc})") from exc
+    set_threads(cfg.threads, default=1)
+    torch.manual_seed(cfg.seed)
+    torch.use_deterministic_algorithms(True)
+    net_cfg = DetectorConfig(cfg.widths, cfg.sub, cfg.norm)
+    model = CenterNet(net_cfg)
+    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    n = len(targets)
+    steps = max(1, math.ceil(n / cfg.batch_size))
+    name = cfg.name or out.resolve().name
+    meta = {"config": {**asdict(cfg), "widths": list(cfg.widths)}, "store": str(store_path), "rois": rois,
+            "annotator": annotator, "round": round, "negatives": list(negatives), "n_frames": n,
+            "n_ears": int(sum(len(t.ears) for t in targets)), "n_negative_frames": int(sum(len(t.ears) == 0 for t in targets)),
+            "skipped_unorganized": skipped}
+    with atomic_write(out / "config.json", "w", encoding="utf-8") as fh:
+        fh.write(json.dumps({**meta, "net": net_cfg.as_dict(), "name": name}, indent=2))
+    history = []
+    lines = progress and not sys.stderr.isatty()
+    t_start, cpu_start = time.perf_counter(), time.process_time()
+    model.train()
+    warm = cfg.warmup_epochs * steps
+    avg_from = cfg.epochs if cfg.norm == "bn" else min(cfg.epochs - 1, int(cfg.epochs * (1 - cfg.average)))
+    avg = [torch.zeros_like(p) for p in model.parameters()]
+    t0, sums = time.perf_counter(), np.zeros(3)
+    for it, (feats, heat, weight, regs) in enumerate(_loader(frames, cfg, steps)):
+        epoch, b = divmod(it, steps)
+        frac = (it + 1) / (warm + 1) if it < warm else 0.02 + 0.98 * 0.5 * (
+            1 + math.cos(math.pi * (it - warm) / max(1, cfg.epochs * steps - warm)))
+        for g in opt.param_groups:
+            g["lr"] = cfg.lr * frac
+        loss, lh, lo = _loss(model(feats), heat, weight, regs, cfg.offset_weight)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        sums += [float(loss.detach()), float(lh.detach()), float(lo.detach())]
+        if b < steps - 1:
+            continue
+        row = {"epoch": epoch, "loss": float(sums[0] / steps), "heat_loss": float(sums[1] / steps),
+               "offset_loss": float(sums[2] / steps), "lr": float(opt.param_groups[0]["lr"]),
+               "seconds": time.perf_counter() - t0}
+        history.append(row)
+        t0, sums = time.perf_counter(), np.zeros(3)
+        if epoch >= avg_from:  # the mean of the last epochs' weights (stochastic weight averaging)
+            k = epoch - avg_from
+            with torch.no_grad():
+                for a, p in zip(avg, model.parameters()):
+                    a.mul_(k / (k + 1)).add_(p.detach(), alpha=1 / (k + 1))
+        if progress and (lines or epoch == cfg.epochs - 1 or epoch % 10 == 0):
+            print(f"train-detector epoch {epoch + 1}/{cfg.epochs}: loss {row['loss']:.4f} "
+                  f"(heat {row['heat_loss']:.4f}, offsets {row['offset_loss']:.4f}; {row['seconds']:.1f} s)",
+                  file=sys.stderr, flush=True)
+    seconds, cpu = time.perf_counter() - t_start, time.process_time() - cpu_start
+    if avg_from < cfg.epochs:
+        with torch.no_grad():
+            for a, p in zip(avg, model.parameters()):
+                p.copy_(a)
+    model.eval()
+    ck = {"kind": "detector", "net": net_cfg.as_dict(), "model": model.state_dict(), "name": name, "meta": meta,
+          "history": history}
+    tmp = out / "detector.pt.tmp"
+    torch.save(ck, tmp)
+    tmp.replace(out / "detector.pt")
+    with open(out / "log.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(_LOG_FIELDS)
+        for h in history:
+            w.writerow([h[k] for k in _LOG_FIELDS])
+    try:
+        from annotator.figures import detector_loss_figure
+
+        detector_loss_figure(history, out / "loss.png")
+    except ImportError:  # pragma: no cover - matplotlib is a dependency; the run stands without the plot
+        pass
+    return {"out": str(out), "name": name, "epochs": cfg.epochs, "n_frames": n, "n_ears": meta["n_ears"],
+            "n_negative_frames": meta["n_negative_frames"], "skipped": skipped, "seconds": seconds,
+            "cpu_seconds": cpu}
