@@ -26,10 +26,16 @@ class Suggestions:
 
     def accept_suggestion(self) -> SessionState:
         """Save the selected ROI's model suggestion as it is (status ok, provenance
-        ``suggest:NAME accepted``): the explicit act that a suggestion needs to become a label."""
+        ``suggest:NAME accepted``): the explicit act that a suggestion needs to become a label.
+        On a detector's proposed ROI without a suggestion: make it a real ROI (no label)."""
         self._require_frame()
         self.end_move()
         w = self.working.get(self.selected) if self.selected else None
+        proposed = w is not None and self.ws.proposal(self.frame_id, self.selected) is not None
+        if w is not None and not w.suggested and proposed:  # a detector's ROI: accepting makes it real
+            self.ws.make_real(self.frame_id, self.selected)
+            self._say(Say.PROPOSAL_KEPT, roi=self.selected)
+            return self._publish()
         if w is None or not w.suggested:
             self._say(Say.NO_SUGGESTION, "warning")
             return self._publish()

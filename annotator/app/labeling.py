@@ -29,6 +29,7 @@ from annotator.app.state import SessionState
 from annotator.app.workspace import DECIDED, LabelingWorkspace
 from annotator.app.shell import ClientWorker, make_server, on_event
 from annotator.errors import AnnotatorError
+from annotator.model.detector import SAME_EAR_M
 
 __all__ = ["HOTKEYS", "LabelingApp", "DesktopClient"]
 
@@ -56,6 +57,7 @@ HOTKEYS: list[tuple[str, str, str | None, str]] = [
 ]
 
 OTHER_LABEL = (240, 150, 150)
+PROPOSAL = (255, 150, 40)
 
 
 class LabelingApp:
@@ -83,6 +85,7 @@ class LabelingApp:
         allow_origins: tuple[str, ...] = (),
         suggestions: dict | None = None,
         order: str = "store",
+        proposals: dict | None = None,
     ) -> None:
         from annotator.app._guard import parse_token_args, secure_server
 
@@ -91,7 +94,7 @@ class LabelingApp:
         named, bare = parse_token_args(tokens)  # a bad --token is refused before anything opens
         self.workspace = LabelingWorkspace(
             store_path, round=round, seed=seed, crop_radius_m=crop_radius_m, cache_frames=cache_frames, prefetch=prefetch,
-            suggestions=suggestions, order=order,
+            suggestions=suggestions, order=order, proposals=proposals,
         )
         self.annotator = str(annotator).strip()
         self.clients: dict[int, DesktopClient] = {}
@@ -186,6 +189,8 @@ class DesktopClient:
         self._others_key: tuple | None = None
         self._sphere: Any = None
         self._sphere_key: tuple | None = None
+        self._proposed: list[Any] = []  # a detector's proposed ROIs: orange 3 cm wire spheres
+        self._proposed_key: tuple | None = None
         self._name_shown: str | None = self.session.annotator
         self.camera = DesktopCamera(client, lambda: self.state)
         self._comment_for: tuple | None = None
@@ -397,6 +402,12 @@ class DesktopClient:
             for r in others:
                 nodes = scene_draw.draw_plane(scene, f"/labels/{r.roi_id}", r.p0, r.nz, color=OTHER_LABEL, radius=0.04, opacity=0.25)
                 self._others += [nodes.dot, nodes.arrow, nodes.disc]
+        key = (st.frame_id, tuple((r.roi_id, *r.center.tolist()) for r in st.rois if r.proposal is not None))
+        if key != self._proposed_key:
+            self._proposed_key = key
+            scene_draw.remove_nodes(self._proposed)
+            self._proposed = [scene_draw.draw_crop_sphere(scene, f"/proposals/{r.roi_id}", r.center, radius=SAME_EAR_M,
+                                                          color=PROPOSAL) for r in st.rois if r.proposal is not None]
         key = None if st.crop_center is None else (st.frame_id, st.selected, st.crop_radius_m)
         if key != self._sphere_key:
             if self._sphere is not None:
@@ -410,11 +421,16 @@ class DesktopClient:
         marker = "**● unsaved changes**" if st.dirty else "✓ saved"
         parts = []
         for r in st.rois:
-            text = f"{md_text(r.roi_id)}: {r.status or 'unlabeled'}{'*' if r.dirty else ''}"
+            status = f"proposed ({r.proposal.score:.2f})" if r.proposal is not None else r.status or "unlabeled"
+            text = f"{md_text(r.roi_id)}: {status}{'*' if r.dirty else ''}"
             parts.append(f"**{text}**" if r.roi_id == st.selected else text)
         roi_txt = ", ".join(parts) or "none yet: click an ear to add one"
         if st.adding_roi:
             roi_txt += "\n\n**Click the cloud to place the new ROI**"
+        sel = st.roi(st.selected) if st.selected else None
+        if sel is not None and sel.proposal is not None:
+            roi_txt += (f"\n\n**Proposed by {md_text(sel.proposal.model)}** (score {sel.proposal.score:.2f}, not saved): "
+                        "P keeps it as an ROI, placing the tool labels it, Delete dismisses it.")
         if st.suggestion is not None:
             model, sm, sd = st.suggestion
             spread = "" if np.isnan(sm) else f" (spread {sm * 1000:.1f} mm, {sd:.1f}°)"

@@ -106,7 +106,7 @@ class LabelingSession(UndoRedo, Suggestions):
         rois = tuple(
             RoiView(
                 rid, self.ws.rois(self.frame_id).get(rid, np.zeros(3)), w.status, w.dirty, w.comment,
-                w.p0.copy() if w.placed else None, w.nz.copy() if w.placed else None,
+                w.p0.copy() if w.placed else None, w.nz.copy() if w.placed else None, self.ws.proposal(self.frame_id, rid),
             )
             for rid, w in self.working.items()
         )
@@ -296,6 +296,7 @@ class LabelingSession(UndoRedo, Suggestions):
 
     def _edit(self, roi_id: str, p0: np.ndarray, nz: np.ndarray, coalesce: bool = False) -> None:
         assert self.frame_id is not None
+        self.ws.make_real(self.frame_id, roi_id)  # the tool placed on a proposal: a real ROI
         w = self.working[roi_id]
         stack = self._undo[self.frame_id]
         if coalesce and stack and stack[-1].kind == "edit" and stack[-1].roi_id == roi_id:
@@ -360,7 +361,9 @@ class LabelingSession(UndoRedo, Suggestions):
             self._say(Say.NOTHING_TO_SAVE_NO_ROI, "warning")
         else:
             w = self.working.get(self.selected) if self.selected else None
-            if w is not None and w.status in DECIDED:
+            if w is not None and self.ws.make_real(self.frame_id, self.selected):
+                self._say(Say.PROPOSAL_KEPT, roi=self.selected)
+            elif w is not None and w.status in DECIDED:
                 self._say(Say.NOTHING_TO_SAVE_UNCHANGED, roi=self.selected, status=w.status)
             elif w is not None and w.suggested:
                 self._say(Say.SUGGESTION_NOT_ACCEPTED, "warning", roi=self.selected, model=w.suggested)

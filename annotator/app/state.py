@@ -58,6 +58,7 @@ class Say(str, enum.Enum):
     SUGGESTION_ACCEPTED = "suggestion_accepted"  # model, roi
     NOT_SAVED_OUTSIDE_CROP = "not_saved_outside_crop"  # roi, mm, radius_m: a label's P0 outside its crop sphere
     FRAME_SKIPPED = "frame_skipped"  # frame, reason: its cloud cannot be read (a damaged frame file)
+    PROPOSAL_KEPT = "proposal_kept"  # roi: a detector's proposed ROI made a real one (accepted or saved)
 
 
 @dataclass(frozen=True)
@@ -80,7 +81,8 @@ class Message:
 @dataclass(frozen=True)
 class RoiView:
     """One ROI as drawn: ``center`` (3,) m; ``status`` the saved one (None = unlabeled);
-    ``p0`` / ``nz`` the working plane (None where nobody placed one)."""
+    ``p0`` / ``nz`` the working plane (None where nobody placed one); ``proposal`` a detector's
+    proposal (``.model``, ``.score``) while the ROI is one, not yet in the store."""
 
     roi_id: str
     center: np.ndarray
@@ -89,6 +91,7 @@ class RoiView:
     comment: str
     p0: np.ndarray | None
     nz: np.ndarray | None
+    proposal: Any = None
 
 
 @dataclass(frozen=True)

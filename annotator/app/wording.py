@@ -55,6 +55,7 @@ DESKTOP: dict[Say, str] = {
         "move the tool inside it"
     ),
     Say.FRAME_SKIPPED: "frame {frame} skipped: {reason}",
+    Say.PROPOSAL_KEPT: "kept the proposed {roi} as an ROI; click the ear or drag the tool to label it",
 }
 
 

@@ -43,6 +43,10 @@ class LabelingWorkspace(FrameCache):
     ``crop_radius_m`` is the crop radius drawn and checked (the training set's; 0.15 m default).
     ``suggestions`` (round 1 only): a model's starting plane per (frame, ROI), shown on ROIs the
     labeler has not labelled; ``order="uncertainty"`` opens the most uncertain frames first.
+    ``proposals`` (any round: they carry no plane): a detector's ROIs per (frame, ROI id), shown
+    as ROIs of their frames but not in the store until a labeler makes one real
+    (:meth:`make_real`: accepting it, placing the tool on it, saving it or any label written to
+    it) or dismisses it; one within 3 cm of a real ROI is that ROI's ear and is not shown.
     """
 
     def __init__(
@@ -56,6 +60,7 @@ class LabelingWorkspace(FrameCache):
         prefetch: bool = True,
         suggestions: dict[tuple[str, str], Any] | None = None,
         order: str = "store",
+        proposals: dict[tuple[str, str], Any] | None = None,
     ) -> None:
         from annotator.store import LabelStore
 
@@ -72,6 +77,8 @@ class LabelingWorkspace(FrameCache):
             raise AnnotatorError("--order uncertainty needs the model's suggestions (--suggest RUN)")
         #: (frame_id, roi_id) -> a model's starting plane (annotator.model.suggest.Suggestion).
         self.suggestions = dict(suggestions or {})
+        #: (frame_id, roi_id) -> a detector's proposal (annotator.model.detect_store.Proposal).
+        self.proposals = dict(proposals or {})
         self.store_path = Path(store_path)
         if not self.store_path.exists():
             raise AnnotatorError(f"{self.store_path}: no such store (create one with `annotator import` or `make sample`)")
@@ -142,6 +149,14 @@ class LabelingWorkspace(FrameCache):
         rois: dict[str, dict[str, np.ndarray]] = collections.defaultdict(dict)
         for roi in self.store.rois():
             rois[roi.frame_id][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
+        from annotator.model.detector import SAME_EAR_M
+
+        for (fid, rid), p in list(self.proposals.items()):
+            real = rois.get(fid, {})
+            if rid in real:  # made real here, or the id taken meanwhile: no longer a proposal
+                del self.proposals[(fid, rid)]
+            elif all(np.linalg.norm(c - p.center) >= SAME_EAR_M for c in real.values()):
+                rois[fid][rid] = np.asarray(p.center, dtype=np.float64)
         self._rois = rois
         self._labels = {}
 
@@ -196,11 +211,30 @@ class LabelingWorkspace(FrameCache):
         with self.lock:
             return [(i, fid, self.statuses(fid, annotator)) for i, fid in enumerate(self.order)]
 
+    def proposal(self, fid: str, roi_id: str) -> Any | None:
+        """The detector's proposal shown as ROI ``roi_id`` of ``fid`` (not in the store yet), or None."""
+        with self.lock:
+            p = self.proposals.get((fid, roi_id))
+            return p if p is not None and roi_id in self._rois.get(fid, {}) else None
+
+    def make_real(self, fid: str, roi_id: str) -> bool:
+        """Add proposal ``roi_id`` to the store as an ROI (provenance ``model:NAME``); False where
+        it is no proposal (a real ROI, or one another process added meanwhile)."""
+        with self.lock:
+            self.refresh()
+            p = self.proposal(fid, roi_id)
+            if p is None:
+                return False
+            self.store.add_roi(fid, roi_id, center=tuple(float(c) for c in p.center), provenance=f"model:{p.model}")
+            del self.proposals[(fid, roi_id)]
+            return True
+
     def write(
         self, fid: str, roi_id: str, p0: Any, nz: Any, status: str, comment: str, provenance: str, annotator: str
     ) -> Any:
-        """Append a demonstration (durable on return) and index it."""
+        """Append a demonstration (durable on return) and index it (a proposal becomes real first)."""
         with self.lock:
+            self.make_real(fid, roi_id)
             demo = self.store.add_demonstration(
                 fid, roi_id,
                 None if p0 is None else np.asarray(p0, dtype=np.float64),
@@ -221,8 +255,12 @@ class LabelingWorkspace(FrameCache):
             return roi.roi_id
 
     def delete_empty_roi(self, fid: str, roi_id: str) -> bool:
-        """Remove an ROI without live labels (the store refuses otherwise: then False)."""
+        """Remove an ROI without live labels (the store refuses otherwise: then False); a
+        proposal is dismissed."""
         with self.lock:
+            if self.proposals.pop((fid, roi_id), None) is not None:
+                self._rois[fid].pop(roi_id, None)
+                return True
             try:
                 self.store.delete_roi(fid, roi_id)
             except StoreError:

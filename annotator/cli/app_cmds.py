@@ -7,6 +7,8 @@ from typing import Annotated, Callable, Literal
 
 import tyro
 
+from annotator.model.detector import DEFAULT_THRESHOLD
+
 __all__ = ["COMMANDS", "review", "serve"]
 
 #: An option given once per value (``--token alice=A --token bob=B``): each one is kept (a plain
@@ -32,6 +34,8 @@ def serve(
     suggest: Path | None = None,
     suggest_model: str | None = None,
     order: Literal["store", "uncertainty"] = "store",
+    detect: Path | None = None,
+    detect_threshold: float = DEFAULT_THRESHOLD,
 ) -> int:
     """Label cutting planes in the browser: open the printed URL, click an ear, drag the tool, save.
 
@@ -52,6 +56,8 @@ def serve(
         suggest_model: Like --suggest, from predictions already in the store (`annotator predict ... --model-id ID`).
         order: Frame order: the store's, or `uncertainty` (the model's most uncertain ears first; needs --suggest).
         regenerate_cert: With --https: make a new self-signed certificate and key even if the kept pair is good (a damaged or mismatched pair is remade anyway).
+        detect: A detector run (`annotator train-detector`): frames without ROIs open with its proposed ROIs (orange); one becomes an ROI of the store when you accept it (P), place the tool on it or save it; Delete dismisses it. With --suggest, a proposed ear also starts at the model's plane. Allowed in blind rounds (a proposal carries no plane).
+        detect_threshold: The score (0-1) a detection needs to be proposed.
         https: Serve the VR page over https with a self-signed certificate (made once) so a headset on the network has the secure context WebXR needs; a Quest on USB can use `adb reverse` and plain http://localhost instead (docs/vr.md).
     """
     from annotator.app.labeling import LabelingApp
@@ -61,14 +67,16 @@ def serve(
         from annotator.model.crop import crop_spec_of
 
         crop_radius = crop_spec_of(crop_from).radius_m
-    suggestions = _suggestions(store, round, suggest, suggest_model, crop_radius)
+    proposals = _proposals(store, detect, detect_threshold)
+    suggestions = _suggestions(store, round, suggest, suggest_model, crop_radius, proposals)
     if suggest is not None and crop_from is None:
         from annotator.model.crop import crop_spec_of
 
         crop_radius = crop_spec_of(suggest).radius_m  # draw the crop the suggesting model sees
     warn_if_exposed(host)
     app = LabelingApp(store, annotator, round, host=host, port=port, seed=seed, crop_radius_m=crop_radius,
-                      tokens=token, allow_origins=allow_origin, suggestions=suggestions, order=order)
+                      tokens=token, allow_origins=allow_origin, suggestions=suggestions, order=order,
+                      proposals=proposals)
     vr_page = None
     try:
         if vr:
@@ -138,9 +146,29 @@ def _certificate_hosts(host: str) -> list[str]:
     return [n for n in dict.fromkeys(names) if n and not n.startswith("127.")]
 
 
-def _suggestions(store: Path, round: int, run: Path | None, model_id: str | None, radius_m: float) -> dict | None:
-    """The model's suggestions for every ROI of ``store``, computed once at start-up (a batch;
-    opening a frame then only looks them up)."""
+def _proposals(store: Path, run: Path | None, threshold: float) -> dict | None:
+    """The detector's proposed ROIs of the frames of ``store`` without ROIs, found once at start-up."""
+    import time
+
+    if run is None:
+        return None
+    from annotator.model.detect_store import proposals, skip_notice
+    from annotator.store import LabelStore
+
+    t0 = time.perf_counter()
+    with LabelStore(store, readonly=True) as s:
+        out, rep = proposals(run, s, threshold)
+    if rep.skipped:
+        print(skip_notice(rep.skipped), flush=True)
+    print(f"annotator: {len(out)} proposed ROIs by {rep.name} on {len(rep.ms)} frames without ROIs "
+          f"in {time.perf_counter() - t0:.1f} s", flush=True)
+    return out
+
+
+def _suggestions(store: Path, round: int, run: Path | None, model_id: str | None, radius_m: float,
+                 proposals: dict | None = None) -> dict | None:
+    """The model's suggestions for every ROI of ``store`` (and every proposed ROI), computed once
+    at start-up (a batch; opening a frame then only looks them up)."""
     import time
 
     from annotator.errors import AnnotatorError
@@ -160,7 +188,13 @@ def _suggestions(store: Path, round: int, run: Path | None, model_id: str | None
 
     t0 = time.perf_counter()
     with LabelStore(store, readonly=True) as s:
-        out = suggestions_from_predictions(s, model_id, radius_m) if model_id is not None else run_suggest(run, s)
+        if model_id is not None:
+            out = suggestions_from_predictions(s, model_id, radius_m)
+        else:
+            from annotator.store import Roi
+
+            extra = [Roi(fid, rid, p.center) for (fid, rid), p in (proposals or {}).items()]
+            out = run_suggest(run, s, extra=extra)
     print(f"annotator: {len(out)} suggestions by {model_id or Path(run).name} in {time.perf_counter() - t0:.1f} s", flush=True)
     return out
 

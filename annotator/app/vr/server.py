@@ -92,6 +92,7 @@ def state_message(state: Any, cloud_seq: int) -> dict:
                 "comment": r.comment,
                 "p0": _vec(r.p0),  # its working plane: placed or saved by this labeler, else None
                 "nz": _vec(r.nz),
+                "proposed": r.proposal is not None,
             }
             for r in state.rois
         ],

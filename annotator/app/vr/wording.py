@@ -27,6 +27,7 @@ VR: dict[Say, str] = {
         "the ray missed the cloud (nearest point {miss_mm:.0f} mm from it, more than "
         "{spacings:g} point spacings = {tol_mm:.1f} mm): nothing moved"
     ),
+    Say.PROPOSAL_KEPT: "kept the proposed {roi} as an ROI; grab the tool or aim at the ear and pull the trigger to label it",
     Say.NO_ROI_TO_MOVE: "no ROI on this frame: aim at an ear and pull the trigger to add one",
     Say.NOTHING_TO_SAVE_NO_ROI: "nothing to save: this frame has no ROI yet (aim at an ear and pull the trigger)",
     Say.SUGGESTION_NOT_ACCEPTED: (
