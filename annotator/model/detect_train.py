@@ -25,7 +25,7 @@ each side), a horizontal flip (x mirrored), depth noise along each pixel's ray (
 dropped pixels (0-5 %), a cut-out rectangle away from the ears, brightness / contrast / colour
 gains, and no colour at all (20 % of the samples, so the detector also works without colour).
 
-**Clutter** (:mod:`annotator.model.detect_clutter`): 7 samples in 10 get random objects (walls,
+**Clutter** (:mod:`annotator.model.detect_clutter`): 7 samples in 10 (``clutter``) get random objects (walls,
 boxes, spheres, cylinders, some skin-coloured) drawn in, never in front of an ear: a store of
 heads on a belt alone teaches that anything sticking out is an ear.
 
@@ -81,6 +81,7 @@ class DetectTrainConfig:
     crop: tuple[int, int] = (128, 160)
     workers: int = 1
     average: float = 0.25
+    clutter: float = 0.7
     seed: int = 0
     threads: int = 0
     name: str = ""
@@ -170,7 +171,8 @@ class _Frames:
             self.items.append((t.ears.copy(), pix(t.ears), pix(t.ignore)))
 
 
-def _augment(grid, colors, intr, ears, ears_pix, ign_pix, rng, on: bool, crop: tuple[int, int] | None):
+def _augment(grid, colors, intr, ears, ears_pix, ign_pix, rng, on: bool, crop: tuple[int, int] | None,
+             clutter: float = 0.7):
     """One augmented sample: (grid (h, w, 3), colours float (h, w, 3) or None, ears (k, 3) m,
     ears' (u, v, zoom) (k, 3), ignored (u, v, zoom) (m, 3)); see the module docstring.
     ``crop``: (rows, cols) of the window cut out (around an ear 3 times in 4); only the window's
@@ -226,7 +228,7 @@ def _augment(grid, colors, intr, ears, ears_pix, ign_pix, rng, on: bool, crop: t
     col = None
     if colors is not None and rng.random() > 0.2:
         col = colors[rows][:, cols].astype(np.float32) / 255.0
-    if rng.random() < 0.7:
+    if rng.random() < clutter:
         yy, xx = np.mgrid[0:ch, 0:cw]
         protect = np.zeros((ch, cw), bool)
         for c, (u, v, _) in zip(ears, ep):
@@ -312,7 +314,7 @@ def _batch(frames: _Frames, idx, rng, cfg: DetectTrainConfig):
     for i in idx:
         ears, ep, ip = frames.items[i]
         g, c, e, ep2, ip2 = _augment(frames.grids[i], frames.colors[i], frames.intr[i], ears, ep, ip, rng, cfg.augment,
-                                     tuple(cfg.crop) if cfg.crop else None)
+                                     tuple(cfg.crop) if cfg.crop else None, cfg.clutter)
         h, w = g.shape[:2]
         ho, wo = -(-h // OUT_STRIDE), -(-w // OUT_STRIDE)
         hm, wt, rg = _targets(g, e, ep2, ip2, ho, wo)
