@@ -13,7 +13,7 @@ PORT ?= 8080
 TEST_JOBS ?= 2
 ANNOTATOR ?= demo
 
-.PHONY: install demo test bench chromium sample clean vr
+.PHONY: install demo test bench chromium sample detector clean vr
 
 $(STAMP): pyproject.toml Makefile
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -65,6 +65,16 @@ bench: $(STAMP)
 
 sample: $(STAMP)
 	$(BIN)/annotator synth --preset sample --out $(SAMPLE) --overwrite
+
+# The committed ear detector (docs/detector.md): trained on 40 synthetic animals (dataset seed 0;
+# the sample store's animals and the evaluation's seed-1 animals are others). Training on CPU
+# is deterministic on one machine, not across CPUs.
+DETECTOR := datasets/detector
+detector: $(STAMP)
+	mkdir -p runs/detector-data
+	$(BIN)/annotator synth --preset none --n-animals 40 --out runs/detector-data/train40.h5 --overwrite
+	$(BIN)/annotator train-detector runs/detector-data/train40.h5 --out $(DETECTOR) --rois references --overwrite
+	rm -f $(DETECTOR)/loss.png
 
 clean:
 	rm -rf $(VENV) .pytest_cache build *.egg-info

@@ -24,7 +24,7 @@ def train_detector(
     annotator: Optional[str] = None,
     round: Optional[int] = None,
     negatives: Many = (),
-    epochs: int = 200,
+    epochs: int = 150,
     batch_size: int = 8,
     lr: float = 3e-3,
     width: int = 16,

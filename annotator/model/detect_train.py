@@ -68,7 +68,7 @@ _LOG_FIELDS = ["epoch", "loss", "heat_loss", "offset_loss", "lr", "seconds"]
 class DetectTrainConfig:
     """Training settings; the defaults are the recipe measured in docs/detector.md."""
 
-    epochs: int = 200
+    epochs: int = 150
     batch_size: int = 8
     lr: float = 3e-3
     weight_decay: float = 1e-4
