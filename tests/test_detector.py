@@ -209,7 +209,6 @@ def test_evaluate_detector_reports_recall_precision_and_the_plane_error(plane_ru
     assert code == 0 and r["n_frames"] == 24 and r["n_ears"] == 47
     assert r["true_positives"] + len(r["missed"]) == r["n_ears"]
     assert r["true_positives"] + r["false_positives"] == r["n_detections"]
-    print(sorted(r))
     code, _, err = run_cli(["evaluate-detector", tmp_path / "nothing", SAMPLE], capsys)
     assert code == 2 and "no detector here" in err
 
