@@ -12,13 +12,13 @@ import pytest
 from annotator.app.labeling import LabelingApp
 from annotator.model.detect_store import proposals
 from annotator.store import LabelStore
-from viser_client import CHROMIUM, CHROMIUM_ARGS, eventually
+from viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices, eventually
 
 REPO = Path(__file__).resolve().parent.parent
 SAMPLE = REPO / "datasets" / "sample" / "sample.h5"
 RUN = REPO / "datasets" / "detector"
 
-pytestmark = [pytest.mark.browser, pytest.mark.numerics, pytest.mark.timeout(120)]
+pytestmark = [pytest.mark.browser, pytest.mark.numerics, pytest.mark.timeout(400)]  # a hang guard; includes waiting for the browser lock (conftest)
 
 
 def test_proposals_in_chromium(tmp_path: Path, artifacts_dir: Path):
@@ -41,9 +41,9 @@ def test_proposals_in_chromium(tmp_path: Path, artifacts_dir: Path):
             page.goto(app.url())
             page.get_by_text("Connected").first.wait_for(timeout=30_000)
             page.get_by_text("Proposed by detector").first.wait_for(timeout=30_000)
-            sess = eventually(lambda: next(iter(app.clients.values()), None), what="browser")
+            sess = eventually(lambda: next(iter(app.clients.values()), None), timeout=30.0, what="browser")
             sess.wait_idle()
-            eventually(lambda: _dismiss_notifications(page) == 0, timeout=30.0, what="no notification left")
+            dismiss_notices(page)  # "software WebGL" notice: not part of the app
             eventually(lambda: len(sess._proposed) > 0, timeout=30.0, what="the proposal spheres")
             sess.wait_idle()
             _two_frames_drawn(page)  # the camera preset and the spheres have reached the canvas
@@ -59,17 +59,6 @@ def test_proposals_in_chromium(tmp_path: Path, artifacts_dir: Path):
             browser.close()
     finally:
         app.stop()
-
-
-def _dismiss_notifications(page) -> int:
-    """Close Mantine's notifications (the "software WebGL" notice: not part of the app) from
-    the page's own JS (a Playwright click on a close button races its slide-in animation);
-    returns how many were still there."""
-    return page.evaluate("""() => {
-        const left = document.querySelectorAll('.mantine-Notification-root');
-        document.querySelectorAll('.mantine-Notification-closeButton').forEach(b => b.click());
-        return left.length;
-    }""")
 
 
 def _two_frames_drawn(page) -> None:
