@@ -70,7 +70,7 @@ def test_accepting_placing_or_saving_makes_a_proposal_real(store):
         s = ws.open_session("alice")
         s.open(0)
         st = s.accept_suggestion()  # P on a proposal without a suggestion: keep it as an ROI
-        assert "accepted the proposed det1" in st.messages[0].text
+        assert "kept the proposed det1 as an ROI" in st.messages[0].text  # P and a save say the same
         r = rois(path)[(ids[0], "det1")]
         assert r.provenance == "model:det-a" and demos(path) == []
         np.testing.assert_array_equal(r.center, [-0.05, 0.0, 0.92])
