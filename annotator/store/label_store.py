@@ -648,7 +648,7 @@ class LabelStore:
         with self._mutex:
             if frame_id is not None:
                 self._frame(frame_id)
-                return [r for (f, _), r in self._state.rois.items() if f == frame_id]
+                return list(self._state.rois_of.get(frame_id, {}).values())  # an index: O(ROIs of the frame)
             return list(self._state.rois.values())
 
     def delete_roi(self, frame_id: str, roi_id: str) -> None:

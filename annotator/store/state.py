@@ -27,6 +27,7 @@ class StoreState:
         self.frames: dict[str, dict] = {}  # frame_id -> frame record (journal form), insertion order
         self.infos: dict[str, FrameInfo] = {}
         self.rois: dict[tuple[str, str], Roi] = {}
+        self.rois_of: dict[str, dict[str, Roi]] = {}  # frame_id -> roi_id -> Roi (the same ROIs, by frame)
         self.refs: dict[tuple[str, str], Reference] = {}
         self.demos: list[Demonstration] = []  # every version, in append order
         self.demo_uids: set[str] = set()
@@ -47,8 +48,10 @@ class StoreState:
         elif kind == "roi":
             roi = roi_from_dict(rec)
             self.rois[(roi.frame_id, roi.roi_id)] = roi
+            self.rois_of.setdefault(roi.frame_id, {})[roi.roi_id] = roi
         elif kind == "roi_del":
             self.rois.pop((rec["frame_id"], rec["roi_id"]), None)
+            self.rois_of.get(rec["frame_id"], {}).pop(rec["roi_id"], None)
         elif kind == "ref":
             ref = ref_from_dict(rec)
             self.refs[(ref.frame_id, ref.roi_id)] = ref
