@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import h5py
 import numpy as np
 import pytest
@@ -123,3 +125,56 @@ def test_errors_name_what_is_wrong(store, tmp_path, capsys):
     rep = export_store(path, tmp_path / "z.h5", spec=CropSpec(n_points=64), round=1)
     assert any("far" in r and "only 0 valid points" in r for r in rep.refused)
     assert rep.n_samples == 24
+
+
+# ---------------------------------------------------------------- streaming (issue 27)
+
+
+def test_streamed_export_writes_the_file_the_in_memory_path_writes(store, tmp_path):
+    """export_store streams one frame at a time (with worker processes too); the file is the one
+    build_trainset writes from collect_sources, which holds every frame: byte for byte, on this
+    machine, in this process (no float is compared across machines)."""
+    from annotator.model.export import build_trainset, collect_sources
+    from annotator.store.exchange import select_labels
+
+    path, _ = store
+    spec = CropSpec(n_points=128)
+    for kw in ({"round": 1}, {"labels": "references", "round": None, "seed": 5}):
+        with LabelStore(path, readonly=True) as s:
+            sel = None if kw.get("labels") == "references" else select_labels(s, round=1)
+            src = collect_sources(s, kw.get("labels", "demonstrations"), None, kw.get("round"), seed=kw.get("seed", 0),
+                                  selection=sel)
+        built, _ = build_trainset(src, spec, seed=kw.get("seed", 0))
+        built.attrs["label_counts"] = json.dumps(sel.counts(zip(built.samples["frame_id"], built.samples["roi"]))
+                                                 if sel else [{"annotator": "", "round": 0, "kind": "reference",
+                                                               "samples": len(built)}])
+        what = "references" if sel is None else "demonstrations annotator=None round=1 mean=False include_models=False"
+        built.write(tmp_path / "memory.h5", label_source=f"{path.name}: {what}")
+        export_store(path, tmp_path / "stream.h5", spec=spec, **kw)
+        assert (tmp_path / "stream.h5").read_bytes() == (tmp_path / "memory.h5").read_bytes()
+    export_store(path, tmp_path / "two.h5", spec=spec, workers=2, **kw)
+    assert (tmp_path / "two.h5").read_bytes() == (tmp_path / "stream.h5").read_bytes()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["memory.h5", "stream.h5", "two.h5"]  # no spool left
+
+
+def _peak_bytes(fn) -> int:
+    import tracemalloc
+
+    tracemalloc.start()
+    try:
+        fn()
+        return tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+
+
+def test_export_memory_does_not_grow_with_the_frames(store, tmp_path):
+    """Peak traced memory of an export of 12 frames is that of 4 frames (one frame's cloud is
+    ~2.6 MB here: holding them all, as the export did before, adds ~21 MB)."""
+    path, _ = store
+    small = tmp_path / "small.h5"
+    make_store(small, n_groups=2)
+    spec = CropSpec(n_points=64)
+    peak4 = _peak_bytes(lambda: export_store(small, tmp_path / "a.h5", spec=spec, round=1))
+    peak12 = _peak_bytes(lambda: export_store(path, tmp_path / "b.h5", spec=spec, round=1))
+    assert peak12 < 1.15 * peak4 + 2e6, (peak4, peak12)

@@ -287,8 +287,8 @@ def test_trainset_writes_are_atomic_and_subsets_keep_the_spec(tmp_path):
     built.write(path, label_source="toy")
     before = path.read_bytes()
     bad = dict(built.samples, points=built.samples["points"][:-1] + [np.zeros((3, 3), np.float32)])
-    with pytest.raises(ValueError):  # ragged points: refused mid-write
-        write_trainset(path, bad, built.spec)
+    with pytest.raises(TrainSetError, match=r"sample 3 has points of shape \(3, 3\), the others \(64, 3\)"):
+        write_trainset(path, bad, built.spec)  # ragged points: refused mid-write
     assert path.read_bytes() == before and [p.name for p in tmp_path.iterdir()] == ["t.h5"]
     with pytest.raises(TrainSetError, match="cannot write the training set"):
         write_trainset(tmp_path / "t.h5" / "inside.h5", built.samples, built.spec)

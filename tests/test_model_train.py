@@ -254,6 +254,17 @@ def test_predict_from_yolo_detections(tmp_path):
         preds = s.predictions("det")
         assert [(p.frame_id, p.roi_id) for p in preds] == [(fids[0], "det0")]
         np.testing.assert_allclose(preds[0].crop_center, c, atol=1e-9)
+    # frames read in two worker processes: the same predictions (same process, same machine)
+    for model_id, extra in (("w1", []), ("w2", ["--workers", "2"])):
+        assert main(["predict", str(run), str(store), "--model-id", model_id, *extra]) == 0
+    assert main(["predict", str(run), str(store), "--model-id", "det2", "--roi-from", "detections",
+                 "--detections", str(d), "--workers", "2"]) == 0
+    with LabelStore(store, readonly=True) as s:
+        for a, b in (("w1", "w2"), ("det", "det2")):
+            pa, pb = s.predictions(a), s.predictions(b)
+            assert len(pa) == len(pb) > 0 and [p.roi_id for p in pa] == [p.roi_id for p in pb]
+            for x, y in zip(pa, pb):
+                assert np.array_equal(x.p0, y.p0) and np.array_equal(x.nz, y.nz) and y.inference_ms > 0
     (d / f"{fids[0]}.txt").write_text("0 1.30 0.50 0.20\n")
     assert main(["predict", str(run), str(store), "--model-id", "det", "--roi-from", "detections",
                  "--detections", str(d)]) == 2

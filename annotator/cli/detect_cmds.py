@@ -181,6 +181,7 @@ def predict(
     backend: Literal["torch", "onnx"] = "torch",
     poses: Optional[Path] = None,
     json: bool = False,
+    workers: int = 1,
 ) -> int:
     """Predict the cutting plane of every ROI and write the predictions into the store.
 
@@ -201,6 +202,7 @@ def predict(
         backend: torch (fused, preallocated) or onnx (ONNX Runtime).
         poses: Also write the planes and tool poses to this JSON file.
         json: Print the results as JSON.
+        workers: Processes that read frames while the network runs (the same predictions for any number).
     """
     import numpy as np
 
@@ -209,7 +211,8 @@ def predict(
     if detector is not None and roi_from == "demonstrations":
         roi_from = "detector"
     stages: dict = {}
-    res = predict_store(run, store, model_id, roi_from, detections, rob, backend, detector=detector, stages=stages)
+    res = predict_store(run, store, model_id, roi_from, detections, rob, backend, detector=detector, stages=stages,
+                        workers=workers)
     rows = [r.as_dict() for r in res]
     if poses:
         Path(poses).parent.mkdir(parents=True, exist_ok=True)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json as _json
+import os
 from pathlib import Path
 from typing import Callable, Literal, Optional
 
@@ -32,6 +33,7 @@ def export(
     jitter: float = 0.03,
     sampling: Literal["random", "fps"] = "random",
     seed: int = 0,
+    workers: int = 1,
 ) -> int:
     """Export labelled ROIs of a store to a training set (HDF5; layout in docs/model.md).
 
@@ -56,14 +58,14 @@ def export(
         jitter: Margin (m) of points kept around each crop for load-time crop-centre jitter.
         sampling: random (the paper) or fps (farthest-point).
         seed: Seed of the split assignment and the sampling.
+        workers: Processes that read and crop frames (the file is the same for any number).
     """
     from annotator.model.crop import CropSpec
     from annotator.model.export import export_store
 
-    spec = CropSpec(radius, points, sampling)
     rep = export_store(store, out, labels, annotator, round, mean_rounds, split,
                        (1.0 - val_fraction - test_fraction, val_fraction, test_fraction), folds, fold,
-                       spec=spec, jitter_m=jitter, seed=seed, include_models=include_models)
+                       spec=CropSpec(radius, points, sampling), jitter_m=jitter, seed=seed, include_models=include_models, workers=workers)
     print(rep)
     return 0
 
@@ -137,8 +139,6 @@ def train(
                       init_from=str(init_from) if init_from else "")
     cfg.mlp = cfg.mlp[:-1] + (width,)
     cfg.fc = tuple(fc)
-    import os
-
     res = _train(trainset, out, cfg, resume=resume, overwrite=overwrite)
     if os.environ.get("RANK", "0") != "0":
         return 0
@@ -170,8 +170,7 @@ def evaluate(
             lies off the labelled plane (along nz) or in it.
     """
     from annotator.figures import summary_table
-    from annotator.model.evaluate import evaluate as _evaluate
-    from annotator.model.evaluate import evaluate_samples
+    from annotator.model.evaluate import evaluate as _evaluate, evaluate_samples
 
     rows = evaluate_samples(run, trainset, split, checkpoint, tta=tta)
     if per_sample is not None:

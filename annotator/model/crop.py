@@ -38,11 +38,13 @@ __all__ = [
     "CropSpec",
     "bbox_center",
     "crop_center",
+    "crop_sphere",
     "crop_spec_of",
     "finite_center",
     "frame_center",
     "farthest_point_sample",
     "make_crop",
+    "sample_crop",
     "sample_indices",
     "sphere_points",
 ]
@@ -211,14 +213,24 @@ def make_crop(points: np.ndarray, center: np.ndarray, spec: CropSpec | None = No
               rng: np.random.Generator | None = None, what: str = "crop",
               min_points: int = DEFAULT_MIN_POINTS, out: np.ndarray | None = None) -> Crop:
     """Crop a sphere of ``spec.radius_m`` around ``center``, centre it on its bounding box, sample
-    ``spec.n_points`` by ``spec.sampling``.
+    ``spec.n_points`` by ``spec.sampling``: :func:`crop_sphere` then :func:`sample_crop`.
 
     ``out``: an optional (n,3) float32 buffer for the points (reused by fast inference).
     Raises CropError (naming ``what``) for a non-finite centre or fewer than ``min_points``
     valid points inside.
     """
     spec = CropSpec() if spec is None else spec
-    rng = np.random.default_rng() if rng is None else rng
+    c, inside = crop_sphere(points, center, spec, what, min_points)
+    return sample_crop(inside, c, spec, rng, out)
+
+
+def crop_sphere(points: np.ndarray, center: np.ndarray, spec: CropSpec | None = None, what: str = "crop",
+                min_points: int = DEFAULT_MIN_POINTS) -> tuple[np.ndarray, np.ndarray]:
+    """The first half of :func:`make_crop`, which needs the whole cloud: (the centre (3,) float64,
+    the finite points (M,3) float32 within ``spec.radius_m`` of it, in cloud order). Draws no
+    random numbers, so it can run apart from the sampling (export's worker processes do).
+    CropError (naming ``what``) for a non-finite centre or fewer than ``min_points`` points."""
+    spec = CropSpec() if spec is None else spec
     c = np.asarray(center, dtype=np.float64).reshape(-1)
     if c.shape != (3,) or not np.all(np.isfinite(c)):
         raise CropError(f"{what}: crop centre is not 3 finite numbers: {c.tolist()}")
@@ -228,6 +240,16 @@ def make_crop(points: np.ndarray, center: np.ndarray, spec: CropSpec | None = No
             f"{what}: only {len(inside)} valid points within {spec.radius_m:g} m of the crop centre "
             f"{np.round(c, 4).tolist()} (need at least {min_points})"
         )
+    return c, inside
+
+
+def sample_crop(inside: np.ndarray, center: np.ndarray, spec: CropSpec | None = None,
+                rng: np.random.Generator | None = None, out: np.ndarray | None = None) -> Crop:
+    """The second half of :func:`make_crop`: the sphere's points ``inside`` (from
+    :func:`crop_sphere`) centred on their bounding box and sampled with ``rng``."""
+    spec = CropSpec() if spec is None else spec
+    rng = np.random.default_rng() if rng is None else rng
+    c = np.asarray(center, dtype=np.float64).reshape(3)
     offset = bbox_center(inside)
     idx, resampled = sample_indices(len(inside), spec.n_points, rng, spec.sampling, inside)
     if out is None:

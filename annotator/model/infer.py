@@ -343,16 +343,34 @@ class EarPredictor:
             return pts[:0].reshape(-1, 3)
         return pts.reshape(h, w, 3)[v0:v1, u0:u1].reshape(-1, 3)
 
+    @staticmethod
+    def _center(center) -> np.ndarray:
+        c = np.asarray(center, dtype=np.float64).reshape(-1)
+        return c if c.shape == (3,) else np.full(3, np.nan)
+
+    def window(self, frame, center) -> np.ndarray:
+        """The points (k,3) of ``frame`` that :meth:`crop` examines for a sphere at ``center``:
+        all a crop needs of the frame (``annotator predict --workers`` reads frames elsewhere)."""
+        return self._window(frame, self._center(center))
+
     def crop(self, frame, center, what: str = "crop") -> tuple[np.ndarray, np.ndarray, bool]:
         """(points (n,3) crop frame, offset (3,) camera frame, resampled); CropError naming
         ``what`` where the sphere holds too few valid points."""
+        c = self._center(center)
+        return self.crop_window(self._window(frame, c), c, what)
+
+    def crop_window(self, window: np.ndarray, center, what: str = "crop") -> tuple[np.ndarray, np.ndarray, bool]:
+        """:meth:`crop` from the points :meth:`window` gave (the same crop, the same draws)."""
         from annotator.model.crop import make_crop
 
-        c = np.asarray(center, dtype=np.float64).reshape(-1)
-        if c.shape != (3,):
-            c = np.full(3, np.nan)
-        crop = make_crop(self._window(frame, c), c, self.spec, self.rng, what, out=self._pts)
+        crop = make_crop(window, self._center(center), self.spec, self.rng, what, out=self._pts)
         return crop.points, crop.offset, crop.resampled
+
+    def predict_window(self, window: np.ndarray, center, what: str = "crop") -> tuple[np.ndarray, np.ndarray, bool]:
+        """:meth:`predict` from the points :meth:`window` gave."""
+        pts, off, resampled = self.crop_window(window, center, what)
+        r = self.net.predict(pts)
+        return r[:3] + off, r[3:], resampled
 
     def predict(self, frame, center, what: str = "crop") -> tuple[np.ndarray, np.ndarray, bool]:
         """(P0 (3,) camera frame m, unit nz (3,), resampled) for the ear around ``center``."""

@@ -179,22 +179,68 @@ def _targets(store, roi_from: str, detections: str | Path | None) -> list[tuple[
     raise PredictError(f"unknown --roi-from {roi_from!r} (demonstrations, references, detections or detector)")
 
 
+def _frame_windows(store, job: tuple) -> tuple[str, list[tuple]]:
+    """One frame's part of a prediction (runs in a worker process where ``--workers`` > 1): per
+    target (roi, crop centre or None where a box holds no valid pixel, the points the crop
+    examines, the milliseconds that took, whether the centre came from a box). Only these leave
+    the process, not the frame."""
+    from annotator.model.crop import crop_center
+    from annotator.model.infer import EarPredictor
+
+    fid, targets, spec = job
+    frame = store.load_frame(fid)
+    cropper = EarPredictor(None, spec)
+    out = []
+    for roi, c in targets:
+        t0 = time.perf_counter()
+        box = isinstance(c, tuple)
+        if box:
+            c = box_center_3d(frame, c[1][1:])
+            if c is None:
+                out.append((roi, None, None, 0.0, box))
+                continue
+        c = crop_center(frame, c)
+        window = cropper.window(frame, c)
+        out.append((roi, c, window, (time.perf_counter() - t0) * 1000.0, box))
+    return fid, out
+
+
+def _by_frame(targets: list, spec) -> list[tuple]:
+    """Consecutive targets of one frame as one job."""
+    jobs: list[tuple] = []
+    for fid, roi, c in targets:
+        if not jobs or jobs[-1][0] != fid:
+            jobs.append((fid, [], spec))
+        jobs[-1][1].append((roi, c))
+    return jobs
+
+
 def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_from: str = "demonstrations",
                   detections: str | Path | None = None, rob=None, backend: str = "torch",
-                  progress: bool = True, detector=None, stages: dict | None = None) -> list[PoseResult]:
+                  progress: bool = True, detector=None, stages: dict | None = None,
+                  workers: int = 1) -> list[PoseResult]:
     """Predict every target ROI of the store and write the predictions under ``model_id``.
 
     ``detector`` (a run or a Detector, with ``roi_from="detector"``): the ROIs come from it (see
     the module docstring); ``stages`` (a dict) gets the per-stage times in ms: ``detect`` per
-    frame (detector only), ``crop`` and ``plane`` per ear."""
+    frame (detector only), ``crop`` and ``plane`` per ear.
+
+    Frames are read one at a time; ``workers`` > 1 reads them (and takes each crop's pixel
+    window) in that many processes while the network runs here, in target order with the one
+    random generator, so the predictions are the same for any ``workers``. ``inference_ms`` is
+    the window's time plus the crop's, sampling's and forward pass's (``crop`` includes the
+    window's)."""
     from tqdm import tqdm
 
     from annotator.geometry import DEFAULT_ROB, RollUndefinedError, as_vec3, tool_pose
-    from annotator.model.crop import CropError, crop_center
+    from annotator.model._parallel import map_frames
+    from annotator.model.crop import CropError
     from annotator.store import LabelStore, PredictionIn
 
     if not model_id:
         raise PredictError("--model-id must not be empty")
+    if int(workers) < 1:
+        raise PredictError(f"--workers must be at least 1, got {workers}")
     if not Path(store_path).exists():  # predict writes into an existing store, never a new one
         raise PredictError(f"{store_path}: no such store")
     rob = as_vec3(DEFAULT_ROB if rob is None else rob, "--rob")  # GeometryError, an AnnotatorError
@@ -212,41 +258,40 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
         else:
             targets = _targets(store, roi_from, detections)
         existing = {(r.frame_id, r.roi_id) for r in store.rois()}
-        frame, frame_id = None, None
-        for fid, roi, c in tqdm(targets, desc="predict", unit="ear", disable=not progress):
-            if fid != frame_id:
-                frame, frame_id = store.load_frame(fid), fid
-            if isinstance(c, tuple):
-                c = box_center_3d(frame, c[1][1:])
+        bar = tqdm(total=len(targets), desc="predict", unit="ear", disable=not progress)
+        for fid, windows in map_frames(store, _frame_windows, _by_frame(targets, pred.spec), workers):
+            for roi, c, window, window_ms, box in windows:
+                bar.update(1)
                 if c is None:
                     print(f"annotator: warning: frame {fid} {roi}: no valid pixel in the box; skipped")
                     continue
-                if (fid, roi) not in existing:
+                if box and (fid, roi) not in existing:
                     store.add_roi(fid, roi, center=tuple(float(v) for v in c))
-            c = crop_center(frame, c)
-            t0 = time.perf_counter()
-            try:
-                pts, off, resampled = pred.crop(frame, c, what=f"frame {fid} roi {roi}")
-            except CropError as exc:
-                print(f"annotator: warning: {exc}; skipped")
-                continue
-            t1 = time.perf_counter()
-            r = pred.net.predict(pts)
-            p0, nz = r[:3] + off, r[3:]
-            t2 = time.perf_counter()
-            ms = (t2 - t0) * 1000.0
-            stages.setdefault("crop", []).append((t1 - t0) * 1000.0)
-            stages.setdefault("plane", []).append((t2 - t1) * 1000.0)
-            pos = quat = why = None
-            try:
-                pos, quat = tool_pose(p0, nz, rob)
-            except RollUndefinedError as exc:  # the geometry policy: the plane stands, no pose
-                why = str(exc)
-                print(f"annotator: warning: frame {fid} roi {roi}: no tool pose: {why}")
-            results.append(PoseResult(fid, roi, p0, nz, pos, quat, ms, np.asarray(c, float), resampled, why,
-                                      (t1 - t0) * 1000.0, (t2 - t1) * 1000.0))
-            rows.append(PredictionIn(frame_id=fid, roi_id=roi, p0=p0, nz=nz, inference_ms=ms,
-                                     crop_center=tuple(float(v) for v in c)))
+                t0 = time.perf_counter()
+                try:
+                    pts, off, resampled = pred.crop_window(window, c, what=f"frame {fid} roi {roi}")
+                except CropError as exc:
+                    print(f"annotator: warning: {exc}; skipped")
+                    continue
+                t1 = time.perf_counter()
+                r = pred.net.predict(pts)
+                p0, nz = r[:3] + off, r[3:]
+                t2 = time.perf_counter()
+                crop_ms, plane_ms = window_ms + (t1 - t0) * 1000.0, (t2 - t1) * 1000.0
+                ms = crop_ms + plane_ms
+                stages.setdefault("crop", []).append(crop_ms)
+                stages.setdefault("plane", []).append(plane_ms)
+                pos = quat = why = None
+                try:
+                    pos, quat = tool_pose(p0, nz, rob)
+                except RollUndefinedError as exc:  # the geometry policy: the plane stands, no pose
+                    why = str(exc)
+                    print(f"annotator: warning: frame {fid} roi {roi}: no tool pose: {why}")
+                results.append(PoseResult(fid, roi, p0, nz, pos, quat, ms, np.asarray(c, float), resampled, why,
+                                          crop_ms, plane_ms))
+                rows.append(PredictionIn(frame_id=fid, roi_id=roi, p0=p0, nz=nz, inference_ms=ms,
+                                         crop_center=tuple(float(v) for v in c)))
+        bar.close()
         if not rows:
             raise PredictError("no ROI could be predicted")
         store.add_predictions(model_id, rows)

@@ -37,7 +37,7 @@ import numpy as np
 from annotator.errors import AnnotatorError
 from annotator.model.crop import CropError, CropSpec
 
-__all__ = ["FORMAT", "VERSION", "SAMPLE_KEYS", "TrainSetError", "read_crop_spec", "read_trainset",
+__all__ = ["FORMAT", "VERSION", "SAMPLE_KEYS", "TrainSetError", "TrainSetWriter", "read_crop_spec", "read_trainset",
            "subset_trainset", "write_trainset"]
 
 FORMAT = "annotator-trainset"
@@ -63,52 +63,144 @@ def write_trainset(path: str | Path, samples: dict, spec: CropSpec, attrs: dict 
     plus ``pool``, a sequence of (m_i, 3) arrays (points relative to ``crop_center``).
     ``spec``: the crop spec the samples were made with. ``attrs``: further file attributes
     (``jitter_m``, ``seed``, ``label_source``, ...); format, version, spec and mirror axis are
-    set here.
+    set here. The same file as :class:`TrainSetWriter` writes from the same samples.
     """
-    import h5py
-
-    from annotator.atomic import commit_tmp
-
     path = Path(path)
     n = len(samples["p0"])
     if n == 0:
         raise TrainSetError(f"{path}: nothing to write (no usable labelled samples)")
-    counts = np.array([len(p) for p in samples["pool"]], dtype=np.int64)
-    starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.int64)
-    s = h5py.string_dtype()
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with h5py.File(tmp, "w") as f:
-            f.attrs.update({"label_source": "", **(attrs or {})})
-            f.attrs.update(spec.as_dict())
-            f.attrs["format"] = FORMAT
-            f.attrs["version"] = VERSION
-            f.attrs["mirror_axis"] = "x"
-            for key in SAMPLE_KEYS:
-                if key not in samples:
-                    continue
-                if key in _STRINGS:
-                    f.create_dataset(key, data=np.array(list(samples[key]), dtype=object), dtype=s)
-                    continue
-                data = np.asarray(np.stack(samples[key]) if key in ("points", "p0", "nz", "offset", "crop_center")
-                                  else samples[key], dtype=_DTYPES[key])
-                if key == "points":
-                    f.create_dataset(key, data=data, compression="gzip")
-                else:
-                    f[key] = data
-            pool = np.concatenate([np.asarray(p, dtype=np.float32).reshape(-1, 3) for p in samples["pool"]])
-            f.create_dataset("pool/points", data=pool, compression="gzip")
-            f["pool/start"] = starts
-            f["pool/count"] = counts
-        commit_tmp(tmp, path)
-    except OSError as exc:
-        _discard(tmp)
-        raise TrainSetError(f"{path}: cannot write the training set ({exc})") from exc
-    except BaseException:
-        _discard(tmp)
-        raise
-    return path
+    with TrainSetWriter(path, spec, with_n_in_sphere="n_in_sphere" in samples) as w:
+        for i in range(n):
+            w.add(**{k: samples[k][i] for k in SAMPLE_KEYS if k in samples}, pool=samples["pool"][i])
+        return w.commit(attrs)
+
+
+class TrainSetWriter:
+    """A training set written one sample at a time, in bounded memory: the crops' points and
+    pools go to two unnamed temporary files beside ``path`` (removed whatever happens), the
+    small per-sample fields stay in memory; :meth:`commit` writes the file atomically (the
+    layout above, byte for byte what :func:`write_trainset` writes from the same samples,
+    copied into HDF5 a few MiB at a time). Use it as a context manager: leaving the block
+    without a commit discards everything."""
+
+    def __init__(self, path: str | Path, spec: CropSpec, *, with_n_in_sphere: bool = True) -> None:
+        import tempfile
+
+        self.path = Path(path)
+        self.spec = spec
+        self._keys = [k for k in SAMPLE_KEYS if k != "points" and (with_n_in_sphere or k != "n_in_sphere")]
+        self._cols: dict[str, list] = {k: [] for k in self._keys}
+        self._counts: list[int] = []
+        self._n_points: int | None = None
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._points = tempfile.TemporaryFile(dir=self.path.parent, prefix=f".{self.path.name}.", suffix=".points")
+            self._pool = tempfile.TemporaryFile(dir=self.path.parent, prefix=f".{self.path.name}.", suffix=".pool")
+        except OSError as exc:
+            raise TrainSetError(f"{self.path}: cannot write the training set ({exc})") from exc
+
+    def __len__(self) -> int:
+        return len(self._counts)
+
+    def __enter__(self) -> "TrainSetWriter":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """Drop the temporary files (after a commit, or to discard)."""
+        self._points.close()
+        self._pool.close()
+
+    def add(self, points, p0, nz, offset, crop_center, frame_id, roi, group, split, resampled, pool,
+            n_in_sphere=None) -> None:
+        """One sample (the :data:`SAMPLE_KEYS` and its pool, as in :func:`write_trainset`)."""
+        pts = np.ascontiguousarray(points, dtype=np.float32)
+        if self._n_points is None:
+            self._n_points = len(pts)
+        if pts.shape != (self._n_points, 3):
+            raise TrainSetError(f"{self.path}: sample {len(self)} has points of shape {pts.shape}, "
+                                f"the others ({self._n_points}, 3)")
+        pl = np.ascontiguousarray(np.asarray(pool, dtype=np.float32).reshape(-1, 3))
+        try:
+            self._points.write(pts.tobytes())
+            self._pool.write(pl.tobytes())
+        except OSError as exc:
+            raise TrainSetError(f"{self.path}: cannot write the training set ({exc})") from exc
+        row = {"p0": p0, "nz": nz, "offset": offset, "crop_center": crop_center, "frame_id": frame_id, "roi": roi,
+               "group": group, "split": split, "n_in_sphere": n_in_sphere, "resampled": resampled}
+        for k in self._keys:
+            self._cols[k].append(row[k])
+        self._counts.append(len(pl))
+
+    def commit(self, attrs: dict | None = None) -> Path:
+        """Write the file (``attrs`` as in :func:`write_trainset`) atomically; TrainSetError when
+        there is no sample or the file cannot be written."""
+        import h5py
+
+        from annotator.atomic import commit_tmp
+
+        path, n = self.path, len(self)
+        if n == 0:
+            raise TrainSetError(f"{path}: nothing to write (no usable labelled samples)")
+        counts = np.array(self._counts, dtype=np.int64)
+        starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.int64)
+        s = h5py.string_dtype()
+        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+        try:
+            with h5py.File(tmp, "w") as f:
+                f.attrs.update({"label_source": "", **(attrs or {})})
+                f.attrs.update(self.spec.as_dict())
+                f.attrs["format"] = FORMAT
+                f.attrs["version"] = VERSION
+                f.attrs["mirror_axis"] = "x"
+                for key in SAMPLE_KEYS:
+                    if key == "points":
+                        ds = f.create_dataset(key, shape=(n, self._n_points, 3), dtype=np.float32, compression="gzip")
+                        _copy_spool(self._points, ds)
+                    elif key not in self._cols:
+                        continue
+                    elif key in _STRINGS:
+                        f.create_dataset(key, data=np.array(list(self._cols[key]), dtype=object), dtype=s)
+                    else:
+                        vals = self._cols[key]
+                        f[key] = np.asarray(np.stack(vals) if key in ("p0", "nz", "offset", "crop_center") else vals,
+                                            dtype=_DTYPES[key])
+                ds = f.create_dataset("pool/points", shape=(int(counts.sum()), 3), dtype=np.float32, compression="gzip")
+                _copy_spool(self._pool, ds)
+                f["pool/start"] = starts
+                f["pool/count"] = counts
+            commit_tmp(tmp, path)
+        except OSError as exc:
+            _discard(tmp)
+            raise TrainSetError(f"{path}: cannot write the training set ({exc})") from exc
+        except BaseException:
+            _discard(tmp)
+            raise
+        return path
+
+
+def _copy_spool(fh, ds, budget: int = 4 << 20) -> None:
+    """Copy the float32 rows spooled in ``fh`` into the chunked dataset ``ds``, whole chunk rows
+    at a time (about ``budget`` bytes): the chunks are written in the order and shape one write
+    of the whole array makes, and flushed as it flushes them, so the file comes out the same
+    byte for byte (checked against h5py 3.16 / HDF5 2.0)."""
+    n = ds.shape[0]
+    if n == 0:
+        ds.id.flush()
+        return
+    per_row = int(np.prod(ds.shape[1:]))
+    rows = ds.chunks[0] * max(1, budget // (ds.chunks[0] * per_row * 4))
+    fh.flush()
+    fh.seek(0)
+    for i in range(0, n, rows):
+        k = min(rows, n - i)
+        block = np.fromfile(fh, dtype=np.float32, count=k * per_row)
+        if len(block) != k * per_row:
+            raise OSError(f"the temporary file of {ds.name} is short")
+        ds[i:i + k] = block.reshape(k, *ds.shape[1:])
+    ds.id.flush()  # the chunks go to disk now, as after one h5py write of the whole array
 
 
 def _discard(tmp: Path) -> None:
