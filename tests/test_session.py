@@ -309,3 +309,56 @@ def test_a_damaged_frame_file_is_skipped_with_a_notice(ws):
     assert note.level == "warning" and w.order[1] in note.text and "damaged" in note.text
     assert s.prev_frame().index == 0
     assert s.open(1).index == 2
+
+
+def _brute_statuses(w: LabelingWorkspace, annotator: str) -> dict[str, dict[str, str]]:
+    """Every frame's statuses straight from the store (the oracle for the workspace's index)."""
+    with w.lock:
+        latest = {(d.frame_id, d.roi_id): d.status
+                  for d in w.store.demonstrations(annotator=annotator, round=w.round, include_deleted=True)}
+        return {f: {r.roi_id: (latest.get((f, r.roi_id)) if latest.get((f, r.roi_id)) in ("ok", "unsure", "skip")
+                               else "unlabeled") for r in w.store.rois(f)} for f in w.order}
+
+
+def test_the_status_index_agrees_with_the_store_after_every_change(tmp_path):
+    """progress, the frame list's filters and "next unlabeled" read an index the workspace keeps
+    up to date (so they cost the same on 10,000 frames as on 4); after each write, ROI added or
+    removed, and another process's write, it equals a recount from the store."""
+    from annotator.app.frame_list import FILTERS
+
+    path = tmp_path / "labels.h5"
+    ids = make_store(path, n_frames=5)
+    w = LabelingWorkspace(path, prefetch=False)
+    try:
+        rng = np.random.default_rng(3)
+        for step in range(40):
+            who = ("alice", "bob")[step % 2]
+            fid = ids[int(rng.integers(len(ids)))]
+            rois = sorted(w.rois(fid))
+            kind = rng.choice(["ok", "skip", "deleted", "roi", "drop", "other"])
+            if kind == "roi":
+                w.add_roi(fid, np.array([0.0, 0.02, 0.92]))
+            elif kind == "drop" and rois:
+                w.delete_empty_roi(fid, rois[-1])
+            elif kind == "other" and rois:  # another process writes: the next refresh reindexes
+                with LabelStore(path) as other:
+                    other.add_demonstration(fid, rois[0], (0.0, 0.0, 0.92), (0, 0, -1), annotator=who, round=1)
+                w.refresh()
+            elif rois:
+                plane = (None, None) if kind != "ok" else ((0.0, 0.0, 0.92), (0.0, 0.0, -1.0))
+                w.write(fid, rois[0], *plane, str(kind), "", "test", who)
+            for a in ("alice", "bob"):
+                truth = _brute_statuses(w, a)
+                assert {f: w.statuses(f, a) for f in ids} == truth
+                done = sum(bool(st) and "unlabeled" not in st.values() for st in truth.values())
+                assert w.progress(a) == (done, len(ids))
+                for want in FILTERS.values():
+                    listed = [i for i, f in enumerate(w.order) if want is None
+                              or (not truth[f] and "unlabeled" in want) or any(s in want for s in truth[f].values())]
+                    assert list(w.matching(a, want)) == listed
+                    if want is not None:
+                        for here in range(len(ids)):
+                            nxt = next((j % len(ids) for j in range(here + 1, here + len(ids) + 1) if j % len(ids) in listed), None)
+                            assert w.next_matching(a, want, here) == nxt
+    finally:
+        w.close()

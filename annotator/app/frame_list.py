@@ -45,12 +45,18 @@ class FrameList:
         """The statuses U looks for: the filter's, or unlabeled for "all"."""
         return FILTERS.get(str(self.filter.value)) or ("unlabeled",)
 
+    def matching(self) -> "range | list[int]":
+        """Indices (into the session order) of the frames the filter lists (the workspace's
+        cached index: nothing is scanned per page or switch)."""
+        return self.desk.app.workspace.matching(self.desk.annotator, FILTERS.get(str(self.filter.value)))
+
     def rows(self) -> list[tuple[int, str, dict[str, str]]]:
-        want = FILTERS.get(str(self.filter.value))
-        rows = self.desk.app.workspace.frame_rows(self.desk.annotator)
-        if want is None:
-            return rows
-        return [r for r in rows if (not r[2] and "unlabeled" in want) or any(s in want for s in r[2].values())]
+        """Every listed row: (index, frame id, roi -> status)."""
+        return self._rows(self.matching())
+
+    def _rows(self, indices) -> list[tuple[int, str, dict[str, str]]]:
+        ws = self.desk.app.workspace
+        return [(i, ws.order[i], ws.statuses(ws.order[i], self.desk.annotator)) for i in indices]
 
     def _refilter(self) -> None:
         self.page = 0
@@ -61,19 +67,19 @@ class FrameList:
         self.refresh(force=True)
 
     def refresh(self, force: bool = False) -> None:
-        rows = self.rows()
-        pages = max(1, -(-len(rows) // PAGE))
+        listed = self.matching()
+        pages = max(1, -(-len(listed) // PAGE))
         self.page = max(0, min(self.page, pages - 1))
-        page_rows = rows[self.page * PAGE : (self.page + 1) * PAGE]
+        page_rows = self._rows(listed[self.page * PAGE : (self.page + 1) * PAGE])
         current = self.desk.state.index if self.desk.state is not None else -1
         labels = []
         for i, fid, st in page_rows:
             status = ", ".join(f"{r}: {s}" for r, s in st.items()) or "no ROI"
             labels.append(f"#{i + 1} {fid} · {status}")
-        self.summary.content = f"{len(rows)} frames · page {self.page + 1} / {pages} · you are on #{current + 1}"
+        self.summary.content = f"{len(listed)} frames · page {self.page + 1} / {pages} · you are on #{current + 1}"
         # Rebuild the rows only when they change (a status, the filter, the page), not on every
         # frame switch: re-adding ten buttons costs more than the rest of a switch.
-        key = (tuple(labels), self.page, pages, len(rows))
+        key = (tuple(labels), self.page, pages, len(listed))
         if key == self._shown and not force:
             return
         self._shown = key

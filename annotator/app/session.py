@@ -141,7 +141,8 @@ class LabelingSession(UndoRedo, Suggestions):
     # ---- frames -------------------------------------------------------------------------------
     def first_index(self) -> int:
         """The first frame not fully labeled by this annotator (0 if all are)."""
-        return next((i for i, f in enumerate(self.ws.order) if not self.ws.is_labeled(f, self.annotator)), 0)
+        todo = self.ws.matching(self.annotator, ("unlabeled",))
+        return todo[0] if len(todo) else 0
 
     def open(self, index: int, step: int = 1) -> SessionState:
         """Open frame ``index`` of the order, autosaving the current one first. A frame whose
@@ -173,15 +174,12 @@ class LabelingSession(UndoRedo, Suggestions):
         """The next frame (after this one, wrapping) with an ROI whose status is in
         ``statuses`` ("unlabeled", "unsure", "skip", "ok"); a frame without ROIs counts as
         unlabeled. Autosaves first."""
-        want = set(statuses)
+        want = tuple(sorted(set(statuses)))
         self._autosave()
-        n = len(self.ws.order)
-        for step in range(1, n + 1):
-            i = (self.index + step) % n
-            st = self.ws.statuses(self.ws.order[i], self.annotator)
-            if (not st and "unlabeled" in want) or any(s in want for s in st.values()):
-                return self.open(i)
-        what = " or ".join(sorted(want))
+        i = self.ws.next_matching(self.annotator, want, self.index)  # the workspace's index: no scan
+        if i is not None:
+            return self.open(i)
+        what = " or ".join(want)
         self._say(Say.NONE_LEFT, what=what, annotator=self.annotator, round=int(self.ws.round))
         return self._publish()
 

@@ -6,6 +6,7 @@ per-annotator label indices, and the frame cache. The rules of what is saved liv
 
 from __future__ import annotations
 
+import bisect
 import collections
 import threading
 from pathlib import Path
@@ -159,6 +160,7 @@ class LabelingWorkspace(FrameCache):
                 rois[fid][rid] = np.asarray(p.center, dtype=np.float64)
         self._rois = rois
         self._labels = {}
+        self._status: dict[str, _StatusIndex] = {}
 
     def refresh(self) -> None:
         """Pick up what other processes (another ``serve`` on this store) wrote."""
@@ -186,25 +188,61 @@ class LabelingWorkspace(FrameCache):
         with self.lock:
             return self._labels_of(annotator).get(fid, {}).get(roi_id)
 
+    def _compute_statuses(self, fid: str, annotator: str) -> dict[str, str]:
+        labels = self._labels_of(annotator).get(fid, {})
+        out = {}
+        for r in self._rois.get(fid, {}):
+            d = labels.get(r)
+            out[r] = d.status if d is not None and d.status in DECIDED else "unlabeled"
+        return out
+
+    def _index(self, annotator: str) -> "_StatusIndex":
+        """``annotator``'s statuses of every frame of the order, built once (one pass over the
+        store's labels and ROIs) and kept up to date by :meth:`_changed`, so that the progress,
+        the frame list and "next unlabeled" cost the same on 40 frames as on 10,000."""
+        idx = self._status.get(annotator)
+        if idx is None:
+            idx = self._status[annotator] = _StatusIndex({f: self._compute_statuses(f, annotator) for f in self.order})
+        return idx
+
+    def _changed(self, fid: str) -> None:
+        """Frame ``fid``'s ROIs or labels changed: its statuses are recomputed for every index."""
+        for annotator, idx in self._status.items():
+            if fid in idx.statuses:
+                idx.update(fid, self._compute_statuses(fid, annotator))
+
     def statuses(self, fid: str, annotator: str) -> dict[str, str]:
         """roi -> "ok" / "unsure" / "skip" / "unlabeled" for ``annotator`` this round."""
         with self.lock:
-            labels = self._labels_of(annotator).get(fid, {})
-            out = {}
-            for r in self._rois.get(fid, {}):
-                d = labels.get(r)
-                out[r] = d.status if d is not None and d.status in DECIDED else "unlabeled"
-            return out
+            st = self._index(annotator).statuses.get(fid)
+            return dict(st) if st is not None else self._compute_statuses(fid, annotator)
 
     def is_labeled(self, fid: str, annotator: str) -> bool:
         """Every ROI of the frame has a decision (ok / unsure / skip) by ``annotator``."""
-        st = self.statuses(fid, annotator)
-        return bool(st) and all(s != "unlabeled" for s in st.values())
+        return _labeled(self.statuses(fid, annotator))
 
     def progress(self, annotator: str) -> tuple[int, int]:
         """(frames labeled, frames) for ``annotator`` in this round."""
         with self.lock:
-            return sum(self.is_labeled(f, annotator) for f in self.order), len(self.order)
+            return self._index(annotator).labeled, len(self.order)
+
+    def matching(self, annotator: str, statuses: tuple[str, ...] | None = None) -> "range | list[int]":
+        """Indices into :attr:`order` of the frames with an ROI whose status for ``annotator`` is
+        one of ``statuses`` (a frame without ROIs counts as unlabeled), ascending; every frame
+        for None. Cached until a label or ROI changes."""
+        if statuses is None:
+            return range(len(self.order))
+        with self.lock:
+            return self._index(annotator).matching(tuple(sorted(set(statuses))), self.order)
+
+    def next_matching(self, annotator: str, statuses: tuple[str, ...], after: int) -> int | None:
+        """The first index of :meth:`matching` after ``after``, wrapping (``after`` itself last);
+        None where no frame matches."""
+        idx = self.matching(annotator, statuses)
+        if not len(idx):
+            return None
+        j = bisect.bisect_right(idx, after)
+        return idx[j] if j < len(idx) else idx[0]
 
     def frame_rows(self, annotator: str) -> list[tuple[int, str, dict[str, str]]]:
         """The frame list: (index, frame id, roi -> status) in the session order."""
@@ -242,6 +280,7 @@ class LabelingWorkspace(FrameCache):
                 annotator=annotator, round=self.round, status=status, comment=comment, provenance=provenance,
             )
             self._labels_of(annotator)[fid][roi_id] = demo
+            self._changed(fid)
             return demo
 
     def add_roi(self, fid: str, center: np.ndarray) -> str:
@@ -252,6 +291,7 @@ class LabelingWorkspace(FrameCache):
                 k += 1
             roi = self.store.add_roi(fid, f"roi{k}", center=tuple(float(c) for c in center))
             self._rois[fid][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
+            self._changed(fid)
             return roi.roi_id
 
     def delete_empty_roi(self, fid: str, roi_id: str) -> bool:
@@ -268,6 +308,7 @@ class LabelingWorkspace(FrameCache):
             self._rois[fid].pop(roi_id, None)
             for index in self._labels.values():
                 index.get(fid, {}).pop(roi_id, None)
+            self._changed(fid)
             return True
 
     def history(self, fid: str, roi_id: str, annotator: str) -> list[Any]:
@@ -285,3 +326,34 @@ class LabelingWorkspace(FrameCache):
         self._stop_prefetch()
         with self.lock:
             self.store.close()
+
+
+def _labeled(st: dict[str, str]) -> bool:
+    return bool(st) and all(s != "unlabeled" for s in st.values())
+
+
+def _matches(st: dict[str, str], want: tuple[str, ...]) -> bool:
+    return (not st and "unlabeled" in want) or any(s in want for s in st.values())
+
+
+class _StatusIndex:
+    """One annotator's statuses per frame (frame -> roi -> status), the count of labeled
+    frames, and the frame lists of each status filter (rebuilt on first use after a change)."""
+
+    def __init__(self, statuses: dict[str, dict[str, str]]) -> None:
+        self.statuses = statuses
+        self.labeled = sum(_labeled(st) for st in statuses.values())
+        self._lists: dict[tuple[str, ...], list[int]] = {}
+
+    def update(self, fid: str, st: dict[str, str]) -> None:
+        self.labeled += _labeled(st) - _labeled(self.statuses[fid])
+        self.statuses[fid] = st
+        self._lists.clear()
+
+    def matching(self, want: tuple[str, ...], order: list[str]) -> list[int]:
+        out = self._lists.get(want)
+        if out is None:
+            sts = self.statuses
+            out = self._lists[want] = [i for i, f in enumerate(order) if _matches(sts[f], want)]
+        return out
+
