@@ -3,10 +3,12 @@ switch, a jump, a frame-list page turn and filter change, and "next unlabeled", 
 any size (the real app, prefetch on as ``serve`` runs it, a websocket client in its own
 process as a browser is).
 
-Server-side times: frame switches and jumps are the app's own ``DesktopClient.switch_ms`` (read
-+ prepare + queue every message); page turns, filter changes and "next unlabeled" are timed by
-wrapping the handlers the GUI events run (``FrameList.turn``, ``FrameList._refilter``,
-``DesktopClient.next_unlabeled``) on the app's worker thread; the real code runs unchanged.
+Server-side times are taken by wrapping the handlers the GUI events run on the browser's worker
+thread (``DesktopClient.do`` for "Next frame" and "Go to #": read + prepare + queue every
+message, as the app's own ``switch_ms``; ``FrameList.turn``, ``FrameList._refilter``,
+``DesktopClient.next_unlabeled``); the real code runs unchanged. Each is recorded as wall time
+and as the worker thread's CPU time (``time.thread_time``): on a machine shared with other jobs
+the wall time mostly measures the wait for a core, the CPU time the app's own work.
 The store's labeler has labelled every ROI, so "next unlabeled" scans every frame and finds
 none, the filter "unlabeled" lists none and "all" lists every frame: the slowest case of each.
 """
@@ -28,11 +30,11 @@ FILTER_VALUES = ("unlabeled", "ok", "all", "unsure or skip")
 def _timed(fn, sink: list):
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         try:
             return fn(*args, **kwargs)
         finally:
-            sink.append((time.perf_counter() - t0) * 1000.0)
+            sink.append(((time.perf_counter() - t0) * 1000.0, (time.thread_time() - c0) * 1000.0))
 
     return wrapper
 
@@ -109,7 +111,7 @@ def _drive(port: int, n_frames: int, counts: dict, think_ms: float, to_server, f
 
 
 def measure_app(store: Path, annotator: str, *, switches: int = 30, jumps: int = 10, pages: int = 20,
-                filters: int = 12, seeks: int = 20, think_ms: float = 150.0) -> dict:
+                filters: int = 12, seeks: int = 20, think_ms: float = 100.0) -> dict:
     """Start the app on ``store`` for ``annotator`` (round 1), drive it; the figures (ms, s)."""
     import contextlib
     import sys
@@ -117,7 +119,8 @@ def measure_app(store: Path, annotator: str, *, switches: int = 30, jumps: int =
     from annotator.app import labeling
     from annotator.app.frame_list import FrameList
 
-    sinks: dict[str, list[float]] = {"page": [], "filter": [], "seek": []}
+    sinks: dict[str, list[tuple[float, float]]] = {"do": [], "page": [], "filter": [], "seek": []}
+    labeling.DesktopClient.do = _timed(labeling.DesktopClient.do, sinks["do"])
     FrameList.turn = _timed(FrameList.turn, sinks["page"])
     FrameList._refilter = _timed(FrameList._refilter, sinks["filter"])
     labeling.DesktopClient.next_unlabeled = _timed(labeling.DesktopClient.next_unlabeled, sinks["seek"])
@@ -140,8 +143,7 @@ def measure_app(store: Path, annotator: str, *, switches: int = 30, jumps: int =
             if kind == "first_frame_ms":
                 out["first_frame_ms"] = value
                 continue
-            desk = next(iter(app.clients.values()))
-            marks.append((value, len(desk.switch_ms), {k: len(v) for k, v in sinks.items()}))
+            marks.append((value, {k: len(v) for k, v in sinks.items()}))
             from_server.put(True)
             if value == "done":
                 break
@@ -151,9 +153,11 @@ def measure_app(store: Path, annotator: str, *, switches: int = 30, jumps: int =
             driver.terminate()
         with contextlib.redirect_stdout(sys.stderr):
             app.stop()
-    for (name, s0, k0), (_, s1, k1) in zip(marks, marks[1:]):
-        xs = desk.switch_ms[s0:s1] if name in ("switch", "jump") else sinks[name][k0[name]:k1[name]]
-        if xs:
-            out[f"{name}_median_ms"] = float(np.median(xs))
-            out[f"{name}_p90_ms"] = float(np.percentile(xs, 90))
+    for (name, k0), (_, k1) in zip(marks, marks[1:]):
+        sink = "do" if name in ("switch", "jump") else name
+        xs = np.asarray(sinks[sink][k0[sink]:k1[sink]]).reshape(-1, 2)
+        if len(xs):
+            for col, what in ((0, ""), (1, "cpu_")):
+                out[f"{name}_{what}median_ms"] = float(np.median(xs[:, col]))
+                out[f"{name}_{what}p90_ms"] = float(np.percentile(xs[:, col], 90))
     return out

@@ -227,9 +227,9 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
 
     Frames are read one at a time; ``workers`` > 1 reads them (and takes each crop's pixel
     window) in that many processes while the network runs here, in target order with the one
-    random generator, so the predictions are the same for any ``workers``. ``inference_ms`` is
-    the window's time plus the crop's, sampling's and forward pass's (``crop`` includes the
-    window's)."""
+    random generator, so the crops and samples are the same for any ``workers``; the network then
+    runs on one thread, so the predictions agree up to float rounding. ``inference_ms`` is the
+    window's time plus the crop's, sampling's and forward pass's (``crop`` includes the window's)."""
     from tqdm import tqdm
 
     from annotator.geometry import DEFAULT_ROB, RollUndefinedError, as_vec3, tool_pose
@@ -246,7 +246,7 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
     rob = as_vec3(DEFAULT_ROB if rob is None else rob, "--rob")  # GeometryError, an AnnotatorError
     if np.linalg.norm(rob) <= 1e-6:
         raise PredictError(f"--rob must be a non-zero vector, got {rob.tolist()}")
-    pred = make_predictor(run, backend)
+    pred = make_predictor(run, backend, threads=1 if int(workers) > 1 else 0)  # the workers have the other cores
     results: list[PoseResult] = []
     rows = []
     with LabelStore(str(store_path)) as store:
