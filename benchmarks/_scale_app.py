@@ -83,11 +83,19 @@ def _drive(port: int, n_frames: int, counts: dict, think_ms: float, to_server, f
         to_server.put(("phase", name))
         from_server.get(timeout=60)
 
+    forward = [True]
+
+    def step() -> None:  # forward to the last frame (where "Next frame" stops), then back to the first
+        here = int(c.gui_value("Go to #"))
+        if here in (1, n_frames):
+            forward[0] = here == 1
+        act(lambda: c.hotkey("Next frame" if forward[0] else "Previous frame"), cloud=True)
+
     for _ in range(3):  # warm-up
-        act(lambda: c.hotkey("Next frame"), cloud=True)
+        step()
     phase("switch")
     for _ in range(counts["switch"]):
-        act(lambda: c.hotkey("Next frame"), cloud=True)
+        step()
     phase("jump")
     for _ in range(counts["jump"]):
         here = int(c.gui_value("Go to #"))
