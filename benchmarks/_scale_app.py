@@ -9,8 +9,10 @@ message, as the app's own ``switch_ms``; ``FrameList.turn``, ``FrameList._refilt
 ``DesktopClient.next_unlabeled``); the real code runs unchanged. Each is recorded as wall time
 and as the worker thread's CPU time (``time.thread_time``): on a machine shared with other jobs
 the wall time mostly measures the wait for a core, the CPU time the app's own work.
-The store's labeler has labelled every ROI, so "next unlabeled" scans every frame and finds
-none, the filter "unlabeled" lists none and "all" lists every frame: the slowest case of each.
+The store's labeler has labelled almost every ROI (about 5 % of the frames keep one she left
+unlabelled), so "next unlabeled" finds its frame in the workspace's index and opens it: where
+those frames no longer fit the frame cache (from about 100 frames on) each U is a frame read,
+as a jump is. The filter "unlabeled" lists those few frames and "all" lists every frame.
 """
 
 from __future__ import annotations

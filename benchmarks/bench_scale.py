@@ -376,6 +376,8 @@ def main() -> int:
             results[name][n] = run_child(name, call)
             r = results[name][n]
             print(f"  {r['seconds']:.2f} s, peak RSS {r['peak_rss_mib']:.0f} MiB", file=sys.stderr, flush=True)
+            if args.save:  # what has run so far, should a long run be stopped
+                args.save.with_suffix(".partial.json").write_text(json.dumps(results, indent=1))
         shutil.rmtree(work, ignore_errors=True)
     report = summarize(results, sizes, args.workers)
     report["machine"] = machine()
