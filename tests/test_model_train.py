@@ -254,7 +254,11 @@ def test_predict_from_yolo_detections(tmp_path):
         preds = s.predictions("det")
         assert [(p.frame_id, p.roi_id) for p in preds] == [(fids[0], "det0")]
         np.testing.assert_allclose(preds[0].crop_center, c, atol=1e-9)
-    # frames read in two worker processes: the same predictions (same process, same machine)
+    # frames read in two worker processes: the same ears, crops and samples; the network then runs
+    # on one thread where one process runs it on torch's default threads, so a reduction split
+    # over threads may differ in the last float32 bits (6e-8 near 1): 1e-5 is 0.01 mm, 1e-5 in nz.
+    # Measured: identical (max difference 0.0) for training seeds 0-4 under ATEN_CPU_CAPABILITY
+    # default and avx2 on a 2-core AMD EPYC (Zen 4)
     for model_id, extra in (("w1", []), ("w2", ["--workers", "2"])):
         assert main(["predict", str(run), str(store), "--model-id", model_id, *extra]) == 0
     assert main(["predict", str(run), str(store), "--model-id", "det2", "--roi-from", "detections",
@@ -264,7 +268,8 @@ def test_predict_from_yolo_detections(tmp_path):
             pa, pb = s.predictions(a), s.predictions(b)
             assert len(pa) == len(pb) > 0 and [p.roi_id for p in pa] == [p.roi_id for p in pb]
             for x, y in zip(pa, pb):
-                assert np.array_equal(x.p0, y.p0) and np.array_equal(x.nz, y.nz) and y.inference_ms > 0
+                assert np.allclose(x.p0, y.p0, rtol=0, atol=1e-5) and np.allclose(x.nz, y.nz, rtol=0, atol=1e-5)
+                assert y.inference_ms > 0
     (d / f"{fids[0]}.txt").write_text("0 1.30 0.50 0.20\n")
     assert main(["predict", str(run), str(store), "--model-id", "det", "--roi-from", "detections",
                  "--detections", str(d)]) == 2

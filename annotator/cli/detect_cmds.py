@@ -202,7 +202,7 @@ def predict(
         backend: torch (fused, preallocated) or onnx (ONNX Runtime).
         poses: Also write the planes and tool poses to this JSON file.
         json: Print the results as JSON.
-        workers: Processes that read frames while the network runs (the same predictions for any number).
+        workers: Processes that read frames while the network runs (on one thread then); the same crops for any number.
     """
     import numpy as np
 
