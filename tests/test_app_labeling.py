@@ -21,7 +21,7 @@ from viser_client import ViserTestClient, eventually
 
 from annotator.app.labeling import LabelingApp
 from annotator.app.workspace import frame_order
-from annotator.app.tool import GizmoPose, gimbal_quaternions, nearest_point_on_ray, plane_from_gizmos
+from annotator.app.tool import GizmoPose, gimbal_quaternions, pick_point, plane_from_gizmos
 from annotator.clouds.frame import Frame
 from annotator.store import LabelStore
 
@@ -138,11 +138,14 @@ def test_gimbal_reaches_every_normal_without_roll():
 def test_click_ray_picks_front_most_point_near_the_ray():
     pts = np.array([[0.0, 0.0, 2.0], [0.001, 0.0, 1.0], [0.3, 0.0, 1.0], [0.0, 0.0, -1.0]], dtype=np.float32)
     # A ray straight down +z passes 1 mm from the near point and through the far one: the
-    # near surface wins; the point behind the camera never does.
-    assert nearest_point_on_ray(pts, (0, 0, 0), (0, 0, 1)) == 1
-    assert nearest_point_on_ray(pts, (0, 0, 0), (0.3, 0.0, 1.0)) == 2
-    assert nearest_point_on_ray(pts, (0, 0, 0), (0, 0, -1)) == 3
-    assert nearest_point_on_ray(pts[:3], (0, 0, 0), (0, 0, -1)) is None
+    # near surface wins (within the 5 mm tolerance); the point behind the camera never does.
+    assert pick_point(pts, (0, 0, 0), (0, 0, 1), 0.005) == (1, 0.0)
+    assert pick_point(pts, (0, 0, 0), (0.3, 0.0, 1.0), 0.005)[0] == 2
+    assert pick_point(pts, (0, 0, 0), (0, 0, -1), 0.005)[0] == 3
+    assert pick_point(pts[:3], (0, 0, 0), (0, 0, -1), 0.005) == (None, float("inf"))
+    # The tolerance is a distance: a ray 6 mm from every point misses, and says how far it was.
+    i, miss = pick_point(pts[:3], (0.0, 0.006, 0.0), (0, 0, 1), 0.005)
+    assert i is None and miss == pytest.approx(0.006, abs=1e-6)
 
 
 def test_round_two_order_is_a_seeded_shuffle():

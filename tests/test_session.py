@@ -202,6 +202,46 @@ def test_round_two_reads_only_its_own_labels(tmp_path: Path):
         w.close()
 
 
+@pytest.fixture(scope="module")
+def office(shared_data: Path, tmp_path_factory):
+    """A store of the real 640x480 Kinect frame office1.pcd, one ROI, and a session on it."""
+    from annotator.clouds import read_path
+
+    path = tmp_path_factory.mktemp("office") / "office.h5"
+    with LabelStore(path) as s:
+        fid = s.add_frame(read_path(shared_data / "kinect_frames" / "office1.pcd")[0].frame)
+        s.add_roi(fid, "roi0", center=(0.0, 0.0, 2.0))
+    w = LabelingWorkspace(path, prefetch=False)
+    sess = w.open_session("alice")
+    sess.open(0)
+    yield sess
+    w.close()
+
+
+@pytest.mark.parametrize("camera_z", [-8.0, 0.0])
+def test_clicks_through_points_of_a_real_frame_are_taken_from_near_and_far(office, camera_z):
+    """Finding 4: an angular window (best angle + 4 mrad, 34 mm at 8.5 m) picked a front-most
+    point too far from the ray, which the metric check then refused; now the test is the
+    nearest point's distance, whatever the range, and the pick stays on the surface hit."""
+    s = office
+    pts = s.frame.points.astype(np.float64)
+    tol = s.frame.spacing * 3.0
+    origin = np.array([0.0, 0.0, camera_z])  # 8 m behind the sensor, then the sensor itself
+    rng = np.random.default_rng(1)
+    for i in rng.choice(len(pts), size=40, replace=False):
+        st = s.click(origin, pts[i] - origin)
+        assert st.tool_placed, f"a click through point {i} ({np.linalg.norm(pts[i] - origin):.1f} m away) was refused: {st.messages}"
+        u = (pts[i] - origin) / np.linalg.norm(pts[i] - origin)
+        rel = st.tool_p0 - origin
+        assert np.linalg.norm(rel - (rel @ u) * u) <= tol + 1e-6  # P0 near the ray
+        assert rel @ u <= (pts[i] - origin) @ u + tol + 1e-6  # never behind the point clicked
+    # A ray past the frame's edge, 10 tolerances off the outermost point, still misses.
+    edge = pts[np.argmax(pts[:, 0])]
+    far = edge + [10 * tol, 0.0, 0.0]
+    st = s.click(origin, far - origin)
+    assert any("missed the cloud" in m.text for m in st.messages)
+
+
 def test_median_spacing_matches_a_brute_force_search(shared_data: Path):
     from annotator.clouds import read_path
 

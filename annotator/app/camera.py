@@ -7,7 +7,8 @@ from typing import Any, Callable
 import numpy as np
 
 from annotator.app import views
-from annotator.app.tool import nearest_point_on_ray
+from annotator.app.session import CLICK_SPACINGS
+from annotator.app.tool import pick_point
 
 __all__ = ["DesktopCamera", "apply_view", "view_shape"]
 
@@ -85,6 +86,6 @@ class DesktopCamera:
         st = self.state()
         if st is None:
             return
-        i = nearest_point_on_ray(st.frame.points, origin, direction)
-        if i is not None:
+        i, _miss = pick_point(st.frame.points, origin, direction, CLICK_SPACINGS * st.frame.spacing)
+        if i is not None:  # the background: the pivot stays
             self.client.camera.look_at = tuple(float(v) for v in st.frame.points[i])

@@ -35,7 +35,7 @@ from annotator.app.frames import PreparedFrame
 from annotator.app._suggest import Suggestions
 from annotator.app._undo import Edit, UndoRedo, Working
 from annotator.app.state import Message, RoiView, Say, SessionState
-from annotator.app.tool import nearest_point_on_ray, roi_center_near
+from annotator.app.tool import pick_point, roi_center_near
 from annotator.app.workspace import DECIDED, LabelingWorkspace
 from annotator.errors import AnnotatorError
 
@@ -243,19 +243,14 @@ class LabelingSession(UndoRedo, Suggestions):
 
     def _pick(self, o: np.ndarray, d: np.ndarray) -> int | None:
         """The clicked cloud point, or None (with a message) when the ray passes no point
-        within CLICK_SPACINGS median spacings."""
+        within CLICK_SPACINGS median spacings (a distance in metres, the same at any range)."""
         assert self.frame is not None
-        i = nearest_point_on_ray(self.frame.points, o, d)
-        if i is None:
-            self._say(Say.PICK_NOTHING_AHEAD, "warning")
-            return None
-        p = self.frame.points[i].astype(np.float64) - o
-        u = d / np.linalg.norm(d)
-        miss = float(np.linalg.norm(p - (p @ u) * u))
         tol = CLICK_SPACINGS * self.frame.spacing
-        if miss > tol:
+        i, miss = pick_point(self.frame.points, o, d, tol)
+        if i is None and not np.isfinite(miss):
+            self._say(Say.PICK_NOTHING_AHEAD, "warning")
+        elif i is None:
             self._say(Say.PICK_MISSED, "warning", miss_mm=miss * 1000, spacings=CLICK_SPACINGS, tol_mm=tol * 1000)
-            return None
         return i
 
     def move_tool(self, p0: Any, nz: Any) -> SessionState:

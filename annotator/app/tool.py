@@ -25,7 +25,7 @@ __all__ = [
     "GizmoPose",
     "PoseSequencer",
     "gimbal_quaternions",
-    "nearest_point_on_ray",
+    "pick_point",
     "roi_center_near",
     "plane_from_gizmos",
 ]
@@ -113,41 +113,46 @@ class PoseSequencer:
             return None if current is None else current[1]
 
 
-def nearest_point_on_ray(
+def pick_point(
     points: np.ndarray,
     origin: np.ndarray,
     direction: np.ndarray,
-    *,
-    angle_tolerance_rad: float = 0.004,
-) -> int | None:
-    """Index of the cloud point the user clicked: the point nearest the ray in angle (so in
-    screen space), preferring the front-most among those within ``angle_tolerance_rad`` of the
-    best (so a click on a surface never picks a point behind it). ``points`` (N,3) m, finite;
-    ``origin`` the camera position, ``direction`` the click ray (any length). None if no point
-    lies in front of the camera.
+    tolerance_m: float,
+) -> tuple[int | None, float]:
+    """The cloud point a click ray means, and how far the nearest point is from the ray (m).
+
+    A click is taken when the ray passes within ``tolerance_m`` of *some* point in front of the
+    camera (the nearest point's distance to the ray, a metric test that does not grow with
+    distance). Among the points within the tolerance the front-most surface wins (the points
+    at most ``tolerance_m`` behind the front-most one), so a click never picks a point behind
+    the surface it hit; on that surface, the point nearest the ray. ``points`` (N,3) m,
+    finite; ``origin`` the camera position, ``direction`` the ray (any length). Returns (index or None, nearest distance); None with distance inf when
+    no point lies in front of the camera, None with the distance when it exceeds the tolerance.
     """
     pts = np.asarray(points, dtype=np.float32)
     o = np.asarray(origin, dtype=np.float32).reshape(3)
     d = np.asarray(direction, dtype=np.float32).reshape(3)
     norm = float(np.linalg.norm(d))
     if len(pts) == 0 or not np.isfinite(norm) or norm == 0.0:
-        return None
+        return None, float("inf")
     d = d / norm
     rel = pts - o
     t = rel @ d
-    tt = t * t
-    # Squared angles (perp^2 / t^2): the same order as the angles, without a square root each.
-    ang2 = np.einsum("ij,ij->i", rel, rel)
-    ang2 -= tt
-    np.maximum(ang2, 0.0, out=ang2)
-    front = t > 1e-4
-    if not front.any():
-        return None
-    np.divide(ang2, tt, out=ang2, where=front)
-    ang2[~front] = np.inf
-    best = float(np.sqrt(np.min(ang2)))
-    near = np.flatnonzero(ang2 <= (best + angle_tolerance_rad) ** 2)
-    return int(near[np.argmin(t[near])])
+    # Squared distances to the ray as |rel x d|^2: no cancellation (|rel|^2 - t^2 in float32
+    # loses millimetres at 10 m), no square root per point.
+    cross = rel @ np.array([[0.0, -d[2], d[1]], [d[2], 0.0, -d[0]], [-d[1], d[0], 0.0]], dtype=np.float32)
+    perp2 = np.einsum("ij,ij->i", cross, cross)
+    perp2[t <= 1e-4] = np.inf  # behind (or at) the camera
+    best = float(np.sqrt(np.min(perp2)))
+    if not np.isfinite(best):
+        return None, float("inf")
+    tol = float(tolerance_m)
+    if best > tol:
+        return None, best
+    near = np.flatnonzero(perp2 <= tol * tol)
+    tn = t[near]
+    front = near[tn <= float(tn.min()) + tol]
+    return int(front[np.argmin(perp2[front])]), best
 
 
 def roi_center_near(points: np.ndarray, point: np.ndarray, radius_m: float = 0.05) -> np.ndarray:
