@@ -423,7 +423,8 @@ def test_frame_switches_do_not_accumulate_scene_nodes(store, app_factory):
     clouds = [m for m in c.messages_since(0) if m["type"] == "PointCloudMessage"]
     assert len(clouds) >= 2
     frame = bump_frame(1)  # 12 alternating switches from frame 2 end on frame 2
-    np.testing.assert_array_equal(np.asarray(c.node("/cloud")["props"]["points"]).reshape(-1, 3), frame.points[frame.valid])
+    c.wait_for(lambda: np.array_equal(np.asarray(c.node("/cloud")["props"]["points"]).reshape(-1, 3), frame.points[frame.valid]),
+               what="the last switch's cloud in the browser")  # (its bytes may still be in flight)
 
 
 def test_colour_mode_and_point_size_reach_the_browser(store, app_factory):

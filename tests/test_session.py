@@ -242,6 +242,66 @@ def test_clicks_through_points_of_a_real_frame_are_taken_from_near_and_far(offic
     assert any("missed the cloud" in m.text for m in st.messages)
 
 
+def test_the_start_pose_is_the_mean_demonstrated_plane_blind_rounds_their_own(tmp_path: Path):
+    path = tmp_path / "labels.h5"
+    ids = make_store(path)
+    w = LabelingWorkspace(path, prefetch=False)
+    try:
+        a = w.open_session("alice")
+        st = a.open(0)
+        center = w.rois(ids[0])["ear_left"]
+        np.testing.assert_allclose(st.tool_p0, center)  # no label yet: today's rule
+        nz = np.array([0.0, 0.6, -0.8])
+        a.move_tool(center + [0.01, 0.02, -0.03], nz)
+        st = a.next_frame()  # autosaved; frame 2's unlabeled ear starts at the mean plane
+        np.testing.assert_allclose(st.tool_p0, w.rois(ids[1])[st.selected] + [0.01, 0.02, -0.03], atol=1e-12)
+        np.testing.assert_allclose(st.tool_nz, nz, atol=1e-12)
+        assert not st.tool_placed and not st.dirty
+        st = w.open_session("carol").open(1)  # round 1: everybody's labels count
+        np.testing.assert_allclose(st.tool_nz, nz, atol=1e-12)
+    finally:
+        w.close()
+    w2 = LabelingWorkspace(path, round=2, prefetch=False)
+    try:
+        b = w2.open_session("bob")
+        st = b.open(w2.order.index(ids[1]))
+        c = w2.rois(ids[1])[st.selected]
+        np.testing.assert_allclose(st.tool_p0, c)  # blind: never alice's round-1 plane
+        assert abs(st.tool_nz @ nz) < 0.999
+        b.move_tool(c + [0.0, 0.0, -0.05], (0.0, 0.0, -1.0))
+        b.save()
+        other = next(f for f in ids if f != ids[1])
+        st = b.open(w2.order.index(other))
+        np.testing.assert_allclose(st.tool_p0, w2.rois(other)[st.selected] + [0.0, 0.0, -0.05], atol=1e-12)
+        np.testing.assert_allclose(st.tool_nz, [0.0, 0.0, -1.0], atol=1e-12)  # bob's own, this round
+    finally:
+        w2.close()
+
+
+def test_on_real_ears_the_start_normal_is_near_the_experts(shared_data: Path, tmp_path: Path):
+    """Finding 6: the old start (from the cloud centroid out through the ROI centre) was a
+    median 51 deg off the expert on these ears. With the other ears labeled, the mean plane:
+    measured median 15.9 deg, max 31 deg over all 70 ears (leave one out); the 30 here give
+    about the same. 25 deg is the target."""
+    from annotator.store.exchange import import_clouds
+
+    path = tmp_path / "ears.h5"
+    import_clouds(sorted((shared_data / "real_ears").glob("ear_*.ply"))[:30], path, annotator="expert")
+    w = LabelingWorkspace(path, prefetch=False)
+    try:
+        s = w.open_session("alice")
+        off = []
+        for i, fid in enumerate(w.order):
+            (d,) = demos(w, frame_id=fid)
+            w.write(fid, d.roi_id, None, None, "deleted", "", "test", "expert")  # this ear unlabeled
+            st = s.open(i)
+            off.append(np.degrees(np.arccos(np.clip(st.tool_nz @ d.nz, -1.0, 1.0))))
+            w.write(fid, d.roi_id, d.p0, d.nz, "ok", "", "test", "expert")  # and labeled again
+        assert np.median(off) <= 25.0, f"median start {np.median(off):.1f} deg from the expert"
+    finally:
+        w.close()
+
+
 def test_median_spacing_matches_a_brute_force_search(shared_data: Path):
     from annotator.clouds import read_path
 

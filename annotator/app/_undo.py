@@ -65,7 +65,7 @@ class UndoRedo:
         if e.kind == "edit":
             if e.before is None:  # a new ROI: drop its placement, keep the ROI (others may see it)
                 center = self.ws.rois(self.frame_id)[e.roi_id]
-                self.working[e.roi_id] = Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
+                self.working[e.roi_id] = self._start(center)
             else:
                 self.working[e.roi_id] = e.before.copy()
         else:

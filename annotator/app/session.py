@@ -36,7 +36,7 @@ from annotator.app._suggest import Suggestions
 from annotator.app._undo import Edit, UndoRedo, Working
 from annotator.app.state import Message, RoiView, Say, SessionState
 from annotator.app.tool import pick_point, roi_center_near
-from annotator.app.workspace import DECIDED, LabelingWorkspace
+from annotator.app.workspace import DECIDED, LabelingWorkspace, default_normal
 from annotator.errors import AnnotatorError
 
 __all__ = ["CLICK_SPACINGS", "LabelingSession", "default_normal"]
@@ -46,15 +46,6 @@ CLICK_SPACINGS = 3.0
 #: Tool poses further than this (m) from the cloud's bounding box are refused as malformed.
 MAX_TOOL_DISTANCE_M = 2.0
 PROVENANCE = "annotator serve"
-
-
-def default_normal(center: np.ndarray, centroid: np.ndarray) -> np.ndarray:
-    """The starting normal (3,) of an unlabelled ROI at ``center``: from the cloud's
-    ``centroid`` out through the ROI (an ear sticks out of the head, and its cut plane faces
-    roughly that way); -z (towards the sensor) where the two coincide."""
-    v = np.asarray(center, dtype=np.float64) - np.asarray(centroid, dtype=np.float64)
-    n = float(np.linalg.norm(v))
-    return v / n if n > 1e-3 else np.array([0.0, 0.0, -1.0])
 
 
 def check_annotator(name: object) -> str:
@@ -196,12 +187,15 @@ class LabelingSession(UndoRedo, Suggestions):
         if d is not None and d.status != "deleted":
             if d.has_plane:
                 return Working(np.array(d.p0, dtype=np.float64), np.array(d.nz, dtype=np.float64), True, False, d.status, d.comment)
-            return Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center), False, False, d.status, d.comment)
-        return Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
+            return self._start(center, d.status, d.comment)
+        return self._start(center)
 
-    def _default_nz(self, center: np.ndarray) -> np.ndarray:
+    def _start(self, center: np.ndarray, status: str | None = None, comment: str = "") -> Working:
+        """The starting pose of an ROI nobody placed (the workspace's mean demonstrated plane,
+        else the ROI centre and :func:`default_normal`): not placed, not dirty."""
         assert self.frame is not None
-        return default_normal(center, self.frame.centroid)
+        p0, nz = self.ws.start_plane(center, self.frame.centroid, self.annotator)
+        return Working(p0, nz, False, False, status, comment)
 
     # ---- placing and moving -------------------------------------------------------------------
     def click(self, origin: Any, direction: Any) -> SessionState:
@@ -228,7 +222,7 @@ class LabelingSession(UndoRedo, Suggestions):
             self.adding_roi = False
             center = roi_center_near(self.frame.points, point)
             roi_id = self.ws.add_roi(self.frame_id, center)
-            self.working[roi_id] = Working(point.copy(), self._default_nz(center), True, True)
+            self.working[roi_id] = Working(point.copy(), self._start(center).nz, True, True)
             self._undo[self.frame_id].append(Edit("edit", roi_id, None, self.working[roi_id].copy(), extra={"new_roi": True}))
             self._redo[self.frame_id].clear()
             self.selected = roi_id
@@ -415,7 +409,7 @@ class LabelingSession(UndoRedo, Suggestions):
         if current is not None and current.status != "deleted":
             self._write(rid, "deleted", planeless=True)
             center = self.ws.rois(self.frame_id)[rid]
-            self.working[rid] = Working(np.asarray(center, dtype=np.float64).copy(), self._default_nz(center))
+            self.working[rid] = self._start(center)
             self._say(Say.LABEL_DELETED, roi=rid)
         elif self.ws.delete_empty_roi(self.frame_id, rid):
             del self.working[rid]

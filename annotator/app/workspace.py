@@ -21,10 +21,19 @@ from annotator.errors import AnnotatorError, StoreError
 if TYPE_CHECKING:  # pragma: no cover
     from annotator.app.session import LabelingSession
 
-__all__ = ["DECIDED", "LabelingWorkspace", "frame_order"]
+__all__ = ["DECIDED", "LabelingWorkspace", "default_normal", "frame_order"]
 
 #: The statuses that decide an ROI (a label someone meant: a plane, or skip).
 DECIDED = ("ok", "unsure", "skip")
+
+
+def default_normal(center: np.ndarray, centroid: np.ndarray) -> np.ndarray:
+    """The starting normal (3,) of an unlabelled ROI at ``center`` while no label says better:
+    from the cloud's ``centroid`` out through the ROI (an ear sticks out of the head, and its
+    cut plane faces roughly that way); -z (towards the sensor) where the two coincide."""
+    v = np.asarray(center, dtype=np.float64) - np.asarray(centroid, dtype=np.float64)
+    n = float(np.linalg.norm(v))
+    return v / n if n > 1e-3 else np.array([0.0, 0.0, -1.0])
 
 
 def frame_order(frame_ids: list[str], round: int, seed: int) -> list[str]:
@@ -161,6 +170,7 @@ class LabelingWorkspace(FrameCache):
         self._rois = rois
         self._labels = {}
         self._status: dict[str, _StatusIndex] = {}
+        self._mean_planes: dict[str | None, tuple[np.ndarray, np.ndarray] | None] = {}
 
     def refresh(self) -> None:
         """Pick up what other processes (another ``serve`` on this store) wrote."""
@@ -178,6 +188,43 @@ class LabelingWorkspace(FrameCache):
                 index[d.frame_id][d.roi_id] = d
             self._labels[annotator] = index
         return index
+
+    def mean_plane(self, annotator: str) -> tuple[np.ndarray, np.ndarray] | None:
+        """The mean demonstrated plane of the store's decided labels (ok / unsure with a plane),
+        in the sensor frame: (P0 minus its ROI centre, averaged (3,) m; the mean unit nz (3,)),
+        or None while there is none. Round 1 averages every annotator's labels (any round);
+        a blind round only ``annotator``'s own of this round, so nothing of another labeler or
+        round reaches a blind session. Cached until the next write or refresh."""
+        scope = None if self.round <= 1 else annotator
+        with self.lock:
+            if scope not in self._mean_planes:
+                if scope is None:
+                    labels = self.store.demonstrations(latest=True)
+                else:
+                    labels = [d for rois in self._labels_of(annotator).values() for d in rois.values()]
+                offsets, normals = [], []
+                for d in labels:
+                    center = self._rois.get(d.frame_id, {}).get(d.roi_id)
+                    if d.status in ("ok", "unsure") and d.has_plane and center is not None:
+                        offsets.append(np.asarray(d.p0, dtype=np.float64) - center)
+                        normals.append(np.asarray(d.nz, dtype=np.float64))
+                mean = None
+                if normals:
+                    n = np.sum(normals, axis=0)
+                    if np.linalg.norm(n) > 1e-9:
+                        mean = (np.mean(offsets, axis=0), n / np.linalg.norm(n))
+                self._mean_planes[scope] = mean
+            return self._mean_planes[scope]
+
+    def start_plane(self, center: np.ndarray, centroid: np.ndarray, annotator: str) -> tuple[np.ndarray, np.ndarray]:
+        """Where the tool starts on an ROI at ``center`` that ``annotator`` has not labelled:
+        :meth:`mean_plane` moved to this ROI (its centre plus the mean offset), or, while there
+        is no label to average, the ROI centre with :func:`default_normal`."""
+        c = np.asarray(center, dtype=np.float64).reshape(3)
+        mean = self.mean_plane(annotator)
+        if mean is None:
+            return c.copy(), default_normal(c, centroid)
+        return c + mean[0], mean[1].copy()
 
     def rois(self, fid: str) -> dict[str, np.ndarray]:
         with self.lock:
@@ -281,6 +328,7 @@ class LabelingWorkspace(FrameCache):
             )
             self._labels_of(annotator)[fid][roi_id] = demo
             self._changed(fid)
+            self._mean_planes.clear()
             return demo
 
     def add_roi(self, fid: str, center: np.ndarray) -> str:
