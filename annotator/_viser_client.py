@@ -7,12 +7,12 @@ server sends (zstd-compressed msgpack plus raw binary buffers) and keeps them al
 ``client.received`` (a list of plain dicts, binary arrays decoded as numpy) so a test can inspect
 exactly what reached the "browser". It tracks GUI elements, commands and scene nodes by label /
 name, and sends what a user's clicks and drags would: ``GuiUpdateMessage`` (buttons, inputs),
-``CommandTriggerMessage`` (hotkeys), ``TransformControlsUpdateMessage`` (gizmo drags),
-``ScenePointerMessage`` (clicks in the scene).
+``CommandTriggerMessage`` (hotkeys), ``TransformControlsUpdateMessage`` (transform-control
+drags), ``SceneNodeDragMessage`` (drags of a scene node), ``ScenePointerMessage`` (clicks).
 
     with ViserTestClient(port) as c:
         c.wait_for(lambda: c.gui_by_label("Save (Enter)"))
-        c.drag("/tool", position=(0.1, 0.0, 0.8))
+        c.drag_node("/tool/p0", (0.0, 0.0, 0.9), [(0.1, 0.0, 0.8)])
         c.click_button("Save (Enter)")
 """
 
@@ -266,6 +266,68 @@ class ViserTestClient:
             self.send(vm.TransformControlsDragEndMessage(name=name, owner=owner))
         with self._cond:
             node["position"], node["wxyz"] = pos, rot
+
+    def drag_node(self, name: str, start: tuple[float, float, float], ends: list, *, modifier: str | None = None) -> None:
+        """Drag the scene node ``name`` as the browser reports it: grabbed at ``start`` (world
+        m), the pointer then at each of ``ends`` in turn (points on the drag plane, world m),
+        released at the last; start, update ... and end messages."""
+        node = self.wait_for(lambda: self.node(name), what=f"node {name!r}")
+        owner = node.get("owner", "")
+        start = tuple(float(v) for v in start)
+        points = [start] + [tuple(float(v) for v in e) for e in ends]
+        for i, end in enumerate(points):
+            phase = "start" if i == 0 else "end" if i == len(points) - 1 else "update"
+            self.send(vm.SceneNodeDragMessage(
+                phase=phase, name=name, instance_index=None, start_position=start, start_screen_pos=(0.5, 0.5),
+                end_position=end, end_screen_pos=(0.5, 0.5), button="left", modifier=modifier, owner=owner,
+            ))
+
+    def move_tool(self, p0: Any, nz: Any = None, *, camera: tuple[Any, Any] | None = None, name: str = "/tool",
+                  arrow_length: float = 0.08, steps: int = 24, start: tuple[Any, Any] | None = None) -> None:
+        """Move the labeling tool ``name`` (annotator.app.editor.PlaneEditor) to (p0, nz) with
+        its handles, as a browser with ``camera`` = (position, wxyz), the server's view of it,
+        would: drag the P0 dot to p0, then the knob at the tip of nz, turning it to nz (``nz``
+        None: only p0). The tool's current pose is ``start`` = (p0, nz), else read
+        from its node; each drag waits until the node shows its result."""
+        node = self.wait_for(lambda: (n := self.node(name)) and "position" in n and "wxyz" in n and n, what=f"tool {name!r}")
+        cur_p = np.asarray(node["position"], dtype=np.float64)
+        w, x, y, z = (float(v) for v in node["wxyz"])
+        cur_n = np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
+        if start is not None:
+            cur_p, cur_n = (np.asarray(v, dtype=np.float64).reshape(3) for v in start)
+        target_p = np.asarray(p0, dtype=np.float64).reshape(3)
+        target_n = cur_n if nz is None else np.asarray(nz, dtype=np.float64).reshape(3)
+        target_n = target_n / np.linalg.norm(target_n)
+        if not np.array_equal(cur_p, target_p):
+            self.drag_node(f"{name}/p0", tuple(cur_p), [tuple(target_p)])
+            self.wait_for(lambda: np.array_equal(self.node(name)["position"], target_p), what="the tool at p0")
+        if nz is None:
+            return
+        if camera is None:
+            raise ValueError("aiming nz needs the camera the server knows for this client")
+        w, x, y, z = (float(v) for v in camera[1])
+        fwd = np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
+        grab = target_p + arrow_length * cur_n
+        if np.allclose(cur_n, target_n, atol=1e-15):
+            return
+        # The knob turns nz like a trackball (annotator.app.editor.aim): about an axis across
+        # the view, by the travel over the arm. Of the axes that take cur_n to target_n, the one
+        # across the view: perpendicular to fwd and to cur_n - target_n.
+        axis = np.cross(fwd, cur_n - target_n)
+        if np.linalg.norm(axis) < 1e-12:
+            axis = np.cross(fwd, cur_n)
+        axis /= np.linalg.norm(axis)
+        u, v = cur_n - (cur_n @ axis) * axis, target_n - (target_n @ axis) * axis
+        angle = float(np.arctan2(np.cross(u, v) @ axis, u @ v))
+        travel = np.cross(fwd, axis) * angle * arrow_length  # drag x fwd = axis
+        path = [tuple(grab + travel * (k / steps)) for k in range(1, steps + 1)]
+        self.drag_node(f"{name}/aim", tuple(grab), path)
+
+        def aimed() -> bool:
+            w, x, y, z = (float(v) for v in self.node(name)["wxyz"])
+            return bool(np.allclose([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)], target_n, atol=1e-9))
+
+        self.wait_for(aimed, what="the tool aimed at nz")
 
     def click_scene(self, ray_origin: tuple[float, float, float], ray_direction: tuple[float, float, float], modifier: str | None = None) -> None:
         """A click in the 3D view along a ray (what the browser sends for ``scene.on_click``)."""

@@ -21,7 +21,8 @@ from viser_client import ViserTestClient, eventually
 
 from annotator.app.labeling import LabelingApp
 from annotator.app.workspace import frame_order
-from annotator.app.tool import GizmoPose, gimbal_quaternions, pick_point, plane_from_gizmos
+from annotator.app.editor import aim
+from annotator.app.tool import pick_point
 from annotator.clouds.frame import Frame
 from annotator.store import LabelStore
 
@@ -114,25 +115,35 @@ def status_text(c: ViserTestClient) -> str:
     return re.sub(r"\\(.)", r"\1", "\n".join(c.markdown()))
 
 
-def quat_wxyz_about(axis: str, deg: float) -> tuple[float, float, float, float]:
-    x, y, z, w = Rotation.from_euler(axis, deg, degrees=True).as_quat()
-    return (float(w), float(x), float(y), float(z))
+def drag_to(app: LabelingApp, c: ViserTestClient, p0, nz=None, k: int = 0) -> None:
+    """Browser ``k`` (client ``c``) drags the tool to p0 (and aims it at nz) with its handles,
+    from where the server shows it once its worker is idle (so an earlier hotkey's move is in)."""
+    desk = session_of(app, k)
+    desk.wait_idle()
+    c.move_tool(p0, nz, camera=camera_of(app, k), start=desk.editor.plane())
+
+
+def camera_of(app: LabelingApp, k: int = 0) -> tuple:
+    """The camera the server knows for browser ``k`` (a handle drag is seen through it)."""
+    cam = session_of(app, k).client.camera
+    return cam.position, cam.wxyz
 
 
 # ---- pure parts ----------------------------------------------------------------------------
 
 
-def test_gimbal_reaches_every_normal_without_roll():
-    rng = np.random.default_rng(3)
-    for nz in rng.normal(size=(200, 3)):
-        nz /= np.linalg.norm(nz)
-        q_rx, q_ry = gimbal_quaternions(nz)
-        # rx turns about x only, ry about y only: the z ring (roll) is never needed.
-        assert abs(q_rx[2]) < 1e-15 and abs(q_rx[3]) < 1e-15
-        assert abs(q_ry[1]) < 1e-15 and abs(q_ry[3]) < 1e-15
-        p0, n = plane_from_gizmos(GizmoPose((0.1, 0.2, 0.3), (1, 0, 0, 0)), GizmoPose((0, 0, 0), tuple(q_rx)), GizmoPose((0, 0, 0), tuple(q_ry)))
-        np.testing.assert_allclose(n, nz, atol=1e-12)
-        np.testing.assert_array_equal(p0, [0.1, 0.2, 0.3])
+def test_the_aim_knob_turns_nz_like_a_trackball():
+    fwd = np.array([0.0, 0.0, 1.0])
+    toward = np.array([0.0, 0.0, -1.0])  # nz facing the camera: the knob follows the pointer
+    n = aim(toward, fwd, np.array([0.001, 0.0, 0.0]), 0.08)
+    assert n[0] > 0 and n @ toward == pytest.approx(np.cos(0.001 / 0.08))
+    # Across the view the same travel turns nz by the same angle (no blow-up at the rim).
+    across = np.array([0.0, 1.0, 0.0])
+    n = aim(across, fwd, np.array([0.0, -0.008, 0.0]), 0.08)
+    assert np.degrees(np.arccos(n @ across)) == pytest.approx(np.degrees(0.1)) and n[2] < 0
+    # Travel along the view (off the drag plane) turns nothing; nz stays unit.
+    np.testing.assert_array_equal(aim(across, fwd, np.array([0.0, 0.0, 0.05]), 0.08), across)
+    assert np.linalg.norm(aim(across, fwd, np.array([0.03, 0.02, 0.0]), 0.08)) == pytest.approx(1.0)
 
 
 def test_click_ray_picks_front_most_point_near_the_ray():
@@ -166,17 +177,13 @@ def test_dragged_pose_is_saved_exactly_with_annotator_and_round(store, app_facto
     app = start(path, "alice", 1)
     c = connect(app)
     pos = (0.0123456789, -0.0456789123, 0.9345678912)
-    q_rx = quat_wxyz_about("x", 23.5)
-    q_ry = quat_wxyz_about("y", -41.25)
-    c.drag("/tool", position=pos)
-    c.drag("/tool/rx", wxyz=q_rx)
-    c.drag("/tool/rx/ry", wxyz=q_ry)
+    expected_nz = (Rotation.from_euler("x", 23.5, degrees=True) * Rotation.from_euler("y", -41.25, degrees=True)).apply([0, 0, 1])
+    drag_to(app, c, pos, expected_nz)  # the P0 dot, then the knob at nz's tip
     c.wait_for(lambda: "unsaved changes" in status_text(c), what="unsaved marker")
     c.hotkey("Save")
     saved = eventually(lambda: labels(path, frame_id=ids[0]), what="saved label")
     by_roi = {d.roi_id: d for d in saved}
     d = by_roi["ear_left"]  # the first ROI is selected first
-    expected_nz = (Rotation.from_euler("x", 23.5, degrees=True) * Rotation.from_euler("y", -41.25, degrees=True)).apply([0, 0, 1])
     np.testing.assert_array_equal(d.p0, np.array(pos))
     np.testing.assert_allclose(d.nz, expected_nz, atol=1e-12)
     assert (d.annotator, d.round, d.status, d.provenance) == ("alice", 1, "ok", "annotator serve")
@@ -190,8 +197,8 @@ def test_last_of_many_rapid_updates_wins(store, app_factory):
     app = start(path, "alice", 1)
     c = connect(app)
     positions = [(-0.05 + 0.001 * i, -0.001 * i, 0.9 + 0.0005 * i) for i in range(60)]  # inside the crop sphere
-    for p in positions:
-        c.drag("/tool", position=p, start_end=False)
+    grab = c.wait_for(lambda: (n := c.node("/tool")) and n.get("position"), what="the tool")
+    c.drag_node("/tool/p0", grab, positions)  # one drag, 60 updates, then Save without waiting
     c.hotkey("Save")
     d = eventually(lambda: [x for x in labels(path, frame_id=ids[0]) if x.roi_id == "ear_left"], what="label")[0]
     np.testing.assert_array_equal(d.p0, np.array(positions[-1]))
@@ -230,10 +237,10 @@ def test_skip_unsure_undo_delete_through_history(store, app_factory):
     assert hist()[-1].status == "deleted"
     assert labels(path, frame_id=fid) == []
 
-    c.drag("/tool", position=(0.01, 0.02, 0.9))
+    drag_to(app, c, (0.01, 0.02, 0.9))
     c.hotkey("Save")
     eventually(lambda: len(hist()) == 3, what="first save")
-    c.drag("/tool", position=(0.03, 0.04, 0.91))
+    drag_to(app, c, (0.03, 0.04, 0.91))
     c.hotkey("Unsure")
     eventually(lambda: len(hist()) == 4, what="unsure")
     assert hist()[-1].status == "unsure"
@@ -252,7 +259,7 @@ def test_skip_unsure_undo_delete_through_history(store, app_factory):
     assert [d.status for d in labels(path, frame_id=fid, include_deleted=True)] == ["deleted"]
 
     # Unsaved edits are undone first, without touching the store.
-    c.drag("/tool", position=(0.2, 0.2, 0.2))
+    drag_to(app, c, (0.2, 0.2, 0.2))
     c.wait_for(lambda: "unsaved changes" in status_text(c), what="dirty")
     c.hotkey("Undo")
     c.wait_for(lambda: "✓ saved" in status_text(c), what="clean again")
@@ -266,9 +273,10 @@ def test_next_autosaves_and_progress_counts_frames(store, app_factory):
     app = start(path, "alice", 1)
     c = connect(app)
     assert "0 of 4 labeled" in status_text(c)
-    for roi_pos in ((0.01, 0.0, 0.9), (0.02, 0.0, 0.9)):
-        c.drag("/tool", position=roi_pos)
+    for roi_pos, then in (((0.01, 0.0, 0.9), "ear_right"), ((0.02, 0.0, 0.9), "ear_left")):
+        drag_to(app, c, roi_pos)
         c.hotkey("Next ROI")
+        c.wait_for(lambda: f"**{then}:" in status_text(c), what=f"{then} selected")
     c.wait_for(lambda: "unsaved changes" in status_text(c), what="dirty")
     c.hotkey("Next frame")  # autosave both ROIs
     c.wait_for(lambda: "Frame 2 / 4" in status_text(c), what="frame 2")
@@ -294,8 +302,8 @@ def test_two_clients_do_not_interfere(store, app_factory):
     b.wait_for(lambda: "Frame 2 / 4" in status_text(b), what="b on frame 2")
     assert "Frame 1 / 4" in status_text(a)
     n_a = a.message_count()
-    b.drag("/tool", position=(-0.02, 0.03, 0.95))  # both inside ear_left's crop sphere
-    a.drag("/tool", position=(-0.04, 0.01, 0.9))
+    drag_to(app, b, (-0.02, 0.03, 0.95), k=1)  # both inside ear_left's crop sphere
+    drag_to(app, a, (-0.04, 0.01, 0.9))
     a.hotkey("Save")
     b.hotkey("Save")
     eventually(lambda: labels(path, frame_id=ids[0]) and labels(path, frame_id=ids[1]), what="both saved")
@@ -537,7 +545,7 @@ def test_each_browser_labels_under_its_own_name_and_sees_only_its_labels(store, 
     start, connect = app_factory
     app = start(path, "alice", 1)
     a = connect(app)
-    a.drag("/tool", position=(0.0131, 0.0242, 0.9353))
+    drag_to(app, a, (0.0131, 0.0242, 0.9353))
     a.hotkey("Save")
     eventually(lambda: labels(path, annotator="alice"), what="alice's label")
     b = connect(app)
@@ -545,7 +553,7 @@ def test_each_browser_labels_under_its_own_name_and_sees_only_its_labels(store, 
     b.click_button("Label as this name")
     b.wait_for(lambda: "annotator ` bob `" in status_text(b), what="b is bob")
     start_b = b.message_count()
-    b.drag("/tool", position=(0.0464, 0.0575, 0.9686))
+    drag_to(app, b, (0.0464, 0.0575, 0.9686), k=1)
     b.hotkey("Save")
     eventually(lambda: labels(path, annotator="bob"), what="bob's label")
     (da,), (db,) = labels(path, annotator="alice"), labels(path, annotator="bob")
@@ -579,7 +587,7 @@ def test_a_second_server_on_the_same_store_sees_new_rois(tmp_path, app_factory):
     c2.wait_for(lambda: "Frame 2 / 2" in status_text(c2), what="server 2 frame 2")
     c2.hotkey("Previous frame")  # re-reading frame 1 picks up the ROI server 1 added
     c2.wait_for(lambda: "Frame 1 / 2" in status_text(c2) and "roi1: unlabeled" in status_text(c2), what="roi1 on server 2")
-    c2.drag("/tool", position=(0.01, 0.01, 0.95))
+    drag_to(app2, c2, (0.01, 0.01, 0.95))
     c2.hotkey("Save")
     eventually(lambda: labels(path, annotator="bob"), what="bob saved")
     assert labels(path, annotator="bob")[0].roi_id == "roi1"
@@ -592,7 +600,7 @@ def test_stopping_the_server_autosaves(store):
     try:
         c.wait_for(lambda: "### Frame" in status_text(c) and "labeled" in status_text(c), what="ready")
         session_of(app).wait_idle()
-        c.drag("/tool", position=(0.0555, 0.0111, 0.9))
+        drag_to(app, c, (0.0555, 0.0111, 0.9))
         c.wait_for(lambda: "unsaved changes" in status_text(c), what="dirty")
     finally:
         app.stop()
@@ -606,7 +614,7 @@ def test_closing_the_browser_autosaves(store, app_factory):
     start, connect = app_factory
     app = start(path, "alice", 1)
     c = connect(app)
-    c.drag("/tool", position=(0.0777, 0.0111, 0.9))
+    drag_to(app, c, (0.0777, 0.0111, 0.9))
     c.wait_for(lambda: "unsaved changes" in status_text(c), what="dirty")
     c.close()
     d = eventually(lambda: labels(path, annotator="alice"), what="autosave on disconnect")[0]
@@ -619,10 +627,10 @@ def test_save_and_next_walks_ears_then_frames(store, app_factory):
     start, connect = app_factory
     app = start(path, "alice", 1)
     c = connect(app)
-    c.drag("/tool", position=(0.01, 0.0, 0.9))
+    drag_to(app, c, (0.01, 0.0, 0.9))
     c.hotkey("Save and next")  # ear_left saved; ear_right selected
     c.wait_for(lambda: "**ear_right: unlabeled**" in status_text(c), what="ear_right selected")
-    c.drag("/tool", position=(0.02, 0.0, 0.9))
+    drag_to(app, c, (0.02, 0.0, 0.9))
     c.hotkey("Save and next")  # frame done: on to the next unlabeled frame
     c.wait_for(lambda: "Frame 2 / 4" in status_text(c) and "1 of 4 labeled" in status_text(c), what="frame 2")
     got = {d.roi_id: d.p0.tolist() for d in labels(path, frame_id=ids[0])}
@@ -658,10 +666,16 @@ def test_the_scissor_mesh_toggles_but_the_plane_stays(store, app_factory):
 
     def shown() -> list:
         return [m["visible"] for m in c.messages_since(0)
-                if m.get("name") == "/tool/rx/ry/scissors" and m["type"] == "SetSceneNodeVisibilityMessage"]
+                if m.get("name") == "/tool/scissors" and m["type"] == "SetSceneNodeVisibilityMessage"]
 
     c.wait_for(lambda: shown() and shown()[-1] is False, what="the browser told to hide the mesh")
-    assert c.node("/tool/rx/ry/plane/disc") is not None and c.node("/tool/rx/ry/plane/nz") is not None
+    for part in ("disc", "rim", "nz"):
+        assert c.node(f"/tool/plane/{part}") is not None
+    assert c.node("/tool/p0") is not None and c.node("/tool/aim") is not None  # the handles stay
+    # The mesh is drawn see-through, part by part, so the ear behind its 0.45 m shows.
+    parts = {k: v for k, v in c.nodes.items() if k.startswith("/tool/scissors/")}
+    assert {"/tool/scissors/blade_upper", "/tool/scissors/hydraulic_body"} <= set(parts)
+    assert all(0.0 < v["props"]["opacity"] < 0.6 for v in parts.values())
     c.hotkey("Toggle scissors")
     eventually(lambda: desk.editor.mesh_shown, what="mesh shown again")
 
@@ -732,7 +746,7 @@ def test_a_token_bound_to_a_name_labels_only_under_that_name(store):
             c.wait_for(lambda: "### Frame" in status_text(c), what="bob's panel")
             assert "annotator ` bob `" in status_text(c)
             assert c.gui_by_label("Label as this name") is None  # no way to switch names
-            c.drag("/tool", position=(0.0101, 0.0, 0.91))
+            drag_to(app, c, (0.0101, 0.0, 0.91))
             c.hotkey("Save")
             (d,) = eventually(lambda: labels(path), what="bob's label")
             assert d.annotator == "bob"
@@ -745,7 +759,7 @@ def test_a_token_bound_to_a_name_labels_only_under_that_name(store):
             c.click_button("Label as this name")
             c.wait_for(lambda: any("bound to another person's token" in str(n) for n in c.notifications), what="refusal")
             c.hotkey("Next frame")
-            c.drag("/tool", position=(0.0101, 0.0, 0.91))
+            drag_to(app, c, (0.0101, 0.0, 0.91), k=-1)  # the newest browser
             c.hotkey("Save")
             eventually(lambda: labels(path, annotator="alice"), what="the bare token's label")
             assert [d.annotator for d in labels(path)] == ["bob", "alice"]

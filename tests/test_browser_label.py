@@ -1,7 +1,7 @@
 """Label in a real browser: Debian chromium driven by Playwright against the real server.
 
-Load the page, wait for "Connected", click on the cloud, drag a gizmo handle, press the save
-hotkey (Enter), go to the next frame (N), and check the store. Leaves screenshots in the
+Load the page, wait for "Connected", click on the cloud, drag the tool's P0 dot and its aim
+knob, press the save hotkey (Enter), go to the next frame (N), and check the store. Leaves screenshots in the
 ``artifacts_dir`` folder (test-artifacts/); docs/img/annotator.png is a copy of one of them.
 """
 
@@ -80,8 +80,7 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
             time.sleep(1.0)  # the camera preset reaches the browser and comes back
             dismiss_notices(page)  # "software WebGL" notice: not part of the app
 
-            # Click on the cloud: aim at a real cloud point ~60 px from the tool, up-left first
-            # (the gizmo's handles sit right and below it, and it keeps clicks for itself).
+            # Click on the cloud: aim at a real cloud point ~60 px from the tool.
             frame = sess.state.frame
             cam = sess.client.camera
             tool_u, tool_v = project(cam, sess.editor.plane()[0], box["width"], box["height"])
@@ -108,29 +107,34 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
             time.sleep(0.5)
             page.screenshot(path=str(artifacts_dir / "browser_label_1_clicked.png"))
 
-            # Drag a handle of the translation gizmo (its x arrow) to the right.
-            p_before, n_before = sess.editor.plane()
-            start = project(cam, p_before + np.array([0.07 * 0.12 / 0.1, 0.0, 0.0]) * 1.0, box["width"], box["height"])
-            origin = project(cam, p_before, box["width"], box["height"])
-            grabbed = False
-            for frac in (0.85, 0.7, 1.0, 0.55):
-                sx = box["x"] + origin[0] + (start[0] - origin[0]) * frac
-                sy = box["y"] + origin[1] + (start[1] - origin[1]) * frac
-                page.mouse.move(sx, sy)
+            # Drag the amber P0 dot 60 px to the right: P0 moves across the view, nz stays.
+            def drag(start_px, delta_px, steps=10):
+                page.mouse.move(box["x"] + start_px[0], box["y"] + start_px[1])
                 page.mouse.down()
-                for k in range(1, 11):
-                    page.mouse.move(sx + 6 * k, sy + 1 * k)
+                for k in range(1, steps + 1):
+                    page.mouse.move(box["x"] + start_px[0] + delta_px[0] * k / steps, box["y"] + start_px[1] + delta_px[1] * k / steps)
                     time.sleep(0.03)
+                time.sleep(0.15)
                 page.mouse.up()
                 time.sleep(0.4)
                 sess.wait_idle()
-                p_now, n_now = sess.editor.plane()
-                if not (np.array_equal(p_now, p_before) and np.array_equal(n_now, n_before)):
-                    grabbed = True
-                    break
-            assert grabbed, "no gizmo handle was dragged"
-            dragged_p0, dragged_nz = sess.state.tool_p0, sess.state.tool_nz
+
+            p_before, n_before = sess.editor.plane()
+            drag(project(cam, p_before, box["width"], box["height"]), (60.0, 0.0))
+            p_now, n_now = wait(lambda: (st := sess.state).tool_p0 is not None and not np.array_equal(st.tool_p0, p_before)
+                                and (st.tool_p0, st.tool_nz), what="the dot dragged")
+            np.testing.assert_array_equal(n_now, n_before)
+            right = np.asarray(quaternion_to_matrix(np.asarray(cam.wxyz)))[:, 0]
+            assert (p_now - p_before) @ right > 0.8 * np.linalg.norm(p_now - p_before)  # across the view, to the right
             page.screenshot(path=str(artifacts_dir / "browser_label_2_dragged.png"))
+
+            # Drag the knob at the tip of nz 40 px up: nz turns, P0 stays exactly.
+            knob = p_now + sess.editor.arrow_length * n_now
+            drag(project(cam, knob, box["width"], box["height"]), (0.0, -40.0))
+            n_aimed = wait(lambda: not np.array_equal(sess.state.tool_nz, n_now) and sess.state.tool_nz, what="the knob dragged")
+            np.testing.assert_array_equal(sess.state.tool_p0, p_now)
+            assert 3.0 < np.degrees(np.arccos(np.clip(n_aimed @ n_now, -1, 1))) < 90.0
+            dragged_p0, dragged_nz = sess.state.tool_p0, sess.state.tool_nz
 
             # Save with the hotkey (focus on the 3D view, not a text box).
             page.keyboard.press("Enter")

@@ -17,7 +17,6 @@ from viser_client import ViserTestClient, eventually
 from annotator.app import views
 from annotator.app._security import md_text
 from annotator.app.review import HOTKEYS, ReviewApp, ReviewData, ReviewView, sample_sphere
-from annotator.app.tool import gimbal_quaternions
 from annotator.clouds.frame import Frame
 from annotator.geometry import DEFAULT_ROB, compare_planes, quaternion_to_matrix, tool_pose
 from annotator.store import LabelStore, PredictionIn
@@ -206,13 +205,12 @@ def test_accept_and_correct_from_the_browser(app) -> None:
     client.click_button("Save correction")
     client.wait_for(lambda: any("not moved" in m for m in client.markdown()), what="the refusal")
     assert saved(second) is None
-    # the plane editor's chain: /correct moves P0, /correct/rx and /correct/rx/ry tilt nz
+    # the plane editor's handles: the dot /correct/p0 moves P0, the knob /correct/aim aims nz
     pos = (0.123, -0.01, 0.81)
     nz = np.array([0.0, -np.sin(0.4), np.cos(0.4)])  # 0.4 rad about x
-    q_rx, q_ry = gimbal_quaternions(nz)
-    client.drag("/correct", position=pos)
-    client.drag("/correct/rx", wxyz=tuple(q_rx))
-    client.drag("/correct/rx/ry", wxyz=tuple(q_ry))
+    cam = ui.client.camera
+    ui.wait_idle()
+    client.move_tool(pos, nz, name="/correct", camera=(cam.position, cam.wxyz), start=ui.editor.plane())
     eventually(lambda: ui.correction is not None and np.allclose(ui.correction[1], nz, atol=1e-9), what="the dragged pose")
     client.click_button("Save correction")
     c = eventually(lambda: saved(second), what="corrected label")
@@ -359,7 +357,8 @@ def test_accept_and_correct_hotkeys(app) -> None:
     client.hotkey("Correct")
     client.wait_for(lambda: client.node("/correct"), what="the correction tool")
     eventually(lambda: ui.editor.visible, what="the tool shown")
-    client.drag("/correct", position=(0.2, 0.0, 0.8))
+    ui.wait_idle()
+    client.move_tool((0.2, 0.0, 0.8), name="/correct", start=ui.editor.plane())
     eventually(lambda: ui.correction is not None, what="the dragged pose")
     client.hotkey("Cancel correction")
     eventually(lambda: not ui.editor.visible, what="the tool put away")
@@ -368,7 +367,8 @@ def test_accept_and_correct_hotkeys(app) -> None:
     assert saved(second) is None
     client.hotkey("Correct")
     eventually(lambda: ui.editor.visible, what="the tool shown again")
-    client.drag("/correct", position=(0.21, 0.0, 0.8))
+    ui.wait_idle()
+    client.move_tool((0.21, 0.0, 0.8), name="/correct", start=ui.editor.plane())
     eventually(lambda: ui.correction is not None and np.isclose(ui.correction[0][0], 0.21), what="the new pose")
     client.hotkey("Save correction")
     c = eventually(lambda: saved(second), what="the corrected label")
@@ -521,10 +521,10 @@ def test_drags_then_save_in_one_burst_save_the_last_drag(app) -> None:
     wait_shown(client, worst)
     client.hotkey("Correct")
     client.wait_for(lambda: client.node("/correct"), what="the correction tool")
-    for k in range(10):
-        client.drag("/correct", position=(0.01 * k, 0.0, 0.8), start_end=(k in (0, 9)))
+    grab = client.wait_for(lambda: (n := client.node("/correct")) and n.get("position"), what="the tool's pose")
+    client.drag_node("/correct/p0", grab, [(0.01 * k, 0.0, 0.8) for k in range(10)])
     client.hotkey("Save correction")
-    client.drag("/correct", position=(0.5, 0.5, 0.5))  # after the save: not part of it
+    client.drag_node("/correct/p0", (0.09, 0.0, 0.8), [(0.5, 0.5, 0.5)])  # after the save: not part of it
 
     def saved():
         with LabelStore(path, readonly=True) as s:

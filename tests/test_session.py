@@ -130,6 +130,21 @@ def test_undo_and_redo_step_one_edit_at_a_time(ws):
     np.testing.assert_array_equal(d.p0, [0.05, 0.0, 0.9])
 
 
+def test_a_drag_that_moves_p0_by_centimetres_says_so(ws):
+    """Finding 5: a drag meant for the tilt moved P0 4.4 cm, shown only as "unsaved changes"."""
+    w, ids = ws
+    s = w.open_session("alice")
+    st = s.open(0)
+    c, nz = st.tool_p0.copy(), st.tool_nz.copy()
+    s.move_tool(c + [0.01, 0.0, 0.0], nz)
+    st = s.move_tool(c + [0.044, 0.0, 0.0], nz, end=True)  # one drag, two updates
+    assert any("moved P0 of ear_left by 44 mm" in m.text for m in st.messages)
+    st = s.move_tool(c + [0.046, 0.0, 0.0], nz, end=True)  # a 2 mm nudge: nothing to say
+    assert not any("moved P0" in m.text for m in st.messages)
+    s.undo()
+    assert np.allclose(s.undo().tool_p0, c)  # each drag one undo step
+
+
 def test_skip_needs_no_placement_but_unsure_does(ws):
     w, ids = ws
     s = w.open_session("alice")

@@ -166,6 +166,24 @@ class ServerGuard:
         request = getattr(conn, "request", None)
         return None if request is None else self.request_token(request)
 
+    def device_pixel_ratio(self, client: Any) -> float:
+        """The device pixel ratio the page of a connected client renders at (``page.js`` pins
+        it and says so in the ``annotator_dpr`` cookie, sent with the websocket handshake);
+        1.0 where it said nothing (or nonsense). Camera image sizes are in device pixels."""
+        ws = getattr(self._server, "_websock_server", None)
+        conn = getattr(ws, "_live_connections", {}).get(client.client_id)
+        request = getattr(conn, "request", None)
+        for raw in request.headers.get_all("Cookie") if request is not None else ():
+            cookie = SimpleCookie()
+            try:
+                cookie.load(raw)
+                value = float(cookie["annotator_dpr"].value) if "annotator_dpr" in cookie else None
+            except Exception:  # a malformed cookie says nothing
+                continue
+            if value is not None and 0.25 <= value <= 8.0:
+                return value
+        return 1.0
+
     def annotator_of(self, client: Any, default: str) -> str | None:
         """The name a connected client may write under: its token's bound name, else ``default``
         (the server's ``--annotator``); None when the client's connection is already gone (its

@@ -13,12 +13,14 @@ from annotator.app.tool import pick_point
 __all__ = ["DesktopCamera", "apply_view", "view_shape"]
 
 
-def view_shape(client: Any) -> dict:
+def view_shape(client: Any, dpr: float = 1.0) -> dict:
     """The keyword arguments of :mod:`annotator.app.views`' fits for ``client``'s window: the
-    Kinect V2's vertical field of view, the window's aspect and the share the panel covers."""
+    Kinect V2's vertical field of view, the window's aspect and the share the panel covers.
+    The camera's image width is in device pixels, the panel's in CSS pixels: ``dpr`` (the
+    page's device pixel ratio, pinned by ``page.js``) converts."""
     try:
         aspect = float(client.camera.aspect)
-        width = float(client.camera.image_width)
+        width = float(client.camera.image_width) / float(dpr)
     except Exception:
         aspect, width = 16.0 / 9.0, 0.0
     if not (np.isfinite(aspect) and aspect > 0.1):
@@ -40,9 +42,10 @@ class DesktopCamera:
     """One browser's camera (``client.camera``), framing what ``state()`` (the session's
     latest :class:`~annotator.app.state.SessionState`) shows."""
 
-    def __init__(self, client: Any, state: Callable[[], Any]) -> None:
+    def __init__(self, client: Any, state: Callable[[], Any], dpr: float = 1.0) -> None:
         self.client = client
         self.state = state
+        self.dpr = float(dpr)
         self.last_view: views.View | None = None
 
     def _target(self) -> tuple[np.ndarray, float]:
@@ -60,7 +63,7 @@ class DesktopCamera:
             return
         st = self.state()
         center, radius = self._target()
-        kw = view_shape(self.client)
+        kw = view_shape(self.client, self.dpr)
         if which != "sensor":
             view = views.side_view(center, radius, which, **kw)
         elif st.crop_center is not None:

@@ -24,6 +24,7 @@ from annotator.app._security import md_code, md_text
 from annotator.app.camera import DesktopCamera
 from annotator.app.editor import PlaneEditor
 from annotator.app.frame_list import FrameList
+from annotator.app.palette import PALETTE
 from annotator.app.session import LabelingSession
 from annotator.app.state import SessionState
 from annotator.app.workspace import DECIDED, LabelingWorkspace
@@ -56,8 +57,10 @@ HOTKEYS: list[tuple[str, str, str | None, str]] = [
     ("Orbit tool", "F", None, "close-up: orbit about the tool's P0"),
 ]
 
-OTHER_LABEL = (240, 150, 150)
-PROPOSAL = (255, 150, 40)
+#: The other ROIs' saved planes on the frame: a person's demonstrations beside the one edited.
+OTHER_LABEL = PALETTE["demonstrated"]
+#: A detector's proposed ROIs (not in the store until accepted).
+PROPOSAL = PALETTE["proposed"]
 
 
 class LabelingApp:
@@ -192,7 +195,7 @@ class DesktopClient:
         self._proposed: list[Any] = []  # a detector's proposed ROIs: orange 3 cm wire spheres
         self._proposed_key: tuple | None = None
         self._name_shown: str | None = self.session.annotator
-        self.camera = DesktopCamera(client, lambda: self.state)
+        self.camera = DesktopCamera(client, lambda: self.state, dpr=app.guard.device_pixel_ratio(client))
         self._comment_for: tuple | None = None
 
     # ---- plumbing ---------------------------------------------------------------------------
@@ -230,8 +233,10 @@ class DesktopClient:
     # ---- setup -------------------------------------------------------------------------------
     def start(self) -> None:
         self._build_gui()
+        cam = self.client.camera
         self.editor = PlaneEditor(
-            self.client.scene, "/tool", on_move=self._on_move, disc_radius=0.05, atomic=self.client.atomic
+            self.client.scene, "/tool", on_move=self._on_move, disc_radius=0.05, atomic=self.client.atomic,
+            camera=lambda: (cam.position, cam.wxyz),
         )
         scene = self.client.scene
 
@@ -258,9 +263,7 @@ class DesktopClient:
     def _moved(self, p0: np.ndarray, nz: np.ndarray, end: bool) -> None:
         # Never place the tool back from here: the browser shows a newer pose than this one
         # whenever more drag events are queued behind it.
-        self.do(self.session.move_tool, p0, nz, place_tool=False)
-        if end:
-            self.session.end_move()
+        self.do(lambda: self.session.move_tool(p0, nz, end=end), place_tool=False)
 
     def _button(self, label: str, action: Callable[[], Any], **kw: Any) -> Any:
         btn = self.client.gui.add_button(label, **kw)
@@ -326,8 +329,10 @@ class DesktopClient:
             gui.add_markdown(
                 "| Key | Action |\n|---|---|\n" + rows
                 + "\n| Escape | leave a text box (back to the hotkeys) |"
-                + "\n| Click | put the tool (P0) on the cloud point under the pointer |\n| Shift+click | orbit about that point |"
-                + "\n| Drag arrows | move P0; drag the rings to tilt nz |"
+                + "\n| Click | put the tool (P0) on the cloud point under the pointer (also through the tool) |"
+                + "\n| Shift+click | orbit about that point |"
+                + "\n| Drag the amber dot | move P0 across the view; Shift+drag: nearer / farther |"
+                + "\n| Drag the amber knob | aim nz (the tip of the arrow) |"
             )
         actions: dict[str, Callable[[], Any]] = {
             "Save": self.act(s.save), "Save and next": self.act(s.save_and_next), "Next frame": self.act(s.next_frame),
@@ -436,7 +441,7 @@ class DesktopClient:
             spread = "" if np.isnan(sm) else f" (spread {sm * 1000:.1f} mm, {sd:.1f}°)"
             roi_txt += f"\n\n**Suggested by {md_text(model)}**{spread}: P accepts it as it is; or move the tool."
         elif st.selected is not None and not st.tool_placed:
-            roi_txt += "\n\nThe grey tool is a starting pose: click the ear or drag the tool to place it."
+            roi_txt += "\n\nThe grey plane is a starting pose: click the ear or drag the amber dot or knob to place it."
         if st.outside_crop:
             roi_txt += f"\n\n⚠ P0 is outside the {st.crop_radius_m:.2f} m crop sphere the model sees."
         labeled = "labeled" if st.labeled else "not labeled"

@@ -27,7 +27,8 @@ from annotator.app import views
 from annotator.app.camera import apply_view, view_shape
 from annotator.app._guard import parse_token_args, secure_server
 from annotator.app._security import md_text
-from annotator.app.editor import PlaneEditor
+from annotator.app.editor import MESH_OPACITY, PlaneEditor
+from annotator.app.palette import PALETTE
 from annotator.app.frames import FrameCache
 from annotator.app.review_data import (
     DISC_RADIUS_M, HOTKEYS, NO_SPLIT, SORTS, ReviewData, ReviewSample, ReviewView, key_text, sample_sphere,
@@ -38,9 +39,9 @@ from annotator.geometry import angle_errors_deg, drawing_rotation, matrix_to_qua
 
 __all__ = ["HOTKEYS", "ReviewApp", "ReviewClient", "ReviewData", "ReviewSample", "ReviewView", "serve_review", "SORTS"]
 
-DEMO_COLOR = (40, 100, 230)       # demonstrated plane: blue
-PRED_COLOR = (230, 40, 40)        # predicted plane: red
-CORRECTED_COLOR = (30, 170, 60)   # the reviewer's saved correction: green
+DEMO_COLOR = PALETTE["demonstrated"]   # a person's demonstrated plane: green
+PRED_COLOR = PALETTE["predicted"]      # the model's predicted plane: blue
+CORRECTED_COLOR = PALETTE["placed"]    # the reviewer's own plane, the saved correction: red
 ARROW_LENGTH_M = 0.08
 
 
@@ -57,6 +58,7 @@ class ReviewClient:
         self.closed = False
         self.last_switch_ms = 0.0
         self.color_mode = "rgb"
+        self.dpr = app.guard.device_pixel_ratio(client)
         self.point_size: float | None = None  # None: follow each cloud's point spacing
         self.planes: dict[str, Any] = {}
         self.cloud, self._cloud_frame = None, None
@@ -66,11 +68,12 @@ class ReviewClient:
         self._build_gui()
         scene = client.scene
         self.root = scene.add_frame("/sample", show_axes=False)  # identity: the cloud's camera frame
-        self.tool = scene_draw.draw_tool(scene, "/sample/tool") if app.has_scissor_mesh else None
+        self.tool = scene_draw.draw_tool(scene, "/sample/tool", opacity=MESH_OPACITY) if app.has_scissor_mesh else None
         if self.tool is not None:
             self.tool.visible = False
+        cam = client.camera
         self.editor = PlaneEditor(scene, "/correct", on_move=self._on_move, disc_radius=DISC_RADIUS_M,
-                                  atomic=client.atomic)
+                                  atomic=client.atomic, camera=lambda: (cam.position, cam.wxyz))
         self.editor.set_style(placed=False)
         self.editor.visible = False
         self.submit(self._do, lambda: None)
@@ -138,9 +141,9 @@ class ReviewClient:
             self.b_cancel = gui.add_button("Cancel correction", disabled=True, hint="(Z)")
             self.review_status = gui.add_markdown("")
         with gui.add_folder("Display"):
-            self.show_demo = gui.add_checkbox("Demonstrated (blue)", initial_value=True)
-            self.show_pred = gui.add_checkbox("Predicted (red)", initial_value=True)
-            self.show_corrected = gui.add_checkbox("Your correction (green)", initial_value=True)
+            self.show_demo = gui.add_checkbox("Demonstrated (green)", initial_value=True)
+            self.show_pred = gui.add_checkbox("Predicted (blue)", initial_value=True)
+            self.show_corrected = gui.add_checkbox("Your correction (red)", initial_value=True)
             self.tool_at = gui.add_dropdown("Scissor mesh at", ["none", "demonstrated", "predicted"], initial_value="none",
                                             disabled=not self.app.has_scissor_mesh)
             self.show_cloud = gui.add_checkbox("Cloud", initial_value=True)
@@ -299,7 +302,7 @@ class ReviewClient:
         if s is None:
             return None
         center, radius = sample_sphere(s)
-        kw = view_shape(self.client)
+        kw = view_shape(self.client, self.dpr)
         view = views.fit_sphere(center, radius, **kw) if which == "sensor" else views.side_view(center, radius, which, **kw)
         apply_view(self.client, view)
         self.last_view = view
@@ -335,7 +338,7 @@ class ReviewClient:
                 old = self.planes.pop(kind, None)
                 if shown:  # same node names: viser replaces the old nodes
                     self.planes[kind] = scene_draw.draw_plane(
-                        self.client.scene, f"/sample/{kind}", plane[0], plane[1], color=color, point_color=color,
+                        self.client.scene, f"/sample/{kind}", plane[0], plane[1], color=color,
                         radius=DISC_RADIUS_M, arrow_length=ARROW_LENGTH_M)
                 elif old is not None:
                     old.remove()

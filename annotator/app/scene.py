@@ -10,12 +10,14 @@ callers that redraw per frame do not accumulate scene data.
 from __future__ import annotations
 
 import functools
+import io
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from annotator.app.palette import PALETTE, rim_color
 from annotator.errors import AnnotatorError
 from annotator.model.crop import DEFAULT_RADIUS_M
 
@@ -31,6 +33,7 @@ __all__ = [
     "draw_cloud",
     "draw_crop_sphere",
     "draw_plane",
+    "draw_rim",
     "draw_tool",
     "remove_nodes",
     "scissor_glb_bytes",
@@ -42,8 +45,6 @@ CROP_RADIUS_M = DEFAULT_RADIUS_M
 #: The scissor mesh, package data of ``annotator`` (tool frame: origin = P0, +z = nz, metres).
 SCISSOR_GLB = Path(__file__).resolve().parents[1] / "assets" / "scissors.glb"
 
-GREEN = (40, 200, 60)
-RED = (230, 40, 40)
 
 
 @functools.lru_cache(maxsize=1)
@@ -129,9 +130,10 @@ class PlaneNodes:
     dot: Any
     arrow: Any
     disc: Any
+    rim: Any = None
 
     def remove(self) -> None:
-        remove_nodes([self.dot, self.arrow, self.disc])
+        remove_nodes([self.dot, self.arrow, self.disc, self.rim])
 
 
 def _basis(nz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -153,20 +155,35 @@ def disc_mesh(p0: np.ndarray, nz: np.ndarray, radius: float, sections: int = 48)
     return verts, faces
 
 
+def draw_rim(
+    scene: "viser.SceneApi", name: str, p0: np.ndarray, nz: np.ndarray, radius: float, *,
+    color: tuple[int, int, int], thickness_px: float = 2.5, sections: int = 48,
+) -> Any:
+    """The outline of a disc (``radius`` m about ``p0`` in the plane with normal ``nz``) as
+    line segments of ``thickness_px`` screen pixels: it shows where the disc is inside a cloud,
+    where a translucent disc is lost among the points."""
+    u, v = _basis(np.asarray(nz, dtype=np.float64) / np.linalg.norm(nz))
+    ang = np.linspace(0.0, 2.0 * np.pi, sections + 1)
+    ring = np.asarray(p0, dtype=np.float64) + radius * (np.cos(ang)[:, None] * u + np.sin(ang)[:, None] * v)
+    segs = np.stack([ring[:-1], ring[1:]], axis=1).astype(np.float32)
+    return scene.add_line_segments(name, points=segs, colors=color, thickness=thickness_px, thickness_units="screen")
+
+
 def draw_plane(
     scene: "viser.SceneApi",
     name: str,
     p0: np.ndarray,
     nz: np.ndarray,
     *,
-    color: tuple[int, int, int] = RED,
-    point_color: tuple[int, int, int] = GREEN,
+    color: tuple[int, int, int] = PALETTE["placed"],
+    point_color: tuple[int, int, int] = PALETTE["p0"],
     radius: float = 0.06,
     arrow_length: float = 0.08,
     opacity: float = 0.35,
 ) -> PlaneNodes:
     """Draw a cutting plane: P0 as a dot (``point_color``), nz as an arrow and the plane as a
-    translucent disc of ``radius`` m (both ``color``). Nodes are ``{name}/p0``, ``/nz``, ``/disc``."""
+    translucent disc of ``radius`` m with a darker rim (both ``color``). Nodes are
+    ``{name}/p0``, ``/nz``, ``/disc``, ``/rim``."""
     p = np.asarray(p0, dtype=np.float64).reshape(3)
     n = np.asarray(nz, dtype=np.float64).reshape(3)
     n = n / np.linalg.norm(n)
@@ -184,7 +201,30 @@ def draw_plane(
         f"{name}/disc", vertices=verts, faces=faces, color=color, opacity=opacity, side="double",
         cast_shadow=False, receive_shadow=False,
     )
-    return PlaneNodes(dot, arrow, disc)
+    rim = draw_rim(scene, f"{name}/rim", p, n, radius, color=rim_color(color))
+    return PlaneNodes(dot, arrow, disc, rim)
+
+
+@functools.lru_cache(maxsize=1)
+def scissor_parts(path: Path = SCISSOR_GLB) -> tuple[tuple[str, np.ndarray, np.ndarray, tuple[int, int, int]], ...]:
+    """The scissor mesh's parts as (name, vertices (V,3) float32 m in the tool frame, faces
+    (F,3) uint32, RGB), read once from the GLB (with trimesh, a dependency)."""
+    import trimesh
+
+    try:
+        scene = trimesh.load(io.BytesIO(scissor_glb_bytes(path)), file_type="glb")
+    except AnnotatorError:
+        raise
+    except Exception as exc:
+        raise AnnotatorError(f"{path}: cannot read the scissor mesh ({exc})") from exc
+    parts = []
+    for node in scene.graph.nodes_geometry:
+        transform, geom_name = scene.graph[node]
+        geom = scene.geometry[geom_name]
+        verts = trimesh.transform_points(geom.vertices, transform).astype(np.float32)
+        rgb = tuple(int(c) for c in np.asarray(geom.visual.main_color)[:3])
+        parts.append((str(node), verts, np.asarray(geom.faces, dtype=np.uint32), rgb))
+    return tuple(parts)
 
 
 def draw_tool(
@@ -192,13 +232,21 @@ def draw_tool(
     name: str,
     position: np.ndarray = (0.0, 0.0, 0.0),
     wxyz: np.ndarray = (1.0, 0.0, 0.0, 0.0),
+    *,
+    opacity: float | None = None,
 ) -> Any:
     """The scissor mesh at a pose (its origin at P0, its z-axis along nz) relative to the parent
-    node of ``name``. Use :func:`annotator.geometry.tool_pose` for a plane's pose."""
-    return scene.add_glb(
-        name, scissor_glb_bytes(), position=tuple(map(float, position)), wxyz=tuple(map(float, wxyz)),
-        cast_shadow=False, receive_shadow=False,
-    )
+    node of ``name``. Use :func:`annotator.geometry.tool_pose` for a plane's pose. ``opacity``
+    None: the GLB as it is; else a frame ``name`` holding each part at that opacity (so the
+    ear behind the 0.45 m tool stays visible). Returns the node to move or hide."""
+    pose = dict(position=tuple(map(float, position)), wxyz=tuple(map(float, wxyz)))
+    if opacity is None:
+        return scene.add_glb(name, scissor_glb_bytes(), **pose, cast_shadow=False, receive_shadow=False)
+    group = scene.add_frame(name, show_axes=False, **pose)
+    for part, verts, faces, rgb in scissor_parts():
+        scene.add_mesh_simple(f"{name}/{part}", vertices=verts, faces=faces, color=rgb, opacity=float(opacity),
+                              cast_shadow=False, receive_shadow=False)
+    return group
 
 
 def sphere_wire_points(center: np.ndarray, radius: float, segments: int = 64) -> np.ndarray:
@@ -221,7 +269,7 @@ def draw_crop_sphere(
     center: np.ndarray,
     *,
     radius: float = CROP_RADIUS_M,
-    color: tuple[int, int, int] = (120, 170, 255),
+    color: tuple[int, int, int] = PALETTE["crop"],
 ) -> Any:
     """The crop sphere (default 0.15 m, what the model sees) as a wireframe of three circles."""
     return scene.add_line_segments(

@@ -43,6 +43,8 @@ __all__ = ["CLICK_SPACINGS", "LabelingSession", "default_normal"]
 
 #: A click ray must pass within this many median point spacings of a cloud point to count.
 CLICK_SPACINGS = 3.0
+#: A drag that moves P0 by more than this (m) says so in the panel (a drag meant to tilt, say).
+DRAG_NOTE_M = 0.03
 #: Tool poses further than this (m) from the cloud's bounding box are refused as malformed.
 MAX_TOOL_DISTANCE_M = 2.0
 PROVENANCE = "annotator serve"
@@ -247,9 +249,9 @@ class LabelingSession(UndoRedo, Suggestions):
             self._say(Say.PICK_MISSED, "warning", miss_mm=miss * 1000, spacings=CLICK_SPACINGS, tol_mm=tol * 1000)
         return i
 
-    def move_tool(self, p0: Any, nz: Any) -> SessionState:
-        """The labeler moved the tool (a gizmo drag, a VR grab) to (p0, nz). Consecutive moves
-        are one undo step until :meth:`end_move`."""
+    def move_tool(self, p0: Any, nz: Any, *, end: bool = False) -> SessionState:
+        """The labeler moved the tool (a handle drag, a VR grab) to (p0, nz). Consecutive moves
+        are one undo step until :meth:`end_move` (``end``: this move ends it)."""
         self._require_frame()
         if self.selected is None:
             self._say(Say.NO_ROI_TO_MOVE, "warning")
@@ -275,10 +277,19 @@ class LabelingSession(UndoRedo, Suggestions):
             return self._publish()  # an echo of where the tool already is
         self._edit(self.selected, p, n, coalesce=self._moving)
         self._moving = True
+        if end:
+            self.end_move()
         return self._publish()
 
     def end_move(self) -> None:
-        """A drag or grab ended: the next move starts a new undo step."""
+        """A drag or grab ended: the next move starts a new undo step. One that moved P0 by more
+        than :data:`DRAG_NOTE_M` says so (with the next state)."""
+        stack = self._undo.get(self.frame_id) if self._moving and self.frame_id is not None else None
+        e = stack[-1] if stack else None
+        if e is not None and e.kind == "edit" and e.before is not None and e.after is not None:
+            moved = float(np.linalg.norm(e.after.p0 - e.before.p0))
+            if moved > DRAG_NOTE_M:
+                self._say(f"that drag moved P0 of {e.roi_id} by {moved * 1000:.0f} mm (Z undoes it)")
         self._moving = False
 
     def _edit(self, roi_id: str, p0: np.ndarray, nz: np.ndarray, coalesce: bool = False) -> None:

@@ -7,6 +7,21 @@
 //   the box waits HOLD_MS, so the command reaches the server after the box's last value.
 (() => {
   "use strict";
+  // The canvas renders at one fixed device pixel ratio, which the server is told (the
+  // annotator_dpr cookie goes with the websocket handshake): viser reports the camera image
+  // in device pixels and lowers its resolution when rendering is slow, while the app frames
+  // the view in CSS pixels around its 400 px panel (annotator/app/camera.py view_shape).
+  // viser reads ?fixedDpr= when its bundle starts, after this classic script has run.
+  try {
+    const params = new URLSearchParams(location.search);
+    let dpr = parseFloat(params.get("fixedDpr"));
+    if (!(dpr > 0)) {
+      dpr = Math.min(2, Math.max(1, window.devicePixelRatio || 1));
+      params.set("fixedDpr", String(dpr));
+      history.replaceState(history.state, "", location.pathname + "?" + params.toString() + location.hash);
+    }
+    document.cookie = "annotator_dpr=" + dpr + "; path=/; SameSite=Strict";
+  } catch (err) { /* no history or cookies: the server assumes 1 */ }
   const isText = (el) =>
     !!el && (el.tagName === "TEXTAREA" || el.isContentEditable ||
       (el.tagName === "INPUT" && !["button", "checkbox", "radio", "range", "submit"].includes(el.type)));
