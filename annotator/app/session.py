@@ -289,7 +289,7 @@ class LabelingSession(UndoRedo, Suggestions):
         if e is not None and e.kind == "edit" and e.before is not None and e.after is not None:
             moved = float(np.linalg.norm(e.after.p0 - e.before.p0))
             if moved > DRAG_NOTE_M:
-                self._say(f"that drag moved P0 of {e.roi_id} by {moved * 1000:.0f} mm (Z undoes it)")
+                self._say(Say.DRAG_MOVED_P0, roi=e.roi_id, mm=moved * 1000)
         self._moving = False
 
     def _edit(self, roi_id: str, p0: np.ndarray, nz: np.ndarray, coalesce: bool = False) -> None:

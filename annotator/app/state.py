@@ -32,6 +32,7 @@ class Say(str, enum.Enum):
     PICK_MISSED = "pick_missed"  # miss_mm, spacings, tol_mm: the ray passed no point closely enough
     NO_ROI_TO_MOVE = "no_roi_to_move"  # the tool moved on a frame without ROIs
     BAD_POSE = "bad_pose"  # why: a malformed tool pose
+    DRAG_MOVED_P0 = "drag_moved_p0"  # roi, mm: one drag / grab moved P0 by more than a few cm
     POSE_TOO_FAR = "pose_too_far"  # max_m: a tool pose far from the cloud
     COMMENT_REFUSED = "comment_refused"  # reason
     SAVED = "saved"  # rois (comma-separated ids)

@@ -26,6 +26,7 @@ DESKTOP: dict[Say, str] = {
     ),
     Say.NO_ROI_TO_MOVE: "no ROI on this frame: click an ear to add one",
     Say.BAD_POSE: "ignored a malformed tool pose ({why})",
+    Say.DRAG_MOVED_P0: "that drag moved P0 of {roi} by {mm:.0f} mm (Z undoes it)",
     Say.POSE_TOO_FAR: "ignored a tool pose more than {max_m:g} m from the cloud",
     Say.COMMENT_REFUSED: "comment not taken: {reason}",
     Say.SAVED: "saved {rois}",

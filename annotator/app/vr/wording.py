@@ -40,6 +40,7 @@ VR: dict[Say, str] = {
     Say.LABEL_DELETED: "deleted your label of {roi} (pressing the right thumbstick undoes it)",
     Say.ADD_ROI_ARMED: "aim at the cloud and pull the trigger to place the new ROI",
     Say.SUGGESTION_MOVED: "{roi}: you moved the suggested tool: the trigger saves your plane",
+    Say.DRAG_MOVED_P0: "that grab moved P0 of {roi} by {mm:.0f} mm (pressing the right thumbstick undoes it)",
 }
 
 
