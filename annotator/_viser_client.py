@@ -233,6 +233,16 @@ class ViserTestClient:
         with self._cond:
             return self.nodes.get(name)
 
+    def cloud_points(self, name: str) -> np.ndarray | None:
+        """The positions (N,3) float64 m a point-cloud node ``name`` shows: its points (float16
+        or float32, relative to the node) plus the node's position. None if there is none."""
+        with self._cond:
+            node = self.nodes.get(name)
+            if node is None:
+                return None
+            pts = np.asarray(node["props"]["points"]).reshape(-1, 3).astype(np.float64)
+            return pts + np.asarray(node.get("position", (0.0, 0.0, 0.0)), dtype=np.float64)
+
     # ---- sending -------------------------------------------------------------------------
     def send(self, message: Any) -> None:
         self._ws.send(msgspec.msgpack.encode(message.as_serializable_dict()))

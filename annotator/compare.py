@@ -42,6 +42,7 @@ __all__ = [
     "SPLIT_ORDER",
     "Selector",
     "SelectorError",
+    "UNSEEN",
     "compare",
     "compare_labels",
     "compare_model",
@@ -67,6 +68,8 @@ SPLIT_ORDER = ("train", "val", "test")
 
 #: How tables and figures name the frames that have no split ("" in :attr:`Comparison.splits`).
 NO_SPLIT = "(no split)"
+#: The split of a frame the training set named for the splits (``split_of``) does not hold.
+UNSEEN = "unseen"
 
 
 class SelectorError(AnnotatorError, ValueError):
@@ -455,12 +458,15 @@ def own_suggestions(labels: list[Label], model_id: str) -> list[Label]:
 
 
 def compare_model(
-    store: Any, model_id: str, against: "str | Selector | None" = None, *, include_own_suggestions: bool = False
+    store: Any, model_id: str, against: "str | Selector | None" = None, *, include_own_suggestions: bool = False,
+    split_of: "Mapping[str, str] | None" = None,
 ) -> Comparison:
     """``against`` (default :func:`default_against`) as ``a``, the demonstrations ("truth"), vs
     ``model=model_id`` as ``b``, as the paper compares them; :class:`SelectorError` if no
     (frame, ROI) has both. Labels accepted unchanged from this model's own suggestions are left
-    out (with a warning) unless ``include_own_suggestions``."""
+    out (with a warning) unless ``include_own_suggestions``. ``split_of``: frame_id -> split to
+    report by instead of the store's (a training set's, :func:`annotator.model.trainset.read_splits`;
+    frames it lacks are :data:`UNSEEN`)."""
     import warnings
 
     against_sel = parse_selector(against) if against is not None else default_against(store)
@@ -476,7 +482,10 @@ def compare_model(
         if not include_own_suggestions:
             drop = {(x.frame_id, x.roi_id) for x in own}
             la = [x for x in la if (x.frame_id, x.roi_id) not in drop]
-    splits = frame_splits(store, [x.frame_id for x in la] + [x.frame_id for x in lb])
+    if split_of is None:
+        splits = frame_splits(store, [x.frame_id for x in la] + [x.frame_id for x in lb])
+    else:
+        splits = {x.frame_id: split_of.get(x.frame_id, UNSEEN) for x in [*la, *lb]}
     comp = compare_labels(la, lb, a=against_sel, b=model_sel, split_of=splits)
     if comp.n == 0:
         raise SelectorError(

@@ -61,11 +61,13 @@ def build_report(
     samples: int = 4,
     title: str | None = None,
     histogram_path: "str | Path | None" = None,
+    split_of: "dict[str, str] | None" = None,
 ) -> Report:
     """Compare ``model=model_id`` with ``against`` (default
     :func:`annotator.compare.default_against`) and write
-    the report into ``out_dir`` (created). ``histogram_path`` overrides where the PNG goes."""
-    comp = compare_model(store, model_id, against)
+    the report into ``out_dir`` (created). ``histogram_path`` overrides where the PNG goes;
+    ``split_of`` (frame_id -> split) reports by a training set's splits, not the store's."""
+    comp = compare_model(store, model_id, against, split_of=split_of)
     by_split = comp.by_split()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)

@@ -1,6 +1,7 @@
 """Frame-switch and click speed, bytes and memory of the labeling app (targets: p90 <= 50 ms
 server-side per switch of a 512x424 RGB frame and per click, with a second browser connected;
-RSS does not grow across 300 switches).
+RSS does not grow across 300 switches), and the error of the positions as the browser gets
+them (float16 relative to the cloud's box centre: <= 1 mm within 2 m of it).
 
 Builds a temporary store of full 512x424 frames (every pixel valid, with colours: the worst
 case), starts the real app on a free port, connects a websocket client that speaks viser's
@@ -14,8 +15,8 @@ process: server and clients) is taken after a warm-up and after the switches.
 
     .venv/bin/python benchmarks/bench_frame_switch.py [--switches 300] [--prefetch --think-ms 300] [--json]
 
-Exits 1 if the p90 server-side switch or click exceeds 50 ms or RSS grows by more than
-max(32 MiB, 10 %).
+Exits 1 if the p90 server-side switch or click exceeds 50 ms, RSS grows by more than
+max(32 MiB, 10 %), or the positions' error within 2 m of the centre exceeds 1 mm.
 """
 
 from __future__ import annotations
@@ -34,6 +35,7 @@ import numpy as np
 from _common import rss_mib, with_machine  # benchmarks/ is the script's folder, first on sys.path
 
 TARGET_MS = 50.0
+QUANT_TARGET_MM = 1.0  # the positions' error within 2 m of the cloud's centre
 
 
 
@@ -49,6 +51,25 @@ def kinect_frame(seed: int):
     pts = depth_to_points(depth.astype(np.float32), KINECT_V2)
     cols = rng.integers(0, 255, size=(h * w, 3), dtype=np.uint8)
     return Frame(np.asarray(pts, dtype=np.float32).reshape(-1, 3), cols, shape=(h, w), intrinsics=KINECT_V2)
+
+
+def quantisation_error(frames: list) -> dict:
+    """The positions' error as the browser gets them (float16 relative to the cloud's box
+    centre, annotator.app.scene.draw_cloud): the max over the bench frames, and the max within
+    2 m of the centre over a cube of +-2.5 m (the worst a Kinect frame can reach there)."""
+    from annotator.app.scene import cloud_origin, relative_float16
+
+    worst = 0.0
+    for f in frames:
+        pts = f.points[f.valid].astype(np.float64)
+        origin = cloud_origin(pts)
+        worst = max(worst, float(np.abs(relative_float16(pts, origin).astype(np.float64) + origin - pts).max()))
+    cube = np.random.default_rng(0).uniform(-2.5, 2.5, size=(2_000_000, 3)) + [0.0, 0.0, 2.5]
+    origin = np.array([0.0, 0.0, 2.5])
+    err = np.abs(relative_float16(cube, origin).astype(np.float64) + origin - cube.astype(np.float32).astype(np.float64)).max(axis=1)
+    near = np.linalg.norm(cube - origin, axis=1) <= 2.0
+    return {"frames_max_mm": worst * 1000, "within_2m_max_mm": float(err[near].max()) * 1000,
+            "beyond_2m_max_mm": float(err[~near].max()) * 1000}
 
 
 def idle_browser(port: int, seconds: float) -> None:
@@ -90,7 +111,7 @@ def drive_browser(port: int, n_frames: int, switches: int, clicks: int, think_ms
     results.put("warm")
     go.get(timeout=600)  # the parent has reset its counters
     e2e, sent = zip(*[step() for _ in range(switches)])
-    pts = np.asarray(c.node("/cloud")["props"]["points"]).reshape(-1, 3)
+    pts = c.cloud_points("/cloud")  # float16 relative to the node, plus its position
     rng = np.random.default_rng(0)
     for i in rng.choice(len(pts), size=min(clicks, len(pts)), replace=False):
         before = c.bytes_received
@@ -117,10 +138,11 @@ def main() -> int:
 
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "bench.h5"
-        ids = []
+        ids, frames = [], [kinect_frame(i) for i in range(args.frames)]
+        quant = quantisation_error(frames)
         with LabelStore(path) as s:
             for i in range(args.frames):
-                fid = s.add_frame(kinect_frame(i))
+                fid = s.add_frame(frames[i])
                 ids.append(fid)
                 s.add_roi(fid, "ear_left", center=(-0.1, -0.05, 1.2))
                 s.add_roi(fid, "ear_right", center=(0.1, -0.05, 1.2))
@@ -176,6 +198,10 @@ def main() -> int:
         "server_p90_ms": float(np.percentile(server, 90)),
         "server_max_ms": float(server.max()),
         "bytes_per_switch_median": int(np.median(sent)),
+        "positions": "float16, relative to the cloud's box centre",
+        "quantisation_frames_max_mm": round(quant["frames_max_mm"], 3),
+        "quantisation_within_2m_max_mm": round(quant["within_2m_max_mm"], 3),
+        "quantisation_beyond_2m_max_mm": round(quant["beyond_2m_max_mm"], 3),
         "click_to_pose_median_ms": float(np.median(clicks)),
         "click_to_pose_p90_ms": float(np.percentile(clicks, 90)),
         "clicks": int(len(clicks)),
@@ -187,7 +213,8 @@ def main() -> int:
         "target_ms": TARGET_MS,
     }
     growth_limit = max(32.0, 0.10 * rss_before)
-    res["ok"] = bool(res["server_p90_ms"] <= TARGET_MS and res["click_to_pose_p90_ms"] <= TARGET_MS and res["rss_growth_mib"] < growth_limit)
+    res["ok"] = bool(res["server_p90_ms"] <= TARGET_MS and res["click_to_pose_p90_ms"] <= TARGET_MS and res["rss_growth_mib"] < growth_limit
+                     and res["quantisation_within_2m_max_mm"] <= QUANT_TARGET_MM)
     if args.json:
         print(json.dumps(res, indent=2))
     else:
@@ -195,7 +222,9 @@ def main() -> int:
               f"{', a model suggestion on every ROI' if args.suggestions else ''}")
         print(f"  server-side (read + prepare + queue): median {res['server_median_ms']:.1f} ms, p90 {res['server_p90_ms']:.1f} ms, max {res['server_max_ms']:.1f} ms (target < {TARGET_MS:.0f} ms)")
         print(f"  until the client has the new cloud:   median {res['client_received_median_ms']:.1f} ms, p90 {res['client_received_p90_ms']:.1f} ms")
-        print(f"  bytes to the browser per switch:      median {res['bytes_per_switch_median'] / 1e6:.2f} MB")
+        print(f"  bytes to the browser per switch:      median {res['bytes_per_switch_median'] / 1e6:.2f} MB (positions {res['positions']})")
+        print(f"  positions' quantisation error:        max {res['quantisation_frames_max_mm']:.3f} mm on these frames, "
+              f"{res['quantisation_within_2m_max_mm']:.3f} mm within 2 m of the centre, {res['quantisation_beyond_2m_max_mm']:.3f} mm beyond")
         print(f"  click -> tool pose (server-side):     median {res['click_to_pose_median_ms']:.1f} ms, p90 {res['click_to_pose_p90_ms']:.1f} ms over {res['clicks']} clicks (target <= {TARGET_MS:.0f} ms)")
         print("  a second browser stays connected throughout")
         print(f"  RSS before {res['rss_before_mib']} MiB, after {res['rss_after_mib']} MiB, growth {res['rss_growth_mib']} MiB (limit {growth_limit:.0f} MiB)")

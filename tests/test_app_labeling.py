@@ -20,6 +20,7 @@ from scipy.spatial.transform import Rotation
 from viser_client import ViserTestClient, eventually
 
 from annotator.app.labeling import LabelingApp
+from annotator.errors import AnnotatorError
 from annotator.app.workspace import frame_order
 from annotator.app.editor import aim
 from annotator.app.tool import pick_point
@@ -250,7 +251,13 @@ def test_skip_unsure_undo_delete_through_history(store, app_factory):
     eventually(lambda: len(hist()) == 5, what="undo of unsure")
     assert hist()[-1].status == "ok"
     np.testing.assert_array_equal(hist()[-1].p0, [0.01, 0.02, 0.9])
+    # The tool keeps the plane that was marked, unsaved again; the next Z undoes that drag.
+    c.wait_for(lambda: "unsaved changes" in status_text(c), what="the marked plane, unsaved")
+    assert np.allclose(c.node("/tool")["position"], (0.03, 0.04, 0.91))
+    c.hotkey("Undo")
     c.wait_for(lambda: np.allclose(c.node("/tool")["position"], (0.01, 0.02, 0.9)), what="tool back at the undone pose")
+    c.wait_for(lambda: "✓ saved" in status_text(c), what="as saved")
+    assert len(hist()) == 5
 
     c.hotkey("Delete label")
     eventually(lambda: len(hist()) == 6, what="delete")
@@ -378,30 +385,33 @@ def test_add_select_and_delete_rois(tmp_path, app_factory):
     p_left = frame.points[frame.pixel_index(24, 20)].astype(np.float64)
     p_right = frame.points[frame.pixel_index(24, 44)].astype(np.float64)
     c.click_scene((0, 0, 0), tuple(p_left))  # no ROI yet: the first click adds one
-    c.wait_for(lambda: "roi1" in status_text(c), what="roi1")
+    c.wait_for(lambda: "roi0" in status_text(c), what="roi0")
     c.hotkey("Add ROI")
     c.wait_for(lambda: "place the new ROI" in status_text(c), what="add armed")
     c.click_scene((0, 0, 0), tuple(p_right))
-    c.wait_for(lambda: "roi2" in status_text(c), what="roi2")
+    c.wait_for(lambda: "roi1" in status_text(c), what="roi1")
     with LabelStore(path, readonly=True) as s:
         centers = {r.roi_id: np.asarray(r.center) for r in s.rois(ids[0])}
     # An ROI is centred on the cloud within 5 cm of the pick (the tool's P0 stays at the pick).
     pts = frame.points[frame.valid].astype(np.float64)
-    for roi, p in (("roi1", p_left), ("roi2", p_right)):
+    for roi, p in (("roi0", p_left), ("roi1", p_right)):
         near = pts[np.linalg.norm(pts - p, axis=1) <= 0.05]
         assert len(near) > 10
         np.testing.assert_allclose(centers[roi], near.mean(axis=0), atol=1e-9)
     c.hotkey("Save")  # saves both new ROIs (each a tool at its click)
     eventually(lambda: len(labels(path, frame_id=ids[0])) == 2, what="two labels")
     got = {d.roi_id: d for d in labels(path, frame_id=ids[0])}
-    np.testing.assert_allclose(got["roi1"].p0, p_left, atol=1e-7)
-    # Select roi1 from the dropdown and delete its label; then delete the empty ROI itself.
-    c.set_value("Selected ROI", "roi1")
-    c.wait_for(lambda: "**roi1" in status_text(c), what="roi1 selected")
+    np.testing.assert_allclose(got["roi0"].p0, p_left, atol=1e-7)
+    # Select roi0 from the dropdown and delete its label; then delete the empty ROI itself.
+    c.set_value("Selected ROI", "roi0")
+    c.wait_for(lambda: "**roi0" in status_text(c), what="roi0 selected")
     c.hotkey("Delete label")
-    eventually(lambda: [d.roi_id for d in labels(path, frame_id=ids[0])] == ["roi2"], what="label deleted")
+    eventually(lambda: [d.roi_id for d in labels(path, frame_id=ids[0])] == ["roi1"], what="label deleted")
     c.hotkey("Delete label")
-    eventually(lambda: "roi1" not in {r.roi_id for r in _rois(path, ids[0])}, what="empty roi removed")
+    eventually(lambda: "roi0" not in {r.roi_id for r in _rois(path, ids[0])}, what="empty roi removed")
+    c.hotkey("Undo")  # the removal is undone too: the ROI is back, same id and centre
+    eventually(lambda: "roi0" in {r.roi_id for r in _rois(path, ids[0])}, what="roi0 back")
+    np.testing.assert_allclose({r.roi_id: r.center for r in _rois(path, ids[0])}["roi0"], centers["roi0"])
 
 
 def _rois(path: Path, fid: str) -> list:
@@ -431,7 +441,7 @@ def test_frame_switches_do_not_accumulate_scene_nodes(store, app_factory):
     clouds = [m for m in c.messages_since(0) if m["type"] == "PointCloudMessage"]
     assert len(clouds) >= 2
     frame = bump_frame(1)  # 12 alternating switches from frame 2 end on frame 2
-    c.wait_for(lambda: np.array_equal(np.asarray(c.node("/cloud")["props"]["points"]).reshape(-1, 3), frame.points[frame.valid]),
+    c.wait_for(lambda: np.allclose(c.cloud_points("/cloud"), frame.points[frame.valid], atol=1e-3, rtol=0),
                what="the last switch's cloud in the browser")  # (its bytes may still be in flight)
 
 
@@ -443,7 +453,10 @@ def test_colour_mode_and_point_size_reach_the_browser(store, app_factory):
     rgb = np.asarray(c.node("/cloud")["props"]["colors"]).reshape(-1, 3)
     frame = bump_frame(0)
     np.testing.assert_array_equal(rgb, frame.colors[frame.valid])
-    assert np.asarray(c.node("/cloud")["props"]["points"]).dtype == np.float32
+    # Positions as float16 relative to the cloud's box centre (the node sits there): half the
+    # bytes of float32; within half a millimetre here (0.64 m wide: |x| < 0.5 m, ulp/2 < 0.25 mm).
+    assert np.asarray(c.node("/cloud")["props"]["points"]).dtype == np.float16
+    c.wait_for(lambda: np.abs(c.cloud_points("/cloud") - frame.points[frame.valid]).max() < 0.0005, what="the cloud in place")
     c.hotkey("Colour by depth")
     c.wait_for(lambda: not np.array_equal(np.asarray(c.node("/cloud")["props"]["colors"]).reshape(-1, 3), rgb), what="depth colours")
     c.set_value("Point size (mm)", 6.0)
@@ -457,6 +470,22 @@ def test_browser_url_reaches_wildcard_and_ipv6_binds():
     assert browser_url("::1", 8080) == "http://[::1]:8080"
     assert browser_url("::", 81) == "http://[::1]:81"
     assert browser_url("10.0.0.7", 8080) == "http://10.0.0.7:8080"
+
+
+def test_a_busy_port_is_refused_not_moved_on_from(store):
+    """Finding 9: with --port P busy viser bound P+1, which the VR page (P+1 by default) then
+    found busy: the desktop app now refuses P and says so."""
+    import socket
+
+    path, ids = store
+    with socket.socket() as held:
+        held.bind(("127.0.0.1", 0))
+        held.listen()
+        busy = held.getsockname()[1]
+        with pytest.raises(AnnotatorError, match=f"{busy}: the port is in use"):
+            LabelingApp(path, "alice", 1, port=busy)
+    with LabelStore(path, readonly=True) as s:  # the store was closed again, nothing written
+        assert s.demonstrations() == []
 
 
 def test_binds_loopback_by_default_and_warns_otherwise(store):
@@ -579,18 +608,18 @@ def test_a_second_server_on_the_same_store_sees_new_rois(tmp_path, app_factory):
     c2 = connect(app2)
     frame = bump_frame(0)
     p = frame.points[frame.pixel_index(24, 20)].astype(np.float64)
-    c1.click_scene((0, 0, 0), tuple(p))  # alice adds roi1 through server 1
-    c1.wait_for(lambda: "roi1" in status_text(c1), what="roi1 on server 1")
+    c1.click_scene((0, 0, 0), tuple(p))  # alice adds roi0 through server 1
+    c1.wait_for(lambda: "roi0" in status_text(c1), what="roi0 on server 1")
     c1.hotkey("Save")
     eventually(lambda: labels(path, annotator="alice"), what="alice saved")
     c2.hotkey("Next frame")
     c2.wait_for(lambda: "Frame 2 / 2" in status_text(c2), what="server 2 frame 2")
     c2.hotkey("Previous frame")  # re-reading frame 1 picks up the ROI server 1 added
-    c2.wait_for(lambda: "Frame 1 / 2" in status_text(c2) and "roi1: unlabeled" in status_text(c2), what="roi1 on server 2")
+    c2.wait_for(lambda: "Frame 1 / 2" in status_text(c2) and "roi0: unlabeled" in status_text(c2), what="roi0 on server 2")
     drag_to(app2, c2, (0.01, 0.01, 0.95))
     c2.hotkey("Save")
     eventually(lambda: labels(path, annotator="bob"), what="bob saved")
-    assert labels(path, annotator="bob")[0].roi_id == "roi1"
+    assert labels(path, annotator="bob")[0].roi_id == "roi0"  # as `annotator import` names the first
 
 
 def test_stopping_the_server_autosaves(store):
@@ -647,6 +676,15 @@ def test_untouched_enter_and_space_save_nothing_and_the_panel_says_why(store, ap
     c.wait_for(lambda: "place the tool first" in status_text(c), what="the reason in the panel")
     session_of(app).wait_idle()
     assert labels(path) == [] and "Frame 1 / 4" in status_text(c)
+    # Each refusal also pops a "Not done" toast; a new one replaces the last (they never stack).
+
+    def live_toasts() -> int:
+        shown = [m["uuid"] for m in c.messages_since(0) if m["type"] == "NotificationShowMessage"]
+        gone = {m["uuid"] for m in c.messages_since(0) if m["type"] == "RemoveNotificationMessage"}
+        return len([u for u in shown if u not in gone])
+    c.wait_for(lambda: live_toasts() >= 1, what="a toast")
+    time.sleep(0.3)  # (viser may drop a toast shown and removed in one batch)
+    assert live_toasts() == 1
     c.hotkey("Next frame")
     c.wait_for(lambda: "Frame 2 / 4" in status_text(c), what="frame 2")
     c.close()
@@ -695,12 +733,18 @@ def test_the_frame_list_filters_by_status_and_opens_a_frame(store, app_factory):
     c.set_value("Show", "unsure")
     c.wait_for(lambda: len(rows()) == 1, what="only the unsure frame listed")
     listed = rows()
-    assert listed[0].startswith("#3 ") and "ear_left: unsure" in listed[0] and "ear_right: skip" in listed[0]
+    # Statuses as marks, the row's colour from them (yellow: an unsure ROI).
+    assert listed[0] == f"#3 {ids[2]} · ? ear_left ⤼ ear_right"
+    color = lambda label: next(p.get("color") for p in c.gui.values() if p.get("label") == label)  # noqa: E731
+    assert color(listed[0]) == "yellow"
     c.hotkey("Next unlabeled")  # U follows the filter: the next frame with an unsure ROI
     c.wait_for(lambda: "Frame 3 / 4" in status_text(c), what="U to the unsure frame")
+    c.wait_for(lambda: rows() == [f"▶ #3 {ids[2]} · ? ear_left ⤼ ear_right"] and color(rows()[0]) == "blue",
+               what="the current frame marked, in blue")
     c.hotkey("Previous frame")
     c.wait_for(lambda: "Frame 2 / 4" in status_text(c), what="frame 2")
-    c.click_button(listed[0][:120])
+    c.wait_for(lambda: rows() == listed, what="the mark gone with the frame")
+    c.click_button(listed[0])
     c.wait_for(lambda: "Frame 3 / 4" in status_text(c), what="the row opens its frame")
 
 

@@ -121,6 +121,32 @@ def test_depth_png_import_with_intrinsics_as_the_readme_shows(shared_data: Path,
         assert f.shape == (480, 640) and f.colors is not None and f.n_valid > 100_000
 
 
+def test_a_directory_of_clouds_imports_each_and_a_paper_sample_can_leave_its_planes(
+    shared_data: Path, tmp_path: Path, capsys
+) -> None:
+    """Finding 9: `annotator import DIR` of PCDs was refused as a paper layout, and a paper
+    sample's planes could not be left out."""
+    import shutil
+
+    kf = shared_data / "kinect_frames"
+    folder = tmp_path / "frames"
+    folder.mkdir()
+    for name in ("office1.pcd", "milk_cartoon_all_small_clorox.pcd", "tum_depth.png", "tum_color.png"):
+        shutil.copy(kf / name, folder / name)
+    intr = tmp_path / "tum.json"
+    intr.write_text(json.dumps({"fx": 525.0, "fy": 525.0, "cx": 319.5, "cy": 239.5, "depth_scale": 5000.0}))
+    store = tmp_path / "K.h5"
+    assert main(["import", str(folder), "--store", str(store), "--intrinsics", str(intr)]) == 0
+    assert "imported 3 files: 3 frames" in capsys.readouterr().out  # the colour PNG goes with its depth
+    with LabelStore(store, readonly=True) as s:
+        assert sorted(s.frame_ids()) == ["milk_cartoon_all_small_clorox", "office1", "tum_depth"]
+        assert s.load_frame("tum_depth").colors is not None
+    ears = tmp_path / "E.h5"
+    assert main(["import", *map(str, _ears(shared_data, 2)), "--store", str(ears), "--no-planes"]) == 0
+    with LabelStore(ears, readonly=True) as s:
+        assert s.demonstrations() == [] and [r.roi_id for r in s.rois()] == ["roi0", "roi0"]
+
+
 def test_import_planes_and_read_plane_rows(shared_data: Path, tmp_path: Path) -> None:
     pp = shared_data / "paper_predictions"
     demo = read_plane_rows(pp / "head_test_demonstrated.npy")

@@ -89,3 +89,61 @@ def test_report_errors(head_store: Path, tmp_path: Path, capsys) -> None:
     assert "nope" in capsys.readouterr().err
     assert main(["report", str(tmp_path / "none.h5"), "--model", "paper"]) == 2
     assert "none.h5" in capsys.readouterr().err
+
+
+def test_report_by_the_training_sets_splits(shared_data: Path, tmp_path: Path) -> None:
+    """Finding 9: on the store a model was trained from (real ears: no split in the store) the
+    report mixed training and held-out ears in one "(no split)" row; --splits-from TRAIN.h5
+    reports by the training set's own splits."""
+    from annotator.model.export import export_store
+    from annotator.model.trainset import read_splits
+    from annotator.store import LabelStore
+    from annotator.store.exchange import import_clouds
+    from annotator.store.records import PredictionIn
+
+    path = tmp_path / "ears.h5"
+    import_clouds(sorted((shared_data / "real_ears").glob("ear_*.ply"))[:8], path, annotator="expert")
+    train = tmp_path / "train.h5"
+    export_store(path, train, annotator="expert", fractions=(0.5, 0.25, 0.25))
+    with LabelStore(path) as s:
+        s.add_predictions("m", [PredictionIn(d.frame_id, d.roi_id, d.p0 + 0.001, d.nz) for d in s.demonstrations()])
+    splits = read_splits(train)
+    assert len(splits) == 8 and len(set(splits.values())) >= 2
+    plain, by_train = tmp_path / "r1", tmp_path / "r2"
+    assert main(["report", str(path), "--model", "m", "--out", str(plain)]) == 0
+    assert set(_table_rows((plain / "report.md").read_text())) == {"(no split)"}
+    assert main(["report", str(path), "--model", "m", "--out", str(by_train), "--splits-from", str(train)]) == 0
+    rows = _table_rows((by_train / "report.md").read_text())
+    want = {sp: str(list(splits.values()).count(sp)) for sp in set(splits.values())}
+    assert {k: v[0] for k, v in rows.items() if k != "all"} == want and rows["all"][0] == "8"
+
+
+def test_the_readme_loops_review_and_report_lines_run_on_the_loops_store(shared_data: Path, tmp_path: Path) -> None:
+    """Finding 9: after the README's loop (expert, then alice in round 1 and bob in round 2) the
+    store holds three label sets, and its `review` / `report` lines, without --against, failed."""
+    import shlex
+
+    from annotator.compare import compare_model
+    from annotator.model.export import export_store
+    from annotator.store import LabelStore
+    from annotator.store.exchange import import_clouds
+    from annotator.store.records import PredictionIn
+
+    readme = (Path(__file__).resolve().parent.parent / "README.md").read_text()
+    loop = readme.split("## The loop")[1].split("```")[1]
+    line = {w: next(ln for ln in loop.splitlines() if ln.startswith(f"annotator {w} ")) for w in ("review", "report")}
+    path = tmp_path / "ears.h5"
+    import_clouds(sorted((shared_data / "real_ears").glob("ear_*.ply"))[:6], path, annotator="expert")
+    with LabelStore(path) as s:
+        for d in s.demonstrations()[:3]:
+            s.add_demonstration(d.frame_id, d.roi_id, d.p0, d.nz, annotator="alice", round=1)
+            s.add_demonstration(d.frame_id, d.roi_id, d.p0, d.nz, annotator="bob", round=2)
+        s.add_predictions("full", [PredictionIn(d.frame_id, d.roi_id, d.p0, d.nz) for d in s.demonstrations(annotator="expert")])
+    export_store(path, tmp_path / "train.h5", annotator="expert")
+    paths = {"ears.h5": str(path), "train.h5": str(tmp_path / "train.h5"), "report/": str(tmp_path / "report")}
+    args = [paths.get(a, a) for a in shlex.split(line["report"].split("#")[0])[1:]]
+    assert main(args) == 0 and (tmp_path / "report" / "report.md").is_file()
+    review = shlex.split(line["review"].split("#")[0])
+    against = review[review.index("--against") + 1] if "--against" in review else None
+    with LabelStore(path, readonly=True) as s:  # the comparison review opens with (its server aside)
+        assert compare_model(s, review[review.index("--model") + 1], against).n == 6

@@ -406,7 +406,10 @@ def test_first_view_fits_the_sample_in_the_clouds_camera_frame(app) -> None:
     cloud = client.wait_for(lambda: client.node("/sample/cloud"), what="the cloud")
     with LabelStore(path, readonly=True) as st:
         f = st.load_frame(cloud_fid)
-    np.testing.assert_allclose(cloud["props"]["points"].reshape(-1, 3), f.points[f.valid], atol=1e-6)  # as stored
+    # as stored, to float16 relative to the cloud's box centre (the node's position, which may
+    # come a message after the points)
+    client.wait_for(lambda: np.allclose(client.cloud_points("/sample/cloud"), f.points[f.valid], atol=5e-4, rtol=0),
+                    what="the cloud where it is stored")
     center, radius = sample_sphere(s)
     want = views.fit_sphere(center, radius, aspect=1280 / 720)
     pos, look = client.wait_for(lambda: (c := _camera(client)) and np.allclose(c[0], want.position, atol=1e-6) and c,

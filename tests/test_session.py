@@ -137,12 +137,44 @@ def test_a_drag_that_moves_p0_by_centimetres_says_so(ws):
     st = s.open(0)
     c, nz = st.tool_p0.copy(), st.tool_nz.copy()
     s.move_tool(c + [0.01, 0.0, 0.0], nz)
-    st = s.move_tool(c + [0.044, 0.0, 0.0], nz, end=True)  # one drag, two updates
+    s.move_tool(c + [0.044, 0.0, 0.0], nz)
+    st = s.move_tool(c + [0.044, 0.0, 0.0], nz, end=True)  # one drag; its end repeats the last pose
     assert any("moved P0 of ear_left by 44 mm" in m.text for m in st.messages)
     st = s.move_tool(c + [0.046, 0.0, 0.0], nz, end=True)  # a 2 mm nudge: nothing to say
     assert not any("moved P0" in m.text for m in st.messages)
     s.undo()
     assert np.allclose(s.undo().tool_p0, c)  # each drag one undo step
+
+
+def test_removing_a_new_roi_and_saving_both_undo(tmp_path: Path):
+    """Finding 9: Delete of an ROI just created could not be undone, and undoing a save showed
+    the grey starting pose instead of the plane that had been saved."""
+    path = tmp_path / "norois.h5"
+    make_store(path, n_frames=1, rois=False)
+    w = LabelingWorkspace(path, prefetch=False)
+    try:
+        s = w.open_session("alice")
+        s.open(0)
+        p = on_bump(0)
+        st = s.click((0.0, 0.0, 0.0), p)
+        assert st.selected == "roi0" and st.tool_placed  # named as `annotator import` names them
+        st = s.delete_label()  # never saved: the ROI itself goes
+        assert st.rois == () and "roi0" not in w.rois(st.frame_id)
+        st = s.undo()
+        assert [r.roi_id for r in st.rois] == ["roi0"] and st.tool_placed and st.dirty
+        np.testing.assert_allclose(st.tool_p0, p, atol=1e-7)
+        st = s.redo()
+        assert st.rois == ()
+        st = s.undo()
+        st = s.save()
+        assert [d.status for d in demos(w)] == ["ok"]
+        st = s.undo()  # the save: the store goes back, the plane stays (unsaved again)
+        assert demos(w) == [] and st.tool_placed and st.dirty
+        np.testing.assert_allclose(st.tool_p0, p, atol=1e-7)
+        st = s.undo()  # then the placement
+        assert not st.tool_placed
+    finally:
+        w.close()
 
 
 def test_skip_needs_no_placement_but_unsure_does(ws):

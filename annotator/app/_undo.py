@@ -1,7 +1,9 @@
 """Undo and redo of a labeling session, one action at a time per frame (private to
 :mod:`annotator.app.session`): an edit (a placement, or one drag from grab to release) restores
 the working plane before it; a save is undone by appending the previous version to the store's
-append-only history again (or a "deleted" version), and redone by writing it again."""
+append-only history again (or a "deleted" version), and redone by writing it again; undoing it
+shows the plane that was saved, unsaved again. Removing an empty ROI is undone by adding it back
+(same id and centre) with the plane it showed."""
 
 from __future__ import annotations
 
@@ -40,7 +42,7 @@ class Edit:
     """One undo step on a frame: an unsaved edit (``before``/``after`` working planes) or a
     save (``previous``: the store's version before it, ``written``: the version it wrote)."""
 
-    kind: str  # "edit" or "save"
+    kind: str  # "edit", "save" or "remove" (an empty ROI taken off the frame)
     roi_id: str
     before: Working | None = None
     after: Working | None = None
@@ -68,12 +70,18 @@ class UndoRedo:
                 self.working[e.roi_id] = self._start(center)
             else:
                 self.working[e.roi_id] = e.before.copy()
+        elif e.kind == "remove":  # an empty ROI removed: back, with the plane it showed
+            self.ws.restore_roi(self.frame_id, e.roi_id, e.extra["center"])
+            self.working[e.roi_id] = e.before.copy()
         else:
             self._restore_version(e.roi_id, e.previous)
-            self.working[e.roi_id] = self._from_store(e.roi_id, self.ws.rois(self.frame_id)[e.roi_id])
+            # The plane that was saved, as it was before the save (unsaved again where it was
+            # then), not the starting pose: Z once more undoes the edit itself.
+            placed = e.before is not None and e.before.placed
+            self.working[e.roi_id] = e.before.copy() if placed else self._from_store(e.roi_id, self.ws.rois(self.frame_id)[e.roi_id])
         self._redo[self.frame_id].append(e)
         self.selected = e.roi_id if e.roi_id in self.working else self.selected
-        self._say(Say.UNDID, what=e.kind, roi=e.roi_id)
+        self._say(Say.UNDID, what="removal" if e.kind == "remove" else e.kind, roi=e.roi_id)
         return self._publish()
 
     def redo(self) -> SessionState:
@@ -86,6 +94,11 @@ class UndoRedo:
         e = stack.pop()
         if e.kind == "edit":
             self.working[e.roi_id] = e.after.copy()
+        elif e.kind == "remove":
+            if not self.ws.delete_empty_roi(self.frame_id, e.roi_id):
+                self._say(Say.NOT_DELETED, "warning", roi=e.roi_id)
+                return self._publish()
+            del self.working[e.roi_id]
         else:
             d = e.written
             p0 = d.p0 if d.has_plane else None
@@ -94,8 +107,8 @@ class UndoRedo:
             e.written = self.ws.write(self.frame_id, e.roi_id, p0, nz, d.status, d.comment, f"{self.provenance}: redo", self.annotator)
             self.working[e.roi_id] = self._from_store(e.roi_id, self.ws.rois(self.frame_id)[e.roi_id])
         self._undo[self.frame_id].append(e)
-        self.selected = e.roi_id
-        self._say(Say.REDID, what=e.kind, roi=e.roi_id)
+        self.selected = e.roi_id if e.roi_id in self.working else next(iter(self.working), None)
+        self._say(Say.REDID, what="removal" if e.kind == "remove" else e.kind, roi=e.roi_id)
         return self._publish()
 
     def _restore_version(self, roi_id: str, previous: Any) -> None:

@@ -1,5 +1,7 @@
 """The frame list panel of the labeling app: index, frame id and per-ROI status, filtered by
-status, one page at a time; a row's button opens that frame."""
+status, one page at a time; a row's button opens that frame. Each row shows its statuses as
+marks (✓ ok, ? unsure, ⤼ skip, ○ unlabeled) and its button's colour (green: every ROI decided,
+yellow: one unsure, grey: something left); the frame you are on is marked ▶ and blue."""
 
 from __future__ import annotations
 
@@ -7,7 +9,7 @@ from typing import Any
 
 from annotator.app.shell import on_event
 
-__all__ = ["FrameList", "FILTERS"]
+__all__ = ["FrameList", "FILTERS", "MARKS", "row_label", "row_color"]
 
 #: filter label -> the ROI statuses a frame must have one of (None: every frame).
 FILTERS: dict[str, tuple[str, ...] | None] = {
@@ -19,6 +21,25 @@ FILTERS: dict[str, tuple[str, ...] | None] = {
     "unsure or skip": ("unsure", "skip"),
 }
 PAGE = 10
+#: status -> the mark a row shows before the ROI's id.
+MARKS = {"ok": "✓", "unsure": "?", "skip": "⤼", "unlabeled": "○"}
+
+
+def row_label(index: int, frame_id: str, statuses: dict[str, str], current: bool) -> str:
+    """A frame-list row: ``▶`` on the current frame, the 1-based index, the id, each ROI's mark."""
+    rois = " ".join(f"{MARKS.get(st, st)} {r}" for r, st in statuses.items()) or "no ROI"
+    return f"{'▶ ' if current else ''}#{index + 1} {frame_id} · {rois}"[:120]
+
+
+def row_color(statuses: dict[str, str], current: bool) -> str:
+    """The row button's colour: blue on the current frame, else green when every ROI is decided
+    (ok / skip), yellow with one unsure, grey while any is unlabeled (or there is none)."""
+    if current:
+        return "blue"
+    values = set(statuses.values())
+    if not values or "unlabeled" in values:
+        return "gray"
+    return "yellow" if "unsure" in values else "green"
 
 
 class FrameList:
@@ -72,25 +93,28 @@ class FrameList:
         self.page = max(0, min(self.page, pages - 1))
         page_rows = self._rows(listed[self.page * PAGE : (self.page + 1) * PAGE])
         current = self.desk.state.index if self.desk.state is not None else -1
-        labels = []
-        for i, fid, st in page_rows:
-            status = ", ".join(f"{r}: {s}" for r, s in st.items()) or "no ROI"
-            labels.append(f"#{i + 1} {fid} · {status}")
         self.summary.content = f"{len(listed)} frames · page {self.page + 1} / {pages} · you are on #{current + 1}"
-        # Rebuild the rows only when they change (a status, the filter, the page), not on every
-        # frame switch: re-adding ten buttons costs more than the rest of a switch.
-        key = (tuple(labels), self.page, pages, len(listed))
-        if key == self._shown and not force:
-            return
-        self._shown = key
-        with self.folder:
-            for b in self.buttons:
-                b.remove()
-            self.buttons = []
-            for (i, _fid, _st), label in zip(page_rows, labels):
-                b = self.gui.add_button(label[:120], order=self.b_next.order + 1 + len(self.buttons))
-                b.on_click(on_event(self.desk.worker, self._open, i))
-                self.buttons.append(b)
+        looks = [(row_label(i, fid, st, i == current), row_color(st, i == current)) for i, fid, st in page_rows]
+        # Rebuild the rows only when which frames they open changes (the filter, the page, a
+        # status that moves a frame in or out of the filter); a frame switch or a new status
+        # only relabels them in place: re-adding ten buttons costs more than the rest of a switch.
+        key = (tuple(i for i, _fid, _st in page_rows), self.page, pages)
+        if key != self._shown or force:
+            self._shown = key
+            with self.folder:
+                for b in self.buttons:
+                    b.remove()
+                self.buttons = []
+                for (i, _fid, _st), (label, color) in zip(page_rows, looks):
+                    b = self.gui.add_button(label, color=color, order=self.b_next.order + 1 + len(self.buttons))
+                    b.on_click(on_event(self.desk.worker, self._open, i))
+                    self.buttons.append(b)
+        else:
+            for b, (label, color) in zip(self.buttons, looks):
+                if b.label != label:
+                    b.label = label
+                if b.color != color:
+                    b.color = color
         self.b_prev.disabled = self.page == 0
         self.b_next.disabled = self.page >= pages - 1
 

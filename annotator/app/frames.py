@@ -30,6 +30,7 @@ class PreparedFrame:
     rgb: np.ndarray | None
     centroid: np.ndarray
     _depth: list = field(default_factory=list, repr=False)
+    _display: list = field(default_factory=list, repr=False)
     _spacing: list = field(default_factory=list, repr=False)
     _bounds: list = field(default_factory=list, repr=False)
 
@@ -44,7 +45,7 @@ class PreparedFrame:
         if getattr(frame, "shape", None) is not None:
             prep._spacing.append(grid_spacing(frame.points, frame.valid, frame.shape))
         prep.colors("rgb")  # a cloud without RGB is drawn by depth: colour it here, off the draw path
-        prep.spacing, prep.bounds  # likewise (the prefetch thread pays, not the frame switch)
+        prep.spacing, prep.bounds, prep.display  # likewise (the prefetch thread pays, not the frame switch)
         return prep
 
     @property
@@ -64,6 +65,15 @@ class PreparedFrame:
             else:
                 self._bounds.append((np.zeros(3), np.zeros(3)))
         return self._bounds[0]
+
+    @property
+    def display(self) -> tuple[np.ndarray, np.ndarray]:
+        """(positions (M,3) float16 relative to the origin, origin (3,) m): what the browser
+        is sent (:func:`annotator.app.scene.draw_cloud`), computed once."""
+        if not self._display:
+            origin = scene_draw.cloud_origin(self.points)
+            self._display.append((scene_draw.relative_float16(self.points, origin), origin))
+        return self._display[0]
 
     def colors(self, mode: str) -> np.ndarray:
         """(M,3) uint8: the RGB (``mode="rgb"``, by depth where the cloud has none) or by depth."""

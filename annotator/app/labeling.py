@@ -392,8 +392,9 @@ class DesktopClient:
             self.size_slider.value = round(size * 2000) / 2.0  # mm, on the slider's 0.5 mm steps
         if self._cloud is not None:
             self._cloud.remove()
+        rel, origin = frame.display
         self._cloud = scene_draw.draw_cloud(
-            self.client.scene, "/cloud", frame.points, frame.colors(self.color_mode), point_size=size, assume_finite=True
+            self.client.scene, "/cloud", rel, frame.colors(self.color_mode), point_size=size, assume_finite=True, origin=origin
         )
 
     def _draw_rois(self, st: SessionState) -> None:

@@ -374,8 +374,9 @@ class ReviewClient:
         size = self.point_size if self.point_size is not None else self._auto_size(frame)
         if self.point_size is None:
             self.size_slider.value = round(size * 2000) / 2.0  # mm, on the slider's 0.5 mm steps
-        self.cloud = scene_draw.draw_cloud(self.client.scene, "/sample/cloud", frame.points, frame.colors(self.color_mode),
-                                           point_size=size, assume_finite=True)
+        rel, origin = frame.display
+        self.cloud = scene_draw.draw_cloud(self.client.scene, "/sample/cloud", rel, frame.colors(self.color_mode),
+                                           point_size=size, assume_finite=True, origin=origin)
 
     def prefetch_neighbours(self) -> None:
         """Read the clouds of the rows before and after the current one in the background."""

@@ -30,11 +30,13 @@ __all__ = [
     "PlaneNodes",
     "cloud_colors",
     "depth_colors",
+    "cloud_origin",
     "draw_cloud",
     "draw_crop_sphere",
     "draw_plane",
     "draw_rim",
     "draw_tool",
+    "relative_float16",
     "remove_nodes",
     "scissor_glb_bytes",
 ]
@@ -95,6 +97,21 @@ def cloud_colors(points: np.ndarray, colors: np.ndarray | None, mode: str = "rgb
     return depth_colors(points)
 
 
+def cloud_origin(points: np.ndarray) -> np.ndarray:
+    """The point (3,) m a cloud is sent relative to: the middle of its bounding box, so that
+    float16 positions (10-bit mantissa) keep ~0.5 mm within 2 m of it (a Kinect's own depth
+    noise is several mm there). The origin (0, 0, 0) for an empty cloud."""
+    pts = np.asarray(points, dtype=np.float32)
+    if len(pts) == 0:
+        return np.zeros(3)
+    return (pts.min(axis=0).astype(np.float64) + pts.max(axis=0)) / 2.0
+
+
+def relative_float16(points: np.ndarray, origin: np.ndarray) -> np.ndarray:
+    """(N,3) float16 positions of ``points`` (m) relative to ``origin``, as the browser gets them."""
+    return (np.asarray(points, dtype=np.float32) - np.asarray(origin, dtype=np.float32)).astype(np.float16)
+
+
 def draw_cloud(
     scene: "viser.SceneApi",
     name: str,
@@ -104,22 +121,34 @@ def draw_cloud(
     mode: str = "rgb",
     point_size: float = 0.003,
     assume_finite: bool = False,
+    origin: np.ndarray | None = None,
 ) -> Any:
-    """Draw a cloud (only finite points are sent) as float32 points of ``point_size`` metres.
+    """Draw a cloud (only finite points are sent) of ``point_size`` metres, as float16
+    positions relative to its :func:`cloud_origin` with the node placed there (half the bytes
+    of float32; the error is ``relative_float16``'s rounding). With ``origin`` the ``points``
+    are already relative to it (float16, as :meth:`PreparedFrame.display` has them ready).
     ``assume_finite=True`` skips the finiteness pass for points already filtered."""
-    pts = np.asarray(points, dtype=np.float32)
+    pts = np.asarray(points)
     valid = None if assume_finite else np.all(np.isfinite(pts), axis=1)
     if valid is not None and not valid.all():
         pts = pts[valid]
         colors = None if colors is None else np.asarray(colors)[valid]
-    cols = cloud_colors(pts, colors, mode)
+    if origin is None:
+        origin = cloud_origin(pts)
+        rel, absolute = relative_float16(pts, origin), pts
+    else:
+        rel, absolute = np.asarray(pts, dtype=np.float16), None
+    if absolute is None and (colors is None or mode == "depth"):  # coloured by depth: from the positions
+        absolute = rel.astype(np.float32) + np.asarray(origin, dtype=np.float32)
+    cols = cloud_colors(rel if absolute is None else absolute, colors, mode)
     return scene.add_point_cloud(
         name,
-        points=np.ascontiguousarray(pts),
+        points=np.ascontiguousarray(rel),
         colors=cols,
         point_size=float(point_size),
         point_shape="rounded",
-        precision="float32",
+        precision="float16",
+        position=tuple(float(v) for v in origin),
     )
 
 

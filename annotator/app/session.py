@@ -274,6 +274,8 @@ class LabelingSession(UndoRedo, Suggestions):
         w = self.working[self.selected]
         n = n / norm
         if np.allclose(p, w.p0, atol=1e-9) and np.allclose(n, w.nz, atol=1e-9):
+            if end:
+                self.end_move()
             return self._publish()  # an echo of where the tool already is
         self._edit(self.selected, p, n, coalesce=self._moving)
         self._moving = True
@@ -409,22 +411,22 @@ class LabelingSession(UndoRedo, Suggestions):
         return self._publish()
 
     def delete_label(self) -> SessionState:
-        """Delete this annotator's label of the selected ROI (undoable); an ROI nobody has
-        labelled is removed from the frame."""
+        """Delete this annotator's label of the selected ROI; an ROI nobody has labelled is
+        removed from the frame. Both are undoable."""
         self._require_frame()
         self.end_move()
         if self.selected is None:
             return self._publish()
         rid = self.selected
         current = self.ws.label(self.frame_id, rid, self.annotator)
+        center = self.ws.rois(self.frame_id)[rid]
         if current is not None and current.status != "deleted":
             self._write(rid, "deleted", planeless=True)
-            center = self.ws.rois(self.frame_id)[rid]
             self.working[rid] = self._start(center)
             self._say(Say.LABEL_DELETED, roi=rid)
         elif self.ws.delete_empty_roi(self.frame_id, rid):
-            del self.working[rid]
-            self._undo[self.frame_id] = [e for e in self._undo[self.frame_id] if e.roi_id != rid]
+            self._undo[self.frame_id].append(Edit("remove", rid, self.working.pop(rid).copy(), extra={"center": center}))
+            self._redo[self.frame_id].clear()
             self.selected = next(iter(self.working), None)
             self._say(Say.ROI_REMOVED, roi=rid)
         else:

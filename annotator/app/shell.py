@@ -126,6 +126,11 @@ def make_server(host: str, port: int, *, verbose: bool = False, hooks: Sequence[
             raise AnnotatorError(f"cannot bind {host}:{port}: {exc.strerror or exc}") from exc
         finally:
             ws_server.serve = original
+    if port and server.get_port() != int(port):  # viser moves on to the next free port silently
+        bound = server.get_port()
+        server.stop()
+        raise AnnotatorError(f"cannot bind {host}:{port}: the port is in use (viser would have taken {bound}); "
+                             "stop what holds it, or pick another --port (0: a free one)")
     return server
 
 
@@ -187,6 +192,7 @@ class ClientWorker:
         self.closed = False
         self.disconnected = False
         self._lock = threading.RLock()
+        self._toast: Any = None  # the toast shown last (a new one replaces it)
 
     def submit(self, fn: Callable[..., Any], *args: Any, always: bool = False) -> Future:
         """Run ``fn(*args)`` after everything submitted before it. Once the browser has gone,
@@ -224,8 +230,15 @@ class ClientWorker:
         self.submit(lambda: None).result(timeout=timeout)
 
     def notify(self, title: str, body: str, color: str = "blue") -> None:
+        """A toast in the browser; it replaces the previous one, so toasts never stack."""
+        old, self._toast = self._toast, None
+        if old is not None:
+            try:
+                old.remove()
+            except Exception:  # closed already
+                pass
         try:
-            self.client.add_notification(title, body, auto_close_seconds=4.0, color=color)
+            self._toast = self.client.add_notification(title, body, auto_close_seconds=4.0, color=color)
         except Exception:
             pass
 

@@ -33,12 +33,16 @@ def pick_point(
     if len(pts) == 0 or not np.isfinite(norm) or norm == 0.0:
         return None, float("inf")
     d = d / norm
-    rel = pts - o
-    t = rel @ d
+    # Elementwise, no BLAS call (a threaded gemv stalls for tens of ms on a busy machine).
     # Squared distances to the ray as |rel x d|^2: no cancellation (|rel|^2 - t^2 in float32
     # loses millimetres at 10 m), no square root per point.
-    cross = rel @ np.array([[0.0, -d[2], d[1]], [d[2], 0.0, -d[0]], [-d[1], d[0], 0.0]], dtype=np.float32)
-    perp2 = np.einsum("ij,ij->i", cross, cross)
+    rel = pts - o
+    x, y, z = rel[:, 0], rel[:, 1], rel[:, 2]
+    t = x * d[0] + y * d[1] + z * d[2]
+    cx, cy, cz = y * d[2] - z * d[1], z * d[0] - x * d[2], x * d[1] - y * d[0]
+    perp2 = cx * cx
+    perp2 += cy * cy
+    perp2 += cz * cz
     perp2[t <= 1e-4] = np.inf  # behind (or at) the camera
     best = float(np.sqrt(np.min(perp2)))
     if not np.isfinite(best):

@@ -334,13 +334,19 @@ class LabelingWorkspace(FrameCache):
     def add_roi(self, fid: str, center: np.ndarray) -> str:
         with self.lock:
             existing = set(self._rois.get(fid, {})) | {r.roi_id for r in self.store.rois(fid)}
-            k = 1
+            k = 0  # roi0, roi1, ... as `annotator import` names them
             while f"roi{k}" in existing:
                 k += 1
             roi = self.store.add_roi(fid, f"roi{k}", center=tuple(float(c) for c in center))
             self._rois[fid][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
             self._changed(fid)
             return roi.roi_id
+
+    def restore_roi(self, fid: str, roi_id: str, center: np.ndarray) -> None:
+        """Add back an ROI removed by :meth:`delete_empty_roi` (undo): same id, same centre."""
+        with self.lock:
+            roi = self.store.add_roi(fid, roi_id, center=tuple(float(c) for c in center))
+            self._rois[fid][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
 
     def delete_empty_roi(self, fid: str, roi_id: str) -> bool:
         """Remove an ROI without live labels (the store refuses otherwise: then False); a

@@ -107,6 +107,7 @@ def report(
     out: Path = Path("report"),
     against: Optional[str] = None,
     samples: int = 4,
+    splits_from: Optional[Path] = None,
 ) -> int:
     """Write an error report of a model's predictions: histograms per split + Markdown/HTML tables.
 
@@ -120,11 +121,16 @@ def report(
         against: Labels to compare with: annotator=NAME[,round=K], NAME/K, round=K or reference
             (default: the store's only annotator/round, else the references).
         samples: How many best, median and worst samples to list per split.
+        splits_from: A training set (`annotator export`'s file): report by its splits (train /
+            val / test, "unseen" for frames it lacks), not the store's, e.g. on the store the
+            model was trained from, whose frames carry no split.
     """
+    from annotator.model.trainset import read_splits
     from annotator.report import build_report
 
+    split_of = read_splits(splits_from) if splits_from is not None else None
     with _open_readonly(store) as s:
-        rep = build_report(s, model, out, against, samples=samples)
+        rep = build_report(s, model, out, against, samples=samples, split_of=split_of)
     print(f"{rep.comparison.a} vs {rep.comparison.b}: {rep.comparison.n} pairs")
     print(rep.table.text())
     print(f"wrote {rep.markdown}, {rep.html}, {rep.histograms}")

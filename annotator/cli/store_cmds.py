@@ -41,12 +41,13 @@ def import_clouds(
     max_points: Optional[int] = None,
     max_decoded_mb: Optional[int] = None,
     max_file_mb: Optional[int] = None,
+    no_planes: bool = False,
 ) -> int:
     """Import clouds into a label store (created if missing), all or nothing per file.
 
     Every reader of annotator.clouds: PCD, PLY, depth PNG (+ colour, intrinsics), NPY/NPZ, ROS
-    bags, and paper-layout directories (NAME.ply + NAME.json). Each cloud becomes a frame named
-    after its file (bag: BAG/TOPIC/INDEX); the planes of a paper-layout sample become ROIs
+    bags, paper-layout directories (NAME.ply + NAME.json) and directories of cloud files. Each
+    cloud becomes a frame named after its file (bag: BAG/TOPIC/INDEX); the planes of a paper-layout sample become ROIs
     roi0, roi1, ... (centred on the cloud's bounding box) with one demonstration each by
     --annotator in --round. Prints what was imported and what was refused and why; exits 1
     when anything was refused. An import that refuses every file creates no store.
@@ -64,6 +65,7 @@ def import_clouds(
         max_points: Most points per frame (default 10,000,000; docs/clouds.md, "Limits").
         max_decoded_mb: Most MiB a reader decodes per frame or compressed chunk (default 128).
         max_file_mb: Largest cloud file read into memory, MiB (default 1024).
+        no_planes: Import a paper-layout sample's ROIs but not its planes (to label it afresh).
     """
     from annotator.clouds import set_read_limits
     from annotator.store.exchange import import_clouds as _import
@@ -76,7 +78,7 @@ def import_clouds(
         raise AnnotatorError(str(exc)) from None
 
     rep = _import(paths, store, annotator=annotator, round=round, group=group, split=split,
-                  format=format, intrinsics=intrinsics)
+                  format=format, intrinsics=intrinsics, planes=not no_planes)
     print(rep)
     return 0 if rep.ok else 1
 

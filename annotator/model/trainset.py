@@ -37,7 +37,7 @@ import numpy as np
 from annotator.errors import AnnotatorError
 from annotator.model.crop import CropError, CropSpec
 
-__all__ = ["FORMAT", "VERSION", "SAMPLE_KEYS", "TrainSetError", "TrainSetWriter", "read_crop_spec", "read_trainset",
+__all__ = ["FORMAT", "VERSION", "SAMPLE_KEYS", "TrainSetError", "TrainSetWriter", "read_crop_spec", "read_splits", "read_trainset",
            "subset_trainset", "write_trainset"]
 
 FORMAT = "annotator-trainset"
@@ -244,6 +244,27 @@ def read_crop_spec(path: str | Path) -> CropSpec:
     path = Path(path)
     with _open(path) as f:
         return _spec(f, path)
+
+
+def read_splits(path: str | Path) -> dict[str, str]:
+    """frame_id -> split of a training set's samples (its ``frame_id`` and ``split`` datasets
+    only): which frames a model trained from it saw in training, and which it held out."""
+    path = Path(path)
+    try:
+        with _open(path) as f:
+            for key in ("frame_id", "split"):
+                if key not in f:
+                    raise TrainSetError(f"{path}: missing dataset {key!r}")
+            fids, splits = _str(f["frame_id"]), _str(f["split"])
+    except (KeyError, ValueError, TypeError, OSError) as exc:
+        raise TrainSetError(f"{path}: cannot read the training set ({exc})") from exc
+    if len(fids) != len(splits):
+        raise TrainSetError(f"{path}: frame_id and split differ in length ({len(fids)} vs {len(splits)})")
+    out: dict[str, str] = {}
+    for fid, split in zip(fids, splits):
+        if out.setdefault(str(fid), str(split)) != str(split):
+            raise TrainSetError(f"{path}: frame {fid!r} has samples in two splits ({out[str(fid)]!r} and {split!r})")
+    return out
 
 
 def read_trainset(path: str | Path) -> tuple[dict[str, np.ndarray], dict, CropSpec]:

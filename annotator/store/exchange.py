@@ -209,7 +209,8 @@ def _read_frame_id_map(directory: Path) -> dict[str, str]:
 
 def _expand(path: Path) -> list[tuple[Path, dict[str, str]]]:
     """A paper-layout directory becomes its NAME.ply files (in read_paper_dir's order), so each
-    sample is all or nothing; each comes with the directory's name -> frame-id map."""
+    sample is all or nothing; each comes with the directory's name -> frame-id map. Any other
+    directory (not a bag) becomes the cloud files in it, one import each."""
     from annotator.clouds.paper import paper_plys
     from annotator.clouds.readers import detect_format
 
@@ -223,7 +224,27 @@ def _expand(path: Path) -> list[tuple[Path, dict[str, str]]]:
             if plys:
                 names = _read_frame_id_map(path)
                 return [(p, names) for p in plys]
+            clouds = _cloud_files(path)
+            if clouds:  # a directory of clouds (PCD, PLY, depth PNG ...), not a paper layout
+                return [(p, {}) for p in clouds]
     return [(path, {})]
+
+
+def _cloud_files(folder: Path) -> list[Path]:
+    """The cloud files directly in ``folder`` (by suffix, sorted), without the colour images
+    that go with a depth PNG (they are read with it)."""
+    from annotator.clouds.depth import find_color_image
+    from annotator.clouds.readers import detect_format
+
+    files = []
+    for p in sorted(folder.iterdir()):
+        try:
+            if p.is_file() and detect_format(p) != "bag":
+                files.append(p)
+        except AnnotatorError:
+            continue
+    colours = {find_color_image(p) for p in files if p.suffix.lower() == ".png"}
+    return [p for p in files if p not in colours]
 
 
 def roi_center(points: np.ndarray) -> list[float]:
@@ -244,6 +265,7 @@ def import_clouds(
     split: str = "",
     format: Optional[str] = None,
     intrinsics: object = None,
+    planes: bool = True,
 ) -> ImportReport:
     """Import clouds into a label store, all or nothing per file; returns what was done.
 
@@ -254,6 +276,8 @@ def import_clouds(
     cloud's bounding box) with one demonstration each by ``annotator`` in ``round``. A frame id
     already in the store with the same cloud is skipped, with another cloud refused.
     ``intrinsics``: for depth PNGs without NAME.intrinsics.json (as ``read_cloud`` takes them).
+    ``planes=False``: the ROIs of a paper-layout sample without its planes (clouds to label
+    afresh, e.g. blind to the shipped labels); no ``annotator`` is needed then.
     """
     from annotator.clouds.readers import iter_path
     from annotator.store.layout import frame_digest
@@ -272,7 +296,7 @@ def import_clouds(
                 with contextlib.ExitStack() as batch:
                     for it in iter_path(path, format, intrinsics=intrinsics):
                         seen += 1
-                        if it.planes and not annotator:
+                        if it.planes and planes and not annotator:
                             raise AnnotatorError(f"has {len(it.planes)} demonstrated planes: name who made them with "
                                                  "--annotator NAME")
                         fid = names.get(it.name, it.name)
@@ -289,10 +313,11 @@ def import_clouds(
                         center = roi_center(it.frame.points)
                         for k, plane in enumerate(it.planes):
                             s.add_roi(fid, f"roi{k}", center)
-                            s.add_demonstration(fid, f"roi{k}", plane.p0, plane.nz, annotator, round,
-                                                provenance=f"import:{path.name}")
+                            if planes:
+                                s.add_demonstration(fid, f"roi{k}", plane.p0, plane.nz, annotator, round,
+                                                    provenance=f"import:{path.name}")
                         todo.append(fid)
-                        n_planes += len(it.planes)
+                        n_planes += len(it.planes) if planes else 0
                         del it
                 if not seen:
                     raise AnnotatorError("no clouds in it")

@@ -5,6 +5,8 @@
 //   move the tool.
 // - viser sends a text box's value at most every 50 ms: a hotkey pressed right after leaving
 //   the box waits HOLD_MS, so the command reaches the server after the box's last value.
+// - Choosing a dropdown's option (click or Enter) leaves the dropdown too.
+// - The canvas renders at a fixed device pixel ratio the server knows (below).
 (() => {
   "use strict";
   // The canvas renders at one fixed device pixel ratio, which the server is told (the
@@ -25,6 +27,7 @@
   const isText = (el) =>
     !!el && (el.tagName === "TEXTAREA" || el.isContentEditable ||
       (el.tagName === "INPUT" && !["button", "checkbox", "radio", "range", "submit"].includes(el.type)));
+  const isCombo = (el) => !!el && el.getAttribute && el.getAttribute("aria-haspopup") === "listbox";
   const HOLD_MS = 120;
   let heldUntil = 0;
   const leave = () => {
@@ -54,6 +57,10 @@
       return;
     }
     const oneLine = e.target.tagName === "INPUT";
+    if (e.key === "Enter" && isCombo(e.target)) {  // the dropdown picks with Enter; then leave it
+      setTimeout(leave, 30);
+      return;
+    }
     if (e.key === "Escape" || (e.key === "Enter" && oneLine && !e.isComposing)) {
       e.preventDefault();
       e.stopPropagation();
@@ -79,4 +86,10 @@
   for (const type of ["pointerup", "pointermove", "mousedown", "mouseup", "click"]) {
     window.addEventListener(type, swallow, true);
   }
+  // A dropdown (viser's searchable select) keeps the focus once an option is chosen, so the
+  // next key typed into it (U typed "u" into the frame list's filter): choosing an option
+  // leaves it, as Escape does, once the select has taken the choice.
+  window.addEventListener("click", (e) => {
+    if (e.target && e.target.closest && e.target.closest('[role="option"]')) setTimeout(leave, 30);
+  }, true);
 })();
