@@ -512,6 +512,9 @@ class Widgets:
             (np.asarray(ev.target.position).tolist(), np.asarray(ev.target.wxyz).tolist())))
         self.server.scene.on_click()(
             lambda ev: self.rays.append((np.asarray(ev.ray_origin).tolist(), np.asarray(ev.ray_direction).tolist())))
+        self.drags: list[tuple] = []  # a node drag (the labeling tool's handles are such nodes)
+        knob = self.server.scene.add_icosphere("/knob", radius=0.01, position=(0.0, 0.0, 0.9))
+        knob.on_drag("left")(lambda ev: self.drags.append((ev.phase, np.asarray(ev.end_position).tolist())))
         gui = self.server.gui
         gui.add_text("comment", "").on_update(lambda ev: self.values["comment"].append(ev.target.value))
         gui.add_slider("size", 0.0, 1.0, 0.1, 0.5).on_update(lambda ev: self.values["size"].append(ev.target.value))
@@ -548,6 +551,10 @@ def _send_bad_and_good(w: Widgets, fatal: bool = True) -> ViserTestClient:
     _raw(c, type="ScenePointerMessage", event_type="click", ray_origin=[0, 0, 0], ray_direction=[nan, nan, nan],
          screen_pos=[[0.5, 0.5]], modifier=None)
     _raw(c, type="ScenePointerMessage", event_type="click", ray_origin="x", ray_direction=None, screen_pos=[], modifier=None)
+    knob = c.wait_for(lambda: c.node("/knob"), what="knob")["owner"]
+    _raw(c, type="SceneNodeDragMessage", phase="update", name="/knob", instance_index=None, start_position=[0, 0, 0.9],
+         start_screen_pos=[0.5, 0.5], end_position=[nan, 0, 0.9], end_screen_pos=[0.5, 0.5], button="left", modifier=None,
+         owner=knob)
     uid = {label: c.gui_by_label(label) for label in ("comment", "size", "mode")}
     _raw(c, type="GuiUpdateMessage", uuid=uid["comment"], updates={"value": "c" * 3_000_000})
     _raw(c, type="GuiUpdateMessage", uuid=uid["comment"], updates={"value": None})
@@ -557,6 +564,7 @@ def _send_bad_and_good(w: Widgets, fatal: bool = True) -> ViserTestClient:
     _raw(c, type="GuiUpdateMessage", uuid=uid["mode"], updates={"label": "renamed"})
     # ... and then what a real browser sends: all of it must still arrive.
     c.drag("/tool", position=(0.01, 0.02, 0.93), wxyz=(1.0, 0.0, 0.0, 0.0))
+    c.drag_node("/knob", (0.0, 0.0, 0.9), [(0.01, 0.0, 0.9)])
     c.click_scene((0.0, 0.0, 0.0), (0.0, 0.0, 1.0))
     c.set_value("comment", "fine")
     c.set_value("size", 0.25)
@@ -570,15 +578,17 @@ def test_malformed_messages_are_dropped_and_the_connection_stays(capfd):
     try:
         c = _send_bad_and_good(w)
         with c:
-            eventually(lambda: all(w.values.values()) and w.rays and w.poses, what="the good messages")
+            eventually(lambda: all(w.values.values()) and w.rays and w.poses and len(w.drags) == 2, what="the good messages")
             time.sleep(0.3)
             assert w.poses == [([0.01, 0.02, 0.93], [1.0, 0.0, 0.0, 0.0])]
+            assert w.drags == [("start", [0.0, 0.0, 0.9]), ("end", [0.01, 0.0, 0.9])]  # the NaN drag never arrived
             assert w.rays == [([0.0, 0.0, 0.0], [0.0, 0.0, 1.0])]
             assert w.values == {"comment": ["fine"], "size": [0.25], "mode": ["skip"]}
-            assert w.guard.messages.rejected == 16
-            assert len(w.lines) == 16 and all(line.startswith("annotator: rejected ") and "\n" not in line for line in w.lines)
+            assert w.guard.messages.rejected == 17
+            assert len(w.lines) == 17 and all(line.startswith("annotator: rejected ") and "\n" not in line for line in w.lines)
             assert any("TransformControlsUpdateMessage" in line and "position[0]: 1e+308 is beyond" in line for line in w.lines)
             assert any("position: expected 3 numbers, got 1" in line for line in w.lines)
+            assert any("SceneNodeDragMessage" in line and "end_position[0]: not finite" in line for line in w.lines)
             assert any("comment" not in line and "value: 3000000 characters" in line for line in w.lines)
             assert any("ShareUrlRequest is not accepted" in line for line in w.lines)
             assert w.server._share_tunnel is None

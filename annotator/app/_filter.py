@@ -76,6 +76,21 @@ def _check_drag(m: Any, _ctx: Any) -> None:
     _short_str(m.owner, "owner")
 
 
+def _check_node_drag(m: Any, _ctx: Any) -> None:
+    """A drag of a scene node (the tool's handles): finite positions within MAX_COORD, screen
+    positions of 2 finite numbers; the app computes the tool's pose from these."""
+    _short_str(m.name, "name")
+    _short_str(m.owner, "owner")
+    _short_str(m.phase, "phase", 16)
+    _short_str(m.button, "button", 16)
+    if m.modifier is not None:
+        _short_str(m.modifier, "modifier", 32)
+    m.start_position = tuple(float(v) for v in _vector(m.start_position, 3, "start_position"))
+    m.end_position = tuple(float(v) for v in _vector(m.end_position, 3, "end_position"))
+    m.start_screen_pos = tuple(float(v) for v in _vector(m.start_screen_pos, 2, "start_screen_pos", limit=1e6))
+    m.end_screen_pos = tuple(float(v) for v in _vector(m.end_screen_pos, 2, "end_screen_pos", limit=1e6))
+
+
 def _check_pointer(m: Any, _ctx: Any) -> None:
     _short_str(m.event_type, "event_type", 32)
     if m.modifier is not None:
@@ -166,6 +181,7 @@ _MESSAGE_CHECKS: dict[str, Callable[[Any, Any], None]] = {
     "TransformControlsUpdateMessage": _check_transform_update,
     "TransformControlsDragStartMessage": _check_drag,
     "TransformControlsDragEndMessage": _check_drag,
+    "SceneNodeDragMessage": _check_node_drag,
     "ScenePointerMessage": _check_pointer,
     "SceneNodeClickMessage": _check_node_click,
     "ViewerCameraMessage": _check_camera,
