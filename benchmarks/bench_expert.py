@@ -299,11 +299,10 @@ def main() -> int:
                 desk = next(iter(app.clients.values()))
                 desk.wait_idle()
                 time.sleep(1.5)
-                close = page.locator(".mantine-Notification-closeButton")
-                for i in reversed(range(close.count())):  # "software WebGL" notice: not part of the app
-                    with contextlib.suppress(Exception):
-                        close.nth(i).click(timeout=2000)
-                page.screenshot(path="/tmp/desk/debug.png", timeout=120_000)
+                # The "software WebGL" notice is not part of the app: dismissed in the page (a
+                # pointer click on a toast that animates away flakes).
+                page.evaluate("() => document.querySelectorAll('.mantine-Notification-closeButton')"
+                              ".forEach((b) => b.click())")
                 box = page.locator("canvas").first.bounding_box(timeout=10_000)
                 driver = gimbal_label if hasattr(desk.editor, "g_rx") else handles_label
                 for fid, t_p0, t_nz in targets:

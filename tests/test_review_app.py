@@ -561,3 +561,25 @@ def test_a_token_bound_to_a_name_saves_that_browsers_reviews_under_it(tmp_path: 
         with pytest.raises(Exception, match="'bob' is bound to a token"):
             ReviewApp(ReviewData(store, "m1", "alice/1", reviewer="bob"), port=0,
                       tokens=(f"bob={secret}", "bare-secret-0123456789ab"))
+
+
+def test_one_palette_across_the_desktop_review_and_vr_pages():
+    """The VR page's palette.js holds the shared palette's colours, and the planes each front end
+    draws mean the same: a person's own plane red, a model's blue, another person's saved plane
+    green. (Before, the VR page drew P0 red and the desktop green, review's demonstration blue.)"""
+    from annotator.app import labeling, review
+    from annotator.app.palette import PALETTE, js_palette
+
+    root = Path(__file__).resolve().parent.parent
+    js = js_palette((root / "annotator/app/vr/src/palette.js").read_text())
+    shared = {k: v for k, v in js.items() if k in PALETTE}
+    assert set(shared) >= {"placed", "start", "suggested", "demonstrated", "p0", "warning"}
+    assert shared == {k: PALETTE[k] for k in shared}
+    assert review.DEMO_COLOR == labeling.OTHER_LABEL == PALETTE["demonstrated"]
+    assert review.PRED_COLOR == PALETTE["suggested"] and review.CORRECTED_COLOR == PALETTE["placed"]
+    assert len({PALETTE[k] for k in ("placed", "start", "suggested", "demonstrated", "p0")}) == 5
+    # The bundle the server sends was built from it (make vr): its colours are in it.
+    bundle = (root / "annotator/app/vr/static/vr.js").read_text()
+    for name in ("placed", "p0", "demonstrated"):
+        r, g, b = PALETTE[name]
+        assert re.search(rf"\b({(r << 16) | (g << 8) | b}|0x{r:02x}{g:02x}{b:02x})\b", bundle, re.I), name

@@ -1,5 +1,6 @@
 """The one palette of the front ends: what each colour means, the same in the desktop app, the
-review app and the VR page (free of viser; the VR page gets :func:`palette_json` from its server).
+review app and the VR page (free of viser; the VR page's ``annotator/app/vr/src/palette.js`` holds
+the same values, :func:`js_palette` reads them back for the test that keeps the two alike).
 
 A plane's disc, rim and nz arrow take the colour of what the plane is; P0 and the tool's grab
 handles are always :data:`PALETTE` ``["p0"]`` (amber: what you can drag).
@@ -20,9 +21,9 @@ handles are always :data:`PALETTE` ``["p0"]`` (amber: what you can drag).
 
 from __future__ import annotations
 
-import json
+import re
 
-__all__ = ["PALETTE", "RIM_DARKEN", "hex_color", "palette_json", "rim_color"]
+__all__ = ["PALETTE", "RIM_DARKEN", "hex_color", "js_palette", "rim_color"]
 
 PALETTE: dict[str, tuple[int, int, int]] = {
     "placed": (226, 38, 38),
@@ -50,6 +51,7 @@ def hex_color(name: str) -> str:
     return f"#{r:02x}{g:02x}{b:02x}"
 
 
-def palette_json() -> str:
-    """The palette as JSON (name -> ``#rrggbb``), for the VR page."""
-    return json.dumps({name: hex_color(name) for name in PALETTE}, sort_keys=True)
+def js_palette(text: str) -> dict[str, tuple[int, int, int]]:
+    """The ``name: 0xRRGGBB`` entries of a JavaScript palette (the VR page's ``palette.js``)."""
+    return {m[1]: (int(m[2][0:2], 16), int(m[2][2:4], 16), int(m[2][4:6], 16))
+            for m in re.finditer(r"^\s*(\w+):\s*0x([0-9a-fA-F]{6})", text, re.M)}

@@ -95,7 +95,7 @@ const disc = new THREE.Mesh(
   new THREE.MeshBasicMaterial({ color: PALETTE.start, transparent: true, opacity: 0.35, side: THREE.DoubleSide, depthWrite: false }),
 );
 const dot = new THREE.Mesh(new THREE.SphereGeometry(0.004, 16, 12), new THREE.MeshBasicMaterial({ color: PALETTE.p0 }));
-const arrow = new THREE.ArrowHelper(Z, new THREE.Vector3(), 0.06, PALETTE.nz, 0.015, 0.008);
+const arrow = new THREE.ArrowHelper(Z, new THREE.Vector3(), 0.06, PALETTE.start, 0.015, 0.008);
 const discEdge = circleOutline(DISC_RADIUS, PALETTE.start);
 tool.add(disc, discEdge, dot, arrow);
 const reach = new ToolReach(tool, DISC_RADIUS);
@@ -240,9 +240,10 @@ let toolLit = false; // a hand is within reach of the scissors (or holds them)
 function setToolLook() {
   const placed = !!(state && state.tool_placed);
   const suggested = !!(state && state.suggestion) && !placed;
-  dot.material.color.set(state && state.outside_crop ? PALETTE.outside : PALETTE.p0);
+  dot.material.color.set(state && state.outside_crop ? PALETTE.warning : PALETTE.p0);
   disc.material.color.set(placed ? PALETTE.placed : suggested ? PALETTE.suggested : PALETTE.start);
   discEdge.material.color.copy(disc.material.color);
+  arrow.setColor(disc.material.color); // nz in its plane's colour, as on the desktop
   disc.material.opacity = placed || suggested ? 0.4 : 0.25;
   tool.traverse((o) => {
     if (!o.isMesh || o === disc) return;

@@ -76,9 +76,9 @@ export class RoiMarkers {
       if (!selected && r.p0 && r.nz) { // another ROI's plane, as placed or saved
         const disc = new THREE.Mesh(
           new THREE.CircleGeometry(0.035, 32),
-          new THREE.MeshBasicMaterial({ color: PALETTE.other, transparent: true, opacity: 0.3, side: THREE.DoubleSide, depthWrite: false }),
+          new THREE.MeshBasicMaterial({ color: PALETTE.demonstrated, transparent: true, opacity: 0.3, side: THREE.DoubleSide, depthWrite: false }),
         );
-        disc.add(circleOutline(0.035, PALETTE.other, { depthTest: false, opacity: 0.8 }));
+        disc.add(circleOutline(0.035, PALETTE.demonstrated, { depthTest: false, opacity: 0.8 }));
         disc.position.set(...r.p0);
         disc.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), new THREE.Vector3(...r.nz).normalize());
         this.group.add(disc);
