@@ -32,7 +32,7 @@ from websockets.sync.client import connect
 import viser
 from viser import _messages as vm
 
-__all__ = ["CHROMIUM", "CHROMIUM_ARGS", "ViserTestClient", "eventually"]
+__all__ = ["CHROMIUM", "CHROMIUM_ARGS", "ViserTestClient", "eventually", "view_box"]
 
 #: The browser tests' real browser: Debian's chromium (never a downloaded one), run with the
 #: flags DEVELOPERS.md prescribes.
@@ -53,6 +53,22 @@ def dismiss_notices(page: Any, timeout_ms: float = 15_000) -> int:
     if closed:
         page.wait_for_function("() => !document.querySelector('.mantine-Notification-closeButton')", timeout=timeout_ms)
     return closed
+
+
+def view_box(page: Any, timeout: float = 120.0) -> dict[str, float]:
+    """The bounding box (CSS pixels) of the page's largest canvas, viser's 3D view, once it is
+    laid out (polls: a shared machine can take long to lay out a fresh page)."""
+    deadline = time.monotonic() + timeout
+    while True:
+        box = page.evaluate(
+            "() => { let best = null; for (const c of document.querySelectorAll('canvas')) {"
+            " const r = c.getBoundingClientRect(); if (!best || r.width * r.height > best.width * best.height)"
+            " best = {x: r.x, y: r.y, width: r.width, height: r.height}; } return best; }")
+        if box and box["width"] > 0 and box["height"] > 0:
+            return box
+        if time.monotonic() > deadline:
+            raise AssertionError(f"the 3D view's canvas has no size after {timeout:g} s: {box}")
+        time.sleep(0.1)
 
 
 def eventually(pred: Callable[[], Any], timeout: float = 8.0, what: str = "condition", interval: float = 0.02) -> Any:

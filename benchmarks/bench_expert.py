@@ -278,7 +278,7 @@ def main() -> int:
     args = ap.parse_args()
     from playwright.sync_api import sync_playwright
 
-    from annotator._viser_client import CHROMIUM, CHROMIUM_ARGS
+    from annotator._viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices, view_box
     from annotator.app.labeling import LabelingApp
 
     rows = []
@@ -299,11 +299,8 @@ def main() -> int:
                 desk = next(iter(app.clients.values()))
                 desk.wait_idle()
                 time.sleep(1.5)
-                # The "software WebGL" notice is not part of the app: dismissed in the page (a
-                # pointer click on a toast that animates away flakes).
-                page.evaluate("() => document.querySelectorAll('.mantine-Notification-closeButton')"
-                              ".forEach((b) => b.click())")
-                box = page.locator("canvas").first.bounding_box(timeout=10_000)
+                dismiss_notices(page)  # the "software WebGL" notice: not part of the app
+                box = view_box(page)
                 driver = gimbal_label if hasattr(desk.editor, "g_rx") else handles_label
                 for fid, t_p0, t_nz in targets:
                     index = app.workspace.order.index(fid)

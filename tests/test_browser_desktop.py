@@ -8,7 +8,6 @@ One server on one store for all of it; two pages (device scale 1 and 2).
 
 from __future__ import annotations
 
-import contextlib
 import re
 import time
 from pathlib import Path
@@ -20,7 +19,7 @@ from annotator.app.labeling import LabelingApp
 from annotator.geometry import quaternion_to_matrix
 from annotator.store import LabelStore
 from annotator.store.exchange import import_clouds
-from viser_client import CHROMIUM, CHROMIUM_ARGS, eventually
+from viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices, eventually
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(300)]
 
@@ -63,10 +62,7 @@ def _open_page(browser, app: LabelingApp, scale: float):
     desk = eventually(lambda: next((app.clients[k] for k in app.clients if k not in before), None), timeout=30, what="the session")
     eventually(lambda: desk.state is not None, timeout=30, what="the first frame")
     desk.wait_idle()
-    close = page.locator(".mantine-Notification-closeButton")
-    for i in reversed(range(close.count())):  # "software WebGL" notice: not part of the app
-        with contextlib.suppress(Exception):
-            close.nth(i).click(timeout=2000)
+    dismiss_notices(page)  # "software WebGL" notice: not part of the app
     return page, desk
 
 
