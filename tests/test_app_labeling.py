@@ -803,7 +803,9 @@ def test_a_token_bound_to_a_name_labels_only_under_that_name(store):
             c.click_button("Label as this name")
             c.wait_for(lambda: any("bound to another person's token" in str(n) for n in c.notifications), what="refusal")
             c.hotkey("Next frame")
-            drag_to(app, c, (0.0101, 0.0, 0.91), k=-1)  # the newest browser
+            c.wait_for(lambda: "Frame 2 /" in status_text(c), what="the next frame")
+            # (not to bob's P0: the tool starts there now, at the mean of the labels so far)
+            drag_to(app, c, (0.02, 0.01, 0.91), k=-1)  # the newest browser
             c.hotkey("Save")
             eventually(lambda: labels(path, annotator="alice"), what="the bare token's label")
             assert [d.annotator for d in labels(path)] == ["bob", "alice"]
