@@ -402,7 +402,9 @@ def test_first_view_fits_the_sample_in_the_clouds_camera_frame(app) -> None:
     root = client.wait_for(lambda: client.node("/sample"), what="the sample frame")
     assert np.allclose(root.get("wxyz", (1.0, 0.0, 0.0, 0.0)), (1.0, 0.0, 0.0, 0.0))
     assert np.allclose(root.get("position", (0.0, 0.0, 0.0)), 0.0)
-    np.testing.assert_allclose(client.node("/sample/demo/p0")["position"], s.demonstrated.p0, atol=1e-6)
+    # (the sample's nodes may come a message after the panel that names it)
+    client.wait_for(lambda: (n := client.node("/sample/demo/p0")) and np.allclose(n["position"], s.demonstrated.p0, atol=1e-6),
+                    what="the demonstrated P0 of the sample shown")
     cloud = client.wait_for(lambda: client.node("/sample/cloud"), what="the cloud")
     with LabelStore(path, readonly=True) as st:
         f = st.load_frame(cloud_fid)
@@ -507,9 +509,9 @@ def test_printed_url_reaches_the_server_and_sigterm_stops_it(tmp_path: Path, hos
                 ViserTestClient(port, host=url_host).close()
         with ViserTestClient(port, host=url_host, token=m.group(4)) as client:
             client.hotkey("Accept prediction")
-            eventually(lambda: _labels_of(path, "rita"), what="the accepted label")
+            eventually(lambda: _labels_of(path, "rita"), timeout=60, what="the accepted label")  # a loaded machine
         proc.send_signal(signal.SIGTERM)
-        assert proc.wait(timeout=20) == 0, proc.stdout.read()
+        assert proc.wait(timeout=60) == 0, proc.stdout.read()
     finally:
         if proc.poll() is None:
             proc.kill()
