@@ -17,7 +17,7 @@ import pytest
 from annotator.app.labeling import LabelingApp
 from annotator.geometry import quaternion_to_matrix
 from annotator.store import LabelStore
-from viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices, eventually
+from viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices, eventually, view_box
 
 SAMPLE = Path(__file__).resolve().parent.parent / "datasets" / "sample" / "sample.h5"
 
@@ -75,8 +75,7 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
             page.get_by_text("Frame 1 / 2").first.wait_for(timeout=30_000)
             sess = wait(lambda: next(iter(app.clients.values()), None), what="browser")
             sess.wait_idle()
-            canvas = page.locator("canvas").first
-            box = wait(lambda: canvas.bounding_box(), what="canvas")
+            box = view_box(page)  # the 3D view's canvas, once laid out
             time.sleep(1.0)  # the camera preset reaches the browser and comes back
             dismiss_notices(page)  # "software WebGL" notice: not part of the app
 
@@ -131,7 +130,8 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
             # Drag the knob at the tip of nz 40 px up: nz turns, P0 stays exactly.
             knob = p_now + sess.editor.arrow_length * n_now
             drag(project(cam, knob, box["width"], box["height"]), (0.0, -40.0))
-            n_aimed = wait(lambda: not np.array_equal(sess.state.tool_nz, n_now) and sess.state.tool_nz, what="the knob dragged")
+            (n_aimed,) = wait(lambda: not np.array_equal(sess.state.tool_nz, n_now) and (sess.state.tool_nz.copy(),),
+                              what="the knob dragged")
             np.testing.assert_array_equal(sess.state.tool_p0, p_now)
             assert 3.0 < np.degrees(np.arccos(np.clip(n_aimed @ n_now, -1, 1))) < 90.0
             dragged_p0, dragged_nz = sess.state.tool_p0, sess.state.tool_nz
