@@ -114,20 +114,27 @@ def test_first_minute_on_real_data(real_store, artifacts_dir: Path):
             page = browser.new_page(viewport={"width": 1280, "height": 800})
             page.goto(url)
             page.get_by_text("Frame 1 /").first.wait_for(timeout=30_000)
-            time.sleep(2.5)  # the first view reaches the browser and renders
             dismiss_notices(page)  # "software WebGL" notice: not part of the app
-            time.sleep(0.5)
-            page.screenshot(path=str(artifacts_dir / f"first_view_{name}.png"))
 
             # The first view: the cloud fills a sensible part of the free view, centred in it.
-            img = _screen(page)
-            free = _free_mask(img)
-            drawn = _drawn(img) & free
-            share = drawn.sum() / free.sum()
+            # (Polled: on a loaded machine the first view reaches the browser and renders late.)
+            deadline = time.monotonic() + 90
+            while True:
+                time.sleep(1.0)
+                dismiss_notices(page)
+                img = _screen(page)
+                free = _free_mask(img)
+                drawn = _drawn(img) & free
+                share = drawn.sum() / free.sum()
+                ys, xs = np.nonzero(drawn)
+                free_w = img.shape[1] - PANEL_PX
+                centred = len(xs) > 0 and abs(np.median(xs) - free_w / 2) < 0.2 * free_w \
+                    and abs(np.median(ys) - img.shape[0] / 2) < 0.2 * img.shape[0]
+                if (0.12 < share < 0.9 and centred) or time.monotonic() > deadline:
+                    break
+            page.screenshot(path=str(artifacts_dir / f"first_view_{name}.png"))
             assert 0.12 < share < 0.9, f"the cloud covers {share:.0%} of the free view"
-            ys, xs = np.nonzero(drawn)
-            free_w = img.shape[1] - PANEL_PX
-            assert abs(np.median(xs) - free_w / 2) < 0.2 * free_w and abs(np.median(ys) - img.shape[0] / 2) < 0.2 * img.shape[0]
+            assert centred, f"the cloud is not centred in the free view: median x {np.median(xs):.0f}, y {np.median(ys):.0f}"
 
             # Enter and Space on an untouched frame save nothing.
             page.mouse.move(5, 400)
@@ -157,7 +164,7 @@ def test_first_minute_on_real_data(real_store, artifacts_dir: Path):
                 page.mouse.click(x, y)
                 # the server's answer: the tool placed, or a refusal (or none: a handle caught it)
                 try:
-                    unsaved.or_(page.get_by_text("missed the cloud")).first.wait_for(timeout=5_000)
+                    unsaved.or_(page.get_by_text("missed the cloud")).first.wait_for(timeout=30_000)  # a loaded machine: never a second click before the answer
                 except sync_api.TimeoutError:
                     continue
                 if unsaved.is_visible():
@@ -167,13 +174,16 @@ def test_first_minute_on_real_data(real_store, artifacts_dir: Path):
             time.sleep(0.5)
             assert _labels(store, "alice") == []  # unsaved: the browser stays open, SIGTERM saves it
             proc.send_signal(signal.SIGTERM)
-            assert proc.wait(timeout=30) == 0
+            assert proc.wait(timeout=60) == 0
+            out = proc.stdout.read()
             browser.close()
     finally:
         if proc.poll() is None:
             proc.kill()
             proc.wait()
-    (d,) = _labels(store, "alice")
+    saved = _labels(store, "alice")
+    assert len(saved) == 1, f"SIGTERM saved {len(saved)} labels; serve said:\n{out[-3000:]}"
+    (d,) = saved
     assert (d.frame_id, d.status, d.round) == (first_frame, "ok", 1)
     pts = _points(store, first_frame)
     assert np.any(np.all(pts == d.p0.astype(np.float32), axis=1)), "P0 is not the clicked cloud point"
