@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from _common import machine  # benchmarks/ is the script's folder, first on sys.path
+from _common import with_machine  # benchmarks/ is the script's folder, first on sys.path
 
 ROOT = Path(__file__).resolve().parent.parent
 START_TARGET_DEG = 25.0
@@ -104,7 +104,6 @@ def main() -> int:
     ap.add_argument("--behind", type=float, default=8.0, help="metres the camera stands behind the sensor")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
-    print(f"machine: {machine()}", file=sys.stderr)
     with tempfile.TemporaryDirectory() as tmp:
         res = {"clicks": clicks(Path(tmp), args.clicks, args.behind), "start": start_pose(Path(tmp))}
     c, s = res["clicks"], res["start"]
@@ -121,4 +120,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(with_machine(main))

@@ -37,6 +37,8 @@ from pathlib import Path
 
 import numpy as np
 
+from _common import with_machine  # benchmarks/ is the script's folder, first on sys.path
+
 ROOT = Path(__file__).resolve().parent.parent
 TOL_MM, TOL_DEG = 2.0, 1.0
 # The gimbal driver aims tighter than the tolerance so that the later steps keep the earlier
@@ -434,4 +436,4 @@ def handles_label(ex: Expert, target_p0: np.ndarray, target_nz: np.ndarray) -> N
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(with_machine(main))
