@@ -485,6 +485,7 @@ def _serve(path: Path, *args: str) -> tuple["subprocess.Popen", str]:
     return proc, line
 
 
+@pytest.mark.timeout(240)  # a server process starting on a loaded machine
 @pytest.mark.parametrize("host,url_host,token", [("::1", "[::1]", False), ("0.0.0.0", "127.0.0.1", True)])
 def test_printed_url_reaches_the_server_and_sigterm_stops_it(tmp_path: Path, host: str, url_host: str, token: bool) -> None:
     """`annotator review --host ::1` / `--host 0.0.0.0` print a URL a browser on this machine
@@ -508,6 +509,12 @@ def test_printed_url_reaches_the_server_and_sigterm_stops_it(tmp_path: Path, hos
             with pytest.raises(Exception):
                 ViserTestClient(port, host=url_host).close()
         with ViserTestClient(port, host=url_host, token=m.group(4)) as client:
+            def sample_shown():
+                try:
+                    return shown(client)[0]
+                except AttributeError:  # no panel with a sample yet
+                    return None
+            client.wait_for(sample_shown, timeout=60, what="a sample shown")
             client.hotkey("Accept prediction")
             eventually(lambda: _labels_of(path, "rita"), timeout=60, what="the accepted label")  # a loaded machine
         proc.send_signal(signal.SIGTERM)
