@@ -62,7 +62,7 @@ def _open_page(browser, app: LabelingApp, scale: float):
     desk = eventually(lambda: next((app.clients[k] for k in app.clients if k not in before), None), timeout=30, what="the session")
     eventually(lambda: desk.state is not None, timeout=30, what="the first frame")
     desk.wait_idle()
-    dismiss_notices(page)  # "software WebGL" notice: not part of the app
+    dismiss_notices(page, timeout_ms=90_000)  # (a loaded machine animates slowly) "software WebGL" notice: not part of the app
     return page, desk
 
 
