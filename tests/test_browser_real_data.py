@@ -114,14 +114,14 @@ def test_first_minute_on_real_data(real_store, artifacts_dir: Path):
             page = browser.new_page(viewport={"width": 1280, "height": 800})
             page.goto(url)
             page.get_by_text("Frame 1 /").first.wait_for(timeout=30_000)
-            dismiss_notices(page)  # "software WebGL" notice: not part of the app
+            dismiss_notices(page, timeout_ms=90_000)  # "software WebGL" notice: not part of the app
 
             # The first view: the cloud fills a sensible part of the free view, centred in it.
             # (Polled: on a loaded machine the first view reaches the browser and renders late.)
             deadline = time.monotonic() + 90
             while True:
                 time.sleep(1.0)
-                dismiss_notices(page)
+                dismiss_notices(page, timeout_ms=90_000)
                 img = _screen(page)
                 free = _free_mask(img)
                 drawn = _drawn(img) & free
@@ -145,7 +145,7 @@ def test_first_minute_on_real_data(real_store, artifacts_dir: Path):
 
             # A click on empty background moves nothing; Enter after it saves nothing. (Not in
             # the top-left corner, where the app's notices pop up.)
-            dismiss_notices(page)
+            dismiss_notices(page, timeout_ms=90_000)
             free[:200, :360] = False
             background = _pick(~_drawn(img) & free, None, 0, solid=40)
             assert background, "no empty background in view"
@@ -158,9 +158,12 @@ def test_first_minute_on_real_data(real_store, artifacts_dir: Path):
 
             # A click on the cloud (away from the tool's gizmo in the middle) shows "unsaved".
             centre = (free_w * 0.5, img.shape[0] * 0.5)
+            # Enter's answer replaces the miss first: else the wait below would take the old miss
+            # for the answer to a click still on its way, and click again.
+            page.get_by_text("missed the cloud").first.wait_for(state="hidden", timeout=30_000)
             unsaved = page.get_by_text("unsaved changes").first
             for x, y in _pick(drawn, centre, 150, solid=4):
-                dismiss_notices(page)
+                dismiss_notices(page, timeout_ms=90_000)
                 page.mouse.click(x, y)
                 # the server's answer: the tool placed, or a refusal (or none: a handle caught it)
                 try:
