@@ -347,6 +347,7 @@ class LabelingWorkspace(FrameCache):
         with self.lock:
             roi = self.store.add_roi(fid, roi_id, center=tuple(float(c) for c in center))
             self._rois[fid][roi.roi_id] = np.asarray(roi.center, dtype=np.float64)
+            self._changed(fid)  # the status index counts it again
 
     def delete_empty_roi(self, fid: str, roi_id: str) -> bool:
         """Remove an ROI without live labels (the store refuses otherwise: then False); a
