@@ -18,9 +18,11 @@ import sys
 import zipfile
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from annotator._viser_client import ViserTestClient
+from annotator.app.scene import scissor_parts
 
 REPO = Path(__file__).resolve().parent.parent
 SAMPLE = REPO / "datasets" / "sample" / "sample.h5"
@@ -127,12 +129,13 @@ def test_installed_wheel_serves_the_sample_with_the_scissor_mesh(installed: Path
                 break
         else:
             raise AssertionError(f"annotator serve exited {proc.wait()}: {''.join(lines)}")
-        glb = (REPO / "annotator" / "assets" / "scissors.glb").read_bytes()
+        # The tool's see-through scissor mesh: one mesh node per part of the package's GLB.
+        parts = {f"/tool/scissors/{name}": verts for name, verts, _faces, _rgb in scissor_parts()}
         with ViserTestClient(port) as c:
-            c.wait_for(lambda: any(n["type"] == "GlbMessage" for n in c.nodes.values()), timeout=30,
-                       what="the scissor mesh")
-            sent = [n["props"]["glb_data"] for n in c.nodes.values() if n["type"] == "GlbMessage"]
-        assert bytes(sent[0]) == glb
+            c.wait_for(lambda: all(c.node(n) is not None for n in parts), timeout=30, what="the scissor mesh's parts")
+            sent = {n: np.asarray(c.node(n)["props"]["vertices"], dtype=np.float32).reshape(-1, 3) for n in parts}
+        for n, verts in parts.items():
+            np.testing.assert_allclose(sent[n], verts, atol=1e-6, err_msg=n)  # float32 m, as the GLB holds them
     finally:
         proc.send_signal(signal.SIGINT)
         try:
