@@ -8,8 +8,9 @@ SAMPLE := datasets/sample/sample.h5
 # make demo labels a working copy, so the committed sample stays as it was made.
 DEMO_STORE := .demo/sample.h5
 PORT ?= 8080
-# pytest workers (pytest-xdist), one test file each at a time: much of the suite waits on a
-# browser or a subprocess, so two keep a 2-core machine busy. TEST_JOBS=0 runs in one process.
+# pytest workers (pytest-xdist), one test file each at a time, the browser tests all on one
+# (tests/conftest.py): much of the suite waits on a browser or a subprocess, so two keep a 2-core
+# machine busy. TEST_JOBS=0 runs in one process.
 TEST_JOBS ?= 2
 ANNOTATOR ?= demo
 
@@ -53,7 +54,7 @@ vr: $(NPM_STAMP)
 # on any machine, not only on one unlike this.
 test: $(STAMP) chromium $(NPM_STAMP)
 	# pytest exits 5 when it collected no test: that is a failure here.
-	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadfile --durations=15; rc=$$?; \
+	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadgroup --no-loadscope-reorder --durations=15; rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "no tests were collected"; exit 1; fi; [ $$rc -eq 0 ] || exit $$rc
 	@echo "== the numerics tests again, at the portable baseline kernels"
 	$(BIN)/python tests/numerics_margins.py --baseline-pass --jobs $(or $(filter-out 0,$(TEST_JOBS)),1)

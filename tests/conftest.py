@@ -59,9 +59,23 @@ def margin(record_property):
 
 # ------------------------------------------------------------------ one browser at a time
 # A headless chromium draws with SwiftShader on the CPU, every animation frame, as long as a page
-# is open. Two at once on a 2-core machine (make test runs two pytest-xdist workers) starve each
+# is open. Two at once on a 2-core machine (make test runs pytest-xdist workers) starve each
 # other and everything else, and the browsers' waits time out. Tests marked `browser` therefore
-# take turns: an exclusive lock on a file all workers of the run share.
+# take turns: under `--dist loadgroup` (make test) they form one group that one worker runs
+# first, while the other workers take the remaining files whole (a module's fixtures are built
+# once); with any other distribution, an exclusive lock on a file all workers share.
+
+
+def pytest_collection_modifyitems(config, items):
+    if not getattr(config.option, "loadgroup", False):  # pytest-xdist sets it in its workers
+        return
+    browser = [item for item in items if item.get_closest_marker("browser")]
+    rest = [item for item in items if not item.get_closest_marker("browser")]
+    for item in browser:
+        item.add_marker(pytest.mark.xdist_group("browser"))
+    for item in rest:
+        item.add_marker(pytest.mark.xdist_group(item.path.name))
+    items[:] = browser + rest  # with --no-loadscope-reorder: the longest group is handed out first
 
 
 @pytest.fixture(autouse=True)
