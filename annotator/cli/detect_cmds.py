@@ -29,6 +29,7 @@ def train_detector(
     lr: float = 3e-3,
     width: int = 16,
     no_augment: bool = False,
+    center: Literal["front", "median"] = "front",
     seed: int = 0,
     threads: int = 0,
     workers: int = 1,
@@ -51,6 +52,8 @@ def train_detector(
         lr: Peak learning rate (AdamW, cosine schedule).
         width: Channels of the first stage (the others: 2x and 4x).
         no_augment: Train on the frames as they are (no flips, scale, noise, colour changes).
+        center: What the predicted depth offset is measured from: the nearest surface about
+            the centre's pixel (front) or the median point there (median, the first detectors').
         seed: Seed of initialisation, order and augmentation.
         threads: torch threads of the training step (0: one).
         workers: Processes that make the augmented batches ahead of the step (0: in the step's
@@ -61,7 +64,7 @@ def train_detector(
     from annotator.model.detect_train import train_detector as _train
 
     cfg = DetectTrainConfig(epochs=epochs, batch_size=batch_size, lr=lr, widths=(width, 2 * width, 4 * width),
-                            augment=not no_augment, seed=seed, threads=threads, workers=workers)
+                            augment=not no_augment, center=center, seed=seed, threads=threads, workers=workers)
     res = _train(store, out, cfg, rois=rois, annotator=annotator, round=round, negatives=tuple(negatives),
                  overwrite=overwrite)
     print(f"trained detector {res['name']!r}: {res['epochs']} epochs on {res['n_frames']} frames "

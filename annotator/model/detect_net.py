@@ -10,7 +10,8 @@ from central differences; 0 across depth steps over 5 cm) and RGB - 0.5 (0 witho
 
 Output: ``N_OUT`` = 4 maps at half the input grid (4 frame pixels per cell by default): the ear
 centre heat-map logit, the sub-cell offset (u, v) of the centre, and its depth behind the
-median valid point around it (in ``DZ_SCALE_M`` units: an ear's centroid is not on its curved
+nearest surface around it (``center="front"``; the median valid point around it for
+``"median"``, the first detectors') (in ``DZ_SCALE_M`` units: an ear's centroid is not on its curved
 surface). See :mod:`annotator.model.detector` for decoding.
 
 No normalisation layers by default (``norm="none"``): with batch norm, the statistics of the
@@ -28,7 +29,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-__all__ = ["DZ_SCALE_M", "N_FEATURES", "N_OUT", "OUT_STRIDE", "CenterNet", "DetectorConfig", "features", "fuse_bn"]
+__all__ = ["CENTERS", "DZ_SCALE_M", "N_FEATURES", "N_OUT", "OUT_STRIDE", "CenterNet", "DetectorConfig", "features", "fuse_bn"]
 
 N_FEATURES = 9
 N_OUT = 4
@@ -36,6 +37,8 @@ N_OUT = 4
 OUT_STRIDE = 2
 #: Unit of the depth-offset output (m).
 DZ_SCALE_M = 0.05
+#: The depth offset's reference point (:func:`annotator.model.detector.center_from_window`).
+CENTERS = ("front", "median")
 _LOCAL_BLOCK = 4
 _STEP_M = 0.05
 
@@ -47,6 +50,7 @@ class DetectorConfig:
     widths: tuple[int, int, int] = (16, 32, 64)
     sub: int = 2
     norm: str = "none"
+    center: str = "front"
 
     def __post_init__(self) -> None:
         w = tuple(int(v) for v in self.widths)
@@ -56,13 +60,17 @@ class DetectorConfig:
             raise ValueError(f"detector input subsampling must be 1 to 4, got {self.sub}")
         object.__setattr__(self, "widths", w)
         object.__setattr__(self, "sub", int(self.sub))
+        if self.center not in CENTERS:
+            raise ValueError(f"detector centre reference must be one of {', '.join(CENTERS)}, got {self.center!r}")
 
     def as_dict(self) -> dict:
-        return {"widths": list(self.widths), "sub": self.sub, "norm": self.norm}
+        return {"widths": list(self.widths), "sub": self.sub, "norm": self.norm, "center": self.center}
 
     @classmethod
     def from_dict(cls, d: dict) -> "DetectorConfig":
-        return cls(tuple(d["widths"]), int(d.get("sub", 2)), str(d.get("norm", "none")))
+        # a checkpoint without "center" predates the front-cluster reference: its depth offsets are
+        # from the window's median
+        return cls(tuple(d["widths"]), int(d.get("sub", 2)), str(d.get("norm", "none")), str(d.get("center", "median")))
 
 
 def features(points: torch.Tensor, colors: torch.Tensor | None = None) -> torch.Tensor:

@@ -16,7 +16,8 @@ marked. Unorganized frames (no pixel grid) are skipped with a notice naming them
 
 **Targets** (CenterNet): per ear, a Gaussian bump on the heat-map at its centre's pixel
 (sigma 1.5 cells at 1.5 m, scaled with the apparent size), the sub-cell offset and the depth
-offset (:func:`annotator.model.detector.center_from_window`) at its peak cell. Loss: the
+offset (behind the nearest surface around the centre's pixel:
+:func:`annotator.model.detector.center_from_window`, as decoded) at its peak cell. Loss: the
 penalty-reduced focal loss on the heat-map plus L1 on the offsets, per ear.
 
 **Augmentation**, drawn per sample: the scene moved away or closer (points x k, k 0.8-1.25 log-
@@ -76,6 +77,7 @@ class DetectTrainConfig:
     widths: tuple[int, int, int] = (16, 32, 64)
     sub: int = 2
     norm: str = "none"
+    center: str = "front"
     offset_weight: float = 1.0
     augment: bool = True
     crop: tuple[int, int] = (128, 160)
@@ -253,7 +255,7 @@ def _augment(grid, colors, intr, ears, ears_pix, ign_pix, rng, on: bool, crop: t
     return np.ascontiguousarray(g), None if col is None else np.ascontiguousarray(col), ears, ep, ip
 
 
-def _targets(grid, ears, ep, ip, ho: int, wo: int):
+def _targets(grid, ears, ep, ip, ho: int, wo: int, center: str = "front"):
     """Heat-map (ho, wo), loss weight (ho, wo), and per ear: peak cell, offset and depth targets."""
     from annotator.model.detect_net import DZ_SCALE_M, OUT_STRIDE
     from annotator.model.detector import center_from_window
@@ -271,9 +273,9 @@ def _targets(grid, ears, ep, ip, ho: int, wo: int):
             continue
         heat = np.maximum(heat, np.exp(-((xx - cu) ** 2 + (yy - cv) ** 2) / (2 * s * s)))
         heat[i, j] = 1.0
-        m = center_from_window(grid, u, v)
+        m = center_from_window(grid, u, v, how=center)
         dz = np.nan if m is None else (c[2] - m[2]) / DZ_SCALE_M
-        if abs(dz) > _MAX_DZ:  # the window's median lies on something else (the belt behind): no target
+        if abs(dz) > _MAX_DZ:  # the reference lies on something else (the belt behind): no target
             dz = np.nan
         regs.append((i, j, float(cu - j), float(cv - i), float(dz)))
     for u, v, z in ip:
@@ -317,7 +319,7 @@ def _batch(frames: _Frames, idx, rng, cfg: DetectTrainConfig):
                                      tuple(cfg.crop) if cfg.crop else None, cfg.clutter)
         h, w = g.shape[:2]
         ho, wo = -(-h // OUT_STRIDE), -(-w // OUT_STRIDE)
-        hm, wt, rg = _targets(g, e, ep2, ip2, ho, wo)
+        hm, wt, rg = _targets(g, e, ep2, ip2, ho, wo, cfg.center)
         grids.append(g)
         cols.append(np.zeros_like(g) if c is None else c)
         heats.append(hm)
@@ -397,7 +399,7 @@ def train_detector(store_path: str | Path, out: str | Path, cfg: DetectTrainConf
     set_threads(cfg.threads, default=1)
     torch.manual_seed(cfg.seed)
     torch.use_deterministic_algorithms(True)
-    net_cfg = DetectorConfig(cfg.widths, cfg.sub, cfg.norm)
+    net_cfg = DetectorConfig(cfg.widths, cfg.sub, cfg.norm, cfg.center)
     model = CenterNet(net_cfg)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     n = len(targets)

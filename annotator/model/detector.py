@@ -25,14 +25,16 @@ import numpy as np
 from annotator.errors import AnnotatorError
 
 __all__ = ["DEFAULT_THRESHOLD", "MAX_DETECTIONS", "SAME_EAR_M", "DetectError", "Detection", "Detector",
-           "center_from_window", "load_detector", "organized_grid", "pinhole", "run_name"]
+           "center_from_window", "front_cluster", "load_detector", "organized_grid", "pinhole", "run_name"]
 
 #: Two centres closer than this (m) are the same ear (detections, written ROIs, evaluation).
 SAME_EAR_M = 0.03
 #: The default heat-map score a peak needs to count as a detection.
 DEFAULT_THRESHOLD = 0.5
 MAX_DETECTIONS = 16
-_WINDOWS = (2, 4, 8)  # half-widths (grid cells) of the median window, tried in turn
+_WINDOWS = (2, 4, 8)  # half-widths (grid cells) of the reference window, tried in turn
+_CLUSTER_GAP_M = 0.02  # a depth step that separates two surfaces of a window
+_CLUSTER_MIN = 3
 
 
 class DetectError(AnnotatorError):
@@ -85,23 +87,39 @@ def pinhole(frame) -> tuple[float, float, float, float]:
     return out[0][0], out[1][0], out[0][1], out[1][1]
 
 
-def center_from_window(grid: np.ndarray, u: float, v: float, dz_m: float = 0.0) -> np.ndarray | None:
-    """The 3D centre at grid position (u, v) (columns, rows of ``grid`` (H, W, 3)): the median
-    of the valid points around it (see the module docstring), moved along its viewing ray to
-    depth z + ``dz_m``; None where no window holds a valid point."""
+def center_from_window(grid: np.ndarray, u: float, v: float, dz_m: float = 0.0, how: str = "front") -> np.ndarray | None:
+    """The 3D centre at grid position (u, v) (columns, rows of ``grid`` (H, W, 3)): a reference
+    point of the valid points around it, moved along its viewing ray to depth z + ``dz_m``;
+    None where no window holds a valid point. ``how``: ``"front"`` (the default) the median of
+    the nearest depth cluster of the window (:func:`front_cluster`: the surface in front, not
+    a median across a depth edge); ``"median"`` the median of all the window's points (the
+    first detectors')."""
     h, w = grid.shape[:2]
     ui, vi = int(round(u)), int(round(v))
     for r in _WINDOWS:
         win = grid[max(0, vi - r):min(h, vi + r + 1), max(0, ui - r):min(w, ui + r + 1)].reshape(-1, 3)
         win = win[np.all(np.isfinite(win), axis=1)]
         if len(win):
-            p = np.median(win, axis=0).astype(np.float64)
+            p = (front_cluster(win) if how == "front" else np.median(win, axis=0)).astype(np.float64)
             if p[2] <= 0:
                 return None
             return p * max(p[2] + dz_m, 1e-3) / p[2]
         if vi + r < 0 or vi - r >= h or ui + r < 0 or ui - r >= w:
             break
     return None
+
+
+def front_cluster(win: np.ndarray) -> np.ndarray:
+    """The median of the nearest depth cluster of points ``win`` (n, 3): the depths sorted and
+    cut where consecutive ones differ by over ``_CLUSTER_GAP_M``; the first cluster (nearest the
+    camera) of at least ``_CLUSTER_MIN`` points (or all the points, where the window holds
+    fewer); the median of all where no cluster has as many (scattered points)."""
+    z = np.sort(win[:, 2])
+    cuts = np.flatnonzero(np.diff(z) > _CLUSTER_GAP_M)
+    for s, e in zip(np.r_[0, cuts + 1], np.r_[cuts + 1, len(z)]):
+        if e - s >= min(_CLUSTER_MIN, len(z)):
+            return np.median(win[(win[:, 2] >= z[s]) & (win[:, 2] <= z[e - 1])], axis=0)
+    return np.median(win, axis=0)
 
 
 def run_name(run: str | Path) -> str:
@@ -185,7 +203,7 @@ class Detector:
         for i, j in peaks[:4 * MAX_DETECTIONS]:
             u = (j + float(out[1, i, j])) * OUT_STRIDE
             v = (i + float(out[2, i, j])) * OUT_STRIDE
-            c = center_from_window(grid, u, v, float(out[3, i, j]) * DZ_SCALE_M)
+            c = center_from_window(grid, u, v, float(out[3, i, j]) * DZ_SCALE_M, self.config.center)
             if c is None or any(np.linalg.norm(c - d.center) < SAME_EAR_M for d in found):
                 continue
             found.append(Detection(c, float(heat[i, j]), u * s, v * s))
