@@ -10,7 +10,12 @@ import numpy as np
 import pytest
 
 from annotator.model.detect_net import DetectorConfig
+from annotator.model.detect_train import select_frames
 from annotator.model.detector import center_from_window, front_cluster
+from annotator.store import LabelStore
+import annotator.synth.dataset as ds
+from annotator.synth.dataset import SplitPlan, scene_seed, write_splits
+from annotator.synth.generator import SceneConfig, generate_scene
 
 
 def test_the_centre_is_measured_from_the_surface_in_front_not_across_the_depth_edge():
@@ -36,3 +41,33 @@ def test_a_detector_trained_before_the_front_reference_keeps_the_median():
     assert DetectorConfig.from_dict(DetectorConfig().as_dict()).center == "front"
     with pytest.raises(ValueError, match="centre reference"):
         DetectorConfig(center="mean")
+
+
+#: Dataset seed 2, animal 8: its left view sees the right ear on 133 pixels (75 % of it), below
+#: the generator's 150-pixel limit (found while looking at a detector's false detections).
+PARTIAL_SCENE = (2, 8)
+
+
+def test_partly_visible_ears_become_rois_without_a_reference_left_out_of_training(tmp_path, monkeypatch):
+    seed = scene_seed(*PARTIAL_SCENE)
+    plain = generate_scene(seed)
+    views = generate_scene(seed, SceneConfig(partial_min_pixels=20))
+    assert [v.partial for v in plain] == [[], []]
+    left = views[0]
+    assert [e.roi_id for e in left.partial] == ["ear_right"] and 20 <= left.partial[0].n_points < 150
+    assert [e.roi_id for e in left.ears] == [e.roi_id for e in plain[0].ears]  # the same scene, the same ears
+    np.testing.assert_array_equal(left.frame.points, plain[0].frame.points)
+    with pytest.raises(ValueError, match="partial_min_pixels"):
+        SceneConfig(partial_min_pixels=-1)
+
+    store = tmp_path / "p.h5"
+    monkeypatch.setattr(ds, "scene_seed", lambda _seed, _index: seed)  # a store of that one animal
+    summary = write_splits(store, [SplitPlan("", SceneConfig(partial_min_pixels=20), n_animals=1)], 0, progress=False)
+    assert summary.n_partial == 1 and "1 partly visible ears" in str(summary)
+    with LabelStore(store, readonly=True) as s:
+        fid = f"{left.group}_left"
+        assert {r.roi_id for r in s.rois(fid)} == {"ear_left", "ear_right"}
+        assert {r.roi_id for r in s.references(fid)} == {"ear_left"}
+        targets, _ = select_frames(s, "references")
+    t = {t.frame_id: t for t in targets}[fid]
+    assert t.ear_ids == ("ear_left",) and len(t.ignore) == 1  # neither ear nor background

@@ -37,6 +37,7 @@ def synth(
     position_sigma_m: Annotated[tuple[float, ...], tyro.conf.UseAppendAction] = (),
     angle_sigma_deg: Annotated[tuple[float, ...], tyro.conf.UseAppendAction] = (),
     split: str = "",
+    partial_ears: int = 0,
     overwrite: bool = False,
     progress: bool = True,
     json_summary: bool = False,
@@ -65,6 +66,10 @@ def synth(
         angle_sigma_deg: Mean nz error (degrees) against the reference (default 5.4/sqrt(2) =
             3.82: two disagree by ~5.4 degrees).
         split: Split name for --preset none (e.g. train).
+        partial_ears: Also store each ear seen below the visibility limits (25 % of the ear,
+            150 pixels) on at least this many pixels, as an ROI without a reference plane: a
+            partly visible ear, which train-detector and evaluate-detector --rois references
+            leave out (neither ear nor background). 0 (default): not stored.
         overwrite: Replace an existing store at OUT (deleting its labels!).
         progress: Show a progress bar.
         json_summary: Print the summary as JSON instead of a line of text.
@@ -77,7 +82,9 @@ def synth(
         raise AnnotatorError(f"--n-animals and --split apply to --preset none only (preset {preset!r} fixes them)")
     if n_animals is not None and n_animals < 1:
         raise AnnotatorError(f"--n-animals must be >= 1, got {n_animals}")
-    plans = preset_plans(preset, n_animals if n_animals is not None else 12, split)
+    if partial_ears < 0:
+        raise AnnotatorError(f"--partial-ears must be >= 0, got {partial_ears}")
+    plans = preset_plans(preset, n_animals if n_animals is not None else 12, split, partial_ears)
     if annotator:
         rounds = _broadcast(round, len(annotator), "round", 1)
         pos = _broadcast(position_sigma_m, len(annotator), "position-sigma-m", DEFAULT_POSITION_SIGMA_M)

@@ -58,6 +58,7 @@ class DatasetSummary:
     n_rois: int = 0
     n_references: int = 0
     n_demonstrations: int = 0
+    n_partial: int = 0
     per_split: dict[str, dict[str, int]] = field(default_factory=dict)
     seconds: float = 0.0
     size_bytes: int = 0
@@ -68,7 +69,8 @@ class DatasetSummary:
     def __str__(self) -> str:
         splits = ", ".join(f"{k or '(none)'}: {v['frames']} frames / {v['rois']} ears" for k, v in self.per_split.items())
         return (f"{self.path}: {self.n_animals} animals, {self.n_frames} frames, {self.n_rois} ROIs, "
-                f"{self.n_references} references, {self.n_demonstrations} demonstrations [{splits}] "
+                f"{self.n_references} references, {self.n_demonstrations} demonstrations [{splits}]"
+                f"{f', {self.n_partial} partly visible ears (ROIs without a reference)' if self.n_partial else ''} "
                 f"in {self.seconds:.1f} s, {self.size_bytes / 1e6:.1f} MB")
 
 
@@ -79,9 +81,10 @@ def scene_seed(seed: int, index: int) -> int:
     return int(seed) * SEED_STRIDE + int(index)
 
 
-def preset_plans(preset: str, n_animals: int = 12, split: str = "") -> list[SplitPlan]:
-    """The split plans of a preset ("none": one split ``split`` of ``n_animals``)."""
-    base = SceneConfig()
+def preset_plans(preset: str, n_animals: int = 12, split: str = "", partial_min_pixels: int = 0) -> list[SplitPlan]:
+    """The split plans of a preset ("none": one split ``split`` of ``n_animals``);
+    ``partial_min_pixels``: see :class:`annotator.synth.generator.SceneConfig`."""
+    base = SceneConfig(partial_min_pixels=int(partial_min_pixels))
     if preset == "sample":
         return [SplitPlan("train", base, n_animals=8), SplitPlan("val", base.shifted(), n_animals=2),
                 SplitPlan("test", base, n_animals=2)]
@@ -179,6 +182,9 @@ def write_splits(store_path: str | Path, plans: list[SplitPlan], seed: int, *,
                                 summary.n_demonstrations += 1
                             counts["rois"] += 1
                             added += 1
+                        for ear in view.partial:  # an ROI without a reference: neither ear nor background
+                            store.add_roi(fid, ear.roi_id, center=tuple(float(c) for c in ear.center))
+                            summary.n_partial += 1
                 counts["animals"] += 1
                 bar.update(1 if plan.n_animals is not None else added)
             bar.close()

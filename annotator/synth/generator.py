@@ -40,7 +40,10 @@ class SceneConfig:
     lying. ``spacing_m``: surface sampling step (about half a pixel, 3.2-4.7 mm, at 1.15-1.7 m; finer
     sampling only costs time, the renderer fills the pin-holes coarser sampling leaves).
     An ear is reported (gets an ROI and a reference) when at least ``min_visible_fraction`` of
-    its unoccluded pixels and ``min_visible_pixels`` pixels are seen.
+    its unoccluded pixels and ``min_visible_pixels`` pixels are seen. With ``partial_min_pixels``
+    > 0, an ear seen below those limits but on at least that many pixels is reported as
+    *partly visible* (``SynthView.partial``: an ROI without a reference, which the detector's
+    training and evaluation leave out: neither ear nor background).
     """
 
     camera_distance_m: tuple[float, float] = (1.35, 1.7)
@@ -56,6 +59,7 @@ class SceneConfig:
     spacing_m: float = 0.002
     min_visible_fraction: float = 0.25
     min_visible_pixels: int = 150
+    partial_min_pixels: int = 0
     noise: KinectNoise = field(default_factory=KinectNoise)
 
     def __post_init__(self) -> None:
@@ -77,6 +81,8 @@ class SceneConfig:
             raise ValueError(f"SceneConfig.spacing_m must be within 0.0005..0.01 m, got {self.spacing_m}")
         if not 0.0 <= self.min_visible_fraction <= 1.0 or self.min_visible_pixels < 1:
             raise ValueError("SceneConfig.min_visible_fraction must be within 0..1 and min_visible_pixels >= 1")
+        if self.partial_min_pixels < 0:
+            raise ValueError(f"SceneConfig.partial_min_pixels must be >= 0, got {self.partial_min_pixels}")
 
     def shifted(self) -> "SceneConfig":
         """The validation viewpoint distribution: a movable tripod (paper section 2.1), so a
@@ -114,13 +120,15 @@ class SynthEar:
 @dataclass(frozen=True)
 class SynthView:
     """One camera's frame of a scene, the animal id (``group``, the same for both views) and
-    the visible ears."""
+    the visible ears; ``partial``: the ears seen below the visibility limits (only with
+    ``SceneConfig.partial_min_pixels``)."""
 
     frame: Frame
     group: str
     ears: list[SynthEar]
     #: (H,W) int16 part label per pixel after noise (0 = no return); see annotator.synth.head
     labels: np.ndarray = field(repr=False, default_factory=lambda: np.zeros((0, 0), np.int16))
+    partial: list[SynthEar] = field(default_factory=list)
 
 
 def _rot_z(a: float) -> np.ndarray:
@@ -222,7 +230,7 @@ def generate_scene(seed: int, config: SceneConfig = SceneConfig()) -> list[Synth
         labels = np.where(ok, raster.labels, 0).astype(np.int16)
         points = depth_to_points(depth, KINECT_V2)
 
-        ears = []
+        ears, partial = [], []
         sample_s = np.where(raster.sample >= 0, surf_c.param[np.maximum(raster.sample, 0)], np.inf)
         for anat in head.ears:
             mine = surf_c.labels == anat.label
@@ -246,11 +254,12 @@ def generate_scene(seed: int, config: SceneConfig = SceneConfig()) -> list[Synth
             elif lost.sum() >= 0.05 * n_base_alone:
                 hidden_by = "noise"
             frac = n_seen / n_alone if n_alone else 0.0
-            if n_seen < config.min_visible_pixels or frac < config.min_visible_fraction:
+            below = n_seen < config.min_visible_pixels or frac < config.min_visible_fraction
+            if below and not (config.partial_min_pixels and n_seen >= config.partial_min_pixels):
                 continue
             p0_c = r_wc @ (rot @ anat.p0 + trans - t_cw)
             nz_c = r_wc @ (rot @ anat.nz)
-            ears.append(SynthEar(
+            (partial if below else ears).append(SynthEar(
                 roi_id=anat.roi_id, reference=CuttingPlane(p0_c, nz_c),
                 center=points[seen.ravel()].astype(np.float64).mean(axis=0),
                 visible_fraction=float(min(frac, 1.0)),
@@ -263,5 +272,5 @@ def generate_scene(seed: int, config: SceneConfig = SceneConfig()) -> list[Synth
             metadata={"generator": "annotator.synth", "pose": "hanging" if hanging else "lying",
                       "postures": ",".join(e.posture for e in head.ears)},
         )
-        views.append(SynthView(frame=frame, group=group, ears=ears, labels=labels))
+        views.append(SynthView(frame=frame, group=group, ears=ears, labels=labels, partial=partial))
     return views
