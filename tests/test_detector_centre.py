@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from annotator.model.detect_clutter import _upright
 from annotator.model.detect_net import DetectorConfig
 from annotator.model.detect_train import select_frames
 from annotator.model.detector import center_from_window, front_cluster
@@ -71,3 +72,15 @@ def test_partly_visible_ears_become_rois_without_a_reference_left_out_of_trainin
         targets, _ = select_frames(s, "references")
     t = {t.frame_id: t for t in targets}[fid]
     assert t.ear_ids == ("ear_left",) and len(t.ignore) == 1  # neither ear nor background
+
+
+@pytest.mark.parametrize("bottle", [True, False])
+def test_upright_clutter_objects_stand_in_the_window(bottle):
+    rng = np.random.default_rng(3)
+    v, u = np.mgrid[0:64, 0:80].astype(np.float32)
+    d = np.stack([(u - 40) / 90.0, (v - 32) / 90.0, np.ones_like(u)], axis=-1)
+    items = _upright(d, np.array([0.0, 0.0, 1.2]), 0.3, bottle, rng)
+    assert len(items) >= 2
+    body = items[0][0]
+    assert np.isfinite(body[32, 40]) and 1.0 < body[32, 40] < 1.2  # the object's front, about its centre
+    assert all(t.shape == (64, 80) and len(c) == 3 for t, c in items)

@@ -83,6 +83,54 @@ def _plane(d: np.ndarray, rng: np.random.Generator, far: bool) -> np.ndarray:
     return t
 
 
+def _upright_rotation(rng: np.random.Generator) -> np.ndarray:
+    """A rotation whose local y axis is the camera's vertical (y down) tilted by up to 35 degrees
+    (the camera looking down at a table), turned about it at random."""
+    yaw, tilt, roll = rng.uniform(0, 2 * np.pi), rng.uniform(-0.6, 0.6), rng.uniform(-0.15, 0.15)
+    ry = np.array([[np.cos(yaw), 0, np.sin(yaw)], [0, 1, 0], [-np.sin(yaw), 0, np.cos(yaw)]])
+    rx = np.array([[1, 0, 0], [0, np.cos(tilt), -np.sin(tilt)], [0, np.sin(tilt), np.cos(tilt)]])
+    rz = np.array([[np.cos(roll), -np.sin(roll), 0], [np.sin(roll), np.cos(roll), 0], [0, 0, 1]])
+    return rx @ rz @ ry
+
+
+def _upright(d: np.ndarray, c: np.ndarray, size: float, bottle: bool, rng: np.random.Generator) -> list:
+    """A standing object at ``c`` on a table top (a finite plane under it, in half the cases): a
+    bottle (a body, a shoulder and a neck, with a handle-like bump in half the cases) or a carton
+    (a box and a gabled top of two slanted boxes); (depths, colour) items."""
+    rot = _upright_rotation(rng)
+    up = -rot[:, 1]  # camera y points down
+    h = max(size, 0.08)
+    col = _color(rng)
+    out = []
+    if bottle:
+        r = h * rng.uniform(0.15, 0.35)
+        out.append((_cylinder(d, c, r, h / 2, rot), col))
+        out.append((_sphere(d, c + up * h / 2, r * rng.uniform(0.7, 1.0)), col))
+        out.append((_cylinder(d, c + up * (h / 2 + r), r * rng.uniform(0.25, 0.45), r * rng.uniform(0.3, 0.8), rot), _color(rng)))
+        if rng.random() < 0.5:
+            side = rot[:, 0] * (r * rng.uniform(0.9, 1.3))
+            out.append((_box(d, c + side + up * h * 0.2, np.array([r * 0.15, h * 0.2, r * 0.3]), rot), col))
+    else:
+        half = np.array([h * rng.uniform(0.15, 0.4), h / 2, h * rng.uniform(0.15, 0.4)])
+        out.append((_box(d, c, half, rot), col))
+        if rng.random() < 0.7:
+            for sgn in (-1.0, 1.0):
+                a = sgn * rng.uniform(0.5, 0.9)
+                ra = rot @ np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+                off = rot @ np.array([-sgn * half[0] / 2, -half[1] - half[0] * 0.3, 0])
+                out.append((_box(d, c + off, np.array([half[0] * 0.6, 0.004, half[2]]), ra), col))
+    if rng.random() < 0.5:  # the table top it stands on
+        foot = c - up * h / 2
+        n = -up
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (foot @ n) / (d @ n)
+        hit = d * t[..., None] - foot
+        extent = rng.uniform(0.3, 1.2)
+        t = np.where((t > 0) & (np.abs(hit).max(axis=-1) < extent), t, np.inf)
+        out.append((t, _color(rng)))
+    return out
+
+
 def _color(rng: np.random.Generator) -> np.ndarray:
     if rng.random() < 0.25:  # skin-like, as a pig's ear
         return np.array([rng.uniform(0.75, 1.0), rng.uniform(0.5, 0.72), rng.uniform(0.42, 0.62)])
@@ -106,7 +154,10 @@ def add_clutter(grid: np.ndarray, colors: np.ndarray | None, intr: tuple[float, 
         u, v, depth = rng.uniform(0, w), rng.uniform(0, h), float(np.exp(rng.uniform(np.log(0.5), np.log(4.0))))
         c = depth * np.array([(u - intr[2]) / intr[0], (v - intr[3]) / intr[1], 1.0])
         size = float(np.exp(rng.uniform(np.log(0.05), np.log(0.6))))
-        kind = rng.integers(0, 4)
+        kind = rng.integers(0, 6)
+        if kind >= 4:  # household objects standing upright (a bottle, a carton): what the real frames hold
+            items += _upright(d, c, size, kind == 4, rng)
+            continue
         if kind == 0:
             t = _box(d, c, size * rng.uniform(0.2, 1.0, 3), _rotation(rng))
         elif kind == 1:
