@@ -11,7 +11,7 @@ import pytest
 
 from annotator.model.detect_clutter import _upright
 from annotator.model.detect_net import DetectorConfig
-from annotator.model.detect_train import select_frames
+from annotator.model.detect_train import _targets, select_frames
 from annotator.model.detector import center_from_window, front_cluster
 from annotator.store import LabelStore
 import annotator.synth.dataset as ds
@@ -27,21 +27,36 @@ def test_the_centre_is_measured_from_the_surface_in_front_not_across_the_depth_e
     grid[10, 8] = np.nan
     win = grid[8:13, 8:13].reshape(-1, 3)
     assert front_cluster(win)[2] == pytest.approx(1.50)
-    assert center_from_window(grid, 10, 10)[2] == pytest.approx(1.50)
-    assert center_from_window(grid, 10, 10, how="median")[2] == pytest.approx(1.62)  # the median: on the head
-    c = center_from_window(grid, 10, 10, dz_m=0.02)
+    assert center_from_window(grid, 10, 10, how="front")[2] == pytest.approx(1.50)
+    assert center_from_window(grid, 10, 10)[2] == pytest.approx(1.62)  # the median (default): on the head
+    c = center_from_window(grid, 10, 10, dz_m=0.02, how="front")
     assert c[2] == pytest.approx(1.52)
-    assert np.linalg.norm(np.cross(c, center_from_window(grid, 10, 10))) < 1e-9  # moved along its viewing ray
+    assert np.linalg.norm(np.cross(c, center_from_window(grid, 10, 10, how="front"))) < 1e-9  # along its ray
     assert front_cluster(np.array([[0.0, 0.0, 1.0], [0.0, 0.0, 1.01]]))[2] == pytest.approx(1.005)  # fewer than 3
     assert front_cluster(np.array([[0.0, 0.0, 1.0], [0.0, 0.0, 2.0], [0.0, 0.0, 3.0]]))[2] == pytest.approx(2.0)  # scattered
     assert center_from_window(np.full((5, 5, 3), np.nan, np.float32), 2, 2) is None
 
 
-def test_a_detector_trained_before_the_front_reference_keeps_the_median():
+def test_a_detector_trained_before_the_choice_of_reference_keeps_the_median():
     assert DetectorConfig.from_dict({"widths": [16, 32, 64], "sub": 2, "norm": "none"}).center == "median"
-    assert DetectorConfig.from_dict(DetectorConfig().as_dict()).center == "front"
+    assert DetectorConfig.from_dict(DetectorConfig(center="front").as_dict()).center == "front"
     with pytest.raises(ValueError, match="centre reference"):
         DetectorConfig(center="mean")
+
+
+def test_offsets_and_depth_are_learnt_on_the_cells_around_the_peak():
+    grid = np.full((40, 40, 3), np.nan, np.float32)
+    vv, uu = np.mgrid[0:40, 0:40]
+    grid[..., 0], grid[..., 1], grid[..., 2] = (uu - 20) * 0.005, (vv - 20) * 0.005, 1.5
+    ear = np.array([[0.0, 0.0, 1.48]])
+    _, _, regs = _targets(grid, ear, np.array([[21.0, 19.0, 1.0]]), np.zeros((0, 3)), 20, 20)
+    assert len(regs) == 9  # the peak cell (row 10, column 10; the centre at 9.5, 10.5) and its 8 neighbours
+    rows = np.array(regs)
+    np.testing.assert_allclose(rows[:, 1] + rows[:, 2], 10.5)  # each cell's offset leads to the same pixel
+    np.testing.assert_allclose(rows[:, 0] + rows[:, 3], 9.5)
+    np.testing.assert_allclose(rows[:, 4], -0.4)  # the same depth target: 2 cm in front of the median
+    assert rows[:, 5].max() == pytest.approx(np.exp(-0.25)) and rows[:, 5].min() == pytest.approx(np.exp(-4.5 / 2))
+    assert len(_targets(grid, ear, np.array([[21.0, 19.0, 1.0]]), np.zeros((0, 3)), 20, 20, reg_radius=0)[2]) == 1
 
 
 #: Dataset seed 2, animal 8: its left view sees the right ear on 133 pixels (75 % of it), below

@@ -29,7 +29,7 @@ def train_detector(
     lr: float = 3e-3,
     width: int = 16,
     no_augment: bool = False,
-    center: Literal["front", "median"] = "front",
+    center: Literal["median", "front"] = "median",
     seed: int = 0,
     threads: int = 0,
     workers: int = 1,
@@ -52,8 +52,9 @@ def train_detector(
         lr: Peak learning rate (AdamW, cosine schedule).
         width: Channels of the first stage (the others: 2x and 4x).
         no_augment: Train on the frames as they are (no flips, scale, noise, colour changes).
-        center: What the predicted depth offset is measured from: the nearest surface about
-            the centre's pixel (front) or the median point there (median, the first detectors').
+        center: What the predicted depth offset is measured from: the median point about the
+            centre's pixel (median) or the nearest surface there (front; measured worse, see
+            docs/detector.md).
         seed: Seed of initialisation, order and augmentation.
         threads: torch threads of the training step (0: one).
         workers: Processes that make the augmented batches ahead of the step (0: in the step's

@@ -50,7 +50,7 @@ class DetectorConfig:
     widths: tuple[int, int, int] = (16, 32, 64)
     sub: int = 2
     norm: str = "none"
-    center: str = "front"
+    center: str = "median"
 
     def __post_init__(self) -> None:
         w = tuple(int(v) for v in self.widths)

@@ -77,7 +77,8 @@ class DetectTrainConfig:
     widths: tuple[int, int, int] = (16, 32, 64)
     sub: int = 2
     norm: str = "none"
-    center: str = "front"
+    center: str = "median"
+    reg_radius: int = 1
     offset_weight: float = 1.0
     augment: bool = True
     crop: tuple[int, int] = (128, 160)
@@ -255,8 +256,11 @@ def _augment(grid, colors, intr, ears, ears_pix, ign_pix, rng, on: bool, crop: t
     return np.ascontiguousarray(g), None if col is None else np.ascontiguousarray(col), ears, ep, ip
 
 
-def _targets(grid, ears, ep, ip, ho: int, wo: int, center: str = "front"):
-    """Heat-map (ho, wo), loss weight (ho, wo), and per ear: peak cell, offset and depth targets."""
+def _targets(grid, ears, ep, ip, ho: int, wo: int, center: str = "median", reg_radius: int = 1):
+    """Heat-map (ho, wo), loss weight (ho, wo), and per ear the offset and depth targets
+    (row, col, du, dv, dz, weight) of the cells within ``reg_radius`` of its peak cell: decoded
+    from any of them, the offset leads to the same pixel and so the same depth reference; the
+    weight falls off as a Gaussian of 1 cell from the centre (1 at the centre's own position)."""
     from annotator.model.detect_net import DZ_SCALE_M, OUT_STRIDE
     from annotator.model.detector import center_from_window
 
@@ -277,7 +281,12 @@ def _targets(grid, ears, ep, ip, ho: int, wo: int, center: str = "front"):
         dz = np.nan if m is None else (c[2] - m[2]) / DZ_SCALE_M
         if abs(dz) > _MAX_DZ:  # the reference lies on something else (the belt behind): no target
             dz = np.nan
-        regs.append((i, j, float(cu - j), float(cv - i), float(dz)))
+        for di in range(-reg_radius, reg_radius + 1):
+            for dj in range(-reg_radius, reg_radius + 1):
+                a, b = i + di, j + dj
+                if 0 <= a < ho and 0 <= b < wo:
+                    w = math.exp(-((a - cv) ** 2 + (b - cu) ** 2) / 2.0)
+                    regs.append((a, b, float(cu - b), float(cv - a), float(dz), w))
     for u, v, z in ip:
         cu, cv = u / OUT_STRIDE, v / OUT_STRIDE
         r = 3.0 * np.clip(_SIGMA_CELLS * z, 0.8, 4.0)
@@ -286,7 +295,8 @@ def _targets(grid, ears, ep, ip, ho: int, wo: int, center: str = "front"):
 
 
 def _loss(out, heat, weight, regs, offset_weight: float):
-    """(total, heat part, offset part): the focal loss and the L1 offsets, per ear."""
+    """(total, heat part, offset part): the focal loss and the L1 offsets (the weighted mean
+    over the regression cells of every ear)."""
     import torch
 
     p = torch.sigmoid(out[:, 0]).clamp(1e-4, 1 - 1e-4)
@@ -294,15 +304,19 @@ def _loss(out, heat, weight, regs, offset_weight: float):
     neg_w = (1 - heat) ** 4 * weight
     lh = -(pos * (1 - p) ** 2 * torch.log(p) + (1 - pos) * neg_w * p ** 2 * torch.log(1 - p)).sum()
     n = max(1.0, float(pos.sum()))
-    lo = out.new_zeros(())
-    k = 0
-    for b, rs in enumerate(regs):
-        for i, j, du, dv, dz in rs:
-            lo = lo + (out[b, 1, i, j] - du).abs() + (out[b, 2, i, j] - dv).abs()
-            if math.isfinite(dz):
-                lo = lo + (out[b, 3, i, j] - float(dz)).abs()
-            k += 1
-    lh, lo = lh / n, lo / max(k, 1)
+    rows = [(b, *r) for b, rs in enumerate(regs) for r in rs]
+    if rows:
+        t = torch.tensor(rows, dtype=out.dtype)
+        bi, ii, jj = (t[:, k].long() for k in range(3))
+        w = t[:, 6]
+        sel = out[bi, 1:4, ii, jj]
+        dz_ok = torch.isfinite(t[:, 5])
+        l1 = (sel[:, 0] - t[:, 3]).abs() + (sel[:, 1] - t[:, 4]).abs()
+        l1 = l1 + torch.where(dz_ok, (sel[:, 2] - torch.nan_to_num(t[:, 5])).abs(), torch.zeros_like(l1))
+        lo = (w * l1).sum() / w.sum()
+    else:
+        lo = out.new_zeros(())
+    lh = lh / n
     return lh + offset_weight * lo, lh, lo
 
 
@@ -319,7 +333,7 @@ def _batch(frames: _Frames, idx, rng, cfg: DetectTrainConfig):
                                      tuple(cfg.crop) if cfg.crop else None, cfg.clutter)
         h, w = g.shape[:2]
         ho, wo = -(-h // OUT_STRIDE), -(-w // OUT_STRIDE)
-        hm, wt, rg = _targets(g, e, ep2, ip2, ho, wo, cfg.center)
+        hm, wt, rg = _targets(g, e, ep2, ip2, ho, wo, cfg.center, cfg.reg_radius)
         grids.append(g)
         cols.append(np.zeros_like(g) if c is None else c)
         heats.append(hm)

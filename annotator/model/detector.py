@@ -87,13 +87,13 @@ def pinhole(frame) -> tuple[float, float, float, float]:
     return out[0][0], out[1][0], out[0][1], out[1][1]
 
 
-def center_from_window(grid: np.ndarray, u: float, v: float, dz_m: float = 0.0, how: str = "front") -> np.ndarray | None:
+def center_from_window(grid: np.ndarray, u: float, v: float, dz_m: float = 0.0, how: str = "median") -> np.ndarray | None:
     """The 3D centre at grid position (u, v) (columns, rows of ``grid`` (H, W, 3)): a reference
     point of the valid points around it, moved along its viewing ray to depth z + ``dz_m``;
-    None where no window holds a valid point. ``how``: ``"front"`` (the default) the median of
-    the nearest depth cluster of the window (:func:`front_cluster`: the surface in front, not
-    a median across a depth edge); ``"median"`` the median of all the window's points (the
-    first detectors')."""
+    None where no window holds a valid point. ``how``: ``"median"`` (the default) the median of
+    all the window's points; ``"front"`` the median of its nearest depth cluster
+    (:func:`front_cluster`: the surface in front, not a median across a depth edge; measured
+    worse on validation animals, docs/detector.md)."""
     h, w = grid.shape[:2]
     ui, vi = int(round(u)), int(round(v))
     for r in _WINDOWS:
