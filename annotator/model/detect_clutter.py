@@ -154,7 +154,12 @@ def add_clutter(grid: np.ndarray, colors: np.ndarray | None, intr: tuple[float, 
         u, v, depth = rng.uniform(0, w), rng.uniform(0, h), float(np.exp(rng.uniform(np.log(0.5), np.log(4.0))))
         c = depth * np.array([(u - intr[2]) / intr[0], (v - intr[3]) / intr[1], 1.0])
         size = float(np.exp(rng.uniform(np.log(0.05), np.log(0.6))))
-        kind = rng.integers(0, 6)
+        kind = rng.integers(0, 7)
+        if kind == 6:  # a thin plate larger than an ear: a chair's back or arm rest, a board, a lid
+            half = np.array([max(size, 0.25) * rng.uniform(0.4, 1.0), max(size, 0.25) * rng.uniform(0.2, 0.6),
+                             rng.uniform(0.005, 0.02)])
+            items.append((_box(d, c, half, _rotation(rng)), _color(rng)))
+            continue
         if kind >= 4:  # household objects standing upright (a bottle, a carton): what the real frames hold
             items += _upright(d, c, size, kind == 4, rng)
             continue
