@@ -68,13 +68,15 @@ sample: $(STAMP)
 	$(BIN)/annotator synth --preset sample --out $(SAMPLE) --overwrite
 
 # The committed ear detector (docs/detector.md): trained on 40 synthetic animals (dataset seed 0;
-# the sample store's animals and the evaluation's seed-1 animals are others). Training on CPU
+# the sample store's animals and the evaluation's seed-1 animals are others; partly visible
+# ears are ROIs without a reference, left out of the training; seed 2: the best of seeds 0-2 on
+# 10 validation animals of dataset seed 2, docs/detector.md). Training on CPU
 # is deterministic on one machine, not across CPUs.
 DETECTOR := datasets/detector
 detector: $(STAMP)
 	mkdir -p runs/detector-data
-	$(BIN)/annotator synth --preset none --n-animals 40 --out runs/detector-data/train40.h5 --overwrite
-	$(BIN)/annotator train-detector runs/detector-data/train40.h5 --out $(DETECTOR) --rois references --overwrite
+	$(BIN)/annotator synth --preset none --n-animals 40 --partial-ears 20 --out runs/detector-data/train40.h5 --overwrite
+	$(BIN)/annotator train-detector runs/detector-data/train40.h5 --out $(DETECTOR) --rois references --seed 2 --overwrite
 	rm -f $(DETECTOR)/loss.png
 
 clean:

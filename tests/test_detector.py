@@ -28,8 +28,8 @@ from toy_frames import toy_frame
 REPO = Path(__file__).resolve().parent.parent
 RUN = REPO / "datasets" / "detector"
 SAMPLE = REPO / "datasets" / "sample" / "sample.h5"
-#: Sample frames on which the committed detector finds both ears clearly: each scores 0.94 or
-#: more, nothing else 0.1 (measured on this machine's native kernels; the tests pass under
+#: Sample frames on which the committed detector finds both ears clearly: each scores 0.90 or
+#: more, nothing else 0.05 (measured on this machine's native kernels; the tests pass under
 #: ATEN_CPU_CAPABILITY=default and avx2 too); the tests' threshold is the default 0.5.
 CLEAR = ("synth700003_left", "synth700007_right")
 
