@@ -17,6 +17,7 @@ import pytest
 from annotator.app.labeling import LabelingApp
 from annotator.geometry import quaternion_to_matrix
 from annotator.store import LabelStore
+from test_vr_server import cropped
 from viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices, eventually, view_box
 
 SAMPLE = Path(__file__).resolve().parent.parent / "datasets" / "sample" / "sample.h5"
@@ -25,13 +26,15 @@ pytestmark = [pytest.mark.browser, pytest.mark.timeout(400)]  # a hang guard; in
 
 
 def _store(path: Path) -> list[str]:
-    """Two frames: the first two of the sample dataset when it is there, else synthetic ones."""
+    """Two frames: the first two of the sample dataset when it is there, cut to 0.3 m round their
+    ROIs (SwiftShader draws a few thousand points many times faster than the whole cloud), else
+    synthetic ones."""
     with LabelStore(path) as out:
         if SAMPLE.exists():
             with LabelStore(SAMPLE, readonly=True) as src:
                 ids = src.frame_ids()[:2]
                 for fid in ids:
-                    out.add_frame(src.load_frame(fid), frame_id=fid)
+                    out.add_frame(cropped(src.load_frame(fid), [r.center for r in src.rois(fid)], 0.3), frame_id=fid)
                     for roi in src.rois(fid):
                         out.add_roi(fid, roi.roi_id, center=tuple(roi.center))
             return ids
@@ -83,7 +86,7 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
             frame = sess.state.frame
             cam = sess.client.camera
             tool_u, tool_v = project(cam, sess.editor.plane()[0], box["width"], box["height"])
-            sub = frame.points[::3]
+            sub = frame.points[np.isfinite(frame.points).all(axis=1)][::3]
             uv = np.array([project(cam, p, box["width"], box["height"]) for p in sub])
             for angle in (225.0, 270.0, 180.0, 135.0, 315.0, 90.0):
                 a = np.radians(angle)
