@@ -38,12 +38,13 @@ BASELINE = {
 }
 LEVELS = {"native": {}, "default": {"ATEN_CPU_CAPABILITY": "default"}, "avx2": {"ATEN_CPU_CAPABILITY": "avx2"},
           "baseline": BASELINE}
+PYTEST_NUMERICS = [sys.executable, "-m", "pytest", "-q", "-m", "numerics", "-p", "no:cacheprovider"]
 
 
 def run(seed: int, level: str, k: str, out: Path) -> tuple[int, str, Path]:
     xml = out / f"s{seed}-{level}.xml"
     env = {**os.environ, **LEVELS[level], "ANNOTATOR_TEST_SEED": str(seed)}
-    cmd = [sys.executable, "-m", "pytest", "-q", "-m", "numerics", "-p", "no:cacheprovider", f"--junitxml={xml}"]
+    cmd = [*PYTEST_NUMERICS, f"--junitxml={xml}"]
     if k:
         cmd += ["-k", k]
     r = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True)
@@ -61,7 +62,7 @@ def main() -> int:
                     help="run the numerics tests once at the portable baseline, output shown (make test's second pass)")
     a = ap.parse_args()
     if a.baseline_pass:
-        cmd = [sys.executable, "-m", "pytest", "-q", "-m", "numerics", "-p", "no:cacheprovider", "--durations=5"]
+        cmd = [*PYTEST_NUMERICS, "--durations=5"]
         cmd += (["-n", str(a.jobs), "--dist", "loadfile"] if a.jobs > 1 else []) + (["-k", a.k] if a.k else [])
         rc = subprocess.run(cmd, cwd=REPO, env={**os.environ, **BASELINE}).returncode
         return 1 if rc == 5 else rc  # 5: nothing collected, a failure here too
