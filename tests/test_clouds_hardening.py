@@ -250,6 +250,37 @@ def test_special_files_are_refused_within_a_second_by_every_reader(tmp_path: Pat
         assert why in _refused_within(lambda: read_path(path), 1.0), path
 
 
+def test_a_special_file_is_refused_before_its_format_library_loads(tmp_path: Path) -> None:
+    """The refusal is a stat, so it takes milliseconds, also as the first file a process reads.
+    Before: the PCD reader imported pypcd4 (and pydantic) first, 0.4-1.2 s on this machine, so
+    `annotator import x.pcd` of a FIFO or /dev/zero took over a second to refuse it; a unix
+    socket read as "cannot read: OSError: [Errno 6] No such device or address"."""
+    import socket
+
+    for suffix in (".pcd", ".ply", ".png", ".npy", ".npz"):
+        os.mkfifo(tmp_path / f"fifo{suffix}")
+        (tmp_path / f"zero{suffix}").symlink_to("/dev/zero")
+    sock = socket.socket(socket.AF_UNIX)
+    try:
+        sock.bind(str(tmp_path / "sock.ply"))
+        code = (
+            "import sys\nfrom pathlib import Path\nfrom annotator.clouds import read_path\n"
+            "from annotator.errors import CloudReadError\n"
+            f"for p in sorted(Path({str(tmp_path)!r}).iterdir()):\n"
+            "    try:\n        read_path(p)\n    except CloudReadError as exc:\n        print(exc)\n"
+            "print('loaded:', sorted({'pypcd4', 'plyfile', 'PIL'} & set(sys.modules)))\n"
+        )
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    finally:
+        sock.close()
+    assert out.returncode == 0, out.stderr
+    lines = out.stdout.splitlines()
+    assert lines[-1] == "loaded: []", out.stdout
+    assert sum("is a FIFO (named pipe), not a regular file" in x for x in lines) == 5, out.stdout
+    assert sum("is a character device, not a regular file" in x for x in lines) == 5, out.stdout
+    assert any("sock.ply: is a socket, not a regular file" in x for x in lines), out.stdout
+
+
 def _pcd_lzf(path: Path, n: int) -> None:
     from pypcd4 import Encoding, PointCloud
 

@@ -126,6 +126,10 @@ def read_bytes(path: Path, max_bytes: int | None = None) -> bytes:
     except IsADirectoryError as exc:
         raise CloudReadError(path, "is a directory, expected a file") from exc
     except OSError as exc:
+        try:  # a socket cannot be opened (ENXIO): say what it is
+            _refuse_special(path, os.stat(path))
+        except OSError:
+            pass
         raise CloudReadError(path, f"cannot read: {_describe(exc)}") from exc
     try:
         st = os.fstat(fd)

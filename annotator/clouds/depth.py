@@ -81,9 +81,9 @@ def find_color_image(depth_path: str | Path) -> Path | None:
 
 
 def _open_image(path: Path):
+    read_bytes(path)  # missing / empty / a FIFO or device -> a clear error first, before PIL loads
     from PIL import Image
 
-    read_bytes(path)  # missing / empty -> a clear error first
     with library_boundary(path, "bad image"):
         img = Image.open(path)  # lazy: reads the header only
         n = img.width * img.height

@@ -127,11 +127,11 @@ def read_pcd(path: str | Path) -> Frame:
     Fields used: ``x y z`` (required, any float/int type) and ``rgb`` (packed float32) or
     ``rgba`` (uint32) for colour. Other fields are ignored and listed in ``metadata["fields"]``.
     """
+    path = Path(path)
+    data = read_bytes(path)  # a FIFO or device is refused here, before pypcd4 (~0.5 s to import) loads
     from pypcd4 import PointCloud
     from pypcd4.pypcd4 import PCD_TYPE_TO_NUMPY_TYPE, MetaData
 
-    path = Path(path)
-    data = read_bytes(path)
     lines, offset = _split_header(path, data)
     lines, version = _normalize_header(path, lines)
     _check_declared_sizes(path, lines, len(data) - offset)
