@@ -333,3 +333,17 @@ def test_merge_follows_what_each_store_saw_not_its_clock(tmp_path: Path, monkeyp
             assert [m.latest(f"f{i}", "r", "ann", 1).comment for i in range(1, 10)] == ["B"] * 9
             assert [h.comment for h in m.history("f1", "r", "ann", 1)] == ["A", "B"]
             assert {h.comment for h in m.history("f0", "r", "ann", 1)} == {"A", "A again", "B"}
+
+
+def test_info_into_a_closed_pipe_stops_quietly(tmp_path: Path) -> None:
+    """``annotator info S.h5 | head``: the reader may leave before the command writes (``| true``
+    leaves at once); the command stops quietly with 141 (128 + SIGPIPE), no traceback."""
+    import subprocess
+    import sys
+
+    shutil.copytree(Path(__file__).resolve().parent.parent / "datasets" / "sample", tmp_path / "sample")
+    store = tmp_path / "sample" / "sample.h5"
+    out = subprocess.run(f"{sys.executable} -m annotator info {store} | true; exit ${{PIPESTATUS[0]}}", shell=True,
+                         executable="/bin/bash", capture_output=True, text=True, timeout=120)
+    assert "Traceback" not in out.stderr and "BrokenPipe" not in out.stderr, out.stderr
+    assert out.returncode in (0, 141), out  # 0 where the pipe still took it all

@@ -7,6 +7,7 @@ modules import heavy dependencies (torch, viser) inside the functions, so ``--he
 
 from __future__ import annotations
 
+import os
 import sys
 from typing import Callable
 
@@ -52,6 +53,12 @@ def main(argv: list[str] | None = None) -> int:
             description="Demonstrate, learn and review 5-DoF cutting planes on point clouds.",
             args=args,
         )
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # the reader went away (``annotator info S.h5 | head``): stop quietly, as other tools do;
+        # stdout goes to devnull so the interpreter's last flush raises nothing either
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
     except AnnotatorError as exc:
         print(f"annotator: error: {exc}", file=sys.stderr)
         return 2
