@@ -464,7 +464,7 @@ def test_colour_mode_and_point_size_reach_the_browser(store, app_factory):
 
 
 def test_browser_url_reaches_wildcard_and_ipv6_binds():
-    from annotator.app.shell import browser_url
+    from annotator.app.web.shell import browser_url
 
     assert browser_url("0.0.0.0", 8080) == "http://127.0.0.1:8080"
     assert browser_url("::1", 8080) == "http://[::1]:8080"

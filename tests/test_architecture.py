@@ -173,7 +173,7 @@ def test_the_checker_catches_forbidden_imports() -> None:
                                  "annotator.clouds._common is private to annotator.clouds"]),
         "annotator.app.review": ("from annotator.app.labeling import browser_url\n",
                                  ["app annotator.app.review imports the app annotator.app.labeling"]),
-        "annotator.app.shell": ("from . import labeling\n", ["a shared app module imports the app annotator.app.labeling"]),
+        "annotator.app.web.shell": ("from .. import labeling\n", ["a shared app module imports the app annotator.app.labeling"]),
         "annotator.cli.bad": ("def f():\n    from annotator.store.layout import _helper\n",
                               ["_helper is a private name of annotator.store.layout"]),
         "annotator.clouds.ok": ("from annotator.errors import CloudReadError\nfrom ._common import y\n", []),

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from annotator.app._security import md_code, md_text
+from annotator.app.web.security import md_code, md_text
 from annotator.app.review_data import ReviewData, ReviewView
 from annotator.compare import SelectorError
 from annotator.geometry import compare_planes

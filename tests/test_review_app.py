@@ -15,7 +15,7 @@ from test_review import build_review_store
 from viser_client import ViserTestClient, eventually
 
 from annotator.app import views
-from annotator.app._security import md_text
+from annotator.app.web.security import md_text
 from annotator.app.review import HOTKEYS, ReviewApp, ReviewData, ReviewView, sample_sphere
 from annotator.clouds.frame import Frame
 from annotator.geometry import DEFAULT_ROB, compare_planes, quaternion_to_matrix, tool_pose

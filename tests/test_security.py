@@ -1,4 +1,4 @@
-"""annotator.app._security: escaping, the Origin / token gate, validators of incoming values.
+"""annotator.app.web.security: escaping, the Origin / token gate, validators of incoming values.
 
 Real parts throughout: real viser servers on free ports guarded by ``secure_server``, websocket
 clients that speak viser's protocol (the ``websockets`` library, with and without an ``Origin``
@@ -25,9 +25,9 @@ from websockets.exceptions import ConnectionClosed, InvalidStatus
 from websockets.sync.client import connect
 from websockets.typing import Origin
 
-from annotator.app._filter import BLOCKED_MESSAGES
-from annotator.app._guard import parse_token_args, secure_server
-from annotator.app._security import (
+from annotator.app.web.filter import BLOCKED_MESSAGES
+from annotator.app.web.guard import parse_token_args, secure_server
+from annotator.app.web.security import (
     LOOPBACK_NAMES,
     MAX_COMMENT,
     MAX_NAME,
@@ -407,9 +407,9 @@ def test_network_bind_needs_the_token_on_http_and_websocket(servers):
 
 
 def test_guard_composes_with_the_shell_hook_chain():
-    """annotator.app.shell.make_server serves its own page through an async hook chain around
+    """annotator.app.web.shell.make_server serves its own page through an async hook chain around
     viser's: the guard runs before it, and its cookie still lands on the page response."""
-    from annotator.app.shell import PAGE_SCRIPT, make_server
+    from annotator.app.web.shell import PAGE_SCRIPT, make_server
 
     srv = make_server("127.0.0.2", 0)
     try:

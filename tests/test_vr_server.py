@@ -23,7 +23,7 @@ from websockets.sync.client import connect
 
 from annotator.app.workspace import LabelingWorkspace
 from annotator.app.vr.server import STATIC_DIR, VRFrontEnd, decode_cloud, encode_cloud
-from annotator.app.vr.tls import self_signed_certificate, server_ssl_context
+from annotator.app.web.tls import self_signed_certificate, server_ssl_context
 from annotator.store import LabelStore
 
 REPO = Path(__file__).resolve().parent.parent
@@ -537,7 +537,7 @@ def test_connections_are_capped_per_address_and_in_all(big_cloud_ws):
 
 def test_a_client_that_does_not_read_is_dropped(big_cloud_ws):
     lines = []
-    from annotator.app._security import RejectLog
+    from annotator.app.web.security import RejectLog
 
     from annotator.app.vr._limits import ConnectionLimits
 

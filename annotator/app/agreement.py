@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from annotator.app._security import md_text
-from annotator.app.shell import on_event
+from annotator.app.web.security import md_text
+from annotator.app.web.shell import on_event
 
 __all__ = ["AgreementPanel"]
 

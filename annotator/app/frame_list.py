@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from annotator.app.shell import on_event
+from annotator.app.web.shell import on_event
 
 __all__ = ["FrameList", "FILTERS", "MARKS", "row_label", "row_color"]
 

@@ -7,7 +7,7 @@ nodes and ordered worker. The client only draws the session's state and turns br
 into session calls; what is saved, and when, is the session's business.
 
 Ordering: viser callbacks here are coroutines on viser's event loop, which queue their work on
-the browser's single worker thread (:class:`~annotator.app.shell.ClientWorker`) in websocket
+the browser's single worker thread (:class:`~annotator.app.web.shell.ClientWorker`) in websocket
 message order, so the pose that is saved is the last one the browser sent.
 """
 
@@ -20,7 +20,7 @@ from typing import Any, Callable
 import numpy as np
 
 from annotator.app import scene as scene_draw
-from annotator.app._security import md_code, md_text
+from annotator.app.web.security import md_code, md_text
 from annotator.app.camera import DesktopCamera
 from annotator.app.editor import PlaneEditor
 from annotator.app.frame_list import FrameList
@@ -28,7 +28,7 @@ from annotator.app.palette import PALETTE
 from annotator.app.session import LabelingSession
 from annotator.app.state import SessionState
 from annotator.app.workspace import DECIDED, LabelingWorkspace
-from annotator.app.shell import ClientWorker, make_server, on_event
+from annotator.app.web.shell import ClientWorker, make_server, on_event
 from annotator.errors import AnnotatorError
 from annotator.model.detector import SAME_EAR_M
 
@@ -90,7 +90,7 @@ class LabelingApp:
         order: str = "store",
         proposals: dict | None = None,
     ) -> None:
-        from annotator.app._guard import parse_token_args, secure_server
+        from annotator.app.web.guard import parse_token_args, secure_server
 
         if not annotator or not str(annotator).strip():
             raise AnnotatorError("--annotator must be a non-empty name")

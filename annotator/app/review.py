@@ -1,7 +1,7 @@
 """The review app: a model's predicted planes against demonstrated ones, in the browser.
 
 A viser front end on :mod:`annotator.app.review_data` (what is shown and saved, free of viser)
-and the shared app pieces: :mod:`annotator.app.shell` (server, URL, SIGINT/SIGTERM, the
+and the shared app pieces: :mod:`annotator.app.web.shell` (server, URL, SIGINT/SIGTERM, the
 per-browser ordered worker), :class:`annotator.app.editor.PlaneEditor` (the correction tool)
 and :mod:`annotator.app.views` (camera fits). One :class:`ReviewApp` per process; each browser
 gets a :class:`ReviewClient` with its own :class:`~annotator.app.review_data.ReviewView`.
@@ -9,7 +9,7 @@ gets a :class:`ReviewClient` with its own :class:`~annotator.app.review_data.Rev
 Everything is drawn in the camera frame of the sample's cloud (metres, y down), the display
 frame the labeling app uses too. Ordering: every callback is a coroutine on viser's event loop
 that reads the event's value there and queues the work on the browser's
-:class:`~annotator.app.shell.ClientWorker`, so clicks, hotkeys and drags apply in the order sent.
+:class:`~annotator.app.web.shell.ClientWorker`, so clicks, hotkeys and drags apply in the order sent.
 """
 
 from __future__ import annotations
@@ -25,15 +25,15 @@ import numpy as np
 from annotator.app import scene as scene_draw
 from annotator.app import views
 from annotator.app.camera import apply_view, view_shape
-from annotator.app._guard import parse_token_args, secure_server
-from annotator.app._security import md_text
+from annotator.app.web.guard import parse_token_args, secure_server
+from annotator.app.web.security import md_text
 from annotator.app.editor import MESH_OPACITY, PlaneEditor
 from annotator.app.palette import PALETTE
 from annotator.app.frames import FrameCache
 from annotator.app.review_data import (
     DISC_RADIUS_M, HOTKEYS, NO_SPLIT, SORTS, ReviewData, ReviewSample, ReviewView, key_text, sample_sphere,
 )
-from annotator.app.shell import ClientWorker, make_server, serve_until_stopped, warn_if_exposed
+from annotator.app.web.shell import ClientWorker, make_server, serve_until_stopped, warn_if_exposed
 from annotator.errors import AnnotatorError
 from annotator.geometry import angle_errors_deg, drawing_rotation, matrix_to_quaternion
 
@@ -393,7 +393,7 @@ class ReviewApp(FrameCache):
     """The review web app over a :class:`ReviewData`. ``clients`` maps client id -> its
     :class:`ReviewClient`. The server binds ``host`` (127.0.0.1 unless told otherwise) on
     ``port`` (0 = a free port; see :attr:`port` and :meth:`url`), behind the labeling app's
-    Origin / token gate (:func:`annotator.app._guard.secure_server`: a network bind needs a
+    Origin / token gate (:func:`annotator.app.web.guard.secure_server`: a network bind needs a
     token; ``tokens`` as ``--token`` takes them, a ``NAME=SECRET`` one saves that browser's
     accepts and corrections under NAME)."""
 

@@ -10,7 +10,7 @@
 
 Geometry is in the camera frame of each sample's cloud (metres), the apps' one display frame.
 Every store-derived string (ids, names, comments) reaches markup through
-:mod:`annotator.app._security` (``md_text`` / ``md_code`` / ``html_text``).
+:mod:`annotator.app.web.security` (``md_text`` / ``md_code`` / ``html_text``).
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from annotator.app._security import html_text, md_code, md_text
+from annotator.app.web.security import html_text, md_code, md_text
 from annotator.compare import (
     NO_SPLIT,
     SORT_KEYS,

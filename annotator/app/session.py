@@ -30,7 +30,7 @@ from typing import Any, Iterable
 
 import numpy as np
 
-from annotator.app._security import BadMessage, valid_comment, valid_name
+from annotator.app.web.security import BadMessage, valid_comment, valid_name
 from annotator.app.frames import PreparedFrame
 from annotator.app._suggest import Suggestions
 from annotator.app._undo import Edit, UndoRedo, Working
@@ -51,7 +51,7 @@ PROVENANCE = "annotator serve"
 
 
 def check_annotator(name: object) -> str:
-    """A clean annotator name (:func:`~annotator.app._security.valid_name`), else AnnotatorError."""
+    """A clean annotator name (:func:`~annotator.app.web.security.valid_name`), else AnnotatorError."""
     try:
         return valid_name(name)
     except BadMessage as exc:

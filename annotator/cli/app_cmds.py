@@ -61,7 +61,7 @@ def serve(
         https: Serve the VR page over https with a self-signed certificate (made once) so a headset on the network has the secure context WebXR needs; a Quest on USB can use `adb reverse` and plain http://localhost instead (docs/vr.md).
     """
     from annotator.app.labeling import LabelingApp
-    from annotator.app.shell import serve_until_stopped, warn_if_exposed
+    from annotator.app.web.shell import serve_until_stopped, warn_if_exposed
 
     if crop_from is not None:
         from annotator.model.crop import crop_spec_of
@@ -84,7 +84,7 @@ def serve(
 
             ssl_ctx = None
             if https:
-                from annotator.app.vr.tls import self_signed_certificate, server_ssl_context
+                from annotator.app.web.tls import self_signed_certificate, server_ssl_context
 
                 extra = _certificate_hosts(host)
                 cert, key = self_signed_certificate(hosts=extra, force=regenerate_cert)

@@ -31,8 +31,8 @@ from typing import Any, Callable
 
 import numpy as np
 
-from annotator.app._guard import ServerGuard, _peer
-from annotator.app._security import LOOPBACK_NAMES, MAX_COORD, RejectLog, valid_comment
+from annotator.app.web.guard import ServerGuard, peer_of
+from annotator.app.web.security import LOOPBACK_NAMES, MAX_COORD, RejectLog, valid_comment
 from annotator.app.vr.wording import vr_text
 from annotator.app.vr._limits import ConnectionLimits, SlowReader, send_or_drop
 from annotator.errors import AnnotatorError
@@ -233,8 +233,8 @@ class VRFrontEnd:
     ``workspace``: the server's :class:`~annotator.app.session.LabelingWorkspace`; every headset
     that connects gets ``workspace.open_session(name, source="vr")``, ``name`` being the one its
     token is bound to, else ``annotator``. ``ssl_context``: a server TLS context (``--https``;
-    see :mod:`annotator.app.vr.tls`), None for plain http. ``guard``: the viser server's
-    :class:`~annotator.app._guard.ServerGuard` (from ``secure_server``): this port then asks
+    see :mod:`annotator.app.web.tls`), None for plain http. ``guard``: the viser server's
+    :class:`~annotator.app.web.guard.ServerGuard` (from ``secure_server``): this port then asks
     for the same tokens. A websocket whose Origin is not this port's own page is refused (403),
     as are extra origins not in ``allow_origins``; on a loopback bind only loopback Host names
     are answered at all (DNS rebinding). ``limits``: connections in all and per address, and a
@@ -315,14 +315,14 @@ class VRFrontEnd:
         return f"{base}?token={secret}"
 
     def _make_guard(self) -> ServerGuard:
-        from annotator.app._guard import _origin_key
+        from annotator.app.web.guard import origin_key
 
         names = set(LOOPBACK_NAMES)
         if self.host not in ("", "0.0.0.0", "::"):
             names.add(self.host.lower().strip("[]"))
         origins = {(self.scheme, h, self.port) for h in names}
         for o in self._allow_origins:
-            key = _origin_key(o)
+            key = origin_key(o)
             if key is None:
                 raise AnnotatorError(f"allow_origins {o!r}: expected scheme://host[:port]")
             origins.add(key)
@@ -375,12 +375,12 @@ class VRFrontEnd:
 
     def _process_request(self, connection: Any, request: Any) -> Any:
         if not self._host_ok(request.headers.get("Host")):
-            self.rejects.reject(_peer(connection), "VR connection", f"Host {request.headers.get('Host')!r} is not a loopback name")
+            self.rejects.reject(peer_of(connection), "VR connection", f"Host {request.headers.get('Host')!r} is not a loopback name")
             return _reply(http.HTTPStatus.FORBIDDEN, b"annotator: refused: this server answers loopback host names only\n")
         if self._guarded is None:  # bound, not ready yet
             return _reply(http.HTTPStatus.SERVICE_UNAVAILABLE, b"starting\n")
         if (why := self.limits.over(self._server, connection)) is not None:
-            self.rejects.reject(_peer(connection), "VR connection", why)
+            self.rejects.reject(peer_of(connection), "VR connection", why)
             return _reply(http.HTTPStatus.SERVICE_UNAVAILABLE, b"annotator: too many connections; try again later\n")
         return self._guarded(connection, request)
 
@@ -398,11 +398,11 @@ class VRFrontEnd:
             self.clients.append(client)
             first = await loop.run_in_executor(worker, lambda: client.messages_for(_current_state(session)))
             for m in first:
-                await send_or_drop(ws, m, self.limits, self.rejects, _peer(ws))
+                await send_or_drop(ws, m, self.limits, self.rejects, peer_of(ws))
             async for raw in ws:
                 out = await loop.run_in_executor(worker, self._run_op, client, raw)
                 for m in out:
-                    await send_or_drop(ws, m, self.limits, self.rejects, _peer(ws))
+                    await send_or_drop(ws, m, self.limits, self.rejects, peer_of(ws))
         except Exception as exc:  # the connection dropped, or the session could not open
             if not _is_closed(exc):
                 log.exception("VR client failed")

@@ -1,4 +1,4 @@
-// annotator: keyboard and pointer rules that viser's page lacks (loaded by annotator/app/shell.py).
+// annotator: keyboard and pointer rules that viser's page lacks (loaded by annotator/app/web/shell.py).
 // - Escape in a text box leaves it and gives the keyboard back to the 3D view (the hotkeys);
 //   Enter in a one-line text box does the same, after viser has its value.
 // - The click that leaves a text box only leaves it: it never reaches the scene, so it cannot

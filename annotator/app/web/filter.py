@@ -1,8 +1,8 @@
 """Every websocket message a browser sends to a viser app, checked before viser handles it
-(private; :func:`~annotator.app._guard.secure_server` installs it). viser passes a 1-element
+(:func:`~annotator.app.web.guard.secure_server` installs it). viser passes a 1-element
 position on to other browsers, raises on strings where numbers belong and lets GUI updates set
 any property; it also obeys a ``ShareUrlRequest`` (a public tunnel) from any client. Bad
-messages are dropped with one log line (:class:`~annotator.app._security.RejectLog`); the
+messages are dropped with one log line (:class:`~annotator.app.web.security.RejectLog`); the
 connection stays open."""
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ from typing import Any, Callable, Iterable, Union, get_args, get_origin, get_typ
 
 
 
-from annotator.app._security import MAX_COMMENT, BadMessage, RejectLog, _plain, _vector, valid_pose, valid_ray
+from annotator.app.web.security import MAX_COMMENT, BadMessage, RejectLog, _plain, _vector, valid_pose, valid_ray
 
 __all__ = ["BLOCKED_MESSAGES", "MessageFilter", "UndecodableMessage", "filter_messages"]
 

@@ -1,6 +1,6 @@
-"""Who may connect to a viser app (private): the Origin check against cross-site websocket
+"""Who may connect to a web app: the Origin check against cross-site websocket
 hijacking and the tokens a network bind needs, bound to annotator names where given.
-:func:`secure_server` installs both (and :mod:`annotator.app._filter`) on a running server; see
+:func:`secure_server` installs both (and :mod:`annotator.app.web.filter`) on a running server; see
 docs/security.md."""
 
 from __future__ import annotations
@@ -18,10 +18,10 @@ from urllib.parse import parse_qs, urlsplit
 
 
 
-from annotator.app._filter import MessageFilter, _websockets_server_of, filter_messages
-from annotator.app._security import LOOPBACK_NAMES, BadMessage, RejectLog, SecurityConfigError, _plain, valid_name
+from annotator.app.web.filter import MessageFilter, _websockets_server_of, filter_messages
+from annotator.app.web.security import LOOPBACK_NAMES, BadMessage, RejectLog, SecurityConfigError, _plain, valid_name
 
-__all__ = ["ServerGuard", "parse_token_args", "secure_server"]
+__all__ = ["ServerGuard", "origin_key", "parse_token_args", "peer_of", "secure_server"]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -76,7 +76,7 @@ def parse_token_args(values: Iterable[str]) -> tuple[dict[str, str], str | None]
     return named, bare
 
 
-def _origin_key(origin: str) -> tuple[str, str, int] | None:
+def origin_key(origin: str) -> tuple[str, str, int] | None:
     """``scheme://host[:port]`` -> (scheme, lower-case host, port), None if not such an origin."""
     try:
         parts = urlsplit(origin.strip())
@@ -91,7 +91,7 @@ def _origin_key(origin: str) -> tuple[str, str, int] | None:
 
 def _host_key(host_header: str, default_port: int) -> tuple[str, int] | None:
     """A ``Host`` header -> (lower-case host, port)."""
-    key = _origin_key("http://" + host_header.strip())
+    key = origin_key("http://" + host_header.strip())
     if key is None:
         return None
     explicit = urlsplit("http://" + host_header.strip()).port
@@ -223,7 +223,7 @@ class ServerGuard:
 
     # ---- the hook ----------------------------------------------------------------------------
     def _origin_ok(self, origin: str, request: Any) -> bool:
-        key = _origin_key(origin)
+        key = origin_key(origin)
         if key is None:
             return False
         if key in self.origins:
@@ -260,7 +260,7 @@ class ServerGuard:
     def process_request(self, original: Callable[..., Any] | None) -> Callable[..., Any]:
         """A websockets ``process_request`` hook (a coroutine) that refuses with 403 or
         delegates to ``original`` (viser's, or a chain around it such as
-        ``annotator.app.shell.make_server``'s; plain or async), which serves the page and passes
+        ``annotator.app.web.shell.make_server``'s; plain or async), which serves the page and passes
         websocket upgrades through."""
 
         async def hook(connection: Any, request: Any) -> Any:
@@ -268,11 +268,11 @@ class ServerGuard:
             if why is not None:
                 self.refused += 1
                 status, reason = why
-                self.log.reject(_peer(connection), "connection", reason)
+                self.log.reject(peer_of(connection), "connection", reason)
                 return connection.respond(http.HTTPStatus(status), "annotator: refused: " + reason +
                                           ". Open the URL that `annotator serve` printed.\n")
             response = original(connection, request) if original is not None else None
-            if inspect.isawaitable(response):  # e.g. annotator.app.shell's hook chain
+            if inspect.isawaitable(response):  # e.g. annotator.app.web.shell's hook chain
                 response = await response
             if response is not None and hasattr(response, "headers"):
                 # Nobody may frame the labeler's page (clickjacking); the token in the URL
@@ -290,7 +290,8 @@ class ServerGuard:
         return hook
 
 
-def _peer(connection: Any) -> str:
+def peer_of(connection: Any) -> str:
+    """``HOST:PORT`` of a connection's peer (for log lines), ``?`` if unknown."""
     try:
         addr = connection.remote_address
         return f"{addr[0]}:{addr[1]}"
@@ -347,7 +348,7 @@ def secure_server(
     origins = {(scheme, h, port) for scheme in ("http", "https") for h in names}
     extra = list(allow_origins)
     for o in extra:
-        key = _origin_key(o)
+        key = origin_key(o)
         if key is None:
             raise SecurityConfigError(f"--allow-origin {o!r}: expected scheme://host[:port], e.g. https://label.example.org")
         origins.add(key)

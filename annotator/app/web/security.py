@@ -1,8 +1,8 @@
 """What the web apps need to be safe to serve: escaping, an Origin/token gate, message checks.
 
 Three jobs, free of the app modules (the apps call these; nothing here imports them); this
-module holds the text and the validators, :mod:`annotator.app._guard` who may connect, and
-:mod:`annotator.app._filter` the check of every incoming message:
+module holds the text and the validators, :mod:`annotator.app.web.guard` who may connect, and
+:mod:`annotator.app.web.filter` the check of every incoming message:
 
 - **Text.** viser renders markdown with raw HTML and no sanitiser (react-markdown + remark-gfm +
   a raw-HTML pass through the browser's parser), and ``gui.add_html`` sets ``innerHTML``. Every
