@@ -1,8 +1,9 @@
 """The review app: a model's predicted planes against demonstrated ones, in the browser.
 
 A viser front end on :mod:`annotator.app.review_data` (what is shown and saved, free of viser)
-and the shared app pieces: :mod:`annotator.app.web.shell` (server, URL, SIGINT/SIGTERM, the
-per-browser ordered worker), :class:`annotator.app.editor.PlaneEditor` (the correction tool)
+and the shared app pieces: :mod:`annotator.app.web.shell` (the viser server, the per-browser
+ordered worker), :mod:`annotator.app.web.server` (the warning, the URLs, serving until a
+signal), :class:`annotator.app.editor.PlaneEditor` (the correction tool)
 and :mod:`annotator.app.views` (camera fits). One :class:`ReviewApp` per process; each browser
 gets a :class:`ReviewClient` with its own :class:`~annotator.app.review_data.ReviewView`.
 
@@ -25,15 +26,16 @@ import numpy as np
 from annotator.app import scene as scene_draw
 from annotator.app import views
 from annotator.app.camera import apply_view, view_shape
-from annotator.app.web.guard import parse_token_args, secure_server
-from annotator.app.web.security import md_text
+from annotator.app._frame_cache import FrameCache
 from annotator.app.editor import MESH_OPACITY, PlaneEditor
 from annotator.app.palette import PALETTE
-from annotator.app.frames import FrameCache
 from annotator.app.review_data import (
     DISC_RADIUS_M, HOTKEYS, NO_SPLIT, SORTS, ReviewData, ReviewSample, ReviewView, key_text, sample_sphere,
 )
-from annotator.app.web.shell import ClientWorker, make_server, serve_until_stopped, warn_if_exposed
+from annotator.app.web.guard import parse_token_args, secure_server
+from annotator.app.web.security import md_text
+from annotator.app.web.server import AppServer, Page, people
+from annotator.app.web.shell import ClientWorker, make_server
 from annotator.errors import AnnotatorError
 from annotator.geometry import angle_errors_deg, drawing_rotation, matrix_to_quaternion
 
@@ -275,14 +277,14 @@ class ReviewClient:
         self.color_mode = mode
         self.color_dropdown.value = "Depth" if mode == "depth" else "RGB"
         if self.cloud is not None and self._cloud_frame is not None:
-            self.cloud.colors = self.app.prepared(self._cloud_frame).colors(mode)
+            self.cloud.colors = self.app.frames.prepared(self._cloud_frame).colors(mode)
 
     def toggle_color(self) -> None:
         self.set_color_mode("rgb" if self.color_mode == "depth" else "depth")
 
     def set_point_size(self, size_m: float) -> None:
         if self._cloud_frame is not None and self.point_size is None:
-            auto = self._auto_size(self.app.prepared(self._cloud_frame))
+            auto = self._auto_size(self.app.frames.prepared(self._cloud_frame))
             if abs(size_m - round(auto * 2000) / 2000.0) < 1e-9:
                 return  # the slider echoing the automatic size
         self.point_size = float(size_m)
@@ -370,7 +372,7 @@ class ReviewClient:
         self._cloud_frame = want
         if want is None:
             return
-        frame = self.app.prepared(want)
+        frame = self.app.frames.prepared(want)
         size = self.point_size if self.point_size is not None else self._auto_size(frame)
         if self.point_size is None:
             self.size_slider.value = round(size * 2000) / 2.0  # mm, on the slider's 0.5 mm steps
@@ -386,10 +388,10 @@ class ReviewClient:
         samples = self.app.data.samples
         for p in (pos + 1, pos - 1):
             if 0 <= p < len(self.view.rows) and samples[self.view.rows[p]].has_cloud:
-                self.app.prefetch(samples[self.view.rows[p]].frame_id)
+                self.app.frames.prefetch(samples[self.view.rows[p]].frame_id)
 
 
-class ReviewApp(FrameCache):
+class ReviewApp:
     """The review web app over a :class:`ReviewData`. ``clients`` maps client id -> its
     :class:`ReviewClient`. The server binds ``host`` (127.0.0.1 unless told otherwise) on
     ``port`` (0 = a free port; see :attr:`port` and :meth:`url`), behind the labeling app's
@@ -407,7 +409,8 @@ class ReviewApp(FrameCache):
         self.histogram = data.histogram_image()
         self.has_scissor_mesh = scene_draw.SCISSOR_GLB.is_file()
         self.clients: dict[int, ReviewClient] = {}
-        FrameCache.__init__(self, cache_frames, thread_name="review-prefetch")
+        #: The prepared frames (an LRU cache with a prefetch thread).
+        self.frames = FrameCache(self._read_frame, cache_frames, thread_name="review-prefetch")
         self.server = None
         try:
             self.server = make_server(host, port, verbose=verbose, hooks=hooks)
@@ -416,7 +419,7 @@ class ReviewApp(FrameCache):
         except BaseException:
             if self.server is not None:
                 self.server.stop()
-            self._stop_prefetch()
+            self.frames.close()
             raise
         self.server.scene.set_up_direction((0.0, -1.0, 0.0))
         self.server.on_client_connect(self._on_connect)
@@ -457,7 +460,7 @@ class ReviewApp(FrameCache):
         try:
             self.server.stop()
         finally:
-            self._stop_prefetch()
+            self.frames.close()
 
 
 def serve_review(
@@ -479,14 +482,13 @@ def serve_review(
 
     if not Path(store_path).is_file():
         raise AnnotatorError(f"{store_path}: no such store file")
-    warn_if_exposed(host)
-    with LabelStore(store_path) as store:
+    with AppServer(host) as srv:  # stops the app (its edits are saved), then closes the store
+        store = LabelStore(store_path)
+        srv.add(store, stop=store.close)
         data = ReviewData(store, model_id, against or None, compare_models, reviewer=reviewer, round=round)
-        app = ReviewApp(data, host=host, port=port, tokens=tuple(tokens), allow_origins=tuple(allow_origins))
-        names = sorted({n for n in app.guard.tokens.values() if n})  # one URL per name a token binds
-        unbound = not names or None in app.guard.tokens.values() or not app.guard.token_required
+        app = srv.add(ReviewApp(data, host=host, port=port, tokens=tuple(tokens), allow_origins=tuple(allow_origins)))
+        unbound = people(app.guard)[1]
         print(f"review: {data.primary.n} samples of model {model_id} against {data.against[0]}"
               + (f"; open {app.url()}" if unbound else "") + " (Ctrl+C to stop)", flush=True)
-        for name in names:
-            print(f"review: {name}: open {app.url(name)}", flush=True)
-        serve_until_stopped(app.server, app.stop)
+        srv.announce(app.guard, [Page(app.url, "review: {name}: open {url}")])  # one URL per name a token binds
+        srv.serve(app.server)

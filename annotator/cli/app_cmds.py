@@ -61,7 +61,7 @@ def serve(
         https: Serve the VR page over https with a self-signed certificate (made once) so a headset on the network has the secure context WebXR needs; a Quest on USB can use `adb reverse` and plain http://localhost instead (docs/vr.md).
     """
     from annotator.app.labeling import LabelingApp
-    from annotator.app.web.shell import serve_until_stopped, warn_if_exposed
+    from annotator.app.web.server import AppServer, Page, tls_context
 
     if crop_from is not None:
         from annotator.model.crop import crop_spec_of
@@ -73,77 +73,35 @@ def serve(
         from annotator.model.crop import crop_spec_of
 
         crop_radius = crop_spec_of(suggest).radius_m  # draw the crop the suggesting model sees
-    warn_if_exposed(host)
-    app = LabelingApp(store, annotator, round, host=host, port=port, seed=seed, crop_radius_m=crop_radius,
-                      tokens=token, allow_origins=allow_origin, suggestions=suggestions, order=order,
-                      proposals=proposals)
-    vr_page = None
-    try:
+    with AppServer(host) as srv:
+        app = srv.add(LabelingApp(store, annotator, round, host=host, port=port, seed=seed, crop_radius_m=crop_radius,
+                                  tokens=token, allow_origins=allow_origin, suggestions=suggestions, order=order,
+                                  proposals=proposals))
+        pages = [Page(app.url, "annotator: {name}: open {url}", "annotator: open {url} in a browser")]
+        vr_page = None
         if vr:
             from annotator.app.vr import VRFrontEnd
 
-            ssl_ctx = None
-            if https:
-                from annotator.app.web.tls import self_signed_certificate, server_ssl_context
-
-                extra = _certificate_hosts(host)
-                cert, key = self_signed_certificate(hosts=extra, force=regenerate_cert)
-                ssl_ctx = server_ssl_context(cert, key)
-                print(f"annotator: --https: self-signed certificate {cert} (accept it once in the headset's browser)", flush=True)
-            # The second front end on the same workspace: one store, one set of rules.
-            vr_page = VRFrontEnd(
+            ssl_ctx = tls_context(host, regenerate=regenerate_cert) if https else None
+            # The second front end on the same workspace: one store, one set of rules. Added
+            # last, stopped first: its headsets' sessions autosave into the open workspace.
+            vr_page = srv.add(VRFrontEnd(
                 app.workspace, app.annotator, host=host, port=(port + 1 if port else 0) if vr_port is None else vr_port,
                 ssl_context=ssl_ctx, guard=app.guard, allow_origins=allow_origin,
-            ).start()
-    except BaseException:
-        app.stop()
-        raise
-
-    def stop() -> None:
-        if vr_page is not None:  # first: its headsets' sessions autosave into the open workspace
-            vr_page.stop()
-        app.stop()
-
-    done, total = app.progress()
-    print(
-        f"annotator: labeling {store} as {app.annotator!r}, round {app.round}"
-        f"{' (blind, shuffled)' if app.round >= 2 else ''}: {done} of {total} frames labeled",
-        flush=True,
-    )
-    # One URL per person where tokens bind names (each carries its token), else the one URL.
-    names = sorted({n for n in app.guard.tokens.values() if n})
-    unbound = not names or None in app.guard.tokens.values() or not app.guard.token_required
-    for name in names:
-        print(f"annotator: {name}: open {app.url(name)}", flush=True)
+            ).start())
+            pages.append(Page(vr_page.url, "annotator: {name}: VR (WebXR) page {url}", "annotator: VR (WebXR) page: {url}"))
+        done, total = app.progress()
+        print(
+            f"annotator: labeling {store} as {app.annotator!r}, round {app.round}"
+            f"{' (blind, shuffled)' if app.round >= 2 else ''}: {done} of {total} frames labeled",
+            flush=True,
+        )
+        srv.announce(app.guard, pages)  # one URL per person where tokens bind names, else the one URL
         if vr_page is not None:
-            print(f"annotator: {name}: VR (WebXR) page {vr_page.url(name)}", flush=True)
-    if unbound:
-        print(f"annotator: open {app.url()} in a browser", flush=True)
-        if vr_page is not None:
-            print(f"annotator: VR (WebXR) page: {vr_page.url()}", flush=True)
-    if vr_page is not None:
-        print(f"annotator: a Quest on USB: adb reverse tcp:{vr_page.port} tcp:{vr_page.port} (docs/vr.md)", flush=True)
-    serve_until_stopped(
-        app.server, stop, ready=lambda: print("annotator: Ctrl+C (or SIGTERM, SIGHUP) stops the server; unsaved edits are saved first", flush=True)
-    )
+            print(f"annotator: a Quest on USB: adb reverse tcp:{vr_page.port} tcp:{vr_page.port} (docs/vr.md)", flush=True)
+        srv.serve(app.server, ready=lambda: print(
+            "annotator: Ctrl+C (or SIGTERM, SIGHUP) stops the server; unsaved edits are saved first", flush=True))
     return 0
-
-
-def _certificate_hosts(host: str) -> list[str]:
-    """The names a headset may use for this machine, beyond the loopback ones: the bound host,
-    or for a wildcard bind this machine's name and the address it resolves to."""
-    import socket
-
-    if host in ("127.0.0.1", "localhost", "::1"):
-        return []
-    if host not in ("", "0.0.0.0", "::"):
-        return [host]
-    names = [socket.gethostname()]
-    try:
-        names.append(socket.gethostbyname(names[0]))
-    except OSError:
-        pass
-    return [n for n in dict.fromkeys(names) if n and not n.startswith("127.")]
 
 
 def _proposals(store: Path, run: Path | None, threshold: float) -> dict | None:

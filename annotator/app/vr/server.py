@@ -305,14 +305,10 @@ class VRFrontEnd:
     def url(self, name: str | None = None) -> str:
         """The page's URL (a wildcard bind shown as localhost), with ``?token=`` where this
         server needs one (the token bound to ``name``, else the unbound one)."""
+        if self.guard is None:
+            raise AnnotatorError("VR server: no URL before start()")
         host = {"": "localhost", "0.0.0.0": "localhost", "::": "localhost"}.get(self.host, self.host)
-        base = f"{self.scheme}://[{host}]:{self.port}/" if ":" in host else f"{self.scheme}://{host}:{self.port}/"
-        if self.guard is None or not self.guard.token_required:
-            return base
-        secret = next((s for s, n in self.guard.tokens.items() if n == name), None)
-        if secret is None:
-            raise KeyError(f"no token for {name!r}" if name else "no unbound token (every token is bound to a name)")
-        return f"{base}?token={secret}"
+        return self.guard.url(name, host=host, scheme=self.scheme)
 
     def _make_guard(self) -> ServerGuard:
         from annotator.app.web.guard import origin_key

@@ -208,12 +208,12 @@ class ServerGuard:
                 f"{option} {default!r} is bound to a token (--token {default}=...), but browsers with the unbound "
                 f"token would label under it too: give {option} another name")
 
-    def url(self, name: str | None = None, host: str | None = None) -> str:
-        """The URL to open: ``http://HOST:PORT/`` plus ``?token=`` (the token bound to ``name``,
+    def url(self, name: str | None = None, host: str | None = None, scheme: str = "http") -> str:
+        """The URL to open: ``SCHEME://HOST:PORT/`` plus ``?token=`` (the token bound to ``name``,
         else the unbound one) where a token is needed. ``host`` defaults to the bound host, a
         wildcard bind shown as 127.0.0.1."""
         h = host or ({"": "127.0.0.1", "0.0.0.0": "127.0.0.1", "::": "::1"}.get(self.host, self.host))
-        base = f"http://[{h}]:{self.port}/" if ":" in h else f"http://{h}:{self.port}/"
+        base = f"{scheme}://[{h}]:{self.port}/" if ":" in h else f"{scheme}://{h}:{self.port}/"
         if not self.token_required:
             return base
         secret = next((s for s, n in self.tokens.items() if n == name), None)

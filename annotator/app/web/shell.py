@@ -1,6 +1,6 @@
-"""What the labeling and the review app share around viser: the server, its URL and warning,
-serving until SIGINT or SIGTERM, one ordered worker per browser, and a hook into viser's HTTP
-handling.
+"""What the labeling and the review app share around viser: the server, its URL, one ordered
+worker per browser, and a hook into viser's HTTP handling (serving until a signal, the exposure
+warning and the printed URLs are the app server's, :mod:`annotator.app.web.server`).
 
 HTTP hooks. viser serves its page and its websocket from one ``websockets`` server and offers
 no hook into that server's ``process_request``. :func:`make_server` wraps it while viser starts,
@@ -14,9 +14,6 @@ from __future__ import annotations
 import asyncio
 import http
 import inspect
-import os
-import signal
-import sys
 import threading
 from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
@@ -25,31 +22,16 @@ from typing import Any, Callable, Protocol, Sequence
 from annotator.errors import AnnotatorError
 
 __all__ = [
-    "LOOPBACK_HOSTS",
     "ClientWorker",
     "HttpHook",
     "browser_url",
     "make_server",
-    "serve_until_stopped",
-    "warn_if_exposed",
+    "on_event",
 ]
 
-LOOPBACK_HOSTS = ("127.0.0.1", "localhost", "::1")
 STATIC = Path(__file__).resolve().parent / "static"
 #: Served at this path and loaded by viser's page (see the module docstring).
 PAGE_SCRIPT = "/annotator/page.js"
-
-
-def warn_if_exposed(host: str) -> None:
-    """Print a warning on stderr when ``host`` is not loopback: the app is then on the network."""
-    if host not in LOOPBACK_HOSTS:
-        print(
-            f"annotator: warning: binding {host}: the app is reachable from the network, over plain "
-            "http. Every page and websocket needs the token in the printed URL (--token NAME=SECRET "
-            "binds a name to a token); put TLS in front (docs/security.md) or use an SSH tunnel "
-            "(ssh -L 8080:localhost:8080 ...) instead.",
-            file=sys.stderr,
-        )
 
 
 def browser_url(host: str, port: int) -> str:
@@ -132,53 +114,6 @@ def make_server(host: str, port: int, *, verbose: bool = False, hooks: Sequence[
         raise AnnotatorError(f"cannot bind {host}:{port}: the port is in use (viser would have taken {bound}); "
                              "stop what holds it, or pick another --port (0: a free one)")
     return server
-
-
-def serve_until_stopped(server: Any, stop: Callable[[], None], ready: Callable[[], None] | None = None) -> None:
-    """Block until SIGINT (Ctrl+C), SIGTERM (``kill``, ``docker stop``, systemd) or SIGHUP (the
-    terminal or ssh session closed), then call ``stop`` (the apps autosave there). ``ready`` runs
-    once the signals are handled (say "serving" there, so nobody signals too early). Call from
-    the main thread."""
-    hung_up = []
-
-    def on_signal(signum: int, frame: Any) -> None:
-        if signum == signal.SIGHUP:
-            hung_up.append(signum)
-        raise KeyboardInterrupt
-
-    stops = (signal.SIGTERM, signal.SIGHUP)
-    previous = {sig: signal.signal(sig, on_signal) for sig in stops}
-    try:
-        if ready is not None:
-            ready()
-        server.sleep_forever()
-    except KeyboardInterrupt:
-        pass
-    finally:
-        for sig in stops:  # a second signal must not cut the autosave short
-            signal.signal(sig, signal.SIG_IGN)
-        if hung_up:
-            _detach_closed_terminal()
-        try:
-            stop()
-        finally:
-            for sig, old in previous.items():
-                signal.signal(sig, old)
-
-
-def _detach_closed_terminal() -> None:
-    """After SIGHUP a write to the closed terminal fails (EIO) and would abort the autosave:
-    point stdout and stderr that are terminals at /dev/null (pipes and files stay)."""
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    try:
-        for fd in (1, 2):
-            try:
-                if os.isatty(fd):
-                    os.dup2(devnull, fd)
-            except OSError:
-                pass
-    finally:
-        os.close(devnull)
 
 
 class ClientWorker:
