@@ -77,6 +77,7 @@ def installed(tmp_path_factory) -> Path:
     (wheel,) = dist.glob("annotator-*.whl")
     names = zipfile.ZipFile(wheel).namelist()
     assert "annotator/assets/scissors.glb" in names, "the scissor mesh is not package data"
+    assert "annotator/app/web/static/page.js" in names, "the page script is not package data"
     assert not any(n.startswith(("tests/", "benchmarks/", "datasets/")) for n in names)
     site = root / "site"
     r = subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "--quiet", "--target", str(site), str(wheel)],
