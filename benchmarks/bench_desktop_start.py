@@ -37,7 +37,8 @@ def shared_data() -> Path:
 
 
 def clicks(tmp: Path, n: int, behind: float) -> dict:
-    from annotator.app.workspace import LabelingWorkspace
+    from annotator.labeling.session import LabelingSession
+    from annotator.labeling.workspace import LabelingWorkspace
     from annotator.clouds import read_path
     from annotator.store import LabelStore
 
@@ -48,7 +49,7 @@ def clicks(tmp: Path, n: int, behind: float) -> dict:
         s.add_roi(fid, "roi0", center=(0.0, 0.0, 2.0))
     w = LabelingWorkspace(path, prefetch=False)
     try:
-        sess = w.open_session("bench")
+        sess = LabelingSession(w, "bench")
         sess.open(0)
         pts = sess.frame.points.astype(np.float64)
         tol = sess.frame.spacing * 3.0
@@ -74,7 +75,8 @@ def clicks(tmp: Path, n: int, behind: float) -> dict:
 
 
 def start_pose(tmp: Path) -> dict:
-    from annotator.app.workspace import LabelingWorkspace
+    from annotator.labeling.session import LabelingSession
+    from annotator.labeling.workspace import LabelingWorkspace
     from annotator.store.exchange import import_clouds
 
     plys = sorted((shared_data() / "real_ears").glob("ear_*.ply"))
@@ -83,7 +85,7 @@ def start_pose(tmp: Path) -> dict:
         import_clouds(plys, path, annotator="expert")
     w = LabelingWorkspace(path, prefetch=False)
     try:
-        s = w.open_session("alice")
+        s = LabelingSession(w, "alice")
         deg, mm = [], []
         for i, fid in enumerate(w.order):
             (d,) = [x for x in w.store.demonstrations(frame_id=fid) if x.status == "ok"]

@@ -57,7 +57,7 @@ def quantisation_error(frames: list) -> dict:
     """The positions' error as the browser gets them (float16 relative to the cloud's box
     centre, annotator.app.scene.draw_cloud): the max over the bench frames, and the max within
     2 m of the centre over a cube of +-2.5 m (the worst a Kinect frame can reach there)."""
-    from annotator.app.scene import cloud_origin, relative_float16
+    from annotator.labeling.frames import cloud_origin, relative_float16
 
     worst = 0.0
     for f in frames:

@@ -133,7 +133,7 @@ def main_() -> int:
 
             # warm-up: both kinds of sample, then the RSS baseline
             view.set_filter(frame="cloud")
-            for k in range(2 * app._cache_size + 2):
+            for k in range(2 * app.frames.size + 2):
                 ui._do(lambda: view.step(1))
             view.set_filter(frame="/")  # the imported samples (frame ids KEY/iiii)
             for _ in range(20):
@@ -158,7 +158,7 @@ def main_() -> int:
             for k in range(20):
                 app._prefetcher.submit(lambda: None).result()  # let a running prefetch finish
                 with app._cache_lock:
-                    app._cache.clear()
+                    app.frames.clear()
                 ui._do(lambda: view.select_row((k * 7) % n_rows))  # jumps, each to another frame
                 cold_ms.append(ui.last_switch_ms)
             time.sleep(0.5)

@@ -101,7 +101,7 @@ def top_capture(unc: np.ndarray, err: np.ndarray, top_err: float = 0.10, top_unc
 def default_starts(store_path: Path, keys: list[tuple[str, str]]) -> dict:
     """The labeling app's start per ROI: (P0 = ROI centre, nz from the cloud centroid out through
     it; the centroid of the valid points, as PreparedFrame computes it)."""
-    from annotator.app.session import default_normal
+    from annotator.labeling.workspace import default_normal
     from annotator.store import LabelStore
 
     out = {}

@@ -115,7 +115,7 @@ def main() -> int:
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
     args = ap.parse_args()
 
-    from annotator.app.workspace import LabelingWorkspace
+    from annotator.labeling.workspace import LabelingWorkspace
     from annotator.app.vr.server import VRFrontEnd, encode_cloud
     from annotator.store import LabelStore
 
@@ -129,11 +129,11 @@ def main() -> int:
         for mode in ("cold", "warm"):
             # cold: 2 frames cached, no prefetch: every switch reads the store; warm: all cached
             ws = LabelingWorkspace(path, cache_frames=2 if mode == "cold" else args.frames + 1, prefetch=False)
-            prep = ws.prepared(ws.order[0])
+            prep = ws.frames.prepared(ws.order[0])
             n_points, msg_mb = len(prep.points), len(encode_cloud(prep.points, prep.colors("rgb"), 0)) / 1e6
             if mode == "warm":
                 for fid in ws.order:
-                    ws.prepared(fid)
+                    ws.frames.prepared(fid)
             vr = VRFrontEnd(ws, "bench").start()
             try:
                 results[f"python {mode}"] = _summary(_python_switches(vr.port, args.switches, args.frames))

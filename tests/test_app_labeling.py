@@ -21,9 +21,9 @@ from viser_client import ViserTestClient, eventually
 
 from annotator.app.labeling import LabelingApp
 from annotator.errors import AnnotatorError
-from annotator.app.workspace import frame_order
+from annotator.labeling.workspace import frame_order
 from annotator.app.editor import aim
-from annotator.app.tool import pick_point
+from annotator.labeling.picking import pick_point
 from annotator.clouds.frame import Frame
 from annotator.store import LabelStore
 

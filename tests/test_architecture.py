@@ -26,7 +26,7 @@ ROOM_OF = {
     "errors": "base", "atomic": "base", "_version": "base", "geometry": "base",
     "clouds": "clouds", "store": "store", "synth": "synth",
     "compare": "compare", "figures": "compare", "report": "compare",
-    "model": "model", "app": "app", "cli": "cli",
+    "model": "model", "labeling": "labeling", "app": "app", "cli": "cli",
     "_viser_client": "support", "assets": "support",
 }
 #: Which rooms each room may import (itself included). The package root may import anything.
@@ -37,8 +37,9 @@ MAY_IMPORT = {
     "synth": {"base", "clouds", "store", "synth"},
     "compare": {"base", "clouds", "store", "compare"},
     "model": {"base", "clouds", "store", "compare", "model"},
-    "app": {"base", "clouds", "store", "compare", "model", "app"},
-    "cli": {"base", "clouds", "store", "synth", "compare", "model", "app", "cli", "root"},
+    "labeling": {"base", "clouds", "store", "model", "labeling"},
+    "app": {"base", "clouds", "store", "compare", "model", "labeling", "app"},
+    "cli": {"base", "clouds", "store", "synth", "compare", "model", "labeling", "app", "cli", "root"},
     "support": {"support"},
 }
 #: The front ends inside app/: none imports another; the app's shared modules import none.

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from annotator.app.labeling import LabelingApp
+from annotator.app.wording import desktop_text
 from annotator.geometry import quaternion_to_matrix
 from annotator.store import LabelStore
 from annotator.store.exchange import import_clouds
@@ -101,7 +102,7 @@ def test_clicks_on_the_experts_cut_point_reach_the_cloud_and_the_keys_come_back(
             eventually(lambda: len(desk.click_ms) == n + 1, what=f"{fid}: the click {attempt} reaching the cloud")
             desk.wait_idle()
             st = desk.state
-            assert st.tool_placed, f"{fid}: the click {attempt} placed nothing: {[m.text for m in st.messages]}"
+            assert st.tool_placed, f"{fid}: the click {attempt} placed nothing: {[desktop_text(m) for m in st.messages]}"
             # P0 is a cloud point on the ray through the expert's cut point, in front of it or at it.
             assert np.any(np.all(st.frame.points == st.tool_p0.astype(np.float32), axis=1))
             cam = np.asarray(desk.client.camera.position)

@@ -11,7 +11,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from annotator.app.workspace import LabelingWorkspace
+from annotator.app.wording import desktop_text
+from annotator.labeling.session import LabelingSession
+from annotator.labeling.workspace import LabelingWorkspace
 from annotator.errors import AnnotatorError
 from annotator.model.detect_store import Proposal
 from annotator.model.suggest import Suggestion
@@ -48,7 +50,7 @@ def test_proposals_are_shown_but_never_saved_untouched(store):
     path, ids = store
     ws = LabelingWorkspace(path, prefetch=False, proposals=proposals(ids))
     try:
-        s = ws.open_session("alice")
+        s = LabelingSession(ws, "alice")
         st = s.open(0)
         assert [r.roi_id for r in st.rois] == ["det1", "det2"] and st.selected == "det1"
         assert all(r.proposal is not None and r.proposal.model == "det-a" for r in st.rois)
@@ -67,17 +69,17 @@ def test_accepting_placing_or_saving_makes_a_proposal_real(store):
     path, ids = store
     ws = LabelingWorkspace(path, prefetch=False, proposals=proposals(ids))
     try:
-        s = ws.open_session("alice")
+        s = LabelingSession(ws, "alice")
         s.open(0)
         st = s.accept_suggestion()  # P on a proposal without a suggestion: keep it as an ROI
-        assert "kept the proposed det1 as an ROI" in st.messages[0].text  # P and a save say the same
+        assert "kept the proposed det1 as an ROI" in desktop_text(st.messages[0])  # P and a save say the same
         r = rois(path)[(ids[0], "det1")]
         assert r.provenance == "model:det-a" and demos(path) == []
         np.testing.assert_array_equal(r.center, [-0.05, 0.0, 0.92])
         assert st.roi("det1").proposal is None and st.roi("det2").proposal is not None
         s.open(1)
         st = s.save()  # save on an untouched proposal: a real ROI, still no label
-        assert "kept the proposed det1" in st.messages[0].text
+        assert "kept the proposed det1" in desktop_text(st.messages[0])
         assert (ids[1], "det1") in rois(path) and demos(path) == []
         s.select_roi("det2")
         st = s.click((0.0, 0.0, 0.0), (0.0, 0.0, 1.0))  # the tool placed on the ear
@@ -96,7 +98,7 @@ def test_delete_dismisses_a_proposal_and_a_covered_ear_is_not_proposed(store):
         st.add_roi(ids[2], "ear", center=(0.06, 0.01, 0.92))  # 1.4 cm from det2: the same ear
     ws = LabelingWorkspace(path, prefetch=False, proposals=proposals(ids))
     try:
-        s = ws.open_session("alice")
+        s = LabelingSession(ws, "alice")
         st = s.open(2)
         assert {r.roi_id for r in st.rois} == {"ear", "det1"}
         st = s.select_roi("det1")
@@ -112,7 +114,7 @@ def test_blind_rounds_allow_proposals_and_still_refuse_suggestions(store):
     path, ids = store
     ws = LabelingWorkspace(path, round=2, prefetch=False, proposals=proposals(ids))
     try:
-        s = ws.open_session("bob")
+        s = LabelingSession(ws, "bob")
         st = s.open(s.first_index())
         assert {r.roi_id for r in st.rois} == {"det1", "det2"} and st.suggestion is None
         assert all(r.p0 is None for r in st.rois)  # a proposal carries no plane
@@ -128,7 +130,7 @@ def test_a_proposed_ear_starts_at_the_suggestion_and_accepting_saves_both(store)
     sug = {k: Suggestion(np.array([-0.05, 0.0, 0.91]), NZ, 0.001, 0.01, "m1") for k in proposals(ids)}
     ws = LabelingWorkspace(path, prefetch=False, proposals=proposals(ids), suggestions=sug)
     try:
-        s = ws.open_session("alice")
+        s = LabelingSession(ws, "alice")
         st = s.open(0)
         assert st.suggestion == ("m1", 0.001, 0.01) and not st.tool_placed
         np.testing.assert_array_equal(st.tool_p0, [-0.05, 0.0, 0.91])

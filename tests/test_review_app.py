@@ -432,7 +432,7 @@ def test_point_size_follows_the_cloud_and_the_slider(app) -> None:
     client.set_value("Frame contains", "cloud")
     wait_shown(client, cloud_fid)
     cloud = client.wait_for(lambda: client.node("/sample/cloud"), what="the cloud")
-    spacing = ui.app.prepared(cloud_fid).spacing
+    spacing = ui.app.frames.prepared(cloud_fid).spacing
     assert cloud["props"]["point_size"] == pytest.approx(np.clip(spacing, 0.0005, 0.02))
     client.set_value("Point size (mm)", 6.5)
     client.wait_for(lambda: client.node("/sample/cloud")["props"]["point_size"] == pytest.approx(0.0065),

@@ -29,20 +29,16 @@ from annotator.app._filter import BLOCKED_MESSAGES
 from annotator.app._guard import parse_token_args, secure_server
 from annotator.app._security import (
     LOOPBACK_NAMES,
-    MAX_COMMENT,
-    MAX_NAME,
-    BadMessage,
     RejectLog,
     SecurityConfigError,
     html_text,
     md_code,
     md_text,
-    valid_comment,
-    valid_name,
     valid_point_near,
     valid_pose,
     valid_ray,
 )
+from annotator.labeling.validate import MAX_COMMENT, MAX_NAME, BadMessage, valid_comment, valid_name
 from annotator.errors import AnnotatorError
 from viser_client import CHROMIUM, CHROMIUM_ARGS, ViserTestClient, decode_frame, eventually
 

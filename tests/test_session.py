@@ -1,4 +1,4 @@
-"""The labeling session's rules, without a browser or a websocket (annotator.app.session).
+"""The labeling session's rules, without a browser or a websocket (annotator.labeling.session).
 
 Every test runs a real LabelingWorkspace over a real HDF5 store and checks what the store holds.
 """
@@ -12,8 +12,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from annotator.app.frames import median_spacing
-from annotator.app.workspace import LabelingWorkspace
+from annotator.app.wording import desktop_text
+from annotator.labeling.frames import median_spacing
+from annotator.labeling.session import LabelingSession
+from annotator.labeling.workspace import LabelingWorkspace
 from annotator.app.views import cloud_sphere, fit_sphere, project, PANEL_FRACTION
 from annotator.store import LabelStore
 from test_app_labeling import bump_frame, make_store
@@ -40,18 +42,18 @@ def on_bump(fid_index: int = 0) -> np.ndarray:
 
 
 def test_the_session_module_needs_no_viser():
-    code = "import sys, annotator.app.session, annotator.app.views; assert 'viser' not in sys.modules"
+    code = "import sys, annotator.labeling.session, annotator.app.views; assert 'viser' not in sys.modules"
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
 def test_saving_an_untouched_roi_writes_nothing_and_says_so(ws):
     w, ids = ws
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     st = s.open(0)
     assert st.selected == "ear_left" and not st.tool_placed
     st = s.save()
     assert demos(w) == []
-    assert any("place the tool first" in m.text for m in st.messages)
+    assert any("place the tool first" in desktop_text(m) for m in st.messages)
     st = s.save_and_next()
     assert demos(w) == [] and st.index == 0 and st.selected == "ear_left"
     s.next_frame()
@@ -61,11 +63,11 @@ def test_saving_an_untouched_roi_writes_nothing_and_says_so(ws):
 
 def test_a_click_off_the_cloud_moves_nothing(ws):
     w, ids = ws
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     st0 = s.open(0)
     # A ray to the side of the 64x48 bump frame (0.64 m wide at z = 1): far from every point.
     st = s.click((0.0, 0.0, 0.0), (2.0, 0.0, 1.0))
-    assert any("missed the cloud" in m.text for m in st.messages)
+    assert any("missed the cloud" in desktop_text(m) for m in st.messages)
     np.testing.assert_array_equal(st.tool_p0, st0.tool_p0)
     assert not st.dirty and not st.tool_placed
     s.save()
@@ -75,7 +77,7 @@ def test_a_click_off_the_cloud_moves_nothing(ws):
 
 def test_a_click_on_the_cloud_places_p0_and_close_saves_it(ws):
     w, ids = ws
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     s.open(0)
     target = on_bump(0)
     st = s.click((0.0, 0.0, 0.0), target + [0.0004, 0.0, 0.0])
@@ -89,7 +91,7 @@ def test_a_click_on_the_cloud_places_p0_and_close_saves_it(ws):
 
 def test_the_click_tolerance_is_a_few_point_spacings(ws):
     w, ids = ws
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     st = s.open(0)
     spacing = st.frame.spacing
     assert 0.009 < spacing < 0.011  # the bump frame's 1 cm grid
@@ -104,7 +106,7 @@ def test_the_click_tolerance_is_a_few_point_spacings(ws):
 
 def test_undo_and_redo_step_one_edit_at_a_time(ws):
     w, ids = ws
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     s.open(0)
     nz = np.array([0.0, 0.0, -1.0])
     s.move_tool((0.01, 0.0, 0.9), nz)
@@ -120,7 +122,7 @@ def test_undo_and_redo_step_one_edit_at_a_time(ws):
     np.testing.assert_array_equal(st.tool_p0, [0.02, 0.0, 0.9])
     st = s.redo()
     np.testing.assert_array_equal(st.tool_p0, [0.05, 0.0, 0.9])
-    assert any("nothing to redo" in m.text for m in s.redo().messages)
+    assert any("nothing to redo" in desktop_text(m) for m in s.redo().messages)
     s.save()
     assert len(demos(w)) == 1
     st = s.undo()  # undoes the save: the label is deleted (a new version), the edit stays undoable
@@ -133,15 +135,15 @@ def test_undo_and_redo_step_one_edit_at_a_time(ws):
 def test_a_drag_that_moves_p0_by_centimetres_says_so(ws):
     """Finding 5: a drag meant for the tilt moved P0 4.4 cm, shown only as "unsaved changes"."""
     w, ids = ws
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     st = s.open(0)
     c, nz = st.tool_p0.copy(), st.tool_nz.copy()
     s.move_tool(c + [0.01, 0.0, 0.0], nz)
     s.move_tool(c + [0.044, 0.0, 0.0], nz)
     st = s.move_tool(c + [0.044, 0.0, 0.0], nz, end=True)  # one drag; its end repeats the last pose
-    assert any("moved P0 of ear_left by 44 mm" in m.text for m in st.messages)
+    assert any("moved P0 of ear_left by 44 mm" in desktop_text(m) for m in st.messages)
     st = s.move_tool(c + [0.046, 0.0, 0.0], nz, end=True)  # a 2 mm nudge: nothing to say
-    assert not any("moved P0" in m.text for m in st.messages)
+    assert not any("moved P0" in desktop_text(m) for m in st.messages)
     s.undo()
     assert np.allclose(s.undo().tool_p0, c)  # each drag one undo step
 
@@ -153,7 +155,7 @@ def test_removing_a_new_roi_and_saving_both_undo(tmp_path: Path):
     make_store(path, n_frames=1, rois=False)
     w = LabelingWorkspace(path, prefetch=False)
     try:
-        s = w.open_session("alice")
+        s = LabelingSession(w, "alice")
         s.open(0)
         p = on_bump(0)
         st = s.click((0.0, 0.0, 0.0), p)
@@ -179,10 +181,10 @@ def test_removing_a_new_roi_and_saving_both_undo(tmp_path: Path):
 
 def test_skip_needs_no_placement_but_unsure_does(ws):
     w, ids = ws
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     s.open(0)
     st = s.mark("unsure", "hidden behind the head")
-    assert demos(w) == [] and any("place the tool first" in m.text for m in st.messages)
+    assert demos(w) == [] and any("place the tool first" in desktop_text(m) for m in st.messages)
     s.mark("skip", "no ear")
     (d,) = demos(w)
     assert d.status == "skip" and d.comment == "no ear" and not d.has_plane
@@ -195,7 +197,7 @@ def test_skip_needs_no_placement_but_unsure_does(ws):
 
 def test_next_unlabeled_finds_unsure_and_skipped_rois(ws):
     w, ids = ws
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     s.open(1)
     s.mark("skip")
     s.select_roi("ear_right")
@@ -211,19 +213,19 @@ def test_next_unlabeled_finds_unsure_and_skipped_rois(ws):
 
 def test_p0_outside_the_crop_sphere_is_flagged(ws):
     w, ids = ws
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     s.open(0)
     st = s.move_tool((-0.05, 0.0, 0.92 + 0.1), (0.0, 0.0, -1.0))
     assert not st.outside_crop
     st = s.move_tool((-0.05, 0.0, 0.92 + 0.16), (0.0, 0.0, -1.0))
-    assert st.outside_crop and any("crop sphere" in m.text for m in st.messages)
+    assert st.outside_crop and any("crop sphere" in desktop_text(m) for m in st.messages)
     st = s.move_tool((-0.05, 0.0, 0.92 + 0.17), (0.0, 0.0, -1.0))  # still outside: said once, not per update
     assert st.outside_crop and not st.messages
 
 
 def test_malformed_tool_poses_are_refused(ws):
     w, ids = ws
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     s.open(0)
     for p0, nz in (((1e308, -1e308, 1e308), (0, 0, 1)), ((0.1,), (0, 0, 1)), ((np.nan, 0, 0), (0, 0, 1)),
                    ((0, 0, 0.9), (0, 0, 0)), (("a", None, 1), (0, 0, 1)), ((0.0, 0.0, 50.0), (0, 0, 1))):
@@ -241,7 +243,7 @@ def test_round_two_reads_only_its_own_labels(tmp_path: Path):
         store.add_demonstration(ids[0], "ear_left", (0.02, 0.0, 0.9), (0, 0, -1), annotator="bob", round=2)
     w = LabelingWorkspace(path, round=2, seed=3, prefetch=False)
     try:
-        s = w.open_session("alice")
+        s = LabelingSession(w, "alice")
         st = s.open(w.index_of[ids[0]])
         assert all(r.status is None and r.p0 is None for r in st.rois)
         assert st.done == 0
@@ -259,7 +261,7 @@ def office(shared_data: Path, tmp_path_factory):
         fid = s.add_frame(read_path(shared_data / "kinect_frames" / "office1.pcd")[0].frame)
         s.add_roi(fid, "roi0", center=(0.0, 0.0, 2.0))
     w = LabelingWorkspace(path, prefetch=False)
-    sess = w.open_session("alice")
+    sess = LabelingSession(w, "alice")
     sess.open(0)
     yield sess
     w.close()
@@ -286,7 +288,7 @@ def test_clicks_through_points_of_a_real_frame_are_taken_from_near_and_far(offic
     edge = pts[np.argmax(pts[:, 0])]
     far = edge + [10 * tol, 0.0, 0.0]
     st = s.click(origin, far - origin)
-    assert any("missed the cloud" in m.text for m in st.messages)
+    assert any("missed the cloud" in desktop_text(m) for m in st.messages)
 
 
 def test_the_start_pose_is_the_mean_demonstrated_plane_blind_rounds_their_own(tmp_path: Path):
@@ -294,7 +296,7 @@ def test_the_start_pose_is_the_mean_demonstrated_plane_blind_rounds_their_own(tm
     ids = make_store(path)
     w = LabelingWorkspace(path, prefetch=False)
     try:
-        a = w.open_session("alice")
+        a = LabelingSession(w, "alice")
         st = a.open(0)
         center = w.rois(ids[0])["ear_left"]
         np.testing.assert_allclose(st.tool_p0, center)  # no label yet: today's rule
@@ -304,13 +306,13 @@ def test_the_start_pose_is_the_mean_demonstrated_plane_blind_rounds_their_own(tm
         np.testing.assert_allclose(st.tool_p0, w.rois(ids[1])[st.selected] + [0.01, 0.02, -0.03], atol=1e-12)
         np.testing.assert_allclose(st.tool_nz, nz, atol=1e-12)
         assert not st.tool_placed and not st.dirty
-        st = w.open_session("carol").open(1)  # round 1: everybody's labels count
+        st = LabelingSession(w, "carol").open(1)  # round 1: everybody's labels count
         np.testing.assert_allclose(st.tool_nz, nz, atol=1e-12)
     finally:
         w.close()
     w2 = LabelingWorkspace(path, round=2, prefetch=False)
     try:
-        b = w2.open_session("bob")
+        b = LabelingSession(w2, "bob")
         st = b.open(w2.order.index(ids[1]))
         c = w2.rois(ids[1])[st.selected]
         np.testing.assert_allclose(st.tool_p0, c)  # blind: never alice's round-1 plane
@@ -336,7 +338,7 @@ def test_on_real_ears_the_start_normal_is_near_the_experts(shared_data: Path, tm
     import_clouds(sorted((shared_data / "real_ears").glob("ear_*.ply"))[:30], path, annotator="expert")
     w = LabelingWorkspace(path, prefetch=False)
     try:
-        s = w.open_session("alice")
+        s = LabelingSession(w, "alice")
         off = []
         for i, fid in enumerate(w.order):
             (d,) = demos(w, frame_id=fid)
@@ -401,12 +403,12 @@ def test_names_bound_to_tokens_are_reserved(ws):
 
     w, ids = ws
     w.reserved_names = frozenset({"alice"})
-    s = w.open_session("guest")
+    s = LabelingSession(w, "guest")
     s.open(0)
     with pytest.raises(AnnotatorError, match="'alice' is bound to another person's token"):
         s.set_annotator("alice")
     assert s.annotator == "guest"
-    bound = w.open_session("alice", bound=True)
+    bound = LabelingSession(w, "alice", bound=True)
     bound.open(0)
     with pytest.raises(AnnotatorError, match="your token binds the name 'alice'"):
         bound.set_annotator("mallory")
@@ -418,19 +420,19 @@ def test_a_label_outside_its_rois_crop_sphere_is_refused(ws):
     from either front end. The rule lives in the session: save, mark, autosave on a frame
     switch or close all refuse a P0 outside the crop sphere, with a message."""
     w, ids = ws
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     st = s.open(0)
     center = np.asarray(next(r.center for r in st.rois if r.roi_id == st.selected))
     far = center + [0.0, 0.0, 0.5]
     s.move_tool(far, (0.0, 0.0, -1.0))
     st = s.save()
-    assert any("not saved" in m.text and "outside the 0.15 m crop sphere" in m.text for m in st.messages), st.messages
+    assert any("not saved" in desktop_text(m) and "outside the 0.15 m crop sphere" in desktop_text(m) for m in st.messages), st.messages
     st = s.mark("unsure")
-    assert not any("marked" in m.text for m in st.messages)
+    assert not any("marked" in desktop_text(m) for m in st.messages)
     s.next_frame()  # the autosave refuses it too
     s.close()
     assert demos(w, include_deleted=True) == []
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     s.open(0)
     inside = center + [0.0, 0.0, 0.149]
     s.move_tool(inside, (0.0, 0.0, -1.0))
@@ -448,12 +450,12 @@ def test_a_damaged_frame_file_is_skipped_with_a_notice(ws):
     data = bytearray(cloud.read_bytes())
     data[len(data) // 2] ^= 0x10
     cloud.write_bytes(bytes(data))
-    s = w.open_session("alice")
+    s = LabelingSession(w, "alice")
     s.open(0)
     st = s.next_frame()
     assert st.index == 2 and st.frame_id == w.order[2]
-    (note,) = [m for m in st.messages if "skipped" in m.text]
-    assert note.level == "warning" and w.order[1] in note.text and "damaged" in note.text
+    (note,) = [m for m in st.messages if "skipped" in desktop_text(m)]
+    assert note.level == "warning" and w.order[1] in desktop_text(note) and "damaged" in desktop_text(note)
     assert s.prev_frame().index == 0
     assert s.open(1).index == 2
 

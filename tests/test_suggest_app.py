@@ -15,7 +15,9 @@ import numpy as np
 import pytest
 
 from annotator.app.labeling import LabelingApp
-from annotator.app.workspace import LabelingWorkspace
+from annotator.app.wording import desktop_text
+from annotator.labeling.session import LabelingSession
+from annotator.labeling.workspace import LabelingWorkspace
 from annotator.errors import AnnotatorError
 from annotator.model.suggest import Suggestion
 from annotator.store import LabelStore, PredictionIn
@@ -54,7 +56,7 @@ def test_suggestions_open_only_where_the_labeler_has_no_label(store):
         s.add_demonstration(ids[0], "ear_left", (0.03, 0.0, 0.9), (0, 0, -1), annotator="bob", round=1)
     ws = LabelingWorkspace(path, prefetch=False, suggestions=suggestions(ids))
     try:
-        s = ws.open_session("alice")
+        s = LabelingSession(ws, "alice")
         st = s.open(0)
         assert st.selected == "ear_left" and st.suggestion == ("m1", 0.001, 0.01)  # bob's label is not alice's
         np.testing.assert_array_equal(st.tool_p0, [-0.05, 0.0, 0.91])
@@ -71,10 +73,10 @@ def test_a_suggestion_is_saved_only_when_accepted_or_adjusted(store):
     path, ids = store
     ws = LabelingWorkspace(path, prefetch=False, suggestions=suggestions(ids))
     try:
-        s = ws.open_session("alice")
+        s = LabelingSession(ws, "alice")
         s.open(0)
         st = s.save()
-        assert any("accept it (P)" in m.text for m in st.messages) and demos(path) == []
+        assert any("accept it (P)" in desktop_text(m) for m in st.messages) and demos(path) == []
         s.next_frame()  # no autosave of an untouched suggestion
         s.prev_frame()
         assert demos(path) == []
@@ -120,7 +122,7 @@ def test_the_export_counts_accepted_and_adjusted_suggestions_apart(store):
     path, ids = store
     ws = LabelingWorkspace(path, prefetch=False, suggestions=suggestions(ids))
     try:
-        s = ws.open_session("alice")
+        s = LabelingSession(ws, "alice")
         s.open(0)
         s.accept_suggestion()
         s.select_roi("ear_right")
@@ -158,7 +160,7 @@ def test_frame_switch_with_suggestions_costs_little(store):
     for name, sug in (("without", None), ("with", suggestions(ids))):
         ws = LabelingWorkspace(path, prefetch=False, suggestions=sug)
         try:
-            s = ws.open_session("alice")
+            s = LabelingSession(ws, "alice")
             for i in range(len(ids)):
                 s.open(i)  # warm the frame cache
             t0 = time.perf_counter()

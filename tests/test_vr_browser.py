@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from annotator.app.workspace import LabelingWorkspace
+from annotator.labeling.workspace import LabelingWorkspace
 from annotator.app.vr.server import CLOUD_MAGIC, VRFrontEnd, decode_cloud
 from annotator.store import LabelStore
 from test_vr_server import _store, cropped
@@ -239,7 +239,7 @@ def test_vr_label_with_emulated_quest(tmp_path: Path, artifacts_dir: Path):
                 cloud = next(m for m in p.received if isinstance(m, bytes))
                 assert cloud[:4] == CLOUD_MAGIC
                 pts, _, _ = decode_cloud(cloud)
-                np.testing.assert_array_equal(pts, ws.prepared(ids[0]).points)
+                np.testing.assert_array_equal(pts, ws.frames.prepared(ids[0]).points)
                 p.enter_vr()
 
                 expect_p0, expect_nz = p.grab_and_move("right", (0.04, -0.03, 0.05), 30.0)
@@ -397,7 +397,7 @@ def test_vr_trigger_adds_an_roi_where_the_ray_meets_the_cloud(tmp_path: Path):
         frame = cropped(src.load_frame(first), [r.center for r in src.rois(first)], CROP_M)
         fid = out.add_frame(frame, frame_id="bare")  # no ROI
     ws = LabelingWorkspace(path)
-    pts = ws.prepared(fid).points.astype(np.float64)
+    pts = ws.frames.prepared(fid).points.astype(np.float64)
     # a point on the surface the sensor saw: nearest to the sensor near the cloud's middle
     mid = np.median(pts, axis=0)
     near = np.linalg.norm(pts[:, :2] - mid[:2], axis=1) < 0.01

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 from annotator.app.vr.server import VRFrontEnd
-from annotator.app.workspace import LabelingWorkspace
+from annotator.labeling.workspace import LabelingWorkspace
 from annotator.model.suggest import Suggestion
 from annotator.store import LabelStore
 from test_vr_browser import ANNOTATOR, CROP_M, Page, _angle_deg, _latest, _m4, _need_browser, _only_own_server, _quat_mul

@@ -21,7 +21,7 @@ import pytest
 from websockets.exceptions import InvalidStatus
 from websockets.sync.client import connect
 
-from annotator.app.workspace import LabelingWorkspace
+from annotator.labeling.workspace import LabelingWorkspace
 from annotator.app.vr.server import STATIC_DIR, VRFrontEnd, decode_cloud, encode_cloud
 from annotator.app.vr.tls import self_signed_certificate, server_ssl_context
 from annotator.store import LabelStore
@@ -99,7 +99,7 @@ def test_protocol_label_save_next_and_errors(served):
     with _client(vr) as c:
         cloud = c.recv(timeout=20)
         pts, rgb, seq = decode_cloud(cloud)
-        prep = ws.prepared(ids[0])
+        prep = ws.frames.prepared(ids[0])
         np.testing.assert_array_equal(pts, prep.points)
         np.testing.assert_array_equal(rgb, prep.colors("rgb"))
         st = json.loads(c.recv(timeout=20))
@@ -304,7 +304,7 @@ def test_self_signed_certificate_and_https(tmp_path):
         with connect(f"wss://localhost:{vr.port}/ws", ssl=client_ctx, max_size=None,
                      origin=f"https://localhost:{vr.port}") as c:
             pts, _, _ = decode_cloud(c.recv(timeout=20))
-            assert len(pts) == len(ws.prepared(ids[0]).points)
+            assert len(pts) == len(ws.frames.prepared(ids[0]).points)
         # a client that does not trust the certificate is refused by TLS
         with pytest.raises(urllib.error.URLError):
             urllib.request.urlopen(vr.url(), context=ssl.create_default_context(), timeout=10)
@@ -381,7 +381,7 @@ def _sample_params(template: str) -> dict:
 def test_every_message_kind_is_worded_for_each_front_end():
     """Each kind of session message has a desktop and a VR wording; the VR one names the
     headset's controls and never a click, a drag or a key."""
-    from annotator.app.state import Message, Say
+    from annotator.labeling.state import Message, Say
     from annotator.app.vr.wording import VR, vr_text
     from annotator.app.wording import DESKTOP, desktop_text
 
@@ -389,7 +389,7 @@ def test_every_message_kind_is_worded_for_each_front_end():
     for kind in Say:
         params = _sample_params(DESKTOP[kind]) | _sample_params(VR[kind])
         m = Message("info", kind, params)
-        assert m.text == desktop_text(m)
+        assert desktop_text(m)
         assert not _DESKTOP_WORDS.search(vr_text(m)), (kind, vr_text(m))
     # where the desktop names a click, a drag or a key, the headset names its own controls
     for kind in Say:
@@ -397,7 +397,7 @@ def test_every_message_kind_is_worded_for_each_front_end():
             assert re.search(r"trigger|grip|thumbstick|\b[ABXY]\b|\bray\b|controller", VR[kind]), (kind, VR[kind])
     # the desktop keeps its words
     m = Message("warning", Say.SUGGESTION_NOT_ACCEPTED, {"roi": "ear_left", "model": "m1"})
-    assert m.text == "nothing saved: ear_left shows m1's suggestion; accept it (P) or move the tool first"
+    assert desktop_text(m) == "nothing saved: ear_left shows m1's suggestion; accept it (P) or move the tool first"
     assert "pull the trigger to accept it" in vr_text(m)
 
 

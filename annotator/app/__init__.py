@@ -1,2 +1,6 @@
-"""The web app: labeling (``labeling``), review (``review``), and what they share: scene drawing
-(``scene``) and the frame cache (``frames``). Import the submodules directly; this package imports nothing heavy."""
+"""The web front ends on viser: the desktop labeling app (``labeling``, with ``camera``,
+``editor``, ``frame_list``, ``agreement``, ``wording``), the review app (``review``,
+``review_data``), the VR page (``vr``), what they share for drawing (``scene``, ``views``,
+``palette``) and serving safely (``shell``, ``_guard``, ``_filter``, ``_security``). The
+labeling rules they draw live below, in :mod:`annotator.labeling`. Import the submodules
+directly; this package imports nothing heavy."""

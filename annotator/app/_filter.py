@@ -13,7 +13,8 @@ from typing import Any, Callable, Iterable, Union, get_args, get_origin, get_typ
 
 
 
-from annotator.app._security import MAX_COMMENT, BadMessage, RejectLog, _plain, _vector, valid_pose, valid_ray
+from annotator.app._security import RejectLog, _plain, _vector, valid_pose, valid_ray
+from annotator.labeling.validate import MAX_COMMENT, BadMessage
 
 __all__ = ["BLOCKED_MESSAGES", "MessageFilter", "UndecodableMessage", "filter_messages"]
 

@@ -19,7 +19,8 @@ from urllib.parse import parse_qs, urlsplit
 
 
 from annotator.app._filter import MessageFilter, _websockets_server_of, filter_messages
-from annotator.app._security import LOOPBACK_NAMES, BadMessage, RejectLog, SecurityConfigError, _plain, valid_name
+from annotator.app._security import LOOPBACK_NAMES, RejectLog, SecurityConfigError, _plain
+from annotator.labeling.validate import BadMessage, valid_name
 
 __all__ = ["ServerGuard", "parse_token_args", "secure_server"]
 

@@ -17,8 +17,9 @@ module holds the text and the validators, :mod:`annotator.app._guard` who may co
   annotator names (``--token NAME=SECRET``): :meth:`ServerGuard.who` /
   :meth:`ServerGuard.annotator_of` say under which name a session may write.
 - **Incoming values.** Pure validators for what a browser sends (:func:`valid_pose`,
-  :func:`valid_ray`, :func:`valid_point_near`, :func:`valid_name`, :func:`valid_comment`): each
-  returns a clean value or raises :class:`BadMessage` with a one-line reason, which
+  :func:`valid_ray`, :func:`valid_point_near`; names and comments:
+  :mod:`annotator.labeling.validate`): each returns a clean value or raises
+  :class:`~annotator.labeling.validate.BadMessage` with a one-line reason, which
   :class:`RejectLog` logs, rate-limited, one line per rejected message.
 
 See docs/security.md for the threat model, the decisions (e.g. a handshake without ``Origin``)
@@ -40,13 +41,11 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from annotator.errors import AnnotatorError
+from annotator.labeling.validate import BIDI_CONTROLS, BadMessage
 
 __all__ = [
     "LOOPBACK_NAMES",
-    "MAX_NAME",
-    "MAX_COMMENT",
     "MAX_COORD",
-    "BadMessage",
     "SecurityConfigError",
     "md_text",
     "md_code",
@@ -54,8 +53,6 @@ __all__ = [
     "valid_pose",
     "valid_ray",
     "valid_point_near",
-    "valid_name",
-    "valid_comment",
     "RejectLog",
 ]
 
@@ -63,16 +60,8 @@ __all__ = [
 #: and also 127.0.0.2: it is not one of these names) counts as network use and needs a token.
 LOOPBACK_NAMES = ("127.0.0.1", "localhost", "::1")
 
-#: Longest annotator name (characters) a client may send.
-MAX_NAME = 64
-#: Longest comment (characters) a client may send.
-MAX_COMMENT = 2000
 #: No coordinate a client sends may exceed this (metres); clouds are a few metres across.
 MAX_COORD = 1.0e3
-
-
-class BadMessage(AnnotatorError, ValueError):
-    """A value a client sent was refused; ``str(exc)`` is a one-line reason naming the field."""
 
 
 class SecurityConfigError(AnnotatorError, ValueError):
@@ -86,8 +75,7 @@ class SecurityConfigError(AnnotatorError, ValueError):
 _ASCII_PUNCT = frozenset("!\"#$%&'()*+,-./:;<=>?@[\\]^_`{|}~")
 # Characters that could break the line / block structure or spoof the text's direction:
 # C0/C1 controls, DEL, the Unicode line/paragraph separators and the bidi embedding/override/
-# isolate controls.
-_BIDI = frozenset("\u200e\u200f\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069\u061c")
+# isolate controls (BIDI_CONTROLS).
 
 
 def _plain(s: object, max_len: int | None) -> str:
@@ -100,7 +88,7 @@ def _plain(s: object, max_len: int | None) -> str:
     for ch in text:
         if ch in "\t\n\r\x0b\x0c\u2028\u2029\x85":
             out.append(" ")
-        elif ch in _BIDI or unicodedata.category(ch) == "Cc":
+        elif ch in BIDI_CONTROLS or unicodedata.category(ch) == "Cc":
             out.append("\ufffd")
         else:
             out.append(ch)
@@ -219,36 +207,6 @@ def valid_point_near(p: Any, cloud_bbox: Any, margin: float) -> np.ndarray:
         dist = float(np.linalg.norm(np.maximum(0.0, np.maximum(box[0] - q, q - box[1]))))
         raise BadMessage(f"position: {dist:.3g} m away from the cloud (more than {margin:g} m)")
     return q
-
-
-def _text(value: Any, what: str, cap: int) -> str:
-    if not isinstance(value, str):
-        raise BadMessage(f"{what}: expected text, got {type(value).__name__}")
-    if len(value) > cap:
-        raise BadMessage(f"{what}: {len(value)} characters, more than the {cap} allowed")
-    return value
-
-
-def valid_name(value: Any, what: str = "annotator") -> str:
-    """An annotator name from a client -> the stripped name: text of 1 to ``MAX_NAME``
-    characters, no control or bidi characters."""
-    name = _text(value, what, MAX_NAME).strip()
-    if not name:
-        raise BadMessage(f"{what}: empty")
-    bad = next((ch for ch in name if ch in _BIDI or unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp")), None)
-    if bad is not None:
-        raise BadMessage(f"{what}: contains the control character U+{ord(bad):04X}")
-    return name
-
-
-def valid_comment(value: Any, what: str = "comment") -> str:
-    """A comment from a client -> the comment with trailing whitespace removed: text of at most
-    ``MAX_COMMENT`` characters; control characters other than newline and tab refused."""
-    text = _text(value, what, MAX_COMMENT)
-    bad = next((ch for ch in text if ch not in "\n\t" and (ch in _BIDI or unicodedata.category(ch) == "Cc")), None)
-    if bad is not None:
-        raise BadMessage(f"{what}: contains the control character U+{ord(bad):04X}")
-    return text.rstrip()
 
 
 class RejectLog:

@@ -7,8 +7,8 @@ from typing import Any, Callable
 import numpy as np
 
 from annotator.app import views
-from annotator.app.session import CLICK_SPACINGS
-from annotator.app.tool import pick_point
+from annotator.labeling.session import CLICK_SPACINGS
+from annotator.labeling.picking import pick_point
 
 __all__ = ["DesktopCamera", "apply_view", "view_shape"]
 
@@ -40,7 +40,7 @@ def apply_view(client: Any, view: views.View) -> None:
 
 class DesktopCamera:
     """One browser's camera (``client.camera``), framing what ``state()`` (the session's
-    latest :class:`~annotator.app.state.SessionState`) shows."""
+    latest :class:`~annotator.labeling.state.SessionState`) shows."""
 
     def __init__(self, client: Any, state: Callable[[], Any], dpr: float = 1.0) -> None:
         self.client = client

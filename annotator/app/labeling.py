@@ -1,8 +1,8 @@
-"""The desktop labeling app: a viser front end on :mod:`annotator.app.session`.
+"""The desktop labeling app: a viser front end on :mod:`annotator.labeling.session`.
 
 One :class:`LabelingApp` per process serves one store (a
-:class:`~annotator.app.session.LabelingWorkspace`) to many browsers. Each browser gets a
-:class:`DesktopClient`: its own :class:`~annotator.app.session.LabelingSession`, GUI, scene
+:class:`~annotator.labeling.workspace.LabelingWorkspace`) to many browsers. Each browser gets a
+:class:`DesktopClient`: its own :class:`~annotator.labeling.session.LabelingSession`, GUI, scene
 nodes and ordered worker. The client only draws the session's state and turns browser events
 into session calls; what is saved, and when, is the session's business.
 
@@ -25,11 +25,13 @@ from annotator.app.camera import DesktopCamera
 from annotator.app.editor import PlaneEditor
 from annotator.app.frame_list import FrameList
 from annotator.app.palette import PALETTE
-from annotator.app.session import LabelingSession
-from annotator.app.state import SessionState
-from annotator.app.workspace import DECIDED, LabelingWorkspace
+from annotator.labeling.session import LabelingSession
+from annotator.labeling.state import DECIDED, SessionState
+from annotator.labeling.workspace import LabelingWorkspace
 from annotator.app.shell import ClientWorker, make_server, on_event
+from annotator.app.wording import desktop_text
 from annotator.errors import AnnotatorError
+from annotator.model.crop import DEFAULT_RADIUS_M
 from annotator.model.detector import SAME_EAR_M
 
 __all__ = ["HOTKEYS", "LabelingApp", "DesktopClient"]
@@ -79,7 +81,7 @@ class LabelingApp:
         host: str = "127.0.0.1",
         port: int = 8080,
         seed: int = 0,
-        crop_radius_m: float = scene_draw.CROP_RADIUS_M,
+        crop_radius_m: float = DEFAULT_RADIUS_M,
         cache_frames: int = 8,
         prefetch: bool = True,
         verbose: bool = False,
@@ -178,7 +180,7 @@ class DesktopClient:
         self.app = app
         self.client = client
         self.worker = ClientWorker(client, f"annotator-client{client.client_id}")
-        self.session: LabelingSession = app.workspace.open_session(annotator or app.annotator, bound=bound)
+        self.session: LabelingSession = LabelingSession(app.workspace, annotator or app.annotator, bound=bound)
         #: The browser's token binds its name: it cannot label as anyone else.
         self.bound = bound
         self.state: SessionState | None = None
@@ -382,7 +384,7 @@ class DesktopClient:
                 self.camera.preset("sensor")
         for m in st.messages:
             if m.level in ("warning", "error"):
-                self.notify("Not done" if m.level == "warning" else "Error", m.text, color="orange" if m.level == "warning" else "red")
+                self.notify("Not done" if m.level == "warning" else "Error", desktop_text(m), color="orange" if m.level == "warning" else "red")
         self.frame_list.refresh()
 
     def _draw_cloud(self, st: SessionState) -> None:
@@ -449,7 +451,7 @@ class DesktopClient:
         self.md_status.content = (
             f"### Frame {st.index + 1} / {st.n_frames}\n{md_code(st.frame_id)} · {labeled} · {marker}\n\nROIs: {roi_txt}"
         )
-        self.md_message.content = "\n\n".join(f"{'⚠ ' if m.level != 'info' else ''}{md_text(m.text)}" for m in st.messages)
+        self.md_message.content = "\n\n".join(f"{'⚠ ' if m.level != 'info' else ''}{md_text(desktop_text(m))}" for m in st.messages)
         self.md_progress.content = (
             f"**{st.done} of {st.total} labeled** · annotator {md_code(st.annotator)}, round {st.round}"
         )

@@ -29,7 +29,7 @@ from annotator.app._guard import parse_token_args, secure_server
 from annotator.app._security import md_text
 from annotator.app.editor import MESH_OPACITY, PlaneEditor
 from annotator.app.palette import PALETTE
-from annotator.app.frames import FrameCache
+from annotator.labeling.frames import FrameCache
 from annotator.app.review_data import (
     DISC_RADIUS_M, HOTKEYS, NO_SPLIT, SORTS, ReviewData, ReviewSample, ReviewView, key_text, sample_sphere,
 )
@@ -275,14 +275,14 @@ class ReviewClient:
         self.color_mode = mode
         self.color_dropdown.value = "Depth" if mode == "depth" else "RGB"
         if self.cloud is not None and self._cloud_frame is not None:
-            self.cloud.colors = self.app.prepared(self._cloud_frame).colors(mode)
+            self.cloud.colors = self.app.frames.prepared(self._cloud_frame).colors(mode)
 
     def toggle_color(self) -> None:
         self.set_color_mode("rgb" if self.color_mode == "depth" else "depth")
 
     def set_point_size(self, size_m: float) -> None:
         if self._cloud_frame is not None and self.point_size is None:
-            auto = self._auto_size(self.app.prepared(self._cloud_frame))
+            auto = self._auto_size(self.app.frames.prepared(self._cloud_frame))
             if abs(size_m - round(auto * 2000) / 2000.0) < 1e-9:
                 return  # the slider echoing the automatic size
         self.point_size = float(size_m)
@@ -370,7 +370,7 @@ class ReviewClient:
         self._cloud_frame = want
         if want is None:
             return
-        frame = self.app.prepared(want)
+        frame = self.app.frames.prepared(want)
         size = self.point_size if self.point_size is not None else self._auto_size(frame)
         if self.point_size is None:
             self.size_slider.value = round(size * 2000) / 2.0  # mm, on the slider's 0.5 mm steps
@@ -386,10 +386,10 @@ class ReviewClient:
         samples = self.app.data.samples
         for p in (pos + 1, pos - 1):
             if 0 <= p < len(self.view.rows) and samples[self.view.rows[p]].has_cloud:
-                self.app.prefetch(samples[self.view.rows[p]].frame_id)
+                self.app.frames.prefetch(samples[self.view.rows[p]].frame_id)
 
 
-class ReviewApp(FrameCache):
+class ReviewApp:
     """The review web app over a :class:`ReviewData`. ``clients`` maps client id -> its
     :class:`ReviewClient`. The server binds ``host`` (127.0.0.1 unless told otherwise) on
     ``port`` (0 = a free port; see :attr:`port` and :meth:`url`), behind the labeling app's
@@ -407,7 +407,8 @@ class ReviewApp(FrameCache):
         self.histogram = data.histogram_image()
         self.has_scissor_mesh = scene_draw.SCISSOR_GLB.is_file()
         self.clients: dict[int, ReviewClient] = {}
-        FrameCache.__init__(self, cache_frames, thread_name="review-prefetch")
+        #: The prepared frames (an LRU cache with a prefetch thread).
+        self.frames = FrameCache(self._read_frame, cache_frames, thread_name="review-prefetch")
         self.server = None
         try:
             self.server = make_server(host, port, verbose=verbose, hooks=hooks)
@@ -416,7 +417,7 @@ class ReviewApp(FrameCache):
         except BaseException:
             if self.server is not None:
                 self.server.stop()
-            self._stop_prefetch()
+            self.frames.close()
             raise
         self.server.scene.set_up_direction((0.0, -1.0, 0.0))
         self.server.on_client_connect(self._on_connect)
@@ -457,7 +458,7 @@ class ReviewApp(FrameCache):
         try:
             self.server.stop()
         finally:
-            self._stop_prefetch()
+            self.frames.close()
 
 
 def serve_review(

@@ -19,31 +19,25 @@ import numpy as np
 
 from annotator.app.palette import PALETTE, rim_color
 from annotator.errors import AnnotatorError
+from annotator.labeling.frames import cloud_origin, depth_colors, relative_float16
 from annotator.model.crop import DEFAULT_RADIUS_M
 
 if TYPE_CHECKING:  # pragma: no cover
     import viser
 
 __all__ = [
-    "CROP_RADIUS_M",
     "SCISSOR_GLB",
     "PlaneNodes",
     "cloud_colors",
-    "depth_colors",
-    "cloud_origin",
     "draw_cloud",
     "draw_crop_sphere",
     "draw_plane",
     "draw_rim",
     "draw_tool",
-    "relative_float16",
     "remove_nodes",
     "scissor_glb_bytes",
 ]
 
-#: Radius (m) of the crop sphere the model sees around an ROI centre (paper section 2.4): the
-#: crop spec's default; a store labelled for another training set draws that set's radius.
-CROP_RADIUS_M = DEFAULT_RADIUS_M
 #: The scissor mesh, package data of ``annotator`` (tool frame: origin = P0, +z = nz, metres).
 SCISSOR_GLB = Path(__file__).resolve().parents[1] / "assets" / "scissors.glb"
 
@@ -61,32 +55,6 @@ def scissor_glb_bytes(path: Path = SCISSOR_GLB) -> bytes:
         ) from exc
 
 
-def depth_colors(points: np.ndarray, lo: float | None = None, hi: float | None = None) -> np.ndarray:
-    """(N,3) uint8 colours by depth z (m): near = yellow, far = purple (a viridis-like ramp).
-
-    ``lo``/``hi`` default to the 2nd and 98th percentile of z, so flying pixels don't squash
-    the ramp. Non-finite points get grey.
-    """
-    z = np.asarray(points, dtype=np.float32)[:, 2]
-    finite = np.isfinite(z)
-    if lo is None or hi is None:
-        if finite.any():
-            p_lo, p_hi = np.percentile(z[finite], [2.0, 98.0])
-        else:
-            p_lo, p_hi = 0.0, 1.0
-        lo = float(p_lo) if lo is None else lo
-        hi = float(p_hi) if hi is None else hi
-    t = np.clip((np.nan_to_num(z, nan=hi) - lo) / max(hi - lo, 1e-6), 0.0, 1.0)
-    # Piecewise-linear viridis approximation, reversed so near points are bright.
-    stops = np.array([[253, 231, 37], [94, 201, 98], [33, 145, 140], [59, 82, 139], [68, 1, 84]], dtype=np.float32)
-    pos = t * (len(stops) - 1)
-    i = np.minimum(pos.astype(np.int64), len(stops) - 2)
-    f = (pos - i)[:, None]
-    rgb = stops[i] * (1.0 - f) + stops[i + 1] * f
-    rgb[~finite] = 128.0
-    return rgb.astype(np.uint8)
-
-
 def cloud_colors(points: np.ndarray, colors: np.ndarray | None, mode: str = "rgb") -> np.ndarray:
     """Colours to draw: the cloud's own RGB (``mode="rgb"``, falling back to depth where the
     cloud has none) or by depth (``mode="depth"``). (N,3) uint8."""
@@ -95,21 +63,6 @@ def cloud_colors(points: np.ndarray, colors: np.ndarray | None, mode: str = "rgb
     if mode == "rgb" and colors is not None:
         return np.ascontiguousarray(colors, dtype=np.uint8)
     return depth_colors(points)
-
-
-def cloud_origin(points: np.ndarray) -> np.ndarray:
-    """The point (3,) m a cloud is sent relative to: the middle of its bounding box, so that
-    float16 positions (10-bit mantissa) keep ~0.5 mm within 2 m of it (a Kinect's own depth
-    noise is several mm there). The origin (0, 0, 0) for an empty cloud."""
-    pts = np.asarray(points, dtype=np.float32)
-    if len(pts) == 0:
-        return np.zeros(3)
-    return (pts.min(axis=0).astype(np.float64) + pts.max(axis=0)) / 2.0
-
-
-def relative_float16(points: np.ndarray, origin: np.ndarray) -> np.ndarray:
-    """(N,3) float16 positions of ``points`` (m) relative to ``origin``, as the browser gets them."""
-    return (np.asarray(points, dtype=np.float32) - np.asarray(origin, dtype=np.float32)).astype(np.float16)
 
 
 def draw_cloud(
@@ -297,7 +250,7 @@ def draw_crop_sphere(
     name: str,
     center: np.ndarray,
     *,
-    radius: float = CROP_RADIUS_M,
+    radius: float = DEFAULT_RADIUS_M,
     color: tuple[int, int, int] = PALETTE["crop"],
 ) -> Any:
     """The crop sphere (default 0.15 m, what the model sees) as a wireframe of three circles."""

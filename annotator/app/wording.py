@@ -1,6 +1,6 @@
 """The desktop app's wording of the session's messages (mouse and keyboard: clicks, drags, keys).
 
-Each :class:`~annotator.app.state.Say` kind has one template, formatted with the message's
+Each :class:`~annotator.labeling.state.Say` kind has one template, formatted with the message's
 parameters. The VR page words the same kinds for its controllers in
 :mod:`annotator.app.vr.wording`; a kind without a template in either is a bug (a test checks)."""
 
@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Mapping
 
-from annotator.app.state import Message, Say
+from annotator.labeling.state import Message, Say
 
 __all__ = ["DESKTOP", "desktop_text", "word"]
 

@@ -3,9 +3,8 @@
 It runs beside viser's server in the same process, on its own port, with the ``websockets``
 library that viser itself uses (viser's HTTP handler is a closure with no hook for extra paths).
 Routes: ``/`` the page, ``/vr.js`` the built page module (three.js inside), ``/scissors.glb`` the
-tool mesh, ``/ws`` the websocket. Each websocket gets its own
-:class:`~annotator.app.session.LabelingSession` (``source="vr"``) and one worker thread that
-runs its calls in order, so the rules live in the session, never here.
+tool mesh, ``/ws`` the websocket. Each websocket gets its own :class:`LabelingSession` (``source="vr"``)
+and one worker thread that runs its calls in order, so the rules live in the session, never here.
 
 Messages. Page -> server: JSON ``{"op": NAME, ...}`` (see :data:`OPS`). Server -> page: JSON
 ``{"type": "state", ...}`` after every call (:func:`state_message`), ``{"type": "error",
@@ -32,10 +31,12 @@ from typing import Any, Callable
 import numpy as np
 
 from annotator.app._guard import ServerGuard, _peer
-from annotator.app._security import LOOPBACK_NAMES, MAX_COORD, RejectLog, valid_comment
+from annotator.app._security import LOOPBACK_NAMES, MAX_COORD, RejectLog
 from annotator.app.vr.wording import vr_text
 from annotator.app.vr._limits import ConnectionLimits, SlowReader, send_or_drop
 from annotator.errors import AnnotatorError
+from annotator.labeling.session import LabelingSession
+from annotator.labeling.validate import valid_comment
 
 __all__ = ["CLOUD_MAGIC", "OPS", "STATIC_DIR", "VRFrontEnd", "decode_cloud", "encode_cloud", "state_message"]
 
@@ -230,8 +231,8 @@ class _Client:
 class VRFrontEnd:
     """Serves the WebXR page on ``host:port`` (port 0: a free one) for ``workspace``.
 
-    ``workspace``: the server's :class:`~annotator.app.session.LabelingWorkspace`; every headset
-    that connects gets ``workspace.open_session(name, source="vr")``, ``name`` being the one its
+    ``workspace``: the server's :class:`~annotator.labeling.workspace.LabelingWorkspace`; every headset
+    that connects gets ``LabelingSession(workspace, name, source="vr")``, ``name`` being the one its
     token is bound to, else ``annotator``. ``ssl_context``: a server TLS context (``--https``;
     see :mod:`annotator.app.vr.tls`), None for plain http. ``guard``: the viser server's
     :class:`~annotator.app._guard.ServerGuard` (from ``secure_server``): this port then asks
@@ -393,7 +394,7 @@ class VRFrontEnd:
             name = self.annotator
             if self.guard is not None:
                 name = self.guard.who(self.guard.request_token(ws.request)) or name
-            session = await loop.run_in_executor(worker, lambda: self.workspace.open_session(name, source="vr"))
+            session = await loop.run_in_executor(worker, lambda: LabelingSession(self.workspace, name, source="vr"))
             client = _Client(self, session, worker)
             self.clients.append(client)
             first = await loop.run_in_executor(worker, lambda: client.messages_for(_current_state(session)))

@@ -4,7 +4,7 @@ drags or keys. The controls named here are the page's (``src/main.js``, docs/vr.
 
 from __future__ import annotations
 
-from annotator.app.state import Message, Say
+from annotator.labeling.state import Message, Say
 from annotator.app.wording import DESKTOP, word
 
 __all__ = ["VR", "vr_text"]

@@ -1,13 +1,45 @@
-"""Click picking, free of viser: which cloud point a click ray means, and where a new ROI
-goes. Positions are metres in the cloud's camera frame. (The tool's drag handles are in
-:mod:`annotator.app.editor`.)"""
+"""Click picking: which cloud point a click ray means, where a new ROI goes, and the checks of
+a ray or a tool pose a front end sends. Positions are metres in the cloud's camera frame. (The
+tool's drag handles are in :mod:`annotator.app.editor`.)"""
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
+__all__ = ["as_pose", "as_ray", "pick_point", "roi_center_near"]
 
-__all__ = ["pick_point", "roi_center_near"]
+
+def _two_vectors(a: Any, b: Any) -> tuple[np.ndarray, np.ndarray] | None:
+    try:
+        return np.asarray(a, dtype=np.float64).reshape(3), np.asarray(b, dtype=np.float64).reshape(3)
+    except (TypeError, ValueError):
+        return None
+
+
+def as_ray(origin: Any, direction: Any) -> tuple[np.ndarray, np.ndarray] | str:
+    """A click ray as float64 (3,) origin and direction (any length, not zero), or why it is
+    malformed."""
+    ray = _two_vectors(origin, direction)
+    if ray is None:
+        return "ray not 3 numbers"
+    o, d = ray
+    if not (np.all(np.isfinite(o)) and np.all(np.isfinite(d))) or not np.linalg.norm(d) > 0:
+        return "ray not finite"
+    return o, d
+
+
+def as_pose(p0: Any, nz: Any) -> tuple[np.ndarray, np.ndarray] | str:
+    """A tool pose as float64 (3,) P0 (m) and unit nz, or why it is malformed."""
+    pose = _two_vectors(p0, nz)
+    if pose is None:
+        return "not 3 numbers each"
+    p, n = pose
+    norm = float(np.linalg.norm(n)) if np.all(np.isfinite(n)) else 0.0
+    if not np.all(np.isfinite(p)) or not norm > 1e-9:
+        return "not finite"
+    return p, n / norm
 
 
 def pick_point(

@@ -1,5 +1,5 @@
 """The labeling rules, free of any UI: one :class:`LabelingSession` per browser or headset, on
-the server's one :class:`~annotator.app.workspace.LabelingWorkspace` (the store side).
+the server's one :class:`~annotator.labeling.workspace.LabelingWorkspace` (the store side).
 
 A front end (the viser desktop app, the WebXR page) only draws :class:`SessionState` and turns
 its events into session calls; every rule about what is saved lives here:
@@ -15,7 +15,7 @@ its events into session calls; every rule about what is saved lives here:
   (consecutive moves until :meth:`LabelingSession.end_move`), a save (undone by appending the
   previous version to the store's append-only history).
 - Blindness: a session reads only its own annotator's labels of its own round; rounds >= 2 show
-  the frames in a seeded shuffle (:func:`~annotator.app.workspace.frame_order`).
+  the frames in a seeded shuffle (:func:`~annotator.labeling.workspace.frame_order`).
 - A model's suggestion (round 1) is a starting pose, never a label: it is saved only when
   accepted (:meth:`accept_suggestion`) or moved, with provenance saying which.
 
@@ -25,21 +25,20 @@ not thread-safe (a front end serialises them); the workspace serialises store ac
 
 from __future__ import annotations
 
-import collections
 from typing import Any, Iterable
 
 import numpy as np
 
-from annotator.app._security import BadMessage, valid_comment, valid_name
-from annotator.app.frames import PreparedFrame
-from annotator.app._suggest import Suggestions
-from annotator.app._undo import Edit, UndoRedo, Working
-from annotator.app.state import Message, RoiView, Say, SessionState
-from annotator.app.tool import pick_point, roi_center_near
-from annotator.app.workspace import DECIDED, LabelingWorkspace, default_normal
 from annotator.errors import AnnotatorError
+from annotator.labeling.frames import PreparedFrame
+from annotator.labeling.picking import as_pose, as_ray, pick_point, roi_center_near
+from annotator.labeling.state import DECIDED, Message, RoiView, Say, SessionState
+from annotator.labeling.suggestions import Suggestions
+from annotator.labeling.undo import Edit, UndoHistory, Working
+from annotator.labeling.validate import BadMessage, check_annotator, valid_comment
+from annotator.labeling.workspace import LabelingWorkspace
 
-__all__ = ["CLICK_SPACINGS", "LabelingSession", "default_normal"]
+__all__ = ["CLICK_SPACINGS", "LabelingSession"]
 
 #: A click ray must pass within this many median point spacings of a cloud point to count.
 CLICK_SPACINGS = 3.0
@@ -50,19 +49,16 @@ MAX_TOOL_DISTANCE_M = 2.0
 PROVENANCE = "annotator serve"
 
 
-def check_annotator(name: object) -> str:
-    """A clean annotator name (:func:`~annotator.app._security.valid_name`), else AnnotatorError."""
-    try:
-        return valid_name(name)
-    except BadMessage as exc:
-        raise AnnotatorError(f"annotator name: {exc}") from None
-
-
-class LabelingSession(UndoRedo, Suggestions):
+class LabelingSession:
     """One labeler's state on a workspace: the open frame, its ROIs' working planes, the
-    selection, undo / redo. Every public call returns the new :class:`SessionState`."""
+    selection; the parts it owns: :attr:`history` (undo / redo, an :class:`UndoHistory`) and
+    :attr:`suggestions` (the model's). Every public call returns the new :class:`SessionState`.
 
-    def __init__(self, workspace: LabelingWorkspace, annotator: str, *, source: str = "desktop") -> None:
+    ``source`` names the front end in the labels' provenance ("annotator serve" for the
+    desktop, "annotator serve (vr)" ...); ``bound``: the browser's token binds the session to
+    ``annotator`` (it may not switch names)."""
+
+    def __init__(self, workspace: LabelingWorkspace, annotator: str, *, source: str = "desktop", bound: bool = False) -> None:
         self.ws = workspace
         self.annotator = check_annotator(annotator)
         self.source = source
@@ -73,15 +69,14 @@ class LabelingSession(UndoRedo, Suggestions):
         self.working: dict[str, Working] = {}
         self.selected: str | None = None
         self.adding_roi = False
-        self._undo: dict[str, list[Edit]] = collections.defaultdict(list)
-        self._redo: dict[str, list[Edit]] = collections.defaultdict(list)
-        self._moving = False
-        self._was_outside = False
+        self.history = UndoHistory(self, workspace)
+        self.suggestions = Suggestions(workspace.suggestions)
+        self._moving = self._was_outside = False
         self._messages: list[Message] = []
         self._version = 0
         self._state: SessionState | None = None
         self.closed = False
-        self.bound = False  # the browser's token binds self.annotator (set by open_session)
+        self.bound = bool(bound)
 
     # ---- state ------------------------------------------------------------------------------
     @property
@@ -118,10 +113,10 @@ class LabelingSession(UndoRedo, Suggestions):
             annotator=self.annotator, round=self.ws.round, index=self.index, n_frames=len(self.ws.order),
             frame_id=self.frame_id, frame=self.frame, rois=rois, selected=self.selected,
             tool_p0=None if w is None else w.p0.copy(), tool_nz=None if w is None else w.nz.copy(),
-            tool_placed=bool(w is not None and w.placed), suggestion=self._suggestion_info(w), dirty=any(x.dirty for x in self.working.values()),
+            tool_placed=bool(w is not None and w.placed), suggestion=self.suggestions.shown(self.frame_id, self.selected, w), dirty=any(x.dirty for x in self.working.values()),
             adding_roi=self.adding_roi, outside_crop=outside, crop_radius_m=self.ws.crop_radius_m,
             crop_center=None if center is None else np.asarray(center).copy(), done=done, total=total,
-            can_undo=bool(self._undo.get(self.frame_id)), can_redo=bool(self._redo.get(self.frame_id)),
+            can_undo=self.history.can_undo(), can_redo=self.history.can_redo(),
             messages=tuple(self._messages), version=self._version,
         )
         self._messages = []
@@ -149,12 +144,12 @@ class LabelingSession(UndoRedo, Suggestions):
         for frame_id, reason in skipped:
             self._say(Say.FRAME_SKIPPED, "warning", frame=frame_id, reason=reason)
         self.index, self.frame_id = index, fid
-        self.working = {rid: self._from_store(rid, c) for rid, c in self.ws.rois(fid).items()}
+        self.working = {rid: self.stored_pose(rid) for rid in self.ws.rois(fid)}
         self.selected = next((r for r, w in self.working.items() if w.status not in DECIDED), next(iter(self.working), None))
         self.adding_roi = False
         self._moving = False
         if n > 1:  # the frame a labeler likely opens next (after the last: the first, as U wraps)
-            self.ws.prefetch(self.ws.order[(index + 1) % n])
+            self.ws.frames.prefetch(self.ws.order[(index + 1) % n])
         return self._publish()
 
     def next_frame(self) -> SessionState:
@@ -176,27 +171,23 @@ class LabelingSession(UndoRedo, Suggestions):
         self._say(Say.NONE_LEFT, what=what, annotator=self.annotator, round=int(self.ws.round))
         return self._publish()
 
-    def _from_store(self, roi_id: str, center: np.ndarray) -> Working:
-        w = self._saved(roi_id, center)
-        sug = self.ws.suggestions.get((self.frame_id, roi_id))
-        if sug is not None and w.status is None and not w.placed:
-            return Working(np.asarray(sug.p0, dtype=np.float64).copy(), np.asarray(sug.nz, dtype=np.float64).copy(),
-                           suggested=str(sug.model))
-        return w
-
-    def _saved(self, roi_id: str, center: np.ndarray) -> Working:
+    def stored_pose(self, roi_id: str) -> Working:
+        """What ROI ``roi_id`` of the open frame shows from the store: this annotator's label
+        (its plane, or its status on the starting pose), else the model's suggestion, else the
+        starting pose."""
         d = self.ws.label(self.frame_id, roi_id, self.annotator)
         if d is not None and d.status != "deleted":
             if d.has_plane:
                 return Working(np.array(d.p0, dtype=np.float64), np.array(d.nz, dtype=np.float64), True, False, d.status, d.comment)
-            return self._start(center, d.status, d.comment)
-        return self._start(center)
+            return self.start_pose(roi_id, d.status, d.comment)
+        return self.suggestions.opening(self.frame_id, roi_id, self.start_pose(roi_id))
 
-    def _start(self, center: np.ndarray, status: str | None = None, comment: str = "") -> Working:
-        """The starting pose of an ROI nobody placed (the workspace's mean demonstrated plane,
-        else the ROI centre and :func:`default_normal`): not placed, not dirty."""
+    def start_pose(self, roi_id: str, status: str | None = None, comment: str = "") -> Working:
+        """The starting pose of ROI ``roi_id`` of the open frame, nobody having placed it (the
+        workspace's mean demonstrated plane, else the ROI centre and
+        :func:`~annotator.labeling.workspace.default_normal`): not placed, not dirty."""
         assert self.frame is not None
-        p0, nz = self.ws.start_plane(center, self.frame.centroid, self.annotator)
+        p0, nz = self.ws.start_plane(self.ws.rois(self.frame_id)[roi_id], self.frame.centroid, self.annotator)
         return Working(p0, nz, False, False, status, comment)
 
     # ---- placing and moving -------------------------------------------------------------------
@@ -207,16 +198,11 @@ class LabelingSession(UndoRedo, Suggestions):
         self._require_frame()
         assert self.frame is not None
         self.end_move()
-        try:
-            o = np.asarray(origin, dtype=np.float64).reshape(3)
-            d = np.asarray(direction, dtype=np.float64).reshape(3)
-        except (TypeError, ValueError):
-            self._say(Say.BAD_RAY, "error", why="ray not 3 numbers")
+        ray = as_ray(origin, direction)
+        if isinstance(ray, str):
+            self._say(Say.BAD_RAY, "error", why=ray)
             return self._publish()
-        if not (np.all(np.isfinite(o)) and np.all(np.isfinite(d))) or not np.linalg.norm(d) > 0:
-            self._say(Say.BAD_RAY, "error", why="ray not finite")
-            return self._publish()
-        hit = self._pick(o, d)
+        hit = self._pick(*ray)
         if hit is None:
             return self._publish()
         point = self.frame.points[hit].astype(np.float64)
@@ -224,17 +210,15 @@ class LabelingSession(UndoRedo, Suggestions):
             self.adding_roi = False
             center = roi_center_near(self.frame.points, point)
             roi_id = self.ws.add_roi(self.frame_id, center)
-            self.working[roi_id] = Working(point.copy(), self._start(center).nz, True, True)
-            self._undo[self.frame_id].append(Edit("edit", roi_id, None, self.working[roi_id].copy(), extra={"new_roi": True}))
-            self._redo[self.frame_id].clear()
+            self.working[roi_id] = Working(point.copy(), self.start_pose(roi_id).nz, True, True)
+            self.history.record(Edit("edit", roi_id, None, self.working[roi_id].copy(), extra={"new_roi": True}))
             self.selected = roi_id
             self._say(Say.ROI_ADDED, roi=roi_id)
             return self._publish()
         if self.selected is None:
             self._say(Say.NO_SELECTION)
             return self._publish()
-        w = self.working[self.selected]
-        self._edit(self.selected, point, w.nz)
+        self._edit(self.selected, point, self.working[self.selected].nz)
         return self._publish()
 
     def _pick(self, o: np.ndarray, d: np.ndarray) -> int | None:
@@ -256,23 +240,17 @@ class LabelingSession(UndoRedo, Suggestions):
         if self.selected is None:
             self._say(Say.NO_ROI_TO_MOVE, "warning")
             return self._publish()
-        try:
-            p = np.asarray(p0, dtype=np.float64).reshape(3)
-            n = np.asarray(nz, dtype=np.float64).reshape(3)
-        except (TypeError, ValueError):
-            self._say(Say.BAD_POSE, "error", why="not 3 numbers each")
+        pose = as_pose(p0, nz)
+        if isinstance(pose, str):
+            self._say(Say.BAD_POSE, "error", why=pose)
             return self._publish()
-        norm = float(np.linalg.norm(n)) if np.all(np.isfinite(n)) else 0.0
-        if not np.all(np.isfinite(p)) or not norm > 1e-9:
-            self._say(Say.BAD_POSE, "error", why="not finite")
-            return self._publish()
+        p, n = pose
         assert self.frame is not None
         lo, hi = self.frame.bounds
         if np.any(p < lo - MAX_TOOL_DISTANCE_M) or np.any(p > hi + MAX_TOOL_DISTANCE_M):
             self._say(Say.POSE_TOO_FAR, "error", max_m=MAX_TOOL_DISTANCE_M)
             return self._publish()
         w = self.working[self.selected]
-        n = n / norm
         if np.allclose(p, w.p0, atol=1e-9) and np.allclose(n, w.nz, atol=1e-9):
             if end:
                 self.end_move()
@@ -286,8 +264,7 @@ class LabelingSession(UndoRedo, Suggestions):
     def end_move(self) -> None:
         """A drag or grab ended: the next move starts a new undo step. One that moved P0 by more
         than :data:`DRAG_NOTE_M` says so (with the next state)."""
-        stack = self._undo.get(self.frame_id) if self._moving and self.frame_id is not None else None
-        e = stack[-1] if stack else None
+        e = self.history.last() if self._moving else None
         if e is not None and e.kind == "edit" and e.before is not None and e.after is not None:
             moved = float(np.linalg.norm(e.after.p0 - e.before.p0))
             if moved > DRAG_NOTE_M:
@@ -298,15 +275,13 @@ class LabelingSession(UndoRedo, Suggestions):
         assert self.frame_id is not None
         self.ws.make_real(self.frame_id, roi_id)  # the tool placed on a proposal: a real ROI
         w = self.working[roi_id]
-        stack = self._undo[self.frame_id]
-        if coalesce and stack and stack[-1].kind == "edit" and stack[-1].roi_id == roi_id:
-            entry = stack[-1]
+        last = self.history.last()
+        if coalesce and last is not None and last.kind == "edit" and last.roi_id == roi_id:
+            entry = last
         else:
-            entry = Edit("edit", roi_id, w.copy())
-            stack.append(entry)
+            entry = self.history.record(Edit("edit", roi_id, w.copy()))
         w.p0, w.nz, w.placed, w.dirty = np.array(p0, dtype=np.float64), np.array(nz, dtype=np.float64), True, True
         entry.after = w.copy()
-        self._redo[self.frame_id].clear()
 
     def set_comment(self, text: str) -> SessionState:
         """The comment of the selected ROI (saved with its next save or mark). On an ROI that
@@ -335,12 +310,9 @@ class LabelingSession(UndoRedo, Suggestions):
             return None
         previous = self.ws.label(self.frame_id, roi_id, self.annotator)
         p0, nz = (None, None) if planeless else (w.p0, w.nz)
-        prov = self.provenance
-        if w.suggested and not planeless:  # the plane started from a model's suggestion
-            prov = f"suggest:{w.suggested} {'accepted' if accepted else 'adjusted'}"
+        prov = (None if planeless else self.suggestions.provenance(w, accepted)) or self.provenance
         demo = self.ws.write(self.frame_id, roi_id, p0, nz, status, w.comment, prov, self.annotator)
-        self._undo[self.frame_id].append(Edit("save", roi_id, w.copy(), None, previous, demo))
-        self._redo[self.frame_id].clear()
+        self.history.record(Edit("save", roi_id, w.copy(), None, previous, demo))
         w.dirty, w.status = False, status
         return demo
 
@@ -355,20 +327,19 @@ class LabelingSession(UndoRedo, Suggestions):
         saved; the message says so."""
         self._require_frame()
         saved = self._autosave()
+        w = self.working.get(self.selected) if self.selected else None
         if saved:
             self._say(Say.SAVED, rois=", ".join(saved))
         elif not self.working:
             self._say(Say.NOTHING_TO_SAVE_NO_ROI, "warning")
+        elif w is not None and self.ws.make_real(self.frame_id, self.selected):
+            self._say(Say.PROPOSAL_KEPT, roi=self.selected)
+        elif w is not None and w.status in DECIDED:
+            self._say(Say.NOTHING_TO_SAVE_UNCHANGED, roi=self.selected, status=w.status)
+        elif w is not None and w.suggested:
+            self._say(Say.SUGGESTION_NOT_ACCEPTED, "warning", roi=self.selected, model=w.suggested)
         else:
-            w = self.working.get(self.selected) if self.selected else None
-            if w is not None and self.ws.make_real(self.frame_id, self.selected):
-                self._say(Say.PROPOSAL_KEPT, roi=self.selected)
-            elif w is not None and w.status in DECIDED:
-                self._say(Say.NOTHING_TO_SAVE_UNCHANGED, roi=self.selected, status=w.status)
-            elif w is not None and w.suggested:
-                self._say(Say.SUGGESTION_NOT_ACCEPTED, "warning", roi=self.selected, model=w.suggested)
-            else:
-                self._say(Say.NOT_PLACED, "warning", roi=self.selected)
+            self._say(Say.NOT_PLACED, "warning", roi=self.selected)
         return self._publish()
 
     def save_and_next(self) -> SessionState:
@@ -422,15 +393,61 @@ class LabelingSession(UndoRedo, Suggestions):
         center = self.ws.rois(self.frame_id)[rid]
         if current is not None and current.status != "deleted":
             self._write(rid, "deleted", planeless=True)
-            self.working[rid] = self._start(center)
+            self.working[rid] = self.start_pose(rid)
             self._say(Say.LABEL_DELETED, roi=rid)
         elif self.ws.delete_empty_roi(self.frame_id, rid):
-            self._undo[self.frame_id].append(Edit("remove", rid, self.working.pop(rid).copy(), extra={"center": center}))
-            self._redo[self.frame_id].clear()
+            self.history.record(Edit("remove", rid, self.working.pop(rid).copy(), extra={"center": center}))
             self.selected = next(iter(self.working), None)
             self._say(Say.ROI_REMOVED, roi=rid)
         else:
             self._say(Say.NOT_DELETED, "warning", roi=rid)
+        return self._publish()
+
+    # ---- undo, redo, suggestions -------------------------------------------------------------
+    def undo(self) -> SessionState:
+        """Step back one action on this frame (an edit, a drag, or a save)."""
+        self._require_frame()
+        self.end_move()
+        e = self.history.undo()
+        if e is None:
+            self._say(Say.NOTHING_TO_UNDO)
+        else:
+            self.selected = e.roi_id if e.roi_id in self.working else self.selected
+            self._say(Say.UNDID, what="removal" if e.kind == "remove" else e.kind, roi=e.roi_id)
+        return self._publish()
+
+    def redo(self) -> SessionState:
+        """Do again what :meth:`undo` undid on this frame."""
+        self._require_frame()
+        self.end_move()
+        e, done = self.history.redo()
+        if e is None:
+            self._say(Say.NOTHING_TO_REDO)
+        elif not done:
+            self._say(Say.NOT_DELETED, "warning", roi=e.roi_id)
+        else:
+            self.selected = e.roi_id if e.roi_id in self.working else next(iter(self.working), None)
+            self._say(Say.REDID, what="removal" if e.kind == "remove" else e.kind, roi=e.roi_id)
+        return self._publish()
+
+    def accept_suggestion(self) -> SessionState:
+        """Save the selected ROI's model suggestion as it is (status ok, provenance
+        ``suggest:NAME accepted``): the explicit act that a suggestion needs to become a label.
+        On a detector's proposed ROI without a suggestion: make it a real ROI (no label)."""
+        self._require_frame()
+        self.end_move()
+        w = self.working.get(self.selected) if self.selected else None
+        proposed = w is not None and self.ws.proposal(self.frame_id, self.selected) is not None
+        if w is not None and not w.suggested and proposed:  # a detector's ROI: accepting makes it real
+            self.ws.make_real(self.frame_id, self.selected)
+            self._say(Say.PROPOSAL_KEPT, roi=self.selected)
+        elif w is None or not w.suggested:
+            self._say(Say.NO_SUGGESTION, "warning")
+        elif w.placed:
+            self._say(Say.SUGGESTION_MOVED, "warning", roi=self.selected)
+        elif self._write(self.selected, "ok", accepted=True) is not None:  # else refused (outside the crop sphere)
+            w.placed = True
+            self._say(Say.SUGGESTION_ACCEPTED, model=w.suggested, roi=self.selected)
         return self._publish()
 
     # ---- ROIs ---------------------------------------------------------------------------------
@@ -468,12 +485,10 @@ class LabelingSession(UndoRedo, Suggestions):
                 raise AnnotatorError(f"the name {name!r} is bound to another person's token: choose another name")
             self._autosave()
             self.annotator = name
-            self._undo.clear()
-            self._redo.clear()
+            self.history.clear()
             self.frame_id = None  # nothing left to autosave
-            st = self.open(max(self.index, 0))
+            self.open(max(self.index, 0))
             self._say(Say.LABELING_AS, annotator=name, round=int(self.ws.round))
-            return self._publish() if st else st
         return self._publish()
 
     def close(self) -> None:

@@ -1,8 +1,10 @@
-"""Frames ready to draw, shared by the labeling app and the review app.
+"""Frames ready to draw, shared by the labeling rules, the labeling app and the review app.
 
-:class:`FrameCache` keeps a few :class:`PreparedFrame` in an LRU cache and reads the frame a
-user will likely open next on one background thread, so a frame switch rarely waits for the
-store. An app subclasses it and says how to read a frame (:meth:`FrameCache._read_frame`).
+:class:`PreparedFrame` holds a frame's finite points, colours and what the browser is sent
+(positions relative to an origin in float16, :func:`relative_float16`; colours by depth,
+:func:`depth_colors`), computed once. :class:`FrameCache` keeps a few of them in an LRU cache
+and reads the frame a user will likely open next on one background thread, so a frame switch
+rarely waits for the store; its owner passes the function that reads a frame.
 """
 
 from __future__ import annotations
@@ -11,13 +13,11 @@ import collections
 import threading
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
-from annotator.app import scene as scene_draw
-
-__all__ = ["FrameCache", "PreparedFrame"]
+__all__ = ["FrameCache", "PreparedFrame", "cloud_origin", "depth_colors", "grid_spacing", "median_spacing", "relative_float16"]
 
 
 @dataclass(frozen=True)
@@ -69,19 +69,60 @@ class PreparedFrame:
     @property
     def display(self) -> tuple[np.ndarray, np.ndarray]:
         """(positions (M,3) float16 relative to the origin, origin (3,) m): what the browser
-        is sent (:func:`annotator.app.scene.draw_cloud`), computed once."""
+        is sent (:func:`annotator.app.scene.draw_cloud` draws it), computed once."""
         if not self._display:
-            origin = scene_draw.cloud_origin(self.points)
-            self._display.append((scene_draw.relative_float16(self.points, origin), origin))
+            origin = cloud_origin(self.points)
+            self._display.append((relative_float16(self.points, origin), origin))
         return self._display[0]
 
     def colors(self, mode: str) -> np.ndarray:
         """(M,3) uint8: the RGB (``mode="rgb"``, by depth where the cloud has none) or by depth."""
         if mode == "depth" or self.rgb is None:
             if not self._depth:
-                self._depth.append(scene_draw.depth_colors(self.points))
+                self._depth.append(depth_colors(self.points))
             return self._depth[0]
         return self.rgb
+
+
+def depth_colors(points: np.ndarray, lo: float | None = None, hi: float | None = None) -> np.ndarray:
+    """(N,3) uint8 colours by depth z (m): near = yellow, far = purple (a viridis-like ramp).
+
+    ``lo``/``hi`` default to the 2nd and 98th percentile of z, so flying pixels don't squash
+    the ramp. Non-finite points get grey.
+    """
+    z = np.asarray(points, dtype=np.float32)[:, 2]
+    finite = np.isfinite(z)
+    if lo is None or hi is None:
+        if finite.any():
+            p_lo, p_hi = np.percentile(z[finite], [2.0, 98.0])
+        else:
+            p_lo, p_hi = 0.0, 1.0
+        lo = float(p_lo) if lo is None else lo
+        hi = float(p_hi) if hi is None else hi
+    t = np.clip((np.nan_to_num(z, nan=hi) - lo) / max(hi - lo, 1e-6), 0.0, 1.0)
+    # Piecewise-linear viridis approximation, reversed so near points are bright.
+    stops = np.array([[253, 231, 37], [94, 201, 98], [33, 145, 140], [59, 82, 139], [68, 1, 84]], dtype=np.float32)
+    pos = t * (len(stops) - 1)
+    i = np.minimum(pos.astype(np.int64), len(stops) - 2)
+    f = (pos - i)[:, None]
+    rgb = stops[i] * (1.0 - f) + stops[i + 1] * f
+    rgb[~finite] = 128.0
+    return rgb.astype(np.uint8)
+
+
+def cloud_origin(points: np.ndarray) -> np.ndarray:
+    """The point (3,) m a cloud is sent relative to: the middle of its bounding box, so that
+    float16 positions (10-bit mantissa) keep ~0.5 mm within 2 m of it (a Kinect's own depth
+    noise is several mm there). The origin (0, 0, 0) for an empty cloud."""
+    pts = np.asarray(points, dtype=np.float32)
+    if len(pts) == 0:
+        return np.zeros(3)
+    return (pts.min(axis=0).astype(np.float64) + pts.max(axis=0)) / 2.0
+
+
+def relative_float16(points: np.ndarray, origin: np.ndarray) -> np.ndarray:
+    """(N,3) float16 positions of ``points`` (m) relative to ``origin``, as the browser gets them."""
+    return (np.asarray(points, dtype=np.float32) - np.asarray(origin, dtype=np.float32)).astype(np.float16)
 
 
 def _nn_dist2(queries: np.ndarray, qidx: np.ndarray | None, cands: np.ndarray) -> np.ndarray:
@@ -159,20 +200,19 @@ def median_spacing(points: np.ndarray, samples: int = 128, seed: int = 0) -> flo
 
 class FrameCache:
     """An LRU cache of ``size`` prepared frames with one prefetch thread (none if not
-    ``prefetch``). Subclasses implement :meth:`_read_frame` and call :meth:`_stop_prefetch`
-    when they shut down."""
+    ``prefetch``). ``read(frame_id)`` reads a store frame (raising AnnotatorError when it
+    cannot be read); its owner calls :meth:`close` when it shuts down."""
 
-    def __init__(self, size: int, *, prefetch: bool = True, thread_name: str = "annotator-prefetch") -> None:
+    def __init__(
+        self, read: Callable[[str], Any], size: int, *, prefetch: bool = True, thread_name: str = "annotator-prefetch"
+    ) -> None:
+        self._read = read
         self._cache: collections.OrderedDict[str, PreparedFrame] = collections.OrderedDict()
-        self._cache_size = max(1, int(size))
+        self.size = max(1, int(size))
         self._cache_lock = threading.Lock()
         self._read_lock = threading.Lock()  # one reader at a time: a prefetch of the same frame finishes first
         self._pending: set[str] = set()
         self._prefetcher = ThreadPoolExecutor(max_workers=1, thread_name_prefix=thread_name) if prefetch else None
-
-    def _read_frame(self, frame_id: str) -> Any:
-        """The store's frame ``frame_id`` (raises AnnotatorError when it cannot be read)."""
-        raise NotImplementedError
 
     def _cached(self, frame_id: str) -> PreparedFrame | None:
         with self._cache_lock:
@@ -190,10 +230,10 @@ class FrameCache:
             hit = self._cached(frame_id)
             if hit is not None:
                 return hit
-            prep = PreparedFrame.of(frame_id, self._read_frame(frame_id))
+            prep = PreparedFrame.of(frame_id, self._read(frame_id))
             with self._cache_lock:
                 self._cache[frame_id] = prep
-                while len(self._cache) > self._cache_size:
+                while len(self._cache) > self.size:
                     self._cache.popitem(last=False)
             return prep
 
@@ -220,6 +260,12 @@ class FrameCache:
             with self._cache_lock:
                 self._pending.discard(frame_id)
 
-    def _stop_prefetch(self) -> None:
+    def clear(self) -> None:
+        """Forget every cached frame (the next :meth:`prepared` reads again)."""
+        with self._cache_lock:
+            self._cache.clear()
+
+    def close(self) -> None:
+        """Stop the prefetch thread (waits for a read in progress; cancels queued ones)."""
         if self._prefetcher is not None:
             self._prefetcher.shutdown(wait=True, cancel_futures=True)

@@ -2,8 +2,9 @@
 its ROIs and their statuses, the tool, unsaved changes, messages), free of any UI.
 
 A :class:`Message` says *what* happened (a :class:`Say` kind and its parameters), not how to put
-it: each front end words it for its own controls (the desktop app: :mod:`annotator.app.wording`,
-clicks and keys; the VR page: :mod:`annotator.app.vr.wording`, trigger, grip and buttons)."""
+it: each front end words it for its own controls (the desktop app:
+:func:`annotator.app.wording.desktop_text`, clicks and keys; the VR page:
+:mod:`annotator.app.vr.wording`, trigger, grip and buttons)."""
 
 from __future__ import annotations
 
@@ -13,10 +14,12 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from annotator.app.frames import PreparedFrame
-from annotator.app.workspace import DECIDED
+from annotator.labeling.frames import PreparedFrame
 
-__all__ = ["Message", "RoiView", "Say", "SessionState"]
+__all__ = ["DECIDED", "Message", "RoiView", "Say", "SessionState"]
+
+#: The statuses that decide an ROI (a label someone meant: a plane, or skip).
+DECIDED = ("ok", "unsure", "skip")
 
 
 class Say(str, enum.Enum):
@@ -70,13 +73,6 @@ class Message:
     level: str
     kind: Say
     params: Mapping[str, Any] = field(default_factory=dict)
-
-    @property
-    def text(self) -> str:
-        """The desktop app's wording (:func:`annotator.app.wording.desktop_text`)."""
-        from annotator.app.wording import desktop_text
-
-        return desktop_text(self)
 
 
 @dataclass(frozen=True)

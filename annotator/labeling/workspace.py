@@ -1,7 +1,7 @@
 """The store side of labeling, shared by every labeling session of one server process: the
 store and its lock, the frame order (seeded shuffle in blind rounds), the ROI index and the
 per-annotator label indices, and the frame cache. The rules of what is saved live in
-:mod:`annotator.app.session`; this module only reads and appends.
+:mod:`annotator.labeling.session`; this module only reads and appends.
 """
 
 from __future__ import annotations
@@ -10,21 +10,16 @@ import bisect
 import collections
 import threading
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
-from annotator.app.frames import FrameCache
-from annotator.app.scene import CROP_RADIUS_M
 from annotator.errors import AnnotatorError, StoreError
+from annotator.labeling.frames import FrameCache
+from annotator.labeling.state import DECIDED
+from annotator.model.crop import DEFAULT_RADIUS_M
 
-if TYPE_CHECKING:  # pragma: no cover
-    from annotator.app.session import LabelingSession
-
-__all__ = ["DECIDED", "LabelingWorkspace", "default_normal", "frame_order"]
-
-#: The statuses that decide an ROI (a label someone meant: a plane, or skip).
-DECIDED = ("ok", "unsure", "skip")
+__all__ = ["LabelingWorkspace", "default_normal", "frame_order"]
 
 
 def default_normal(center: np.ndarray, centroid: np.ndarray) -> np.ndarray:
@@ -46,9 +41,9 @@ def frame_order(frame_ids: list[str], round: int, seed: int) -> list[str]:
     return [ids[i] for i in rng.permutation(len(ids))]
 
 
-class LabelingWorkspace(FrameCache):
+class LabelingWorkspace:
     """The store side shared by every session of one server: the store and its lock, the frame
-    order, the ROI index and per-annotator label indices, and the frame cache.
+    order, the ROI index and per-annotator label indices, and the frame cache (:attr:`frames`).
 
     ``crop_radius_m`` is the crop radius drawn and checked (the training set's; 0.15 m default).
     ``suggestions`` (round 1 only): a model's starting plane per (frame, ROI), shown on ROIs the
@@ -65,7 +60,7 @@ class LabelingWorkspace(FrameCache):
         *,
         round: int = 1,
         seed: int = 0,
-        crop_radius_m: float = CROP_RADIUS_M,
+        crop_radius_m: float = DEFAULT_RADIUS_M,
         cache_frames: int = 8,
         prefetch: bool = True,
         suggestions: dict[tuple[str, str], Any] | None = None,
@@ -113,7 +108,8 @@ class LabelingWorkspace(FrameCache):
 
                 self.order = order_by_uncertainty(self.order, self.suggestions)
             self.index_of = {fid: i for i, fid in enumerate(self.order)}
-            FrameCache.__init__(self, cache_frames, prefetch=prefetch, thread_name="annotator-prefetch")
+            #: The prepared frames (an LRU cache with a prefetch thread).
+            self.frames = FrameCache(self._read_frame, cache_frames, prefetch=prefetch, thread_name="annotator-prefetch")
         except BaseException:
             self.store.close()
             raise
@@ -130,7 +126,7 @@ class LabelingWorkspace(FrameCache):
         for k in range(n):
             i = (index + k * (1 if step >= 0 else -1)) % n
             try:
-                return i, self.prepared(self.order[i]), notes
+                return i, self.frames.prepared(self.order[i]), notes
             except AnnotatorError as exc:
                 notes.append((self.order[i], str(exc)))
         raise AnnotatorError(f"no frame of {self.store_path} can be read: {'; '.join(w for _, w in notes[:3])}")
@@ -143,16 +139,6 @@ class LabelingWorkspace(FrameCache):
             return None
         far = float(np.linalg.norm(np.asarray(p0, dtype=np.float64) - center))
         return far if far > self.crop_radius_m + 1e-9 else None
-
-    def open_session(self, annotator: str, *, source: str = "desktop", bound: bool = False) -> "LabelingSession":
-        """A new session labeling as ``annotator``; ``source`` names the front end in the
-        labels' provenance ("annotator serve" for the desktop, "annotator serve (vr)" ...);
-        ``bound``: the browser's token binds it to ``annotator`` (it may not switch names)."""
-        from annotator.app.session import LabelingSession
-
-        session = LabelingSession(self, annotator, source=source)
-        session.bound = bool(bound)
-        return session
 
     # ---- the store's state (shared by all sessions) -----------------------------------------
     def _reindex(self) -> None:
@@ -378,7 +364,7 @@ class LabelingWorkspace(FrameCache):
         if self.closed:
             return
         self.closed = True
-        self._stop_prefetch()
+        self.frames.close()
         with self.lock:
             self.store.close()
 
