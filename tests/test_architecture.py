@@ -1,16 +1,19 @@
 """The shape of the code (docs/architecture.md): every module sits in a room, imports point down
 only, the store and clouds never import upward, the apps never import each other, the CLI uses
 public APIs only, private modules stay in their package, the lower rooms import without viser,
-and modules keep to their size limits.
+the labeling rules without any UI or ML library, no package's modules import each other in a
+cycle, and modules keep to their size limits.
 
 Imports are read with ``ast`` from every ``annotator/**/*.py``, function-local ones included (a
-lazy import is still a dependency). Known violations that another change is removing right now
-are marked xfail (not strict) with who removes them; the rest must pass.
+lazy import is still a dependency); the cycle rule reads module-level imports only (what runs at
+import time). Each rule is one test that lists every violation; known ones that another change
+is removing right now are listed with who removes them and left out.
 """
 
 from __future__ import annotations
 
 import ast
+import json
 import subprocess
 import sys
 from dataclasses import dataclass
@@ -48,8 +51,13 @@ APPS = ("annotator.app.labeling", "annotator.app.review", "annotator.app.vr")
 #: Import-rule violations being removed by another change (module -> who and how).
 KNOWN_IMPORT_VIOLATIONS: dict[str, str] = {}
 #: Modules over their size limit that another change is splitting (module path -> who).
-KNOWN_TOO_LONG = {
+KNOWN_TOO_LONG: dict[str, str] = {
 }
+#: Module-level import cycles another change is removing (the sorted modules of the cycle -> who).
+KNOWN_CYCLES: dict[tuple[str, ...], str] = {
+}
+#: Libraries the labeling rules never load (a UI, a browser protocol, ML, plotting).
+NOT_IN_LABELING = ("viser", "torch", "matplotlib", "websockets")
 LIMIT_LINES = 500
 CLI_LIMIT_LINES = 300
 
@@ -87,14 +95,41 @@ class Import:
     name: str | None   # the name taken from it (``from module import name``), if not a module
 
 
-def imports_of(mod: str, path: Path, text: str | None = None) -> list[Import]:
+def _module_level(tree: ast.Module) -> list[ast.stmt]:
+    """The statements that run when the module is imported: the top level and the bodies of its
+    ``if`` / ``try`` / ``with`` blocks, but not functions, classes (their imports run when
+    called) or ``if TYPE_CHECKING:`` blocks (never at run time)."""
+    out: list[ast.stmt] = []
+    todo = list(tree.body)
+    while todo:
+        node = todo.pop(0)
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            continue
+        if isinstance(node, ast.If):
+            t = node.test
+            if (isinstance(t, ast.Name) and t.id == "TYPE_CHECKING") or (
+                    isinstance(t, ast.Attribute) and t.attr == "TYPE_CHECKING"):
+                todo += node.orelse
+                continue
+            todo += node.body + node.orelse
+        elif isinstance(node, ast.Try):
+            todo += node.body + node.orelse + node.finalbody + [s for h in node.handlers for s in h.body]
+        elif isinstance(node, (ast.With, ast.AsyncWith)):
+            todo += node.body
+        else:
+            out.append(node)
+    return out
+
+
+def imports_of(mod: str, path: Path, text: str | None = None, *, module_level: bool = False) -> list[Import]:
     """Every import of annotator code in ``path`` (module ``mod``; ``text``: its source, default
-    read from ``path``), relative ones resolved."""
+    read from ``path``), relative ones resolved; with ``module_level`` only those that run when
+    the module is imported (:func:`_module_level`)."""
     text = path.read_text(encoding="utf-8") if text is None else text
     tree = ast.parse(text, filename=str(path))
     package = mod if path.name == "__init__.py" else mod.rpartition(".")[0]
     out: list[Import] = []
-    for node in ast.walk(tree):
+    for node in (_module_level(tree) if module_level else ast.walk(tree)):
         if isinstance(node, ast.Import):
             out += [Import(node.lineno, a.name, None) for a in node.names if a.name.split(".")[0] == "annotator"]
         elif isinstance(node, ast.ImportFrom):
@@ -148,18 +183,15 @@ def violations(mod: str, path: Path, text: str | None = None) -> list[str]:
     return found
 
 
-def _import_params():
+def test_imports_follow_the_room_rules() -> None:
+    """Every module is in a room and imports only what its room may (known violations being
+    removed elsewhere left out); all violations listed at once."""
+    bad = []
     for mod, path in MODULES.items():
-        marks = []
-        if mod in KNOWN_IMPORT_VIOLATIONS:
-            marks.append(pytest.mark.xfail(reason=KNOWN_IMPORT_VIOLATIONS[mod], strict=False))
-        yield pytest.param(mod, path, id=mod, marks=marks)
-
-
-@pytest.mark.parametrize("mod,path", list(_import_params()))
-def test_imports_follow_the_room_rules(mod: str, path: Path) -> None:
-    assert room(mod) != "unknown", f"{mod} is in no room: add it to docs/architecture.md and ROOM_OF"
-    bad = violations(mod, path)
+        if room(mod) == "unknown":
+            bad.append(f"{mod} is in no room: add it to docs/architecture.md and ROOM_OF")
+        elif mod not in KNOWN_IMPORT_VIOLATIONS:
+            bad += violations(mod, path)
     assert not bad, "\n".join(bad)
 
 
@@ -178,6 +210,7 @@ def test_the_checker_catches_forbidden_imports() -> None:
         "annotator.cli.bad": ("def f():\n    from annotator.store.layout import _helper\n",
                               ["_helper is a private name of annotator.store.layout"]),
         "annotator.clouds.ok": ("from annotator.errors import CloudReadError\nfrom ._common import y\n", []),
+        "annotator.labeling.bad": ("def f():\n    from annotator.app import scene\n", ["room labeling may not import room app"]),
     }
     for mod, (code, expected) in cases.items():
         path = REPO / Path(*mod.split(".")).with_suffix(".py")
@@ -199,17 +232,113 @@ def test_lower_rooms_import_without_viser() -> None:
     assert r.stdout.strip() == "[]"
 
 
-def _size_params():
-    for mod, path in MODULES.items():
+def test_module_size_limits() -> None:
+    """Every module keeps to its limit (the CLI's is lower); all that do not, listed at once."""
+    bad = []
+    for path in MODULES.values():
         rel = path.relative_to(REPO).as_posix()
-        if rel.startswith("annotator/store/"):
+        if rel.startswith("annotator/store/") or rel in KNOWN_TOO_LONG:
             continue
         limit = CLI_LIMIT_LINES if rel.startswith("annotator/cli/") else LIMIT_LINES
-        marks = [pytest.mark.xfail(reason=KNOWN_TOO_LONG[rel], strict=False)] if rel in KNOWN_TOO_LONG else []
-        yield pytest.param(path, limit, id=rel, marks=marks)
+        n = len(path.read_text(encoding="utf-8").splitlines())
+        if n > limit:
+            bad.append(f"{rel}: {n} lines (limit {limit}): split it by concept")
+    assert not bad, "\n".join(bad)
 
 
-@pytest.mark.parametrize("path,limit", list(_size_params()))
-def test_module_size_limits(path: Path, limit: int) -> None:
-    n = len(path.read_text(encoding="utf-8").splitlines())
-    assert n <= limit, f"{path.relative_to(REPO)}: {n} lines (limit {limit}): split it by concept"
+def import_graph(modules: dict[str, Path], texts: dict[str, str] | None = None) -> dict[str, set[str]]:
+    """Module -> the annotator modules it imports at module level (``from pkg import name``
+    counts as importing ``pkg``); ``texts``: sources by module, default read from the files."""
+    graph: dict[str, set[str]] = {}
+    for mod, path in modules.items():
+        text = None if texts is None else texts[mod]
+        found = {f"{i.module}.{i.name}" if f"{i.module}.{i.name}" in modules else i.module
+                 for i in imports_of(mod, path, text, module_level=True)}
+        graph[mod] = {m for m in found if m in modules and m != mod}
+    return graph
+
+
+def cycles(graph: dict[str, set[str]]) -> list[tuple[str, ...]]:
+    """The import cycles of ``graph``: each strongly connected component of more than one
+    module (Tarjan's algorithm, iterative), its modules sorted."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    on_stack: set[str] = set()
+    stack: list[str] = []
+    found: list[tuple[str, ...]] = []
+    for root in sorted(graph):
+        if root in index:
+            continue
+        work = [(root, iter(sorted(graph[root])))]
+        index[root] = low[root] = len(index)
+        stack.append(root)
+        on_stack.add(root)
+        while work:
+            node, children = work[-1]
+            child = next(children, None)
+            if child is not None:
+                if child not in index:
+                    index[child] = low[child] = len(index)
+                    stack.append(child)
+                    on_stack.add(child)
+                    work.append((child, iter(sorted(graph.get(child, ())))))
+                elif child in on_stack:
+                    low[node] = min(low[node], index[child])
+                continue
+            work.pop()
+            if work:
+                low[work[-1][0]] = min(low[work[-1][0]], low[node])
+            if low[node] == index[node]:
+                comp = []
+                while True:
+                    m = stack.pop()
+                    on_stack.discard(m)
+                    comp.append(m)
+                    if m == node:
+                        break
+                if len(comp) > 1:
+                    found.append(tuple(sorted(comp)))
+    return sorted(found)
+
+
+def test_no_import_cycles() -> None:
+    """No modules import each other in a cycle when they load (function-local and
+    ``if TYPE_CHECKING:`` imports aside), in any package; known cycles being removed elsewhere
+    left out."""
+    found = [c for c in cycles(import_graph(MODULES)) if c not in KNOWN_CYCLES]
+    assert not found, "import cycles:\n" + "\n".join(" <-> ".join(c) for c in found)
+
+
+def test_the_cycle_check_bites() -> None:
+    """A cycle through a package's ``__init__`` or two modules is found; a function-local or a
+    ``TYPE_CHECKING`` import back is not one."""
+    names = ["annotator.labeling.a", "annotator.labeling.b", "annotator.labeling.c", "annotator.labeling"]
+    mods = {m: REPO / Path(*m.split(".")).with_suffix(".py") for m in names}
+    mods["annotator.labeling"] = REPO / "annotator" / "labeling" / "__init__.py"
+    texts = {
+        "annotator.labeling.a": "from annotator.labeling.b import x\n",
+        "annotator.labeling.b": "try:\n    from . import a\nexcept ImportError:\n    pass\n",
+        "annotator.labeling.c": ("from typing import TYPE_CHECKING\nfrom annotator.labeling import thing\n"
+                                 "if TYPE_CHECKING:\n    from annotator.labeling import a\n"
+                                 "def f():\n    from annotator.labeling import b\n"),
+        "annotator.labeling": "from annotator.labeling.c import thing\n",
+    }
+    assert cycles(import_graph(mods, texts)) == [("annotator.labeling", "annotator.labeling.c"),
+                                                 ("annotator.labeling.a", "annotator.labeling.b")]
+    texts["annotator.labeling.b"] = "def f():\n    from . import a\n"
+    texts["annotator.labeling.c"] = "if TYPE_CHECKING:\n    from annotator.labeling import thing\n"
+    assert cycles(import_graph(mods, texts)) == []
+
+
+def test_labeling_loads_no_ui_or_ml_library() -> None:
+    """Every module of annotator.labeling, and every model module one of them imports (even
+    lazily), imported in a fresh interpreter, loads none of viser, torch, matplotlib or
+    websockets: the rules run in a script or a test without them."""
+    mods = sorted(m for m in MODULES if room(m) == "labeling")
+    used = sorted({i.module for m in mods for i in imports_of(m, MODULES[m]) if room(i.module) == "model"})
+    assert "annotator.labeling.session" in mods
+    code = ("import sys, json\n" + "".join(f"import {m}\n" for m in mods + used)
+            + f"print(json.dumps(sorted(m for m in {NOT_IN_LABELING!r} if m in sys.modules)))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=REPO)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout) == [], f"importing {mods + used} loads {r.stdout.strip()}"
