@@ -156,9 +156,7 @@ def main_() -> int:
             # cold: cache emptied before each switch (a jump to a frame not read yet)
             cold_ms = []
             for k in range(20):
-                app._prefetcher.submit(lambda: None).result()  # let a running prefetch finish
-                with app._cache_lock:
-                    app.frames.clear()
+                app.frames.clear()  # after a running prefetch
                 ui._do(lambda: view.select_row((k * 7) % n_rows))  # jumps, each to another frame
                 cold_ms.append(ui.last_switch_ms)
             time.sleep(0.5)

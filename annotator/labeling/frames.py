@@ -261,7 +261,13 @@ class FrameCache:
                 self._pending.discard(frame_id)
 
     def clear(self) -> None:
-        """Forget every cached frame (the next :meth:`prepared` reads again)."""
+        """Forget every cached frame, once the prefetches queued so far are done (the next
+        :meth:`prepared` reads again)."""
+        if self._prefetcher is not None:
+            try:
+                self._prefetcher.submit(lambda: None).result()  # one worker: runs after them
+            except RuntimeError:  # closed
+                pass
         with self._cache_lock:
             self._cache.clear()
 
