@@ -511,3 +511,40 @@ def test_the_status_index_agrees_with_the_store_after_every_change(tmp_path):
                             assert w.next_matching(a, want, here) == nxt
     finally:
         w.close()
+
+
+def test_the_undo_history_needs_only_its_declared_interfaces(ws):
+    """UndoHistory works on any EditTarget and LabelStoreSide (here a bare target on the real
+    workspace, no session): an edit undone and redone, a save undone by a "deleted" version."""
+    from annotator.labeling.undo import Edit, UndoHistory, Working
+
+    w, ids = ws
+    rid = next(iter(w.rois(ids[0])))
+
+    class Target:  # the EditTarget protocol, nothing more
+        frame_id, annotator, provenance = ids[0], "alice", "test"
+
+        def __init__(self) -> None:
+            self.working = {rid: self.start_pose(rid)}
+
+        def start_pose(self, roi_id: str) -> Working:
+            return Working(np.zeros(3), np.array([0.0, 0.0, -1.0]))
+
+        def stored_pose(self, roi_id: str) -> Working:
+            return self.start_pose(roi_id)
+
+    t = Target()
+    h = UndoHistory(t, w)
+    placed = Working(np.array([0.01, 0.0, 0.9]), np.array([0.0, 0.0, -1.0]), True, True)
+    h.record(Edit("edit", rid, t.working[rid].copy(), placed.copy()))
+    t.working[rid] = placed
+    assert h.can_undo() and not h.can_redo()
+    assert h.undo().kind == "edit" and not t.working[rid].placed
+    e, done = h.redo()
+    assert done and t.working[rid].placed and np.allclose(t.working[rid].p0, [0.01, 0.0, 0.9])
+    demo = w.write(ids[0], rid, placed.p0, placed.nz, "ok", "", "test", "alice")
+    h.record(Edit("save", rid, placed.copy(), None, None, demo))
+    assert not h.can_redo() and h.undo().kind == "save"
+    assert w.label(ids[0], rid, "alice").status == "deleted"  # the save undone: a new version
+    assert [d.status for d in w.history(ids[0], rid, "alice")] == ["ok", "deleted"]
+    assert t.working[rid].placed  # the plane that was saved, unsaved again
