@@ -26,9 +26,9 @@ import numpy as np
 from annotator.app import scene as scene_draw
 from annotator.app import views
 from annotator.app.camera import apply_view, view_shape
-from annotator.app._frame_cache import FrameCache
 from annotator.app.editor import MESH_OPACITY, PlaneEditor
 from annotator.app.palette import PALETTE
+from annotator.labeling.frames import FrameCache
 from annotator.app.review_data import (
     DISC_RADIUS_M, HOTKEYS, NO_SPLIT, SORTS, ReviewData, ReviewSample, ReviewView, key_text, sample_sphere,
 )

@@ -19,7 +19,8 @@ from urllib.parse import parse_qs, urlsplit
 
 
 from annotator.app.web.filter import MessageFilter, _websockets_server_of, filter_messages
-from annotator.app.web.security import LOOPBACK_NAMES, BadMessage, RejectLog, SecurityConfigError, _plain, valid_name
+from annotator.app.web.security import LOOPBACK_NAMES, RejectLog, SecurityConfigError, _plain
+from annotator.labeling.validate import BadMessage, valid_name
 
 __all__ = ["ServerGuard", "origin_key", "parse_token_args", "peer_of", "secure_server"]
 
