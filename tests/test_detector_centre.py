@@ -36,6 +36,10 @@ def test_the_centre_is_measured_from_the_surface_in_front_not_across_the_depth_e
     assert front_cluster(np.array([[0.0, 0.0, 1.0], [0.0, 0.0, 2.0], [0.0, 0.0, 3.0]]))[2] == pytest.approx(2.0)  # scattered
     assert center_from_window(np.full((5, 5, 3), np.nan, np.float32), 2, 2) is None
 
+    # any reference rule of the window's points (benchmarks/detect_rules.py compares them)
+    c = center_from_window(grid, 10, 10, dz_m=0.01, how=lambda w: np.percentile(w, 10, axis=0))
+    assert c[2] == pytest.approx(1.51)
+
 
 def test_a_detector_trained_before_the_choice_of_reference_keeps_the_median():
     assert DetectorConfig.from_dict({"widths": [16, 32, 64], "sub": 2, "norm": "none"}).center == "median"

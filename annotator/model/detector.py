@@ -87,20 +87,22 @@ def pinhole(frame) -> tuple[float, float, float, float]:
     return out[0][0], out[1][0], out[0][1], out[1][1]
 
 
-def center_from_window(grid: np.ndarray, u: float, v: float, dz_m: float = 0.0, how: str = "median") -> np.ndarray | None:
+def center_from_window(grid: np.ndarray, u: float, v: float, dz_m: float = 0.0, how="median") -> np.ndarray | None:
     """The 3D centre at grid position (u, v) (columns, rows of ``grid`` (H, W, 3)): a reference
     point of the valid points around it, moved along its viewing ray to depth z + ``dz_m``;
     None where no window holds a valid point. ``how``: ``"median"`` (the default) the median of
     all the window's points; ``"front"`` the median of its nearest depth cluster
     (:func:`front_cluster`: the surface in front, not a median across a depth edge; measured
-    worse on validation animals, docs/detector.md)."""
+    worse on validation animals, docs/detector.md); or a function of the window's valid points
+    (n, 3) returning the reference point (3,) (benchmarks/detect_rules.py compares such rules)."""
+    ref = how if callable(how) else (front_cluster if how == "front" else lambda win: np.median(win, axis=0))
     h, w = grid.shape[:2]
     ui, vi = int(round(u)), int(round(v))
     for r in _WINDOWS:
         win = grid[max(0, vi - r):min(h, vi + r + 1), max(0, ui - r):min(w, ui + r + 1)].reshape(-1, 3)
         win = win[np.all(np.isfinite(win), axis=1)]
         if len(win):
-            p = (front_cluster(win) if how == "front" else np.median(win, axis=0)).astype(np.float64)
+            p = np.asarray(ref(win), dtype=np.float64)
             if p[2] <= 0:
                 return None
             return p * max(p[2] + dz_m, 1e-3) / p[2]
@@ -191,19 +193,24 @@ class Detector:
 
     def detect(self, frame, what: str = "frame") -> list[Detection]:
         """The ears of an organized ``frame``, strongest first (DetectError for an unorganized one)."""
-        from annotator.model.detect_net import DZ_SCALE_M, OUT_STRIDE
-
         pts, cols = organized_grid(frame, what)
         s = self.config.sub
         grid = pts[::s, ::s]
-        out = self.heatmap(grid, None if cols is None else cols[::s, ::s])
+        return self.decode(self.heatmap(grid, None if cols is None else cols[::s, ::s]), grid)
+
+    def decode(self, out: np.ndarray, grid: np.ndarray, how=None) -> list[Detection]:
+        """Detections, strongest first, from the network output ``out`` (:meth:`heatmap`) on the
+        subsampled ``grid``: peaks of at least the threshold, their pixels and 3D centres
+        (:func:`center_from_window` with ``how``, by default the run's reference)."""
+        from annotator.model.detect_net import DZ_SCALE_M, OUT_STRIDE
+
+        s = self.config.sub
         heat = out[0]
-        peaks = _peaks(heat, self.threshold)
         found: list[Detection] = []
-        for i, j in peaks[:4 * MAX_DETECTIONS]:
+        for i, j in _peaks(heat, self.threshold)[:4 * MAX_DETECTIONS]:
             u = (j + float(out[1, i, j])) * OUT_STRIDE
             v = (i + float(out[2, i, j])) * OUT_STRIDE
-            c = center_from_window(grid, u, v, float(out[3, i, j]) * DZ_SCALE_M, self.config.center)
+            c = center_from_window(grid, u, v, float(out[3, i, j]) * DZ_SCALE_M, how or self.config.center)
             if c is None or any(np.linalg.norm(c - d.center) < SAME_EAR_M for d in found):
                 continue
             found.append(Detection(c, float(heat[i, j]), u * s, v * s))
