@@ -21,6 +21,13 @@ the network runs once per frame and per input variant, and each rule decodes the
 Prints recall / precision within 3 cm per store and over all, and with ``--kinect`` the best
 peak score of each rule on the real frames there (office1.pcd, milk_cartoon_all_small_clorox.pcd,
 tum_depth.png), whose target is no peak of at least the threshold.
+
+**3D checks** (``median``): for the true ears found with a score of at least 0.3 and for the real
+frames' peaks of at least 0.1, how much of a sphere of 5 / 10 / 15 cm about the centre holds
+points (the pixels of its image disc whose point lies in the sphere, over the disc's area) and how
+far behind the centre the scene goes (the 95th depth percentile of the 15 cm disc's points
+minus the centre's depth): candidate rules to reject a peak that is no ear (percentiles 0, 1, 5
+and 50 over the ears; each real peak's own values).
 """
 
 from __future__ import annotations
@@ -46,6 +53,27 @@ def _percentile(q: float):
 def _slab(win, depth_m: float = 0.06, q: float = 20.0):
     z = win[:, 2]
     return np.median(win[z <= np.percentile(z, q) + depth_m], axis=0)
+
+
+SPHERES_M = (0.05, 0.10, 0.15)
+
+
+def _support(grid: np.ndarray, d, fx: float, sub: int) -> list[float]:
+    """[sphere fill at each of SPHERES_M, depth behind the centre (m)] of detection ``d``
+    (frame pixels) on the ``sub``-sampled ``grid``, the frame's focal length ``fx`` pixels."""
+    h, w = grid.shape[:2]
+    u, v = d.u / sub, d.v / sub
+    out, behind = [], float("nan")
+    for r in SPHERES_M:
+        rp = r * fx / sub / d.center[2]
+        i0, i1 = int(max(0, np.floor(v - rp))), int(min(h, np.ceil(v + rp) + 1))
+        j0, j1 = int(max(0, np.floor(u - rp))), int(min(w, np.ceil(u + rp) + 1))
+        vv, uu = np.mgrid[i0:i1, j0:j1]
+        p = grid[i0:i1, j0:j1][(vv - v) ** 2 + (uu - u) ** 2 <= rp * rp]
+        out.append(float(np.sum(np.sum((p - d.center) ** 2, axis=1) <= r * r) / (np.pi * rp * rp)))
+        z = p[np.isfinite(p[:, 2]), 2]
+        behind = float(np.percentile(z, 95) - d.center[2]) if len(z) else float("nan")
+    return out + [behind]
 
 
 RULES = {"median": None, "front": "front", "p30": _percentile(30.0), "slab": _slab}
@@ -110,17 +138,26 @@ def main() -> int:
 
     from annotator.model.detect_eval import match
     from annotator.model.detect_train import select_frames
-    from annotator.model.detector import Detector
+    from annotator.model.detector import Detector, pinhole
     from annotator.store import LabelStore
 
     det = Detector(a.run)
     names = list(RULES) + list(VARIANTS) + ["oracle-depth"]
     counts = {n: {} for n in names}  # rule -> store -> [ears, matched, false]
+    checks = []  # _support of the true ears found with a score >= 0.3
     for path in a.stores:
         with LabelStore(path, readonly=True) as store:
             targets, _ = select_frames(store, "references")
             for t in targets:
-                grid, outs = _outputs(det, store.load_frame(t.frame_id))
+                frame = store.load_frame(t.frame_id)
+                grid, outs = _outputs(det, frame)
+                fx = pinhole(frame)[0]
+                low = det.threshold
+                det.threshold = 0.3
+                found = det.decode(outs["plain"], grid)
+                det.threshold = low
+                pairs, _ = match(found, t.ears, t.ignore)
+                checks += [_support(grid, found[i], fx, det.config.sub) for i, _, _ in pairs]
                 known = np.concatenate([t.ears, t.ignore]) if len(t.ignore) else t.ears
                 for name, dets in _decodings(det, grid, outs, known).items():
                     pairs, fp = match(dets, t.ears, t.ignore)
@@ -134,12 +171,21 @@ def main() -> int:
         report["rules"][name] = {"recall": total[1] / total[0], "precision": total[1] / max(1, total[1] + total[2]),
                                  "ears": int(total[0]), "matched": int(total[1]), "false": int(total[2]),
                                  "per_store": {k: {"ears": v[0], "matched": v[1], "false": v[2]} for k, v in counts[name].items()}}
+    labels = [f"fill_{r * 100:g}cm" for r in SPHERES_M] + ["behind_m"]
+    pct = np.nanpercentile(np.array(checks), [0, 1, 5, 50], axis=0)
+    report["checks_ears"] = {"n": len(checks), **{k: dict(zip(("p0", "p1", "p5", "p50"), pct[:, c].round(3).tolist()))
+                                                  for c, k in enumerate(labels)}}
     if a.kinect is not None:
         low = Detector(a.run, threshold=0.05)
+        report["checks_real"] = []
         for fid, frame in _kinect_frames(a.kinect).items():
             grid, outs = _outputs(low, frame)
             for name, dets in _decodings(low, grid, outs).items():
                 report["rules"][name].setdefault("real_best_score", {})[fid] = max((d.score for d in dets), default=0.0)
+            fx = pinhole(frame)[0]
+            report["checks_real"] += [{"frame": fid, "score": round(d.score, 3), "center": np.round(d.center, 3).tolist(),
+                                       **dict(zip(labels, np.round(_support(grid, d, fx, low.config.sub), 3).tolist()))}
+                                      for d in low.decode(outs["plain"], grid) if d.score >= 0.1]
     if a.json:
         print(json.dumps(report, indent=1))
         return 0
@@ -149,6 +195,12 @@ def main() -> int:
         real = " ".join(f"{k} {v:.2f}" for k, v in r.get("real_best_score", {}).items())
         print(f"  {name:13s} recall {r['recall']:.3f} precision {r['precision']:.3f} ({r['matched']}/{r['ears']}, "
               f"{r['false']} false) | {stores}" + (f" | real best {real}" if real else ""))
+    c = report["checks_ears"]
+    print(f"3D checks, {c['n']} true ears found (score >= 0.3), percentiles 0 / 1 / 5 / 50:")
+    for k in labels:
+        print(f"  {k:10s} " + " / ".join(f"{c[k][q]:.2f}" for q in ("p0", "p1", "p5", "p50")))
+    for r in report.get("checks_real", []):
+        print(f"  real {r['frame']} peak {r['score']:.2f} at {r['center']}: " + " ".join(f"{k} {r[k]:.2f}" for k in labels))
     return 0
 
 

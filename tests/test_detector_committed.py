@@ -38,8 +38,9 @@ def kinect(shared_data: Path) -> dict:
 @pytest.mark.parametrize("name", [
     "office1",
     pytest.param("milk_cartoon", marks=pytest.mark.xfail(
-        reason="issue 25 not met here: the committed detector proposes one ear (score 0.56) on a chair's caster at "
-               "(-0.44, -0.61, 1.54) m of this frame, where the floor ends in nothing (docs/detector.md, Results)",
+        reason="issue 25 not met here: the committed detector proposes one ear (score 0.56) on a chair's leg and caster "
+               "at (-0.44, -0.61, 1.54) m, an ear-sized blob 30 cm before the floor where the cropped cloud ends; no "
+               "decoding variant or 3D check measured separates it from true ears (docs/detector.md, Results)",
         strict=False)),
     "tum"])
 def test_no_proposals_on_real_kinect_frames(detector, kinect, name, margin):
