@@ -7,7 +7,8 @@ refused with the recovery command, ``recover_store``). The on-disk layout is doc
 docs/store.md.
 """
 
-from annotator.store.label_store import DEFAULT_CHECKPOINT_EVERY, LabelStore
+from annotator.store.engine import DEFAULT_CHECKPOINT_EVERY
+from annotator.store.label_store import LabelStore
 from annotator.store.layout import SCHEMA_VERSION
 from annotator.store.records import STATUSES, Demonstration, FrameInfo, Prediction, PredictionIn, Reference, Roi
 from annotator.store.recover import RecoveryReport, recover_store
