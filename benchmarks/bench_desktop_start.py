@@ -75,7 +75,7 @@ def clicks(tmp: Path, n: int, behind: float) -> dict:
 
 def start_pose(tmp: Path) -> dict:
     from annotator.app.workspace import LabelingWorkspace
-    from annotator.store.exchange import import_clouds
+    from annotator.store.cloud_import import import_clouds
 
     plys = sorted((shared_data() / "real_ears").glob("ear_*.ply"))
     path = tmp / "ears.h5"

@@ -55,7 +55,7 @@ def build_store(path: Path, n_targets: int) -> list[tuple[str, np.ndarray, np.nd
     """Import every real ear; the first ``n_targets`` lose their expert label (a "deleted"
     version). Returns (frame id, expert P0, expert nz) of those."""
     from annotator.store import LabelStore
-    from annotator.store.exchange import import_clouds
+    from annotator.store.cloud_import import import_clouds
 
     plys = sorted((shared_data() / "real_ears").glob("ear_*.ply"))
     if len(plys) <= n_targets:

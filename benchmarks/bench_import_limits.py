@@ -141,7 +141,7 @@ def refuse_in_process(path: Path, store_dir: Path) -> dict:
     as a hang (10 s) rather than stopping the benchmark."""
     import threading
 
-    from annotator.store.exchange import import_clouds
+    from annotator.store.cloud_import import import_clouds
 
     res: dict = {}
 

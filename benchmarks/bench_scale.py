@@ -55,7 +55,7 @@ COMMANDS: dict[str, tuple[str, tuple[str, ...]]] = {
     "info": ("cli", ("annotator.cli.store_cmds", "annotator.store")),
     "export": ("cli", ("annotator.cli.model_cmds", "annotator.model.export", "h5py", "multiprocessing.pool")),
     "export-w": ("cli", ("annotator.cli.model_cmds", "annotator.model.export", "h5py", "multiprocessing.pool")),
-    "export-labels": ("cli", ("annotator.cli.store_cmds", "annotator.store.exchange")),
+    "export-labels": ("cli", ("annotator.cli.store_cmds", "annotator.store.row_export")),
     "predict": ("cli", ("annotator.cli.model_cmds", "annotator.model.predict", "annotator.model.train", "torch", "tqdm")),
     "predict-w": ("cli", ("annotator.cli.model_cmds", "annotator.model.predict", "annotator.model.train", "torch", "tqdm")),
     "suggest": ("api", ("annotator.model.suggest", "annotator.model.train", "torch")),

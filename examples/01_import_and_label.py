@@ -19,7 +19,7 @@ import numpy as np
 
 from annotator.clouds import write_ply
 from annotator.store import LabelStore
-from annotator.store.exchange import import_clouds, select_labels
+from annotator.store import import_clouds, select_labels
 
 REPO = Path(__file__).resolve().parent.parent
 

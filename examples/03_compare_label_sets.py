@@ -24,7 +24,7 @@ from pathlib import Path
 from annotator.compare import compare, compare_model
 from annotator.figures import save_histogram, summary_table
 from annotator.store import LabelStore
-from annotator.store.exchange import import_planes
+from annotator.store import import_planes
 
 REPO = Path(__file__).resolve().parent.parent
 

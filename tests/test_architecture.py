@@ -51,6 +51,7 @@ KNOWN_TOO_LONG = {
 }
 LIMIT_LINES = 500
 CLI_LIMIT_LINES = 300
+STORE_LIMIT_LINES = 600  # store/layout.py, the on-disk layout, is one concept of ~550 lines
 
 
 def module_name(path: Path) -> str:
@@ -201,9 +202,8 @@ def test_lower_rooms_import_without_viser() -> None:
 def _size_params():
     for mod, path in MODULES.items():
         rel = path.relative_to(REPO).as_posix()
-        if rel.startswith("annotator/store/"):
-            continue
-        limit = CLI_LIMIT_LINES if rel.startswith("annotator/cli/") else LIMIT_LINES
+        limit = CLI_LIMIT_LINES if rel.startswith("annotator/cli/") else \
+            STORE_LIMIT_LINES if rel.startswith("annotator/store/") else LIMIT_LINES
         marks = [pytest.mark.xfail(reason=KNOWN_TOO_LONG[rel], strict=False)] if rel in KNOWN_TOO_LONG else []
         yield pytest.param(path, limit, id=rel, marks=marks)
 

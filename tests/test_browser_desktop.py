@@ -18,7 +18,7 @@ import pytest
 from annotator.app.labeling import LabelingApp
 from annotator.geometry import quaternion_to_matrix
 from annotator.store import LabelStore
-from annotator.store.exchange import import_clouds
+from annotator.store.cloud_import import import_clouds
 from viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices, eventually
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(300)]

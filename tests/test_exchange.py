@@ -1,5 +1,6 @@
-"""annotator.store.exchange: import and export through the Python API, and the export-labels /
-import CLI over it, on the shared reference data and real files made here."""
+"""The store's import and export modules (cloud_import, plane_rows, selection, row_export,
+paper_export) through the Python API, and the export-labels / import CLI over them, on the
+shared reference data and real files made here."""
 
 from __future__ import annotations
 
@@ -17,19 +18,11 @@ from annotator.cli import main
 from annotator.errors import StoreError
 from annotator.clouds import Frame, read_paper_dir, write_bag
 from annotator.store import LabelStore
-from annotator.store.exchange import (
-    FRAME_IDS_FILE,
-    LabelConflictError,
-    csv_text,
-    export_paper,
-    import_clouds,
-    import_planes,
-    label_rows,
-    provenance_kind,
-    read_plane_rows,
-    select_labels,
-    write_rows,
-)
+from annotator.store.cloud_import import import_clouds
+from annotator.store.paper_export import FRAME_IDS_FILE, export_paper
+from annotator.store.plane_rows import import_planes, read_plane_rows
+from annotator.store.row_export import csv_text, export_rows, label_rows, rows_text, write_rows
+from annotator.store.selection import LabelConflictError, provenance_kind, select_labels
 
 
 def _ears(shared_data: Path, n: int) -> list[Path]:
@@ -437,6 +430,40 @@ def test_rob_parallel_to_nz_gives_a_pose_error_and_a_bad_rob_a_clear_error(tmp_p
     assert main(["export-labels", str(store), "--rob", "0", "0", "0"]) == 2
     captured = capsys.readouterr()
     assert "rob" in captured.err and captured.out == ""
+
+
+def test_streamed_export_writes_the_bytes_of_the_row_list(tmp_path: Path, capsys) -> None:
+    """export_rows (what export-labels runs, a row at a time) writes what write_rows of the
+    whole list writes: JSON, and CSV whose pose_error column only a later row needs, deleted
+    labels without a plane, a model's predictions, no rows at all; to a file or a stream."""
+    import io
+
+    from annotator.store import PredictionIn
+
+    store, _ = _bag_store(tmp_path)
+    with LabelStore(store) as s:
+        fids = s.frame_ids()
+        s.add_demonstration(fids[1], "ear", None, None, "bob", 1, status="deleted")
+        s.add_demonstration(fids[0], "ear", (0.0, 0.1, 0.4), (0, 0.6, 0.8), "bob", 1, comment='a "b",\nc')
+        s.add_demonstration(fids[2], "ear", (0.0, 0.0, 0.4), (0, -1, 0), "bob", 1)  # rob (0,-1,0) || nz: no pose
+        s.add_predictions("m", [PredictionIn(f, "ear", (0.0, 0.0, 0.5), (0, 0, 1), 3.5) for f in fids])
+    cases = [{}, {"annotator": "bob", "all_versions": True}, {"annotator": "bob"}, {"model_id": "m"},
+             {"annotator": "nobody"}, {"rob": (0.0, 0.0, 1.0)}]
+    with LabelStore(store, readonly=True) as s:
+        for sel in cases:
+            rows = label_rows(s, **sel)
+            for fmt in ("json", "csv"):
+                want = tmp_path / f"want.{fmt}"
+                write_rows(rows, want, fmt)
+                got = tmp_path / f"got.{fmt}"
+                assert export_rows(s, got, fmt, **sel) == len(rows)
+                assert got.read_bytes() == want.read_bytes(), (sel, fmt)
+                buf = io.StringIO()
+                export_rows(s, buf, fmt, **sel)
+                assert buf.getvalue() == rows_text(rows, fmt)
+        csv_rows = list(csv.DictReader(io.StringIO(rows_text(label_rows(s, annotator="bob", all_versions=True), "csv"))))
+    assert [bool(r["pose_error"]) for r in csv_rows] == [False, False, True]  # only the last row lacks a pose
+    assert csv_rows[0]["p0_x"] == "" and csv_rows[1]["comment"] == 'a "b",\nc'
 
 
 def test_a_non_utf8_file_name_is_refused_and_the_batch_goes_on(tmp_path: Path, capsys) -> None:

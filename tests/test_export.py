@@ -135,7 +135,7 @@ def test_streamed_export_writes_the_file_the_in_memory_path_writes(store, tmp_pa
     build_trainset writes from collect_sources, which holds every frame: byte for byte, on this
     machine, in this process (no float is compared across machines)."""
     from annotator.model.export import build_trainset, collect_sources
-    from annotator.store.exchange import select_labels
+    from annotator.store.selection import select_labels
 
     path, _ = store
     spec = CropSpec(n_points=128)

@@ -98,7 +98,7 @@ def test_report_by_the_training_sets_splits(shared_data: Path, tmp_path: Path) -
     from annotator.model.export import export_store
     from annotator.model.trainset import read_splits
     from annotator.store import LabelStore
-    from annotator.store.exchange import import_clouds
+    from annotator.store.cloud_import import import_clouds
     from annotator.store.records import PredictionIn
 
     path = tmp_path / "ears.h5"
@@ -126,7 +126,7 @@ def test_the_readme_loops_review_and_report_lines_run_on_the_loops_store(shared_
     from annotator.compare import compare_model
     from annotator.model.export import export_store
     from annotator.store import LabelStore
-    from annotator.store.exchange import import_clouds
+    from annotator.store.cloud_import import import_clouds
     from annotator.store.records import PredictionIn
 
     readme = (Path(__file__).resolve().parent.parent / "README.md").read_text()

@@ -330,7 +330,7 @@ def test_on_real_ears_the_start_normal_is_near_the_experts(shared_data: Path, tm
     median 51 deg off the expert on these ears. With the other ears labeled, the mean plane:
     measured median 15.9 deg, max 31 deg over all 70 ears (leave one out); the 30 here give
     about the same. 25 deg is the target."""
-    from annotator.store.exchange import import_clouds
+    from annotator.store.cloud_import import import_clouds
 
     path = tmp_path / "ears.h5"
     import_clouds(sorted((shared_data / "real_ears").glob("ear_*.ply"))[:30], path, annotator="expert")

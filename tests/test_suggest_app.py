@@ -20,7 +20,7 @@ from annotator.errors import AnnotatorError
 from annotator.model.suggest import Suggestion
 from annotator.store import LabelStore, PredictionIn
 
-from annotator.store.exchange import select_labels
+from annotator.store.selection import select_labels
 from test_app_labeling import make_store, status_text
 from viser_client import CHROMIUM, CHROMIUM_ARGS, ViserTestClient, eventually
 

@@ -174,7 +174,7 @@ def evaluate(
 
     rows = evaluate_samples(run, trainset, split, checkpoint, tta=tta)
     if per_sample is not None:
-        from annotator.store.exchange import write_rows
+        from annotator.store.row_export import write_rows
 
         write_rows(rows, per_sample, format="csv")
     res = _evaluate(run, trainset, split, checkpoint, tta=tta, samples=rows)

@@ -1,7 +1,7 @@
 """Subcommands over the label store: import, import-planes, label, info, merge, export-labels.
 
-Each one parses its arguments, calls the Python API (annotator.store, annotator.store.exchange,
-annotator.store.merge) and prints what it did.
+Each one parses its arguments, calls the Python API (annotator.store: cloud_import, plane_rows,
+row_export, paper_export, merge, recover) and prints what it did.
 """
 
 from __future__ import annotations
@@ -68,7 +68,7 @@ def import_clouds(
         no_planes: Import a paper-layout sample's ROIs but not its planes (to label it afresh).
     """
     from annotator.clouds import set_read_limits
-    from annotator.store.exchange import import_clouds as _import
+    from annotator.store.cloud_import import import_clouds as _import
 
     given = {"max_points": max_points, "max_decoded_bytes": None if max_decoded_mb is None else max_decoded_mb << 20,
              "max_file_bytes": None if max_file_mb is None else max_file_mb << 20}
@@ -110,7 +110,7 @@ def import_planes(
         key: Frame-id prefix instead of the file name (only with one file).
         roi: ROI id of every row.
     """
-    from annotator.store.exchange import import_planes as _import
+    from annotator.store.plane_rows import import_planes as _import
 
     rep = _import(files, store, annotator=annotator, round=round, model_id=model_id, split=split, key=key, roi=roi)
     print(rep)
@@ -265,7 +265,8 @@ def export_labels(
         rob: Robot-cell vector fixing the tool roll (camera frame), as in geometry.tool_pose.
         all_versions: Every version (history, deleted included) instead of the latest labels.
     """
-    from annotator.store.exchange import export_paper, label_rows, rows_text, write_rows
+    from annotator.store import export_paper
+    from annotator.store.row_export import export_rows
 
     with _existing_store(store) as s:
         if format == "paper":
@@ -280,12 +281,10 @@ def export_labels(
             for note in exp.notes:
                 print(f"  left out {note}")
             return 0
-        rows = label_rows(s, annotator=annotator, round=round, model_id=model_id, rob=rob, all_versions=all_versions)
-    if out is None:
-        sys.stdout.write(rows_text(rows, format))
-    else:
-        write_rows(rows, out, format)
-        print(f"wrote {len(rows)} rows to {out}", file=sys.stderr)
+        n = export_rows(s, sys.stdout if out is None else out, format, annotator=annotator, round=round,
+                        model_id=model_id, rob=rob, all_versions=all_versions)
+    if out is not None:
+        print(f"wrote {n} rows to {out}", file=sys.stderr)
     return 0
 
 

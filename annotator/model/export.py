@@ -32,7 +32,7 @@ from annotator.model.crop import (
     sphere_points,
 )
 from annotator.model.trainset import TrainSetError, write_trainset
-from annotator.store.exchange import Selection, select_labels
+from annotator.store.selection import Selection, select_labels
 
 __all__ = [
     "BuiltSet",
@@ -272,7 +272,7 @@ def collect_sources(store, labels: str = "demonstrations", annotator: str | None
     streams instead.
 
     ``labels``: ``demonstrations`` (status ok, chosen by
-    :func:`annotator.store.exchange.select_labels` (or ``selection``): ``annotator``/``round``
+    :func:`annotator.store.selection.select_labels` (or ``selection``): ``annotator``/``round``
     filter; where several annotators or rounds labelled one ROI, ``mean_rounds`` averages them,
     else it refuses with the table of who labelled what; accepted model predictions only with
     ``include_models``) or ``references`` (generator ground truth).
