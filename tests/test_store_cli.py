@@ -238,6 +238,45 @@ def test_merge_keeps_every_version_and_reports_conflicts(tmp_path: Path, capsys)
     assert code == 2 and "different cloud" in err and not (tmp_path / "e.h5").exists()
 
 
+def test_merge_in_small_journal_batches_writes_the_same_store(tmp_path: Path, monkeypatch) -> None:
+    """The merged store is committed MERGE_BATCH records at a time (not one journal line of
+    everything); the label state and the frame files come out the same at any batch size."""
+    from annotator.store import PredictionIn
+    from annotator.store import merge as merge_mod
+    from annotator.store.layout import StorePaths, checkpoint_bytes
+
+    rng = np.random.default_rng(3)
+    a, b = tmp_path / "a.h5", tmp_path / "b.h5"
+    for k, path in enumerate((a, b)):
+        with LabelStore(path) as s:
+            for i in range(3):
+                fid = f"f{k}{i}"
+                s.add_frame(Frame(points=rng.normal(size=(40, 3)).astype(np.float32)), fid, group=f"g{k}")
+                for r in ("left", "right"):
+                    s.add_roi(fid, r, (0.0, 0.1 * i, 0.5))
+                    s.add_demonstration(fid, r, (0, 0, 0.5), (0, 0.6, 0.8), "ann", 1)
+                    s.add_demonstration(fid, r, (0, 0, 0.4), (0, 0.8, 0.6), "ann", 1, comment="moved")
+                s.add_predictions("m", [PredictionIn(fid, "left", (0, 0, 0.5), (0, 0, 1), 2.0)])
+            s.add_roi("f00" if k == 0 else "f10", "gone")
+            s.delete_roi("f00" if k == 0 else "f10", "gone")
+
+    def merged(batch: int) -> tuple[bytes, dict]:
+        monkeypatch.setattr(merge_mod, "MERGE_BATCH", batch)
+        (tmp_path / str(batch)).mkdir()
+        out = tmp_path / str(batch) / "m.h5"  # the same name: the label file records its frames folder's
+        rep = merge_mod.merge_stores([a, b], out)
+        with LabelStore(out, readonly=True) as s:
+            state = checkpoint_bytes(StorePaths(out), s._state, "g", 0, "n")
+        files = {f.name: f.read_bytes() for f in StorePaths(out).frames.iterdir()}
+        return state, {"report": str(rep).replace(str(out), "OUT"), **files}
+
+    one = merged(10**6)
+    assert merged(2) == one
+    assert merged(7) == one
+    with LabelStore(tmp_path / "2" / "m.h5", readonly=True) as s:
+        assert len(s.frame_ids()) == 6 and len(s.demonstrations(latest=False)) == 24 and len(s.predictions("m")) == 6
+
+
 def test_import_real_kinect_frames_compactly(shared_data: Path, tmp_path: Path, capsys) -> None:
     from annotator.clouds import read_cloud
 

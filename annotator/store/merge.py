@@ -152,11 +152,13 @@ def merge_stores(inputs: list[str | os.PathLike], out: str | os.PathLike) -> Mer
         ordered = _causal_order(stores, versions)
         # independent latest versions per label
         latest_of: dict[tuple, dict[int, Demonstration]] = {}
-        uids_of: dict[tuple, dict[int, set[str]]] = {}
         for i, s in enumerate(stores):
             for d in s.demonstrations(latest=True, include_deleted=True):
                 latest_of.setdefault(d.key, {})[i] = d
-                uids_of.setdefault(d.key, {})[i] = {h.uid for h in s.history(*d.key)}
+
+        def seen(i: int, key: tuple, uid: str) -> bool:  # whether input i's history of the label has that version
+            return any(h.uid == uid for h in stores[i].history(*key))
+
         final_latest: dict[tuple, Demonstration] = {}
         for d in ordered:
             final_latest[d.key] = d
@@ -167,7 +169,7 @@ def merge_stores(inputs: list[str | os.PathLike], out: str | os.PathLike) -> Mer
                     (ia, da), (ib, db) = heads[a], heads[b]
                     if da.uid == db.uid or da.same_content(db):
                         continue
-                    if da.uid in uids_of[key][ib] or db.uid in uids_of[key][ia]:
+                    if seen(ib, key, da.uid) or seen(ia, key, db.uid):
                         continue  # one input already saw the other's version: a later edit, not a conflict
                     won = final_latest[key]
                     report.conflicts.append(Conflict(
@@ -210,14 +212,14 @@ def _causal_order(stores: list[LabelStore], versions: dict[str, tuple[int, Demon
     (a store appends a version after the ones it had seen), so a later edit follows the version it
     replaced even when its machine's clock is behind. Clocks only order what no input orders:
     independent edits (reported as conflicts) and different labels, by (created_at, uid)."""
-    succ: dict[str, set[str]] = {u: set() for u in versions}
+    succ: dict[str, set[str]] = {}  # only versions that another follows
     indeg = dict.fromkeys(versions, 0)
     for s in stores:
         last: dict[tuple, str] = {}
         for d in s.demonstrations(latest=False, include_deleted=True):
             p = last.get(d.key)
-            if p is not None and p != d.uid and d.uid not in succ[p]:
-                succ[p].add(d.uid)
+            if p is not None and p != d.uid and d.uid not in succ.get(p, ()):
+                succ.setdefault(p, set()).add(d.uid)
                 indeg[d.uid] += 1
             last[d.key] = d.uid
 
@@ -236,35 +238,71 @@ def _causal_order(stores: list[LabelStore], versions: dict[str, tuple[int, Demon
             continue
         done.add(u)
         out.append(versions[u][1])
-        for v in sorted(succ[u]):
+        for v in sorted(succ.get(u, ())):
             indeg[v] -= 1
             if indeg[v] == 0 and v not in done:
                 heapq.heappush(heap, rank(v))
     return out
 
 
+#: Records per journal line while the merged store is written (one line of every record would
+#: hold the whole store as JSON in memory at once).
+MERGE_BATCH = 1000
+
+
+class _Batches:
+    """Commit the merged store in batches of :data:`MERGE_BATCH` records: it is private until
+    :func:`_publish`, so it needs no all-or-nothing commit of everything; :meth:`tick` after each
+    record."""
+
+    def __init__(self, store: LabelStore) -> None:
+        self.store, self.n, self.cm = store, 0, None
+
+    def __enter__(self) -> "_Batches":
+        self.cm = self.store.batch()
+        self.cm.__enter__()
+        return self
+
+    def tick(self) -> None:
+        self.n += 1
+        if self.n % MERGE_BATCH == 0:
+            self.cm.__exit__(None, None, None)
+            self.__enter__()
+
+    def __exit__(self, *exc: object) -> bool | None:
+        return self.cm.__exit__(*exc)
+
+
 def _write_merged(tmp_out: Path, stores, frames, rois, refs, orphan_rois, ordered, preds, names, report) -> None:
-    with LabelStore(tmp_out) as dst:
-        with dst.batch():
+    # No checkpoint before the one at the end: the journal is never read back.
+    with LabelStore(tmp_out, checkpoint_every=1 << 62) as dst:
+        with _Batches(dst) as b:
             for fid, (i, _) in frames.items():
                 dst.copy_frame_from(stores[i], fid)
+                b.tick()
             for (fid, rid), (_, r) in rois.items():
                 dst.add_roi(fid, rid, r.center, provenance=r.provenance)
+                b.tick()
             for (fid, rid), (_, r) in refs.items():
                 dst.add_reference(fid, rid, r.plane)
+                b.tick()
             for fid, rid in orphan_rois:
                 dst.add_roi(fid, rid)
+                b.tick()
             for d in ordered:
                 dst.import_demonstration(d)
+                b.tick()
             for fid, rid in orphan_rois:
                 try:
                     dst.delete_roi(fid, rid)
                 except StoreError as exc:
                     report.conflicts.append(Conflict("roi", (fid, rid), f"deleted in its input but labelled: {exc}",
                                                      tuple(names), "the ROI (centre unknown: origin)"))
+                b.tick()
             for m, table in preds.items():
                 for (_, p) in table.values():
                     dst.import_prediction(p)
+                    b.tick()
         dst.checkpoint()
         report.frames = len(dst.frame_ids())
         report.rois = len(dst.rois())

@@ -25,7 +25,7 @@ from typing import Iterator
 
 from annotator.atomic import fsync_path
 from annotator.errors import NewerSchemaError, StoreDamagedError, StoreError
-from annotator.store.integrity import read_verified, write_file
+from annotator.store.integrity import read_verified
 from annotator.store.journal import create_journal, decode_line, repair_line
 from annotator.store.layout import (SCHEMA_VERSION, StorePaths, frame_record_from_cloud, new_gen, read_checkpoint,
                                     write_checkpoint)
@@ -157,7 +157,7 @@ def _read_base(path: Path) -> tuple[StoreState | None, dict | None, Exception | 
     except NewerSchemaError:
         raise
     except StoreError as exc:  # damaged, unreadable, missing, or not HDF5 any more (a zeroed header)
-        return None, None, exc
+        return None, None, exc.with_traceback(None)  # its frames hold the file's bytes
     return state, meta, None
 
 
@@ -227,10 +227,14 @@ def _keep_independent(paths: StorePaths) -> None:
     COPIES (own inodes, own blocks), not hard links: right after a media fault a second one is
     likely, and a link would share it. Label first, journal second, so the pair always chains."""
     read_verified(paths.label, "label file")  # what was just written reads back
-    data = paths.label.read_bytes()
     for src, dst in ((paths.label, paths.prev), (paths.journal, paths.journal_prev)):
         tmp = dst.with_name(dst.name + ".tmp")
-        write_file(tmp, data if src == paths.label else src.read_bytes())
+        try:
+            shutil.copyfile(src, tmp)  # in pieces: not a second copy of the label file in memory
+            fsync_path(tmp)
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise
         os.replace(tmp, dst)
     fsync_path(paths.label.parent)
 
@@ -321,10 +325,11 @@ def recover_store(path: str | os.PathLike, *, lock_timeout: float = DEFAULT_LOCK
                 report.kept.append(dst.name)
         fsync_path(paths.label.parent)
         nxt = new_gen()
+        report.demonstration_versions = len(state.demos)
         write_checkpoint(paths, state, "", 0, nxt, keep_prev=False)
+        del state, chain  # what follows reads the files back
         create_journal(paths.journal, nxt, SCHEMA_VERSION, "")
         _keep_independent(paths)  # the rebuilt checkpoint and its (empty) journal are the new fallback
-        report.demonstration_versions = len(state.demos)
         return report
     finally:
         lock.close()
