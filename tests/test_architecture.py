@@ -60,6 +60,7 @@ KNOWN_CYCLES: dict[tuple[str, ...], str] = {
 NOT_IN_LABELING = ("viser", "torch", "matplotlib", "websockets")
 LIMIT_LINES = 500
 CLI_LIMIT_LINES = 300
+STORE_LIMIT_LINES = 600  # store/layout.py, the on-disk layout, is one concept of ~550 lines
 
 
 def module_name(path: Path) -> str:
@@ -237,13 +238,15 @@ def test_module_size_limits() -> None:
     bad = []
     for path in MODULES.values():
         rel = path.relative_to(REPO).as_posix()
-        if rel.startswith("annotator/store/") or rel in KNOWN_TOO_LONG:
+        if rel in KNOWN_TOO_LONG:
             continue
-        limit = CLI_LIMIT_LINES if rel.startswith("annotator/cli/") else LIMIT_LINES
+        limit = CLI_LIMIT_LINES if rel.startswith("annotator/cli/") else \
+            STORE_LIMIT_LINES if rel.startswith("annotator/store/") else LIMIT_LINES
         n = len(path.read_text(encoding="utf-8").splitlines())
         if n > limit:
             bad.append(f"{rel}: {n} lines (limit {limit}): split it by concept")
-    assert not bad, "\n".join(bad)
+    assert not bad, "
+".join(bad)
 
 
 def import_graph(modules: dict[str, Path], texts: dict[str, str] | None = None) -> dict[str, set[str]]:
