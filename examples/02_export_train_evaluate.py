@@ -20,11 +20,11 @@ from pathlib import Path
 import numpy as np
 
 from annotator.figures import summary_table
-from annotator.model.crop import CropSpec, crop_spec_of
+from annotator.model.crop import CropSpec
 from annotator.model.evaluate import evaluate
 from annotator.model.export import export_store
 from annotator.model.predict import predict_store
-from annotator.model.train import TrainConfig, train
+from annotator.model.train import TrainConfig, crop_spec_of, train
 
 REPO = Path(__file__).resolve().parent.parent
 SAMPLE = REPO / "datasets" / "sample"

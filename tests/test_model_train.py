@@ -386,7 +386,7 @@ def test_train_off_a_terminal_writes_one_line_per_epoch(tmp_path):
 
 
 def test_the_run_inherits_the_training_sets_crop_spec(tmp_path):
-    from annotator.model.crop import crop_spec_of
+    from annotator.model.train import crop_spec_of
     from annotator.model.predict import make_predictor
 
     store = tmp_path / "S.h5"

@@ -292,7 +292,8 @@ def test_a_run_whose_crop_asks_for_too_many_points_is_refused_at_load(trained, t
     import json
     import shutil
 
-    from annotator.model.crop import CropError, CropSpec, crop_spec_of
+    from annotator.model.crop import CropError, CropSpec
+    from annotator.model.train import crop_spec_of
 
     store, run, _ = trained
     bad = tmp_path / "huge"

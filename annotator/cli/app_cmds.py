@@ -64,13 +64,13 @@ def serve(
     from annotator.app.web.server import AppServer, Page, tls_context
 
     if crop_from is not None:
-        from annotator.model.crop import crop_spec_of
+        from annotator.model.train import crop_spec_of
 
         crop_radius = crop_spec_of(crop_from).radius_m
     proposals = _proposals(store, detect, detect_threshold)
     suggestions = _suggestions(store, round, suggest, suggest_model, crop_radius, proposals)
     if suggest is not None and crop_from is None:
-        from annotator.model.crop import crop_spec_of
+        from annotator.model.train import crop_spec_of
 
         crop_radius = crop_spec_of(suggest).radius_m  # draw the crop the suggesting model sees
     with AppServer(host) as srv:

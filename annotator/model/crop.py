@@ -8,8 +8,9 @@ frame by adding the offset to P0 (nz is unchanged: the crop frame is only transl
 
 :class:`CropSpec` (radius, points, sampling) is written once here: ``annotator export`` records
 it in the training-set file's attributes, ``annotator train`` reads it from the set and stores
-it in the run, and ``predict`` crops with the run's spec; :func:`crop_spec_of` reads it back
-from a training set or a run (for the labeling app's crop sphere).
+it in the run, and ``predict`` crops with the run's spec;
+:func:`annotator.model.train.crop_spec_of` reads it back from a training set or a run (for the
+labeling app's crop sphere). This module imports nothing else of the model package.
 
 Crops with fewer points than the network wants are **resampled with replacement and flagged**
 (``Crop.resampled``); crops with fewer than ``min_points`` (default 32) valid points are refused
@@ -20,7 +21,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
@@ -39,7 +39,6 @@ __all__ = [
     "bbox_center",
     "crop_center",
     "crop_sphere",
-    "crop_spec_of",
     "finite_center",
     "frame_center",
     "farthest_point_sample",
@@ -256,19 +255,3 @@ def sample_crop(inside: np.ndarray, center: np.ndarray, spec: CropSpec | None = 
         out = np.empty((spec.n_points, 3), dtype=np.float32)
     np.subtract(inside[idx], offset.astype(np.float32), out=out)
     return Crop(out, offset, c, len(inside), resampled)
-
-
-def crop_spec_of(path: str | Path) -> CropSpec:
-    """The crop spec of a training set (``.h5``, from its attributes) or of a trained run (a run
-    directory or its ``.pt``, as trained). For the labeling app: draw ``crop_spec_of(p).radius_m``.
-
-    Reads no weights; raises an AnnotatorError naming the file where it holds no spec.
-    """
-    path = Path(path)
-    if path.is_dir() or path.suffix == ".pt":
-        from annotator.model.train import run_crop_spec
-
-        return run_crop_spec(path)
-    from annotator.model.trainset import read_crop_spec
-
-    return read_crop_spec(path)

@@ -335,7 +335,7 @@ def suggest(run_dir: str | Path, store, keys: Iterable[Key] | None = None, *, tt
     for key, rows in planes.items():
         p0, nz, sm, sd = aggregate(rows)
         out[key] = Suggestion(p0, nz, sm, sd, name)
-    from annotator.model.crop import crop_spec_of
+    from annotator.model.train import crop_spec_of
 
     return _inside_crop(out, centres, crop_spec_of(run_dir).radius_m, str(run_dir))
 

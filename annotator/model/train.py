@@ -34,7 +34,7 @@ import numpy as np
 from annotator.errors import AnnotatorError
 
 __all__ = ["TrainConfig", "TrainError", "train", "load_model", "load_checkpoint", "checkpoint_crop_spec",
-           "run_crop_spec", "plane_loss", "set_threads"]
+           "crop_spec_of", "run_crop_spec", "plane_loss", "set_threads"]
 
 
 class TrainError(AnnotatorError):
@@ -224,6 +224,19 @@ def run_crop_spec(run: str | Path):
     path = _checkpoint_path(run)
     return checkpoint_crop_spec(load_checkpoint(path), path)
 
+
+def crop_spec_of(path: str | Path):
+    """The CropSpec of a training set (``.h5``, from its attributes) or of a trained run (a run
+    directory or its ``.pt``, as trained). For the labeling app: draw ``crop_spec_of(p).radius_m``.
+
+    Reads no weights; raises an AnnotatorError naming the file where it holds no spec.
+    """
+    path = Path(path)
+    if path.is_dir() or path.suffix == ".pt":
+        return run_crop_spec(path)
+    from annotator.model.trainset import read_crop_spec
+
+    return read_crop_spec(path)
 
 def _check_same_network(theirs, ours, what: str) -> None:
     """TrainError naming the differences when two NetConfigs do not share one weight layout."""
