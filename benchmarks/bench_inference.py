@@ -41,11 +41,12 @@ def main() -> int:
 
     import runpy
     import tempfile
+    from dataclasses import replace
 
     import torch
 
     from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
-    from annotator.model.network import NetConfig, build_network
+    from annotator.model.network import build_network
     from annotator.model.crop import CropSpec
     from annotator.model.train import TrainConfig, checkpoint_crop_spec, load_model, set_threads
 
@@ -58,11 +59,10 @@ def main() -> int:
         source = str(a.run)
     else:
         torch.manual_seed(0)
-        d = TrainConfig()
-        mlp = d.mlp if a.width is None else d.mlp[:-1] + (a.width,)
-        fc = d.fc if a.fc is None else tuple(a.fc)
-        model = build_network(NetConfig(arch=d.arch, mlp=mlp, fc=fc, dropout=d.dropout, p0_head=d.p0_head,
-                                        mirror_mean=d.mirror_mean)).eval()
+        net = TrainConfig().net
+        net = net if a.width is None else net.with_width(a.width)
+        net = net if a.fc is None else replace(net, fc=tuple(a.fc))
+        model = build_network(net).eval()
         spec = CropSpec()
         source = ("untrained (--width given)" if a.width is not None else "default architecture, initial weights (no trained run found)")
     if a.no_mirror_mean:

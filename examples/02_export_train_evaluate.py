@@ -24,6 +24,7 @@ from annotator.model.crop import CropSpec
 from annotator.model.evaluate import evaluate
 from annotator.model.export import export_store
 from annotator.model.predict import predict_store
+from annotator.model.netconfig import NetConfig
 from annotator.model.train import TrainConfig, crop_spec_of, train
 
 REPO = Path(__file__).resolve().parent.parent
@@ -50,7 +51,7 @@ def main(out: Path) -> None:
     assert crop_spec_of(out / "train.h5") == spec  # the file records its crop spec
 
     # 2. train: a small network, two epochs, one CPU thread; the run inherits the crop spec
-    cfg = TrainConfig(mlp=(32, 64, 128), fc=(64, 32), epochs=2, batch_size=8, threads=1)
+    cfg = TrainConfig(net=NetConfig.recipe(mlp=(32, 64, 128), fc=(64, 32)), epochs=2, batch_size=8, threads=1)
     res = train(out / "train.h5", out / "run", cfg, progress=False)
     print(f"trained {res['epochs']} epochs on {res['n_train']} samples in {res['seconds_total']:.1f} s")
     assert crop_spec_of(out / "run") == spec

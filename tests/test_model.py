@@ -13,7 +13,8 @@ from annotator.model.crop import CropError, CropSpec, bbox_center, make_crop, sp
 from annotator.model.data import Augment, load_trainset, mirror
 from annotator.model.export import SampleSource, build_trainset
 from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
-from annotator.model.network import ARCHS, P0_HEADS, NetConfig, build_network
+from annotator.model.netconfig import ARCHS, P0_HEADS, NetConfig
+from annotator.model.network import build_network
 from toy_frames import toy_frame
 
 TINY = dict(mlp=(16, 16, 32), fc=(32, 16), dropout=0.0)

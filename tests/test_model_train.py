@@ -15,7 +15,8 @@ from annotator.errors import AnnotatorError
 from annotator.geometry import compare_planes, summarize_errors, tool_pose
 from annotator.model.data import load_trainset
 from annotator.model.evaluate import evaluate
-from annotator.model.network import NetConfig, build_network
+from annotator.model.netconfig import NetConfig
+from annotator.model.network import build_network
 from annotator.model.crop import CropSpec
 from annotator.model.export import SampleSource, build_trainset, export_store
 from toy_frames import toy_frame
@@ -25,6 +26,11 @@ from annotator.store import LabelStore
 from toy_frames import make_store
 
 TINY = dict(mlp=(32, 64, 128), fc=(64, 32), dropout=0.0)
+
+
+def tiny(**changes) -> NetConfig:
+    """The recipe's network, tiny."""
+    return NetConfig.recipe(**TINY, **changes)
 
 
 def _toy_trainset(path, n_frames: int, n_points: int = 128, seed: int = 0, radius_m: float = 0.15):
@@ -43,7 +49,7 @@ def _toy_trainset(path, n_frames: int, n_points: int = 128, seed: int = 0, radiu
 @pytest.mark.parametrize("p0_head", ["fc", "vote"])
 def test_tiny_overfit_16_samples(tmp_path, p0_head, numerics_seed, margin):
     ts_path = _toy_trainset(tmp_path / "t.h5", 8, n_points=64, seed=numerics_seed)
-    cfg = TrainConfig(**TINY, p0_head=p0_head, epochs=200, threads=1, batch_size=16, lr=3e-3, weight_decay=0.0, warmup_epochs=0,
+    cfg = TrainConfig(net=tiny(p0_head=p0_head), epochs=200, threads=1, batch_size=16, lr=3e-3, weight_decay=0.0, warmup_epochs=0,
                       jitter_m=0.0, mirror=False, resample=False, seed=numerics_seed)
     res = train(ts_path, tmp_path / "run", cfg, progress=False)
     assert res["n_train"] == 16
@@ -95,14 +101,14 @@ def test_plane_loss_variants_measure_what_they_say():
 
 def test_seeded_runs_are_identical_and_resumable(tmp_path):
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
-    cfg = TrainConfig(**TINY, epochs=3, batch_size=4)
+    cfg = TrainConfig(net=tiny(), epochs=3, batch_size=4)
     a = train(ts_path, tmp_path / "a", cfg, progress=False)
     b = train(ts_path, tmp_path / "b", cfg, progress=False)
     assert a["param_checksum"] == b["param_checksum"]
-    c = train(ts_path, tmp_path / "c", TrainConfig(**TINY, epochs=3, batch_size=4, seed=1), progress=False)
+    c = train(ts_path, tmp_path / "c", TrainConfig(net=tiny(), epochs=3, batch_size=4, seed=1), progress=False)
     assert c["param_checksum"] != a["param_checksum"]
     # resume: 2 epochs, then continue to 3 -> same weights as 3 straight epochs
-    cfg2 = TrainConfig(**TINY, epochs=2, batch_size=4)
+    cfg2 = TrainConfig(net=tiny(), epochs=2, batch_size=4)
     train(ts_path, tmp_path / "r", cfg2, progress=False)
     with pytest.raises(TrainError, match="already holds a run"):
         train(ts_path, tmp_path / "r", cfg2, progress=False)
@@ -119,7 +125,7 @@ def test_p0_jitter_trains_each_branch_as_a_run_with_that_jitter(tmp_path):
     branch of a run with the wider jitter for both (the branches are separate networks)."""
     # a crop sphere smaller than the ear patches, so that the jitter changes what is cropped
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64, radius_m=0.04)
-    cfg = dict(**TINY, epochs=2, batch_size=4, p0_head="vote")
+    cfg = dict(net=tiny(p0_head="vote"), epochs=2, batch_size=4)
     train(ts_path, tmp_path / "narrow", TrainConfig(**cfg, jitter_m=0.01, p0_jitter_m=0.01), progress=False)
     train(ts_path, tmp_path / "wide", TrainConfig(**cfg, jitter_m=0.025, p0_jitter_m=0.025), progress=False)
     train(ts_path, tmp_path / "both", TrainConfig(**cfg, jitter_m=0.025, p0_jitter_m=0.01), progress=False)
@@ -144,21 +150,21 @@ def test_p0_jitter_trains_each_branch_as_a_run_with_that_jitter(tmp_path):
 
 def test_init_from_and_resume_refuse_another_network(tmp_path):
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
-    train(ts_path, tmp_path / "a", TrainConfig(**TINY, epochs=2, batch_size=4, p0_head="vote"), progress=False)
+    train(ts_path, tmp_path / "a", TrainConfig(net=tiny(p0_head="vote"), epochs=2, batch_size=4), progress=False)
     a, _ = load_model(tmp_path / "a", "last")
     # learning rate 0: the fine-tuned weights are the initial ones, so they must be run a's
-    train(ts_path, tmp_path / "b", TrainConfig(**TINY, epochs=1, batch_size=4, lr=0.0, warmup_epochs=0,
-                                               p0_head="vote", init_from=str(tmp_path / "a")), progress=False)
+    train(ts_path, tmp_path / "b", TrainConfig(net=tiny(p0_head="vote"), epochs=1, batch_size=4, lr=0.0, warmup_epochs=0,
+                                               init_from=str(tmp_path / "a")), progress=False)
     b, _ = load_model(tmp_path / "b", "last")
     for (name, pa), pb in zip(a.named_parameters(), b.parameters()):
         assert torch.equal(pa, pb), name
     with pytest.raises(TrainError, match=r"different network \(p0_head vote there, fc here\)"):
-        train(ts_path, tmp_path / "c", TrainConfig(**TINY, epochs=1, batch_size=4, p0_head="fc",
+        train(ts_path, tmp_path / "c", TrainConfig(net=tiny(p0_head="fc"), epochs=1, batch_size=4,
                                                    init_from=str(tmp_path / "a")), progress=False)
     # resuming a run with another head (e.g. an old FC run under the new default) says so too
     before = (tmp_path / "a" / "last.pt").read_bytes()
     with pytest.raises(TrainError, match=r"--resume .*different network \(p0_head vote there, fc here\)"):
-        train(ts_path, tmp_path / "a", TrainConfig(**TINY, epochs=3, batch_size=4, p0_head="fc"), resume=True,
+        train(ts_path, tmp_path / "a", TrainConfig(net=tiny(p0_head="fc"), epochs=3, batch_size=4), resume=True,
               progress=False)
     assert (tmp_path / "a" / "last.pt").read_bytes() == before
 
@@ -225,7 +231,7 @@ def test_predict_from_yolo_detections(tmp_path):
     ts = tmp_path / "t.h5"
     export_store(store, ts, spec=CropSpec(n_points=64), round=1)
     run = tmp_path / "run"
-    train(ts, run, TrainConfig(**TINY, epochs=1, batch_size=4), progress=False)
+    train(ts, run, TrainConfig(net=tiny(), epochs=1, batch_size=4), progress=False)
     with LabelStore(store, readonly=True) as s:
         fids = s.frame_ids()
         frame = s.load_frame(fids[0])
@@ -286,7 +292,7 @@ def _ddp_worker(rank: int, world: int, port: int, ts_path: str, out: str, q) -> 
                       LOCAL_RANK=str(rank))
     import torch.distributed as dist
 
-    res = train(ts_path, out, TrainConfig(**TINY, epochs=2, batch_size=8, threads=1), progress=False)
+    res = train(ts_path, out, TrainConfig(net=tiny(), epochs=2, batch_size=8, threads=1), progress=False)
     q.put((rank, res["param_checksum"]))
     dist.destroy_process_group()
 
@@ -306,7 +312,7 @@ def test_ddp_two_gloo_processes_keep_identical_parameters(tmp_path):
     sums = dict(q.get(timeout=5) for _ in range(2))
     # each rank saw a different half of every batch; averaged gradients keep the weights equal
     assert sums[0] == sums[1]
-    single = train(ts_path, str(tmp_path / "single"), TrainConfig(**TINY, epochs=2, batch_size=4, threads=1),
+    single = train(ts_path, str(tmp_path / "single"), TrainConfig(net=tiny(), epochs=2, batch_size=4, threads=1),
                    progress=False)
     assert single["param_checksum"] != sums[0]  # a lone rank-sized run does not give that
     assert (tmp_path / "ddp" / "best.pt").is_file()
@@ -341,7 +347,7 @@ class _RunsCode:
 def test_a_crafted_checkpoint_runs_no_code_and_is_refused_clearly(tmp_path, capsys):
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
     run = tmp_path / "run"
-    train(ts_path, run, TrainConfig(**TINY, epochs=1, batch_size=4), progress=False)
+    train(ts_path, run, TrainConfig(net=tiny(), epochs=1, batch_size=4), progress=False)
     good = torch.load(run / "best.pt", weights_only=True)  # what train writes loads as plain data
     marker = tmp_path / "pwned"
     evil = dict(good, meta={"x": _RunsCode(f"touch {marker}")})
@@ -399,7 +405,7 @@ def test_the_run_inherits_the_training_sets_crop_spec(tmp_path):
     t = load_trainset(ts)
     assert t.spec == spec and t.points.shape[1] == 96
     run = tmp_path / "run"
-    train(ts, run, TrainConfig(**TINY, epochs=1, batch_size=4), progress=False)
+    train(ts, run, TrainConfig(net=tiny(), epochs=1, batch_size=4), progress=False)
     assert json.loads((run / "config.json").read_text())["crop"] == spec.as_dict()
     assert crop_spec_of(run) == spec and crop_spec_of(run / "best.pt") == spec
     pred = make_predictor(run)
@@ -461,7 +467,7 @@ def test_predict_with_rob_parallel_to_a_predicted_normal_keeps_the_plane_without
     ts = tmp_path / "t.h5"
     export_store(store, ts, spec=CropSpec(n_points=64), round=1)
     run = tmp_path / "run"
-    train(ts, run, TrainConfig(**TINY, epochs=1, batch_size=4), progress=False)
+    train(ts, run, TrainConfig(net=tiny(), epochs=1, batch_size=4), progress=False)
     first = tmp_path / "first.json"
     assert main(["predict", str(run), str(store), "--model-id", "a", "--poses", str(first)]) == 0
     rows = json.loads(first.read_text())

@@ -21,6 +21,7 @@ from annotator.model.suggest import (
     suggest,
     suggestions_from_predictions,
 )
+from annotator.model.netconfig import NetConfig
 from annotator.model.train import TrainConfig, train
 from annotator.store import LabelStore
 
@@ -43,7 +44,7 @@ def trained(tmp_path_factory, numerics_seed):
     truth = make_store(store, n_groups=4, views=2, seed=numerics_seed)
     ts = d / "t.h5"
     assert main(["export", str(store), "--out", str(ts), "--points", "128", "--round", "1", "--split", "train"]) == 0
-    cfg = TrainConfig(**TINY, epochs=120, threads=1, batch_size=16, lr=3e-3, weight_decay=0.0, warmup_epochs=0,
+    cfg = TrainConfig(net=NetConfig.recipe(**TINY), epochs=120, threads=1, batch_size=16, lr=3e-3, weight_decay=0.0, warmup_epochs=0,
                       jitter_m=0.01, mirror=True, resample=True, seed=numerics_seed)
     train(ts, d / "tiny", cfg, progress=False)
     return store, d / "tiny", truth

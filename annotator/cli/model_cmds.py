@@ -11,8 +11,11 @@ import tyro
 
 from annotator.geometry import DEFAULT_ROB
 from annotator.model.crop import DEFAULT_N_POINTS, DEFAULT_RADIUS_M
+from annotator.model.train import TrainConfig
 
 Pos = tyro.conf.Positional
+#: The recipe's settings, whose values the train and study-size options default to.
+_RECIPE = TrainConfig()
 
 
 def export(
@@ -73,25 +76,25 @@ def export(
 def train(
     trainset: Pos[Path],
     out: Path,
-    arch: Literal["full", "early", "late"] = "full",
-    epochs: int = 150,
-    batch_size: int = 16,
-    lr: float = 1e-3,
-    warmup_epochs: int = 5,
-    nz_weight: float = 1.0,
-    p0_loss: Literal["mse", "l1"] = "l1",
-    nz_loss: Literal["mse", "cos", "angle"] = "angle",
-    jitter: float = 0.02,
-    p0_jitter: float = 0.01,
-    no_mirror: bool = False,
-    no_mirror_mean: bool = False,
-    width: int = 256,
-    fc: tuple[int, ...] = (256, 128),
-    p0_head: Literal["vote", "fc"] = "vote",
-    dropout: float = 0.3,
-    seed: int = 0,
-    device: str = "cpu",
-    threads: int = 0,
+    arch: Literal["full", "early", "late"] = _RECIPE.net.arch,
+    epochs: int = _RECIPE.epochs,
+    batch_size: int = _RECIPE.batch_size,
+    lr: float = _RECIPE.lr,
+    warmup_epochs: int = _RECIPE.warmup_epochs,
+    nz_weight: float = _RECIPE.nz_weight,
+    p0_loss: Literal["mse", "l1"] = _RECIPE.p0_loss,
+    nz_loss: Literal["mse", "cos", "angle"] = _RECIPE.nz_loss,
+    jitter: float = _RECIPE.jitter_m,
+    p0_jitter: float = _RECIPE.p0_jitter_m,
+    no_mirror: bool = not _RECIPE.mirror,
+    no_mirror_mean: bool = not _RECIPE.net.mirror_mean,
+    width: int = _RECIPE.net.mlp[-1],
+    fc: tuple[int, ...] = _RECIPE.net.fc,
+    p0_head: Literal["vote", "fc"] = _RECIPE.net.p0_head,
+    dropout: float = _RECIPE.net.dropout,
+    seed: int = _RECIPE.seed,
+    device: str = _RECIPE.device,
+    threads: int = _RECIPE.threads,
     init_from: Optional[Path] = None,
     resume: bool = False,
     overwrite: bool = False,
@@ -130,15 +133,19 @@ def train(
         resume: Continue the run in OUT from its last epoch.
         overwrite: Start afresh in an OUT that already holds a run.
     """
-    from annotator.model.train import TrainConfig
+    from annotator.model.netconfig import NetConfig
+    from annotator.model.train import TrainError
     from annotator.model.train import train as _train
 
-    cfg = TrainConfig(arch=arch, epochs=epochs, batch_size=batch_size, lr=lr, warmup_epochs=warmup_epochs,
-                      nz_weight=nz_weight, p0_loss=p0_loss, nz_loss=nz_loss, p0_head=p0_head, dropout=dropout,
-                      jitter_m=jitter, p0_jitter_m=p0_jitter, mirror=not no_mirror, mirror_mean=not no_mirror_mean, seed=seed, device=device, threads=threads,
+    try:
+        net = NetConfig.recipe(arch=arch, fc=fc, dropout=dropout, p0_head=p0_head,
+                               mirror_mean=not no_mirror_mean).with_width(width)
+    except ValueError as exc:  # a bad width, head or dropout
+        raise TrainError(f"network settings: {exc}") from exc
+    cfg = TrainConfig(net=net, epochs=epochs, batch_size=batch_size, lr=lr, warmup_epochs=warmup_epochs,
+                      nz_weight=nz_weight, p0_loss=p0_loss, nz_loss=nz_loss, jitter_m=jitter, p0_jitter_m=p0_jitter,
+                      mirror=not no_mirror, seed=seed, device=device, threads=threads,
                       init_from=str(init_from) if init_from else "")
-    cfg.mlp = cfg.mlp[:-1] + (width,)
-    cfg.fc = tuple(fc)
     res = _train(trainset, out, cfg, resume=resume, overwrite=overwrite)
     if os.environ.get("RANK", "0") != "0":
         return 0
@@ -186,10 +193,10 @@ def study_size(
     trainset: Pos[Path],
     out: Path,
     fractions: tuple[float, ...] = (0.125, 0.25, 0.5, 1.0),
-    arch: Literal["full", "early", "late"] = "full",
-    epochs: int = 150,
+    arch: Literal["full", "early", "late"] = _RECIPE.net.arch,
+    epochs: int = _RECIPE.epochs,
     eval_split: str = "test",
-    seed: int = 0,
+    seed: int = _RECIPE.seed,
     json: bool = False,
 ) -> int:
     """Fig. 14: train on growing fractions of the train split, plot error against size.
@@ -206,9 +213,11 @@ def study_size(
         seed: Seed of the subsets and the runs.
         json: Print the rows as JSON.
     """
+    from annotator.model.netconfig import NetConfig
     from annotator.model.study import size_study
 
-    rows = size_study(trainset, out, fractions, arch, epochs, eval_split, seed)
+    cfg = TrainConfig(net=NetConfig.recipe(arch=arch), epochs=epochs, seed=seed)
+    rows = size_study(trainset, out, fractions, cfg, eval_split)
     if json:
         print(_json.dumps(rows, indent=2))
     else:

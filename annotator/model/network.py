@@ -5,7 +5,7 @@ Output: (B, 6) ``[P0 (m, crop frame), nz]``; nz is unnormalised during training 
 by :meth:`PlaneNet.predict`. Inside, points are divided by ``scale`` (default the crop radius,
 0.15 m) so that the network sees unit-sized inputs and P0 comes out as ``scale * head``.
 
-Variants (paper Table 3):
+The shape (:class:`annotator.model.netconfig.NetConfig`): variants (paper Table 3):
 - ``full``: two separate networks (point MLP + max pool + FC) for P0 and for nz;
 - ``early``: one shared point feature (point MLP + max pool), split into two FC heads after it;
 - ``late``: shared point feature and FC layers, split only at the final linear outputs.
@@ -28,54 +28,15 @@ half of the time by the augmentation. On the real ears this lowers the position 
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
-
 import torch
 from torch import nn
 
-from annotator.model.crop import DEFAULT_RADIUS_M
 from annotator.model.data import MIRROR
+from annotator.model.netconfig import NetConfig
 
-__all__ = ["ARCHS", "P0_HEADS", "VOTE_WIDTH", "NetConfig", "PlaneNet", "build_network", "decode"]
+__all__ = ["VOTE_WIDTH", "PlaneNet", "build_network", "decode"]
 
-ARCHS = ("full", "early", "late")
-P0_HEADS = ("fc", "vote")
 VOTE_WIDTH = 64
-
-
-@dataclass
-class NetConfig:
-    """Network shape. ``mlp``: per-point layer widths; ``fc``: fully connected widths."""
-
-    arch: str = "full"
-    mlp: tuple[int, ...] = (64, 64, 64, 128, 1024)
-    fc: tuple[int, ...] = (512, 256)
-    dropout: float = 0.3
-    scale: float = DEFAULT_RADIUS_M
-    p0_head: str = "fc"
-    mirror_mean: bool = False
-
-    def __post_init__(self) -> None:
-        if self.arch not in ARCHS:
-            raise ValueError(f"unknown arch {self.arch!r}; choose one of {', '.join(ARCHS)}")
-        if self.p0_head not in P0_HEADS:
-            raise ValueError(f"unknown p0_head {self.p0_head!r}; choose one of {', '.join(P0_HEADS)}")
-        if not 0.0 <= self.dropout < 1.0:
-            raise ValueError(f"dropout {self.dropout} is not in [0, 1)")
-        self.mlp = tuple(int(w) for w in self.mlp)
-        self.fc = tuple(int(w) for w in self.fc)
-        if not self.mlp or not self.fc or min(self.mlp + self.fc) < 1:
-            raise ValueError("mlp and fc need at least one positive width each")
-
-    def as_dict(self) -> dict:
-        d = asdict(self)
-        d["mlp"], d["fc"] = list(self.mlp), list(self.fc)
-        return d
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "NetConfig":
-        """The inverse of :meth:`as_dict` (keys a checkpoint lacks take their defaults)."""
-        return cls(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items()})
 
 
 def _point_mlp(widths: tuple[int, ...]) -> nn.Sequential:

@@ -4,8 +4,12 @@ from __future__ import annotations
 
 import csv
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from annotator.model.train import TrainConfig
 
 __all__ = ["size_study", "subset_trainset"]
 
@@ -32,9 +36,10 @@ def subset_trainset(src: str | Path, dst: str | Path, fraction: float, seed: int
     return int(np.sum(split[keep] == "train"))
 
 
-def size_study(trainset: str | Path, out: str | Path, fractions=(0.125, 0.25, 0.5, 1.0), arch: str = "full",
-               epochs: int = 150, eval_split: str = "test", seed: int = 0) -> list[dict]:
-    """Train one run per fraction, evaluate on ``eval_split``; write CSV + PNG; return rows."""
+def size_study(trainset: str | Path, out: str | Path, fractions=(0.125, 0.25, 0.5, 1.0),
+               cfg: TrainConfig | None = None, eval_split: str = "test") -> list[dict]:
+    """Train one run per fraction with ``cfg`` (default the recipe; its seed also draws the
+    subsets), evaluate on ``eval_split``; write CSV + PNG; return rows."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -43,14 +48,15 @@ def size_study(trainset: str | Path, out: str | Path, fractions=(0.125, 0.25, 0.
     from annotator.model.evaluate import evaluate
     from annotator.model.train import TrainConfig, train
 
+    cfg = TrainConfig() if cfg is None else cfg
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for fr in sorted(fractions):
         sub = out / f"trainset_{fr:g}.h5"
-        n = subset_trainset(trainset, sub, fr, seed)
+        n = subset_trainset(trainset, sub, fr, cfg.seed)
         run = out / f"run_{fr:g}"
-        train(sub, run, TrainConfig(arch=arch, epochs=epochs, seed=seed), overwrite=True)
+        train(sub, run, cfg, overwrite=True)
         res = evaluate(run, sub, [eval_split])[eval_split]
         rows.append({"fraction": fr, "n_train": n, **res})
     from annotator.atomic import atomic_write

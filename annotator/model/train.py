@@ -26,12 +26,13 @@ import math
 import os
 import sys
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
 
 from annotator.errors import AnnotatorError
+from annotator.model.netconfig import NetConfig
 
 __all__ = ["TrainConfig", "TrainError", "train", "load_model", "load_checkpoint", "checkpoint_crop_spec",
            "crop_spec_of", "run_crop_spec", "plane_loss", "set_threads"]
@@ -43,14 +44,13 @@ class TrainError(AnnotatorError):
 
 @dataclass
 class TrainConfig:
-    """Training settings; the defaults are the recommended recipe (see docs/model.md)."""
+    """Training settings; the defaults are the recommended recipe (see docs/model.md).
 
-    arch: str = "full"
-    mlp: tuple[int, ...] = (64, 64, 64, 128, 256)
-    fc: tuple[int, ...] = (256, 128)
-    dropout: float = 0.3
-    p0_head: str = "vote"
-    mirror_mean: bool = True
+    ``net``: the network's shape, by default :meth:`NetConfig.recipe`; a run sets its input
+    ``scale`` to the training set's crop radius and keeps its mirror mean only with ``mirror``
+    (:meth:`net_dict`)."""
+
+    net: NetConfig = field(default_factory=NetConfig.recipe)
     epochs: int = 150
     batch_size: int = 16
     lr: float = 1e-3
@@ -88,10 +88,16 @@ class TrainConfig:
                 raise TrainError(f"--{name.replace('_', '-')} must be {want}, got {value}")
 
     def net_dict(self, scale: float) -> dict:
-        return {"arch": self.arch, "mlp": list(self.mlp), "fc": list(self.fc), "dropout": self.dropout, "scale": scale,
-                "p0_head": self.p0_head,
-                # the mean with the mirrored pass needs a network trained on mirrored crops
-                "mirror_mean": self.mirror_mean and self.mirror}
+        """The network a run builds, as :meth:`NetConfig.as_dict`: ``net`` at input ``scale`` (m)."""
+        # the mean with the mirrored pass needs a network trained on mirrored crops
+        return replace(self.net, scale=scale, mirror_mean=self.net.mirror_mean and self.mirror).as_dict()
+
+    def as_dict(self) -> dict:
+        """Plain data, flat, as a run's ``config.json`` holds it: the network's fields (but its
+        scale, which the training set gives) then the training settings."""
+        net = self.net.as_dict()
+        del net["scale"]
+        return {**net, **{f.name: getattr(self, f.name) for f in fields(self) if f.name != "net"}}
 
 
 def set_threads(threads: int = 0, default: int = 2) -> int:
@@ -302,7 +308,7 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     from tqdm import tqdm
 
     from annotator.model.data import Augment, load_trainset
-    from annotator.model.network import NetConfig, build_network
+    from annotator.model.network import build_network
 
     cfg = cfg or TrainConfig()
     cfg.validate()
@@ -336,8 +342,8 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     out = Path(out)
     last_path = out / "last.pt"
     scale = float(ts.radius_m)
-    net = cfg.net_dict(scale)
     try:
+        net = cfg.net_dict(scale)
         model = build_network(net).to(device)
     except ValueError as exc:  # a bad width, head or dropout from the command line
         raise TrainError(f"network settings: {exc}") from exc
@@ -371,11 +377,11 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     # the full arch's P0 network gets its own crops, jittered less (docs/model.md: P0 is more
     # precise on crops centred like the test crops; the normal gains from the wider jitter)
     aug_p = None
-    if aug is not None and cfg.arch == "full" and cfg.p0_jitter_m != cfg.jitter_m:
+    if aug is not None and cfg.net.arch == "full" and cfg.p0_jitter_m != cfg.jitter_m:
         aug_p = Augment(jitter_m=min(cfg.p0_jitter_m, ts.jitter_m), mirror=cfg.mirror, resample=cfg.resample)
     per_rank = max(2, cfg.batch_size // world)
     crop = ts.spec.as_dict()  # the run inherits the set's crop spec
-    meta = {"config": {**asdict(cfg), "mlp": list(cfg.mlp), "fc": list(cfg.fc)}, "trainset": str(trainset),
+    meta = {"config": cfg.as_dict(), "trainset": str(trainset),
             "crop": crop, "n_train": int(len(tr)), "n_val": int(len(va)), "world_size": world}
     if rank == 0:
         from annotator.atomic import atomic_write

@@ -1,0 +1,67 @@
+"""The network's shape as plain data, torch-free: :class:`NetConfig` and the recommended network.
+
+:class:`NetConfig`'s field defaults are the paper's network (Fig. 11), which is also what a
+checkpoint written before a field existed was trained with (:meth:`NetConfig.from_dict`).
+:meth:`NetConfig.recipe` is the recommended network (docs/model.md), the one
+``annotator train`` and :class:`annotator.model.train.TrainConfig` build by default. The
+network itself is :mod:`annotator.model.network` (torch).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, replace
+
+from annotator.model.crop import DEFAULT_RADIUS_M
+
+__all__ = ["ARCHS", "P0_HEADS", "NetConfig"]
+
+ARCHS = ("full", "early", "late")
+P0_HEADS = ("fc", "vote")
+
+
+@dataclass
+class NetConfig:
+    """Network shape. ``mlp``: per-point layer widths; ``fc``: fully connected widths;
+    ``scale``: the input scale in metres (a run sets it to its training set's crop radius)."""
+
+    arch: str = "full"
+    mlp: tuple[int, ...] = (64, 64, 64, 128, 1024)
+    fc: tuple[int, ...] = (512, 256)
+    dropout: float = 0.3
+    scale: float = DEFAULT_RADIUS_M
+    p0_head: str = "fc"
+    mirror_mean: bool = False
+
+    def __post_init__(self) -> None:
+        if self.arch not in ARCHS:
+            raise ValueError(f"unknown arch {self.arch!r}; choose one of {', '.join(ARCHS)}")
+        if self.p0_head not in P0_HEADS:
+            raise ValueError(f"unknown p0_head {self.p0_head!r}; choose one of {', '.join(P0_HEADS)}")
+        if not 0.0 <= self.dropout < 1.0:
+            raise ValueError(f"dropout {self.dropout} is not in [0, 1)")
+        self.mlp = tuple(int(w) for w in self.mlp)
+        self.fc = tuple(int(w) for w in self.fc)
+        if not self.mlp or not self.fc or min(self.mlp + self.fc) < 1:
+            raise ValueError("mlp and fc need at least one positive width each")
+
+    @classmethod
+    def recipe(cls, **changes) -> "NetConfig":
+        """The recommended network (docs/model.md), with ``changes`` (field=value) applied: the
+        paper's layers but a last point layer of 256 (as accurate as 1024 here, 4x faster) and
+        FC 256-128, the vote P0 head (21-43 % lower position error) and the mirror mean."""
+        return cls(**{"mlp": (64, 64, 64, 128, 256), "fc": (256, 128), "p0_head": "vote", "mirror_mean": True,
+                      **changes})
+
+    def with_width(self, width: int) -> "NetConfig":
+        """This config with a last point layer ``width`` channels wide (``--width``)."""
+        return replace(self, mlp=self.mlp[:-1] + (int(width),))
+
+    def as_dict(self) -> dict:
+        d = asdict(self)
+        d["mlp"], d["fc"] = list(self.mlp), list(self.fc)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "NetConfig":
+        """The inverse of :meth:`as_dict` (keys a checkpoint lacks take their defaults)."""
+        return cls(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items()})
