@@ -215,3 +215,19 @@ def test_cli_rejects_bad_arguments(tmp_path, capsys, args, message):
 def test_writer_refuses_a_missing_directory(tmp_path):
     with pytest.raises(AnnotatorError, match="does not exist"):
         write_dataset(tmp_path / "nope" / "x.h5", 1, seed=0, progress=False)
+
+
+def test_the_presets_live_in_synth_and_the_cli_offers_each():
+    """Issue 22: plans, seeds and annotators of every preset come from annotator.synth; the CLI's
+    --preset choices are exactly those presets."""
+    import typing
+
+    from annotator.cli.data_cmds import synth
+    from annotator.synth import PRESET_SEED, PRESETS, preset_annotators
+
+    assert typing.get_args(typing.get_type_hints(synth)["preset"]) == PRESETS == tuple(PRESET_SEED)
+    assert [(a.name, a.round) for a in preset_annotators("sample")] == [("sim-expert", 1), ("sim-expert", 2)]
+    assert preset_annotators("none") == [] and PRESET_SEED["sample"] == 7
+    assert sum(p.n_animals for p in preset_plans("sample")) == 12 and preset_plans("none")[0].n_animals == 12
+    with pytest.raises(ValueError, match="unknown preset 'big'"):
+        preset_annotators("big")

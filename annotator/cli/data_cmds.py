@@ -10,10 +10,6 @@ import tyro
 
 __all__ = ["COMMANDS", "synth"]
 
-#: Per preset: dataset seed and the default simulated annotators ((name, round), ...).
-_PRESET_SEED = {"sample": 7, "paper": 1, "none": 0}
-_PRESET_ANNOTATORS = {"sample": (("sim-expert", 1), ("sim-expert", 2)), "paper": (("sim-expert", 1),), "none": ()}
-
 
 def _broadcast(values: tuple, n: int, name: str, default: object) -> list:
     from annotator.errors import AnnotatorError
@@ -76,7 +72,7 @@ def synth(
     """
     from annotator.errors import AnnotatorError
     from annotator.synth import DEFAULT_ANGLE_SIGMA_DEG, DEFAULT_POSITION_SIGMA_M, SimAnnotator
-    from annotator.synth.dataset import preset_plans, write_splits
+    from annotator.synth.dataset import write_preset
 
     if preset != "none" and (n_animals is not None or split):
         raise AnnotatorError(f"--n-animals and --split apply to --preset none only (preset {preset!r} fixes them)")
@@ -84,7 +80,7 @@ def synth(
         raise AnnotatorError(f"--n-animals must be >= 1, got {n_animals}")
     if partial_ears < 0:
         raise AnnotatorError(f"--partial-ears must be >= 0, got {partial_ears}")
-    plans = preset_plans(preset, n_animals if n_animals is not None else 12, split, partial_ears)
+    sims = None  # the preset's
     if annotator:
         rounds = _broadcast(round, len(annotator), "round", 1)
         pos = _broadcast(position_sigma_m, len(annotator), "position-sigma-m", DEFAULT_POSITION_SIGMA_M)
@@ -93,12 +89,10 @@ def synth(
             sims = [SimAnnotator(n, int(r), float(p), float(a)) for n, r, p, a in zip(annotator, rounds, pos, ang)]
         except ValueError as exc:
             raise AnnotatorError(f"simulated annotator: {exc}") from exc
-    else:
-        if round or position_sigma_m or angle_sigma_deg:
-            raise AnnotatorError("--round/--position-sigma-m/--angle-sigma-deg need --annotator")
-        sims = [SimAnnotator(n, r) for n, r in _PRESET_ANNOTATORS[preset]]
-    summary = write_splits(out, plans, _PRESET_SEED[preset] if seed is None else seed, annotators=sims,
-                           progress=progress, overwrite=overwrite)
+    elif round or position_sigma_m or angle_sigma_deg:
+        raise AnnotatorError("--round/--position-sigma-m/--angle-sigma-deg need --annotator")
+    summary = write_preset(out, preset, seed=seed, annotators=sims, n_animals=n_animals, split=split,
+                           partial_min_pixels=partial_ears, progress=progress, overwrite=overwrite)
     if json_summary:
         print(json.dumps(summary.as_dict(), indent=2))
     else:

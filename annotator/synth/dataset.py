@@ -5,12 +5,17 @@ that splits stay leakage-free. Per visible ear: an ROI at the ear's visible cent
 detector's output), the anatomical reference plane (``add_reference``), and one demonstration
 per simulated annotator (``add_demonstration`` with provenance "synthetic").
 
-Presets (see datasets/README.md):
+Presets (see datasets/README.md), each a set of split plans (:func:`preset_plans`), a default
+dataset seed and default simulated annotators (:data:`PRESET_SEED`, :func:`preset_annotators`);
+:func:`write_preset` writes one (what ``annotator synth --preset`` does):
 
 - ``sample``: the bundled ``datasets/sample/sample.h5``: 12 animals = 24 frames (8 train, 2 val
-  from the shifted viewpoint distribution, 2 test), with a simulated annotator's two blind rounds.
+  from the shifted viewpoint distribution, 2 test), seed 7, with a simulated annotator's two
+  blind rounds (sim-expert rounds 1 and 2).
 - ``paper``: the paper's Table 1 split sizes in ear samples (train 1632 / val 393 / test 220),
-  the val split drawn from the shifted (movable-tripod) viewpoint distribution.
+  the val split drawn from the shifted (movable-tripod) viewpoint distribution; seed 1, one
+  simulated annotator (sim-expert round 1).
+- ``none``: ``n_animals`` scenes (default 12) in one split; seed 0, no simulated annotator.
 """
 
 from __future__ import annotations
@@ -24,12 +29,18 @@ from annotator.errors import AnnotatorError
 from annotator.synth.annotators import SimAnnotator
 from annotator.synth.generator import SceneConfig, generate_scene
 
-__all__ = ["SplitPlan", "DatasetSummary", "write_dataset", "write_splits", "preset_plans", "PRESETS",
-           "scene_seed", "remove_store"]
+__all__ = ["SplitPlan", "DatasetSummary", "write_dataset", "write_preset", "write_splits", "preset_annotators",
+           "preset_plans", "PRESETS", "PRESET_SEED", "DEFAULT_N_ANIMALS", "scene_seed", "remove_store"]
 
 #: Scenes per dataset seed: animal i of dataset seed S is scene seed S * SEED_STRIDE + i.
 SEED_STRIDE = 100_000
-PRESETS = ("sample", "paper", "none")
+#: Per preset: the dataset seed it is written with unless told otherwise.
+PRESET_SEED = {"sample": 7, "paper": 1, "none": 0}
+PRESETS = tuple(PRESET_SEED)
+#: Per preset: its simulated annotators ((name, round), each with the default noise).
+_PRESET_ANNOTATORS = {"sample": (("sim-expert", 1), ("sim-expert", 2)), "paper": (("sim-expert", 1),), "none": ()}
+#: Animals of the ``none`` preset unless told otherwise.
+DEFAULT_N_ANIMALS = 12
 
 
 @dataclass(frozen=True)
@@ -81,9 +92,10 @@ def scene_seed(seed: int, index: int) -> int:
     return int(seed) * SEED_STRIDE + int(index)
 
 
-def preset_plans(preset: str, n_animals: int = 12, split: str = "", partial_min_pixels: int = 0) -> list[SplitPlan]:
-    """The split plans of a preset ("none": one split ``split`` of ``n_animals``);
-    ``partial_min_pixels``: see :class:`annotator.synth.generator.SceneConfig`."""
+def preset_plans(preset: str, n_animals: int | None = None, split: str = "",
+                 partial_min_pixels: int = 0) -> list[SplitPlan]:
+    """The split plans of a preset ("none": one split ``split`` of ``n_animals``, default
+    :data:`DEFAULT_N_ANIMALS`); ``partial_min_pixels``: see :class:`annotator.synth.generator.SceneConfig`."""
     base = SceneConfig(partial_min_pixels=int(partial_min_pixels))
     if preset == "sample":
         return [SplitPlan("train", base, n_animals=8), SplitPlan("val", base.shifted(), n_animals=2),
@@ -92,8 +104,15 @@ def preset_plans(preset: str, n_animals: int = 12, split: str = "", partial_min_
         return [SplitPlan("train", base, n_ears=1632), SplitPlan("val", base.shifted(), n_ears=393),
                 SplitPlan("test", base, n_ears=220)]
     if preset == "none":
-        return [SplitPlan(split, base, n_animals=n_animals)]
+        return [SplitPlan(split, base, n_animals=DEFAULT_N_ANIMALS if n_animals is None else n_animals)]
     raise ValueError(f"unknown preset {preset!r}; choose one of {', '.join(PRESETS)}")
+
+
+def preset_annotators(preset: str) -> list[SimAnnotator]:
+    """The simulated annotators a preset is written with unless told otherwise."""
+    if preset not in _PRESET_ANNOTATORS:
+        raise ValueError(f"unknown preset {preset!r}; choose one of {', '.join(PRESETS)}")
+    return [SimAnnotator(name, rnd) for name, rnd in _PRESET_ANNOTATORS[preset]]
 
 
 def _store_files(path: Path) -> list[Path]:
@@ -206,3 +225,16 @@ def write_dataset(store_path: str | Path, n_animals: int, seed: int, *, config: 
         raise AnnotatorError(f"n_animals must be >= 1, got {n_animals}")
     return write_splits(store_path, [SplitPlan(split, config, n_animals=int(n_animals))], seed,
                         annotators=annotators, progress=progress, overwrite=overwrite)
+
+
+def write_preset(store_path: str | Path, preset: str, *, seed: int | None = None,
+                 annotators: tuple[SimAnnotator, ...] | list[SimAnnotator] | None = None,
+                 n_animals: int | None = None, split: str = "", partial_min_pixels: int = 0,
+                 progress: bool = True, overwrite: bool = False) -> DatasetSummary:
+    """Write a preset (:func:`preset_plans`) into a new store at ``store_path``: with its seed
+    (:data:`PRESET_SEED`) and simulated annotators (:func:`preset_annotators`) unless ``seed`` /
+    ``annotators`` are given; see :func:`write_splits`."""
+    plans = preset_plans(preset, n_animals, split, partial_min_pixels)
+    sims = preset_annotators(preset) if annotators is None else annotators
+    return write_splits(store_path, plans, PRESET_SEED[preset] if seed is None else seed, annotators=sims,
+                        progress=progress, overwrite=overwrite)
