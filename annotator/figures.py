@@ -9,6 +9,8 @@
   one row per split or comparison (matplotlib's object API, no pyplot: thread safe).
 - :func:`plane_views_figure`: crops with a demonstrated and a predicted plane side by side, one
   row per crop (the camera's view and an edge-on view of the demonstrated plane).
+- :func:`loss_curve_figure`: a plane-regressor run's train / val loss per epoch (its loss.png);
+  :func:`size_study_figure`: error against training-set size (paper Fig. 14).
 - :func:`detector_loss_figure`: the ear detector's training loss per epoch (its run's loss.png).
 
 Selection and pairing live in :mod:`annotator.compare`, which imports no matplotlib; this module
@@ -38,10 +40,12 @@ __all__ = [
     "detector_loss_figure",
     "figure_to_rgb",
     "histogram_figure",
+    "loss_curve_figure",
     "plane_views_figure",
     "html_table",
     "markdown_table",
     "save_histogram",
+    "size_study_figure",
     "summary_table",
 ]
 
@@ -310,6 +314,56 @@ def plane_views_figure(
         ax.set_aspect("equal", adjustable="datalim")
     fig.tight_layout()
     return fig
+
+
+# --- training runs ---------------------------------------------------------------------------
+
+
+def loss_curve_figure(history: Sequence[Mapping[str, float]], path: "str | Path") -> Path:
+    """Write a plane-regressor run's loss per epoch (``history`` rows with ``epoch``,
+    ``train_loss`` and ``val_loss``, NaN without a val split) as a PNG (log scale); returns the path."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    path = Path(path)
+    fig = Figure(figsize=(6, 4), dpi=100)
+    ax = fig.subplots()
+    ep = [h["epoch"] for h in history]
+    ax.plot(ep, [h["train_loss"] for h in history], label="train")
+    if any(not math.isnan(h["val_loss"]) for h in history):
+        ax.plot(ep, [h["val_loss"] for h in history], label="val")
+    ax.set_yscale("log")
+    ax.set_xlabel("epoch")
+    ax.set_ylabel("loss (MSE, P0 / scale + nz)")
+    ax.legend()
+    fig.tight_layout()
+    FigureCanvasAgg(fig).print_png(str(path))
+    return path
+
+
+def size_study_figure(rows: Sequence[Mapping[str, float]], path: "str | Path") -> Path:
+    """Write the training-set size study (paper Fig. 14) as a PNG: position error (m) and angle
+    error (degrees), mean with std bars, against the number of training samples (log axis);
+    ``rows`` with ``n_train``, ``position_mae_m``, ``position_std_m``, ``angle_mae_deg``,
+    ``angle_std_deg``. Returns the path."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    path = Path(path)
+    fig = Figure(figsize=(9, 3.5), dpi=100)
+    a, b = fig.subplots(1, 2)
+    n = [r["n_train"] for r in rows]
+    a.errorbar(n, [r["position_mae_m"] for r in rows], [r["position_std_m"] for r in rows], marker="o")
+    a.set_xlabel("training samples")
+    a.set_ylabel("position error (m)")
+    b.errorbar(n, [r["angle_mae_deg"] for r in rows], [r["angle_std_deg"] for r in rows], marker="o")
+    b.set_xlabel("training samples")
+    b.set_ylabel("angle error (°)")
+    for ax in (a, b):
+        ax.set_xscale("log")
+    fig.tight_layout()
+    FigureCanvasAgg(fig).print_png(str(path))
+    return path
 
 
 # --- the ear detector ------------------------------------------------------------------------

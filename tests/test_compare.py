@@ -229,3 +229,24 @@ def test_plane_views_figure_draws_each_crop_with_both_planes():
     assert figure_to_rgb(fig).shape[2] == 3
     with pytest.raises(ValueError, match="at least one crop"):
         plane_views_figure([])
+
+
+def test_training_figures_draw_the_val_curve_only_where_there_is_one(tmp_path):
+    """A run's loss.png (annotator.figures, like every figure): train in matplotlib's first
+    colour, val in its second only where the run has a val split; the size study's two panels."""
+    from annotator.figures import loss_curve_figure, size_study_figure
+
+    def has(path, rgb) -> bool:
+        img = np.asarray(Image.open(path).convert("RGB")).astype(int)
+        return bool(np.any(np.all(np.abs(img - rgb) < 30, axis=2)))
+
+    blue, orange = [0x1f, 0x77, 0xb4], [0xff, 0x7f, 0x0e]
+    rows = [{"epoch": e, "train_loss": 1.0 / (e + 1), "val_loss": 2.0 / (e + 1)} for e in range(4)]
+    with_val = loss_curve_figure(rows, tmp_path / "a.png")
+    without = loss_curve_figure([{**r, "val_loss": math.nan} for r in rows], tmp_path / "b.png")
+    assert has(with_val, blue) and has(with_val, orange)
+    assert has(without, blue) and not has(without, orange)
+    study = [{"n_train": n, "position_mae_m": 0.01 / n, "position_std_m": 0.001, "angle_mae_deg": 5.0 / n,
+              "angle_std_deg": 0.5} for n in (8, 16, 32)]
+    img = Image.open(size_study_figure(study, tmp_path / "s.png"))
+    assert img.size == (900, 350) and has(tmp_path / "s.png", blue)

@@ -40,11 +40,7 @@ def size_study(trainset: str | Path, out: str | Path, fractions=(0.125, 0.25, 0.
                cfg: TrainConfig | None = None, eval_split: str = "test") -> list[dict]:
     """Train one run per fraction with ``cfg`` (default the recipe; its seed also draws the
     subsets), evaluate on ``eval_split``; write CSV + PNG; return rows."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    from annotator.figures import size_study_figure
     from annotator.model.evaluate import evaluate
     from annotator.model.train import TrainConfig, train
 
@@ -65,17 +61,5 @@ def size_study(trainset: str | Path, out: str | Path, fractions=(0.125, 0.25, 0.
         w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\r\n")
         w.writeheader()
         w.writerows(rows)
-    fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.5))
-    n = [r["n_train"] for r in rows]
-    a.errorbar(n, [r["position_mae_m"] for r in rows], [r["position_std_m"] for r in rows], marker="o")
-    a.set_xlabel("training samples")
-    a.set_ylabel("position error (m)")
-    b.errorbar(n, [r["angle_mae_deg"] for r in rows], [r["angle_std_deg"] for r in rows], marker="o")
-    b.set_xlabel("training samples")
-    b.set_ylabel("angle error (°)")
-    for ax in (a, b):
-        ax.set_xscale("log")
-    fig.tight_layout()
-    fig.savefig(out / "size_study.png", dpi=100)
-    plt.close(fig)
+    size_study_figure(rows, out / "size_study.png")
     return rows

@@ -277,26 +277,6 @@ def _evaluate_loss(model, ts, idx, cfg, scale, device) -> tuple[float, float, fl
     return sum(losses) / len(idx), summ.position_mae_m, summ.angle_mae_deg
 
 
-def _plot(history: list[dict], path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    ep = [h["epoch"] for h in history]
-    fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot(ep, [h["train_loss"] for h in history], label="train")
-    if any(not math.isnan(h["val_loss"]) for h in history):
-        ax.plot(ep, [h["val_loss"] for h in history], label="val")
-    ax.set_yscale("log")
-    ax.set_xlabel("epoch")
-    ax.set_ylabel("loss (MSE, P0 / scale + nz)")
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-
-
 LOG_FIELDS = ["epoch", "train_loss", "val_loss", "val_position_mae_m", "val_angle_mae_deg", "lr", "seconds"]
 
 
@@ -464,7 +444,9 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
         if not len(va):
             save(out / "best.pt", cfg.epochs - 1, full=False)
         if history:
-            _plot(history, out / "loss.png")
+            from annotator.figures import loss_curve_figure
+
+            loss_curve_figure(history, out / "loss.png")
     if distributed:
         dist.barrier()
     secs = [h["seconds"] for h in history]
