@@ -212,3 +212,65 @@ def _size_params():
 def test_module_size_limits(path: Path, limit: int) -> None:
     n = len(path.read_text(encoding="utf-8").splitlines())
     assert n <= limit, f"{path.relative_to(REPO)}: {n} lines (limit {limit}): split it by concept"
+
+
+def import_cycles(package: str) -> list[list[str]]:
+    """The import cycles among the modules of ``package`` (function-local and TYPE_CHECKING
+    imports included), each as the modules of one strongly connected component, sorted."""
+    mods = {m: p for m, p in MODULES.items() if m == package or m.startswith(package + ".")}
+    graph = {m: {i.module for i in imports_of(m, p) if i.module in mods and i.module != m} for m, p in mods.items()}
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    found: list[list[str]] = []
+
+    def visit(m: str) -> None:  # Tarjan's strongly connected components
+        index[m] = low[m] = len(index)
+        stack.append(m)
+        for n in sorted(graph[m]):
+            if n not in index:
+                visit(n)
+                low[m] = min(low[m], low[n])
+            elif n in stack:
+                low[m] = min(low[m], index[n])
+        if low[m] == index[m]:
+            comp = []
+            while not comp or comp[-1] != m:
+                comp.append(stack.pop())
+            if len(comp) > 1:
+                found.append(sorted(comp))
+
+    for m in sorted(graph):
+        if m not in index:
+            visit(m)
+    return found
+
+
+@pytest.mark.parametrize("package", ["annotator.model", "annotator.synth"])
+def test_no_import_cycle_inside_the_package(package: str) -> None:
+    """Issue 22: e.g. crop (the lowest model module) once reached up into train and trainset."""
+    assert import_cycles(package) == []
+
+
+def test_the_cycle_finder_finds_a_cycle(monkeypatch) -> None:
+    real = imports_of
+
+    def with_cycle(mod, path, text=None):
+        extra = [Import(1, "annotator.model.train", None)] if mod == "annotator.model.crop" else []
+        return real(mod, path, text) + extra
+
+    monkeypatch.setattr(sys.modules[__name__], "imports_of", with_cycle)
+    cycles = import_cycles("annotator.model")
+    assert any({"annotator.model.crop", "annotator.model.train"} <= set(c) for c in cycles), cycles
+
+
+def test_only_figures_draws_with_matplotlib() -> None:
+    """Issue 22: every figure is in annotator.figures; no other module imports matplotlib."""
+    bad = []
+    for mod, path in MODULES.items():
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
+                [node.module or ""] if isinstance(node, ast.ImportFrom) else []
+            if mod != "annotator.figures" and any(n.split(".")[0] == "matplotlib" for n in names):
+                bad.append(f"{path.relative_to(REPO)}:{node.lineno}")
+    assert not bad, "draw in annotator/figures.py: " + ", ".join(bad)
