@@ -319,10 +319,22 @@ def plane_views_figure(
 # --- training runs ---------------------------------------------------------------------------
 
 
+def _write_loss_png(fig: "Figure", ax: Any, ylabel: str, path: Path) -> Path:
+    """Finish a loss-per-epoch plot (log scale, legend) and write it to ``path`` as a PNG."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    ax.set_yscale("log")
+    ax.set_xlabel("epoch")
+    ax.set_ylabel(ylabel)
+    ax.legend()
+    fig.tight_layout()
+    FigureCanvasAgg(fig).print_png(str(path))
+    return path
+
+
 def loss_curve_figure(history: Sequence[Mapping[str, float]], path: "str | Path") -> Path:
     """Write a plane-regressor run's loss per epoch (``history`` rows with ``epoch``,
     ``train_loss`` and ``val_loss``, NaN without a val split) as a PNG (log scale); returns the path."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
     path = Path(path)
@@ -332,13 +344,7 @@ def loss_curve_figure(history: Sequence[Mapping[str, float]], path: "str | Path"
     ax.plot(ep, [h["train_loss"] for h in history], label="train")
     if any(not math.isnan(h["val_loss"]) for h in history):
         ax.plot(ep, [h["val_loss"] for h in history], label="val")
-    ax.set_yscale("log")
-    ax.set_xlabel("epoch")
-    ax.set_ylabel("loss (MSE, P0 / scale + nz)")
-    ax.legend()
-    fig.tight_layout()
-    FigureCanvasAgg(fig).print_png(str(path))
-    return path
+    return _write_loss_png(fig, ax, "loss (MSE, P0 / scale + nz)", path)
 
 
 def size_study_figure(rows: Sequence[Mapping[str, float]], path: "str | Path") -> Path:
@@ -372,7 +378,6 @@ def size_study_figure(rows: Sequence[Mapping[str, float]], path: "str | Path") -
 def detector_loss_figure(history: Sequence[Mapping[str, float]], path: "str | Path") -> Path:
     """Write the detector's training loss per epoch (``history`` rows with ``epoch``, ``loss``,
     ``heat_loss``, ``offset_loss``) as a PNG (log scale); returns the path."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
     path = Path(path)
@@ -381,10 +386,4 @@ def detector_loss_figure(history: Sequence[Mapping[str, float]], path: "str | Pa
     ep = [h["epoch"] + 1 for h in history]
     for key, label in (("loss", "total"), ("heat_loss", "heat-map (focal)"), ("offset_loss", "offsets (L1)")):
         ax.plot(ep, [max(h[key], 1e-6) for h in history], label=label)
-    ax.set_yscale("log")
-    ax.set_xlabel("epoch")
-    ax.set_ylabel("training loss")
-    ax.legend()
-    fig.tight_layout()
-    FigureCanvasAgg(fig).print_png(str(path))
-    return path
+    return _write_loss_png(fig, ax, "training loss", path)
