@@ -4,8 +4,12 @@ from __future__ import annotations
 
 import csv
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from annotator.model.train import TrainConfig
 
 __all__ = ["size_study", "subset_trainset"]
 
@@ -32,25 +36,23 @@ def subset_trainset(src: str | Path, dst: str | Path, fraction: float, seed: int
     return int(np.sum(split[keep] == "train"))
 
 
-def size_study(trainset: str | Path, out: str | Path, fractions=(0.125, 0.25, 0.5, 1.0), arch: str = "full",
-               epochs: int = 150, eval_split: str = "test", seed: int = 0) -> list[dict]:
-    """Train one run per fraction, evaluate on ``eval_split``; write CSV + PNG; return rows."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+def size_study(trainset: str | Path, out: str | Path, fractions=(0.125, 0.25, 0.5, 1.0),
+               cfg: TrainConfig | None = None, eval_split: str = "test") -> list[dict]:
+    """Train one run per fraction with ``cfg`` (default the recipe; its seed also draws the
+    subsets), evaluate on ``eval_split``; write CSV + PNG; return rows."""
+    from annotator.figures import size_study_figure
     from annotator.model.evaluate import evaluate
     from annotator.model.train import TrainConfig, train
 
+    cfg = TrainConfig() if cfg is None else cfg
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for fr in sorted(fractions):
         sub = out / f"trainset_{fr:g}.h5"
-        n = subset_trainset(trainset, sub, fr, seed)
+        n = subset_trainset(trainset, sub, fr, cfg.seed)
         run = out / f"run_{fr:g}"
-        train(sub, run, TrainConfig(arch=arch, epochs=epochs, seed=seed), overwrite=True)
+        train(sub, run, cfg, overwrite=True)
         res = evaluate(run, sub, [eval_split])[eval_split]
         rows.append({"fraction": fr, "n_train": n, **res})
     from annotator.atomic import atomic_write
@@ -59,17 +61,5 @@ def size_study(trainset: str | Path, out: str | Path, fractions=(0.125, 0.25, 0.
         w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\r\n")
         w.writeheader()
         w.writerows(rows)
-    fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.5))
-    n = [r["n_train"] for r in rows]
-    a.errorbar(n, [r["position_mae_m"] for r in rows], [r["position_std_m"] for r in rows], marker="o")
-    a.set_xlabel("training samples")
-    a.set_ylabel("position error (m)")
-    b.errorbar(n, [r["angle_mae_deg"] for r in rows], [r["angle_std_deg"] for r in rows], marker="o")
-    b.set_xlabel("training samples")
-    b.set_ylabel("angle error (°)")
-    for ax in (a, b):
-        ax.set_xscale("log")
-    fig.tight_layout()
-    fig.savefig(out / "size_study.png", dpi=100)
-    plt.close(fig)
+    size_study_figure(rows, out / "size_study.png")
     return rows
