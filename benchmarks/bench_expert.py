@@ -13,8 +13,9 @@ Two drivers, picked by what the app draws:
 - ``gimbal`` (the tool on viser's transform controls, up to 2026-12): drag the xy square in the
   sensor view (1), the z arrow in the left view (2), the x ring in the left view, the tilted y
   ring in whichever of the three preset views shows it most face-on;
-- ``handles`` (the tool's own drag handles): Shift+drag the P0 dot (along the line of sight),
-  drag the dot (across the view), drag the knob at the tip of nz (aim).
+- ``handles`` (the tool's own drag handles), the documented way: click where the cut goes,
+  Shift+drag the P0 dot (along the line of sight), drag the dot across the view only where P0
+  is still off, drag the knob at the tip of nz (aim).
 
 Each mouse press on the tool or the cloud counts as a click (no motion) or a drag; view keys
 (1 / 2 / 3), undo and Enter do not. A drag that grabbed the wrong handle is undone (Z) and
@@ -374,15 +375,21 @@ def best_pixel(ideal: np.ndarray, error) -> np.ndarray:
 
 
 def handles_label(ex: Expert, target_p0: np.ndarray, target_nz: np.ndarray) -> None:
-    """The tool's own handles (annotator.app.editor): Shift+drag the dot along the line of
-    sight, drag it across the view, drag the knob at nz's tip to turn nz. Each end point is the
-    whole pixel that lands nearest the target, as the server will compute it."""
+    """As docs/annotator.md tells a person: in the sensor view, click where the cut goes (the
+    whole pixel the expert's P0 projects to: P0 lands under the pointer, on the surface
+    behind), Shift+drag the dot out along the line of sight, drag it across the view only if
+    it is still off, then drag the knob at nz's tip to turn nz. Each drag's end point is the
+    whole pixel that lands nearest the target, as the server will compute it (a person stops
+    where the plane lines up); the click's pixel is not chosen by its outcome."""
     from annotator.app.editor import aim
 
     desk = ex.desk
     e = desk.editor
     r_dot, r_knob, arm = float(e.dot.radius), float(e.knob.radius), float(e.arrow_length)
     ex.view("1")
+    p0, _nz = ex.pose()
+    if np.linalg.norm(target_p0 - p0) * 1000 > STOP_MM:
+        ex.click(np.round(ex.px(target_p0)))
     for _ in range(4):  # P0
         p0, _nz = ex.pose()
         if np.linalg.norm(target_p0 - p0) * 1000 <= STOP_MM:
@@ -408,7 +415,7 @@ def handles_label(ex: Expert, target_p0: np.ndarray, target_nz: np.ndarray) -> N
                 grab = p0
         r = target_p0 - p0
         across = r - float(r @ fwd) * fwd
-        if np.linalg.norm(across) * 1000 > STOP_MM / 2:
+        if np.linalg.norm(r) * 1000 > STOP_MM:
             moved = lambda px: ex.ray_point(px, grab, fwd) + (p0 - grab)  # noqa: E731
             end = best_pixel(ex.px(grab + across), lambda px: float(np.linalg.norm(target_p0 - moved(px))))
             ex.drag(ex.steps(start, end))

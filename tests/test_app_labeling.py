@@ -205,7 +205,7 @@ def test_last_of_many_rapid_updates_wins(store, app_factory):
     np.testing.assert_array_equal(d.p0, np.array(positions[-1]))
 
 
-def test_click_puts_tool_on_nearest_cloud_point(store, app_factory):
+def test_click_puts_tool_under_the_pointer_at_the_nearest_cloud_points_depth(store, app_factory):
     path, ids = store
     start, connect = app_factory
     app = start(path, "alice", 1)
@@ -213,11 +213,13 @@ def test_click_puts_tool_on_nearest_cloud_point(store, app_factory):
     frame = bump_frame(0)
     target = frame.points[frame.pixel_index(24, 40)].astype(np.float64)  # on the bump's flank
     origin = np.array([0.0, 0.0, 0.0])
-    c.click_scene(tuple(origin), tuple(target - origin + np.array([0.0004, 0.0, 0.0])))
-    c.wait_for(lambda: np.allclose(c.node("/tool").get("position", (9, 9, 9)), target, atol=1e-7), what="tool moved")
+    ray = target - origin + np.array([0.0004, 0.0, 0.0])
+    under = origin + ray * ((target - origin) @ ray) / (ray @ ray)  # the point's foot on the ray
+    c.click_scene(tuple(origin), tuple(ray))
+    c.wait_for(lambda: np.allclose(c.node("/tool").get("position", (9, 9, 9)), under, atol=1e-7), what="tool moved")
     c.hotkey("Save")
     d = eventually(lambda: [x for x in labels(path, frame_id=ids[0]) if x.roi_id == "ear_left"], what="label")[0]
-    np.testing.assert_allclose(d.p0, target, atol=1e-7)
+    np.testing.assert_allclose(d.p0, under, atol=1e-9)
 
 
 def test_skip_unsure_undo_delete_through_history(store, app_factory):

@@ -102,12 +102,13 @@ def test_clicks_on_the_experts_cut_point_reach_the_cloud_and_the_keys_come_back(
             desk.wait_idle()
             st = desk.state
             assert st.tool_placed, f"{fid}: the click {attempt} placed nothing: {[m.text for m in st.messages]}"
-            # P0 is a cloud point on the ray through the expert's cut point, in front of it or at it.
-            assert np.any(np.all(st.frame.points == st.tool_p0.astype(np.float32), axis=1))
+            # P0 is under the pointer, on the ray through the expert's cut point (to the
+            # whole pixel chromium clicks), at the depth of a cloud point the ray passed.
             cam = np.asarray(desk.client.camera.position)
             ray = (expert_p0 - cam) / np.linalg.norm(expert_p0 - cam)
             rel = st.tool_p0 - cam
-            assert np.linalg.norm(rel - (rel @ ray) * ray) <= 3.0 * st.frame.spacing + 1e-6
+            assert np.linalg.norm(rel - (rel @ ray) * ray) <= 0.002
+            assert np.min(np.linalg.norm(st.frame.points - st.tool_p0, axis=1)) <= 3.0 * st.frame.spacing + 1e-6
     # A long drag of the P0 dot says how far it moved P0.
     p0 = desk.state.tool_p0.copy()
     start = _px(desk, p0)

@@ -105,7 +105,8 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
             assert sess.state.dirty
             clicked = sess.state.tool_p0.copy()
             assert np.linalg.norm(clicked - target) < 0.02, f"click landed at {clicked}, aimed at {target}"
-            assert np.any(np.all(frame.points == clicked.astype(np.float32), axis=1)), "P0 is not a cloud point"
+            near = np.nanmin(np.linalg.norm(frame.points - clicked, axis=1))
+            assert near <= 3.0 * sess.state.frame.spacing, f"P0 {near * 1000:.1f} mm from the cloud"
             time.sleep(0.5)
             page.screenshot(path=str(artifacts_dir / "browser_label_1_clicked.png"))
 

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from annotator.app.frames import median_spacing
 from annotator.store import LabelStore
 from viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices
 
@@ -189,5 +190,6 @@ def test_first_minute_on_real_data(real_store, artifacts_dir: Path):
     (d,) = saved
     assert (d.frame_id, d.status, d.round) == (first_frame, "ok", 1)
     pts = _points(store, first_frame)
-    assert np.any(np.all(pts == d.p0.astype(np.float32), axis=1)), "P0 is not the clicked cloud point"
+    near = float(np.nanmin(np.linalg.norm(pts - d.p0, axis=1)))  # P0 under the pointer, at a cloud point's depth
+    assert near <= 3.0 * median_spacing(pts[np.isfinite(pts).all(axis=1)]), f"P0 {near * 1000:.1f} mm from the cloud"
     shutil.copyfile(artifacts_dir / f"first_view_{name}.png", artifacts_dir / f"first_view_{name}_latest.png")

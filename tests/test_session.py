@@ -78,13 +78,16 @@ def test_a_click_on_the_cloud_places_p0_and_close_saves_it(ws):
     s = w.open_session("alice")
     s.open(0)
     target = on_bump(0)
-    st = s.click((0.0, 0.0, 0.0), target + [0.0004, 0.0, 0.0])
-    np.testing.assert_allclose(st.tool_p0, target, atol=1e-7)
+    ray = target + [0.0004, 0.0, 0.0]
+    st = s.click((0.0, 0.0, 0.0), ray)
+    under = ray * (target @ ray) / (ray @ ray)  # on the ray, at the picked point's depth
+    np.testing.assert_allclose(st.tool_p0, under, atol=1e-9)
+    assert np.linalg.norm(st.tool_p0 - target) < 0.0004
     assert st.dirty and st.tool_placed
     s.close()  # the browser went away: autosaved as ok
     (d,) = demos(w)
     assert (d.roi_id, d.status, d.annotator, d.round) == ("ear_left", "ok", "alice", 1)
-    np.testing.assert_allclose(d.p0, target, atol=1e-7)
+    np.testing.assert_allclose(d.p0, under, atol=1e-9)
 
 
 def test_the_click_tolerance_is_a_few_point_spacings(ws):
@@ -287,6 +290,39 @@ def test_clicks_through_points_of_a_real_frame_are_taken_from_near_and_far(offic
     far = edge + [10 * tol, 0.0, 0.0]
     st = s.click(origin, far - origin)
     assert any("missed the cloud" in m.text for m in st.messages)
+
+
+def test_a_click_through_the_experts_cut_puts_p0_on_that_ray_on_real_ears(shared_data: Path, tmp_path: Path):
+    """Click where the cut goes, then Shift+drag along the line of sight (the documented way):
+    P0 lands on the click ray at the depth of the surface it hit, so the line of sight through
+    P0 is the ray through the expert's P0. Snapped to the picked cloud point (4.6 mm spacing),
+    P0 at the expert's depth was a median 3.5 mm (up to 17 mm) beside it on these ears."""
+    from annotator.app.tool import pick_point
+    from annotator.store.exchange import import_clouds
+
+    path = tmp_path / "ears.h5"
+    import_clouds(sorted((shared_data / "real_ears").glob("ear_*.ply"))[:10], path, annotator="expert")
+    w = LabelingWorkspace(path, prefetch=False)
+    try:
+        s = w.open_session("alice")
+        for i, fid in enumerate(w.order):
+            (d,) = demos(w, frame_id=fid)
+            st = s.open(i)
+            view = fit_sphere(st.crop_center, st.crop_radius_m)  # the sensor view ("1")
+            cam = view.position
+            ray = d.p0 - cam
+            u = ray / np.linalg.norm(ray)
+            nz_before = st.tool_nz.copy()
+            st = s.click(cam, ray)
+            assert st.tool_placed, st.messages
+            hit, _ = pick_point(st.frame.points, cam, ray, 3.0 * st.frame.spacing)
+            rel = st.tool_p0 - cam
+            assert np.linalg.norm(rel - (rel @ u) * u) < 1e-9  # on the ray: under the pointer
+            assert rel @ u == pytest.approx((st.frame.points[hit] - cam) @ u, abs=1e-6)  # at the surface's depth
+            np.testing.assert_array_equal(st.tool_nz, nz_before)  # the click keeps nz
+            s.undo()
+    finally:
+        w.close()
 
 
 def test_the_start_pose_is_the_mean_demonstrated_plane_blind_rounds_their_own(tmp_path: Path):

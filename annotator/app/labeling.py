@@ -329,7 +329,7 @@ class DesktopClient:
             gui.add_markdown(
                 "| Key | Action |\n|---|---|\n" + rows
                 + "\n| Escape | leave a text box (back to the hotkeys) |"
-                + "\n| Click | put the tool (P0) on the cloud point under the pointer (also through the tool) |"
+                + "\n| Click | put the tool (P0) under the pointer, on the cloud it hit (also through the tool) |"
                 + "\n| Shift+click | orbit about that point |"
                 + "\n| Drag the amber dot | move P0 across the view; Shift+drag: nearer / farther |"
                 + "\n| Drag the amber knob | aim nz (the tip of the arrow) |"

@@ -35,7 +35,7 @@ from annotator.app.frames import PreparedFrame
 from annotator.app._suggest import Suggestions
 from annotator.app._undo import Edit, UndoRedo, Working
 from annotator.app.state import Message, RoiView, Say, SessionState
-from annotator.app.tool import pick_point, roi_center_near
+from annotator.app.tool import pick_point, roi_center_near, under_pointer
 from annotator.app.workspace import DECIDED, LabelingWorkspace, default_normal
 from annotator.errors import AnnotatorError
 
@@ -203,7 +203,8 @@ class LabelingSession(UndoRedo, Suggestions):
     def click(self, origin: Any, direction: Any) -> SessionState:
         """A click ray (camera position, direction; metres, camera frame). On the cloud: adds an
         ROI there when "add ROI" is armed or the frame has none, else puts the selected ROI's P0
-        on the clicked point. Off the cloud: nothing moves."""
+        under the pointer at the clicked point's depth (:func:`under_pointer`), nz kept. Off the
+        cloud: nothing moves."""
         self._require_frame()
         assert self.frame is not None
         self.end_move()
@@ -219,7 +220,7 @@ class LabelingSession(UndoRedo, Suggestions):
         hit = self._pick(o, d)
         if hit is None:
             return self._publish()
-        point = self.frame.points[hit].astype(np.float64)
+        point = under_pointer(self.frame.points[hit], o, d)
         if self.adding_roi or not self.working:
             self.adding_roi = False
             center = roi_center_near(self.frame.points, point)

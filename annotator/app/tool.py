@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 
-__all__ = ["pick_point", "roi_center_near"]
+__all__ = ["pick_point", "roi_center_near", "under_pointer"]
 
 
 def pick_point(
@@ -54,6 +54,18 @@ def pick_point(
     tn = t[near]
     front = near[tn <= float(tn.min()) + tol]
     return int(front[np.argmin(perp2[front])]), best
+
+
+def under_pointer(point: np.ndarray, origin: np.ndarray, direction: np.ndarray) -> np.ndarray:
+    """Where a click ray (``origin``, ``direction``: any length) means P0 to go, given the cloud
+    point it picked: the ray's point at that point's depth (its foot on the ray), (3,) m. P0
+    lands under the pointer, on the surface the ray hit, not on the sample beside it (up to
+    half a spacing off, 3 at an edge), so a Shift+drag along the line of sight after the click
+    moves it along the very ray the labeler aimed through the cut."""
+    o = np.asarray(origin, dtype=np.float64).reshape(3)
+    d = np.asarray(direction, dtype=np.float64).reshape(3)
+    d = d / np.linalg.norm(d)
+    return o + float((np.asarray(point, dtype=np.float64).reshape(3) - o) @ d) * d
 
 
 def roi_center_near(points: np.ndarray, point: np.ndarray, radius_m: float = 0.05) -> np.ndarray:
