@@ -14,6 +14,7 @@ the queued tool-pose update. A second, idle client stays connected throughout. R
 process: server and clients) is taken after a warm-up and after the switches.
 
     .venv/bin/python benchmarks/bench_frame_switch.py [--switches 300] [--prefetch --think-ms 300] [--json]
+    .venv/bin/python benchmarks/bench_frame_switch.py --what-to-drop   # what "fewer points" could leave out
 
 Exits 1 if the p90 server-side switch or click exceeds 50 ms, RSS grows by more than
 max(32 MiB, 10 %), or the positions' error within 2 m of the centre exceeds 1 mm.
@@ -70,6 +71,73 @@ def quantisation_error(frames: list) -> dict:
     near = np.linalg.norm(cube - origin, axis=1) <= 2.0
     return {"frames_max_mm": worst * 1000, "within_2m_max_mm": float(err[near].max()) * 1000,
             "beyond_2m_max_mm": float(err[~near].max()) * 1000}
+
+
+BYTES_PER_POINT = 9  # float16 x, y, z + uint8 r, g, b
+#: The depth step (a fraction of the depth) that separates two surfaces in --what-to-drop.
+STEP = 0.03
+
+
+def droppable(frame) -> dict:
+    """Points the browser gets that a labeler might not need, by kind (counts; --what-to-drop).
+    Only finite points are sent today. For an organized frame, with 8-neighbours (the image
+    border is not a hole) and ``STEP`` of the depth as the step between two surfaces:
+    ``duplicates`` (the same float16 position twice), ``isolated`` (no neighbour on its
+    surface), ``mixed`` (between two opposite neighbours, a step from both: a flying pixel),
+    ``hole_edge`` (a missing neighbour: a hole's or the silhouette's rim), ``step_edge`` (a
+    neighbour a step away: both sides of every depth edge, the near side being the outline of
+    whatever stands in front); ``either_edge`` (one or the other)."""
+    from annotator.app.scene import cloud_origin, relative_float16
+
+    pts = np.asarray(frame.points, dtype=np.float32)
+    valid = np.all(np.isfinite(pts), axis=1)
+    sent = pts[valid]
+    q = relative_float16(sent, cloud_origin(sent)).view(np.uint16).reshape(-1, 3)
+    out = {"sent": int(valid.sum()), "duplicates": int(valid.sum()) - len(np.unique(q, axis=0))}
+    if frame.shape is None:
+        return out
+    h, w = frame.shape
+    z = np.where(valid, pts[:, 2], np.nan).reshape(h, w)
+    pad = np.pad(z, 1, mode="edge")
+    nb = np.stack([pad[1 + dy:1 + dy + h, 1 + dx:1 + dx + w] for dy in (-1, 0, 1) for dx in (-1, 0, 1) if (dy, dx) != (0, 0)])
+    fin = np.isfinite(z)
+    with np.errstate(invalid="ignore"):
+        step = STEP * z
+        near = np.abs(nb - z) <= step
+        mixed = np.zeros_like(fin)
+        for a, b in ((3, 4), (1, 6), (0, 7), (2, 5)):  # left-right, up-down, the two diagonals
+            lo, hi = np.fmin(nb[a], nb[b]), np.fmax(nb[a], nb[b])
+            mixed |= (z - lo > step) & (hi - z > step)
+        out.update(isolated=int((fin & ~near.any(axis=0)).sum()), mixed=int((fin & mixed).sum()),
+                   hole_edge=int((fin & np.isnan(nb).any(axis=0)).sum()),
+                   step_edge=int((fin & (np.abs(nb - z) > step).any(axis=0)).sum()),
+                   either_edge=int((fin & (np.isnan(nb) | (np.abs(nb - z) > step)).any(axis=0)).sum()))
+    return out
+
+
+def what_to_drop(frames: list) -> list[dict]:
+    """``droppable`` on the bench's frames and the real frames of ../shared/data (kinect_frames,
+    real_ears as one row), with the bytes each kind would save at BYTES_PER_POINT."""
+    import os
+
+    from annotator.clouds import read_cloud
+    from annotator.clouds.camera import CameraIntrinsics
+
+    rows = [{"frame": f"bench kinect_frame({i})", **droppable(f)} for i, f in enumerate(frames[:2])]
+    shared = Path(os.environ.get("ANNOTATOR_SHARED_DATA", Path(__file__).resolve().parents[2] / "shared" / "data"))
+    tum = CameraIntrinsics(525.0, 525.0, 319.5, 239.5, 640, 480, 5000.0)  # the TUM format (../shared/data/README.md)
+    for name in ("office1.pcd", "milk_cartoon_all_small_clorox.pcd", "tum_depth.png"):
+        path = shared / "kinect_frames" / name
+        if path.exists():
+            rows.append({"frame": name, **droppable(read_cloud(path, **({"intrinsics": tum} if name.endswith(".png") else {})))})
+    ears = sorted((shared / "real_ears").glob("ear_*.ply"))
+    if ears:
+        per = [droppable(read_cloud(p)) for p in ears]
+        rows.append({"frame": f"real_ears ({len(ears)} crops, unorganized)", "sent": sum(r["sent"] for r in per),
+                     "duplicates": sum(r["duplicates"] for r in per)})
+    for r in rows:
+        r["bytes_sent"] = r["sent"] * BYTES_PER_POINT
+    return rows
 
 
 def idle_browser(port: int, seconds: float) -> None:
@@ -131,7 +199,19 @@ def main() -> int:
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
     ap.add_argument("--prefetch", action="store_true", help="let the app prefetch the next frame (as `serve` does); off by default so every switch reads from the store")
     ap.add_argument("--think-ms", type=float, default=0.0, help="pause between switches, as a labeler would (lets a prefetch finish)")
+    ap.add_argument("--what-to-drop", action="store_true", help="only count the points a switch could leave out, by kind, on these and the real frames (no server)")
     args = ap.parse_args()
+    if args.what_to_drop:
+        rows = what_to_drop([kinect_frame(i) for i in range(2)])
+        if args.json:
+            print(json.dumps(rows, indent=2))
+        else:
+            kinds = ("duplicates", "isolated", "mixed", "hole_edge", "step_edge", "either_edge")
+            print(f"points sent per switch and those of each kind ({BYTES_PER_POINT} bytes a point; depth step {STEP:.0%})")
+            print(f"  {'frame':42s} {'sent':>8s} {'MB':>6s} " + " ".join(f"{k:>10s}" for k in kinds))
+            for r in rows:
+                print(f"  {r['frame']:42s} {r['sent']:8d} {r['bytes_sent'] / 1e6:6.3f} " + " ".join(f"{r.get(k, '-'):>10}" for k in kinds))
+        return 0
 
     from annotator.app.labeling import LabelingApp
     from annotator.store import LabelStore
