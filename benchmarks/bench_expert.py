@@ -23,6 +23,7 @@ counted. Seconds per ear are server-side: from the moment the server shows the e
 moment its label is in the store.
 
     .venv/bin/python benchmarks/bench_expert.py [--ears 10] [--json]
+    .venv/bin/python benchmarks/bench_expert.py --click-study --ears 70   # no browser: the click alone
 """
 
 from __future__ import annotations
@@ -271,6 +272,58 @@ def gimbal_label(ex: Expert, target_p0: np.ndarray, target_nz: np.ndarray) -> No
                 ex.undo()
 
 
+# ---- without a browser: where a click through the expert's P0 leaves P0 ------------------------
+
+def click_study(n_ears: int) -> dict:
+    """For each of the first ``n_ears`` real ears, the session's own click through the expert's
+    P0 from the sensor view (``fit_sphere`` of the ROI's crop sphere, 16:9), then P0 moved along
+    the line of sight through it to the expert's depth (what a perfect Shift+drag does): how far
+    from the expert's P0 it ends (mm), with P0 where the click puts it (under the pointer) and
+    with P0 on the picked cloud point itself (the rule before 2026-12-24)."""
+    from annotator.app.tool import pick_point
+    from annotator.app.views import fit_sphere
+    from annotator.app.workspace import LabelingWorkspace
+    from annotator.store.exchange import import_clouds
+
+    def along_sight(p0, cam, target, fwd):
+        sight = (p0 - cam) / np.linalg.norm(p0 - cam)
+        return float(np.linalg.norm(p0 + float((target - p0) @ fwd) / float(sight @ fwd) * sight - target)) * 1000
+
+    plys = sorted((shared_data() / "real_ears").glob("ear_*.ply"))[:n_ears]
+    under, snapped = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "ears.h5"
+        with contextlib.redirect_stdout(sys.stderr):
+            import_clouds(plys, path, annotator="expert")
+        w = LabelingWorkspace(path, prefetch=False)
+        try:
+            s = w.open_session("study")
+            for i, fid in enumerate(w.order):
+                with w.lock:
+                    (d,) = w.store.demonstrations(frame_id=fid, annotator="expert")
+                st = s.open(i)
+                view = fit_sphere(st.crop_center, st.crop_radius_m)
+                cam, fwd = view.position, (view.look_at - view.position) / np.linalg.norm(view.look_at - view.position)
+                ray = np.asarray(d.p0) - cam
+                hit, _ = pick_point(st.frame.points, cam, ray, 3.0 * st.frame.spacing)
+                st = s.click(cam, ray)
+                if hit is None or not st.tool_placed:
+                    under.append(float("inf"))
+                    snapped.append(float("inf"))
+                else:
+                    under.append(along_sight(st.tool_p0, cam, np.asarray(d.p0), fwd))
+                    snapped.append(along_sight(st.frame.points[hit].astype(np.float64), cam, np.asarray(d.p0), fwd))
+                s.undo()
+        finally:
+            w.close()
+    res = {"ears": len(under)}
+    for name, e in (("under_pointer", under), ("snapped_to_point", snapped)):
+        a = np.asarray(e)
+        res[name] = {"median_mm": round(float(np.median(a)), 2), "max_mm": round(float(a.max()), 2),
+                     "within_stop": int((a <= STOP_MM).sum()), "missed": int((~np.isfinite(a)).sum())}
+    return res
+
+
 # ---- the run --------------------------------------------------------------------------------
 
 def main() -> int:
@@ -278,7 +331,20 @@ def main() -> int:
     ap.add_argument("--ears", type=int, default=10, help="ears to label (the first N of real_ears)")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--shots", type=Path, default=None, help="save a screenshot of each ear, labeled, here")
+    ap.add_argument("--click-study", action="store_true", help="no browser: where a click through the expert's P0, then a perfect "
+                    "Shift+drag, leaves P0 on each ear (under the pointer, or snapped to the picked point as before)")
     args = ap.parse_args()
+    if args.click_study:
+        res = click_study(args.ears)
+        if args.json:
+            print(json.dumps(res, indent=2))
+        else:
+            print(f"a click through the expert's P0 in the sensor view, then P0 along the line of sight to his depth, {res['ears']} real ears:")
+            for name in ("under_pointer", "snapped_to_point"):
+                r = res[name]
+                print(f"  P0 {name.replace('_', ' ')}: off his P0 by a median {r['median_mm']:.2f} mm, max {r['max_mm']:.2f} mm; "
+                      f"{r['within_stop']} within {STOP_MM} mm; {r['missed']} clicks missed")
+        return 0
     from playwright.sync_api import sync_playwright
 
     from annotator._viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices, view_box

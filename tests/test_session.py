@@ -296,7 +296,8 @@ def test_a_click_through_the_experts_cut_puts_p0_on_that_ray_on_real_ears(shared
     """Click where the cut goes, then Shift+drag along the line of sight (the documented way):
     P0 lands on the click ray at the depth of the surface it hit, so the line of sight through
     P0 is the ray through the expert's P0. Snapped to the picked cloud point (4.6 mm spacing),
-    P0 at the expert's depth was a median 3.5 mm (up to 17 mm) beside it on these ears."""
+    P0 at the expert's depth was a median 4.2 mm (up to 16 mm) beside his on the 70 real ears
+    (`benchmarks/bench_expert.py --click-study --ears 70`), so a third drag was needed."""
     from annotator.app.tool import pick_point
     from annotator.store.exchange import import_clouds
 
