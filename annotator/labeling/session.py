@@ -8,7 +8,7 @@ its events into session calls; every rule about what is saved lives here:
   (the tool dragged or grabbed) in this session, or explicitly marked skip / unsure. Saving an
   untouched ROI writes nothing and says so (``state.messages``).
 - A click counts only when its ray passes within :data:`CLICK_SPACINGS` median point spacings
-  of a cloud point; otherwise nothing moves and the message says how far the nearest point was.
+  of a cloud point (P0 goes on the ray at its depth); else nothing moves and a message says why.
 - Unsaved edits (placed or moved, not yet saved) are autosaved as status ok when the labeler
   switches frames, when the session closes (browser gone, server stopped); untouched ROIs never.
 - Undo / redo step through this session's edits of a frame one at a time: a placement, one drag
@@ -19,8 +19,8 @@ its events into session calls; every rule about what is saved lives here:
 - A model's suggestion (round 1) is a starting pose, never a label: it is saved only when
   accepted (:meth:`accept_suggestion`) or moved, with provenance saying which.
 
-Positions are metres in the frame's camera frame; nz is a unit vector. Calls on one session are
-not thread-safe (a front end serialises them); the workspace serialises store access.
+Positions: metres in the frame's camera frame; nz a unit vector. Calls on one session are not
+thread-safe (a front end serialises them); the workspace serialises store access.
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ import numpy as np
 
 from annotator.errors import AnnotatorError
 from annotator.labeling.frames import PreparedFrame
-from annotator.labeling.picking import as_pose, as_ray, pick_point, roi_center_near
+from annotator.labeling.picking import as_pose, as_ray, pick_point, roi_center_near, under_pointer
 from annotator.labeling.state import DECIDED, Message, RoiView, Say, SessionState
 from annotator.labeling.suggestions import Suggestions
 from annotator.labeling.undo import Edit, UndoHistory, Working
@@ -194,7 +194,8 @@ class LabelingSession:
     def click(self, origin: Any, direction: Any) -> SessionState:
         """A click ray (camera position, direction; metres, camera frame). On the cloud: adds an
         ROI there when "add ROI" is armed or the frame has none, else puts the selected ROI's P0
-        on the clicked point. Off the cloud: nothing moves."""
+        under the pointer at the clicked point's depth (:func:`under_pointer`), nz kept. Off the
+        cloud: nothing moves."""
         self._require_frame()
         assert self.frame is not None
         self.end_move()
@@ -202,10 +203,9 @@ class LabelingSession:
         if isinstance(ray, str):
             self._say(Say.BAD_RAY, "error", why=ray)
             return self._publish()
-        hit = self._pick(*ray)
-        if hit is None:
+        point = self._pick(*ray)
+        if point is None:
             return self._publish()
-        point = self.frame.points[hit].astype(np.float64)
         if self.adding_roi or not self.working:
             self.adding_roi = False
             center = roi_center_near(self.frame.points, point)
@@ -221,9 +221,9 @@ class LabelingSession:
         self._edit(self.selected, point, self.working[self.selected].nz)
         return self._publish()
 
-    def _pick(self, o: np.ndarray, d: np.ndarray) -> int | None:
-        """The clicked cloud point, or None (with a message) when the ray passes no point
-        within CLICK_SPACINGS median spacings (a distance in metres, the same at any range)."""
+    def _pick(self, o: np.ndarray, d: np.ndarray) -> np.ndarray | None:
+        """Where the click puts P0 (under the pointer at the picked point's depth), or None (with a
+        message) when the ray passes no point within CLICK_SPACINGS median spacings (metres)."""
         assert self.frame is not None
         tol = CLICK_SPACINGS * self.frame.spacing
         i, miss = pick_point(self.frame.points, o, d, tol)
@@ -231,7 +231,7 @@ class LabelingSession:
             self._say(Say.PICK_NOTHING_AHEAD, "warning")
         elif i is None:
             self._say(Say.PICK_MISSED, "warning", miss_mm=miss * 1000, spacings=CLICK_SPACINGS, tol_mm=tol * 1000)
-        return i
+        return None if i is None else under_pointer(self.frame.points[i], o, d)
 
     def move_tool(self, p0: Any, nz: Any, *, end: bool = False) -> SessionState:
         """The labeler moved the tool (a handle drag, a VR grab) to (p0, nz). Consecutive moves
