@@ -18,16 +18,18 @@ from annotator.store import LabelStore, recover_store
 from test_store_integrity import build_store, flip, snapshot
 
 
-def killed_writer(path: Path, n: int, tag: str, *, create: bool = False) -> list[str]:
-    """Fork a writer that adds ``n`` labels (creating frame "a" / ROI "r" first when ``create``),
-    acknowledging each uid on a pipe, then SIGKILL it before it closes. Returns the acked uids."""
+def killed_writer(path: Path, n: int, tag: str, *, create: bool = False,
+                  target: tuple[str, str] = ("ear/000", "left")) -> list[str]:
+    """Fork a writer that adds ``n`` labels to ``target`` (frame, ROI; frame "a" / ROI "r",
+    created first, when ``create``), acknowledging each uid on a pipe, then SIGKILL it before
+    it closes. Returns the acked uids."""
     r, w = os.pipe()
     pid = os.fork()
     if pid == 0:  # pragma: no cover - the child
         try:
             os.close(r)
             s = LabelStore(path)
-            frame, roi = ("a", "r") if create else ("ear/000", "left")
+            frame, roi = ("a", "r") if create else target
             if create:
                 s.add_cloudless_frame("a")
                 s.add_roi("a", "r")
@@ -82,6 +84,26 @@ def test_a_second_fault_after_recover_loses_no_acknowledged_label(tmp_path: Path
         s.add_demonstration("ear/001", "left", (0, 0, 0.1), (0, 0, 1), "zed", 3)
 
 
+def test_a_copied_store_gets_its_fallback_on_the_first_write(tmp_path: Path, capsys) -> None:
+    """A store copied without its .prev files (the committed sample as cloned) had its label
+    file as the only copy of what it held until the next checkpoint: one flipped bit lost its
+    94 labels. The first write now keeps copies of S.h5 and its journal as the fallback."""
+    src = Path(__file__).resolve().parent.parent / "datasets" / "sample"
+    for f in ("sample.h5", "sample.h5.journal"):
+        shutil.copyfile(src / f, tmp_path / f)
+    shutil.copytree(src / "sample.frames", tmp_path / "sample.frames")
+    path = tmp_path / "sample.h5"
+    assert not path.with_name("sample.h5.prev").exists()
+    before = uids(path)
+    with LabelStore(path, readonly=True) as s:
+        roi = s.rois()[0]
+    acked = killed_writer(path, 4, "bo", target=(roi.frame_id, roi.roi_id))
+    assert path.stat().st_ino != path.with_name("sample.h5.prev").stat().st_ino
+    flip(path, 8 * (path.stat().st_size // 2) + 1)
+    recover_cli(path, capsys)
+    assert len(before) >= 90 and before | set(acked) == uids(path)
+
+
 @pytest.fixture(scope="module")
 def big_store(tmp_path_factory) -> tuple[Path, tuple]:
     """A 165 KB label file (40 frames), checkpointed twice, 3 labels in the journal."""
@@ -115,7 +137,11 @@ def test_a_store_never_checkpointed_is_rebuilt_from_its_journal(tmp_path: Path, 
     """Before: no S.h5.prev, so recover refused and the 20 journaled labels were out of reach."""
     path = tmp_path / "S.h5"
     acked = killed_writer(path, 20, "al", create=True)
-    assert not path.with_name("S.h5.prev").exists()
+    # A store created now keeps a fallback on its first write after creation; one created
+    # before that (or copied without its .prev files) has none:
+    assert path.with_name("S.h5.prev").exists()
+    path.with_name("S.h5.prev").unlink()
+    path.with_name("S.h5.journal.prev").unlink()
     if damage == "flip":
         flip(path, 8 * (path.stat().st_size // 2))
     else:

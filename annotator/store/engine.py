@@ -24,7 +24,7 @@ from typing import Iterator
 from annotator.atomic import fsync_path
 from annotator.errors import AnnotatorError, StoreDamagedError, StoreError
 from annotator.store.journal import append_lines, create_journal, decode_line, encode_line, read_journal
-from annotator.store.layout import SCHEMA_VERSION, StorePaths, new_gen, read_checkpoint, write_checkpoint
+from annotator.store.layout import SCHEMA_VERSION, StorePaths, keep_copies, new_gen, read_checkpoint, write_checkpoint
 from annotator.store.lock import DEFAULT_LOCK_TIMEOUT_S, WriteLock
 from annotator.store.state import StoreState
 
@@ -364,6 +364,7 @@ class StoreEngine:
                 self._lock.acquire()
                 try:
                     self._sync_locked()
+                    self._keep_a_fallback()
                 except OSError as exc:
                     self._lock.release()
                     raise StoreError(f"{self.path}: cannot prepare the store for writing: {exc}") from exc
@@ -386,6 +387,18 @@ class StoreEngine:
                                 warnings.warn(f"{self.path}: checkpoint failed ({exc}); will retry", RuntimeWarning, stacklevel=3)
                     finally:
                         self._lock.release()
+
+    def _keep_a_fallback(self) -> None:
+        """Before the first write to a store that has no ``S.h5.prev`` (a copied store, e.g. the
+        committed sample), keep copies of its label file and journal as the fallback, so that
+        one flipped bit of ``S.h5`` before its next checkpoint does not lose what only it held."""
+        p = self.paths
+        if p.prev.exists() or not p.label.exists() or not p.journal.exists():
+            return
+        try:
+            keep_copies(p)
+        except (StoreError, OSError) as exc:  # the write goes on: its journal line is durable either way
+            warnings.warn(f"{p.label}: no fallback {p.prev.name} kept: {exc}", RuntimeWarning, stacklevel=4)
 
     @contextmanager
     def batch(self) -> Iterator["StoreEngine"]:

@@ -8,7 +8,8 @@ Files of a store at ``S.h5``::
     S.h5.lock       write lock (flock), holds the last writer's PID
     S.frames/       one immutable HDF5 file per frame cloud
 
-    S.h5.prev       the previous checkpoint (a hard link kept when a checkpoint replaces S.h5)
+    S.h5.prev       the previous checkpoint (a hard link kept when a checkpoint replaces S.h5;
+                    a copy of S.h5 after a recovery or the first write to a store without one)
     S.h5.journal.prev  the journal that followed S.h5.prev (its records are in S.h5)
 
 Every file is written to a ``.tmp`` sibling, fsynced, renamed into place, and the directory is
@@ -45,6 +46,7 @@ from annotator.store.state import StoreState
 __all__ = [
     "SCHEMA_VERSION",
     "checkpoint_bytes",
+    "keep_copies",
     "keep_previous",
     "FORMAT_NAME",
     "StorePaths",
@@ -254,6 +256,27 @@ def keep_previous(paths: StorePaths) -> bool:
         _link_replace(paths.journal, paths.journal_prev)
     fsync_path(paths.label.parent)
     return True
+
+
+def keep_copies(paths: StorePaths) -> None:
+    """Keep the label file and its journal as ``S.h5.prev`` / ``S.h5.journal.prev`` as COPIES (own
+    inodes, own blocks), not hard links, after checking the label file: a link to a file that
+    stays in place would share its next media fault. Label first, journal second, so the pair
+    always chains. Used after a recovery and on the first write to a store that has no
+    ``S.h5.prev`` (a copied store), so that no label file is ever the only one."""
+    read_verified(paths.label, "label file")
+    for src, dst in ((paths.label, paths.prev), (paths.journal, paths.journal_prev)):
+        if not src.exists():
+            continue
+        tmp = dst.with_name(dst.name + ".tmp")
+        try:
+            shutil.copyfile(src, tmp)  # in pieces: not a second copy of the label file in memory
+            fsync_path(tmp)
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise
+        os.replace(tmp, dst)
+    fsync_path(paths.label.parent)
 
 
 def checkpoint_bytes(paths: StorePaths, state: StoreState, journal_gen: str, journal_offset: int, next_gen: str) -> bytes:

@@ -25,10 +25,9 @@ from typing import Iterator
 
 from annotator.atomic import fsync_path
 from annotator.errors import NewerSchemaError, StoreDamagedError, StoreError
-from annotator.store.integrity import read_verified
 from annotator.store.journal import create_journal, decode_line, repair_line
-from annotator.store.layout import (SCHEMA_VERSION, StorePaths, frame_record_from_cloud, new_gen, read_checkpoint,
-                                    write_checkpoint)
+from annotator.store.layout import (SCHEMA_VERSION, StorePaths, frame_record_from_cloud, keep_copies, new_gen,
+                                    read_checkpoint, write_checkpoint)
 from annotator.store.records import cloudless_frame_record
 from annotator.store.lock import DEFAULT_LOCK_TIMEOUT_S, WriteLock
 from annotator.store.state import StoreState
@@ -222,23 +221,6 @@ def _complete_from_frames(paths: StorePaths, state: StoreState, chain: list[tupl
                                   "merge it to get them back)")
 
 
-def _keep_independent(paths: StorePaths) -> None:
-    """Keep the rebuilt checkpoint and its journal as ``S.h5.prev`` / ``S.h5.journal.prev`` as
-    COPIES (own inodes, own blocks), not hard links: right after a media fault a second one is
-    likely, and a link would share it. Label first, journal second, so the pair always chains."""
-    read_verified(paths.label, "label file")  # what was just written reads back
-    for src, dst in ((paths.label, paths.prev), (paths.journal, paths.journal_prev)):
-        tmp = dst.with_name(dst.name + ".tmp")
-        try:
-            shutil.copyfile(src, tmp)  # in pieces: not a second copy of the label file in memory
-            fsync_path(tmp)
-        except BaseException:
-            tmp.unlink(missing_ok=True)
-            raise
-        os.replace(tmp, dst)
-    fsync_path(paths.label.parent)
-
-
 def recover_store(path: str | os.PathLike, *, lock_timeout: float = DEFAULT_LOCK_TIMEOUT_S) -> RecoveryReport:
     """Rebuild a damaged store at ``path`` in place (see the module docstring). Holds the write
     lock throughout. Raises StoreDamagedError when neither a checkpoint nor a journal is left."""
@@ -329,7 +311,7 @@ def recover_store(path: str | os.PathLike, *, lock_timeout: float = DEFAULT_LOCK
         write_checkpoint(paths, state, "", 0, nxt, keep_prev=False)
         del state, chain  # what follows reads the files back
         create_journal(paths.journal, nxt, SCHEMA_VERSION, "")
-        _keep_independent(paths)  # the rebuilt checkpoint and its (empty) journal are the new fallback
+        keep_copies(paths)  # the rebuilt checkpoint and its (empty) journal are the new fallback
         return report
     finally:
         lock.close()
