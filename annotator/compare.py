@@ -32,6 +32,7 @@ import numpy as np
 
 from annotator.errors import AnnotatorError
 from annotator.geometry import ErrorSummary, compare_planes, summarize_errors
+from annotator.store.provenance import model_provenance, suggestion_provenance
 
 __all__ = [
     "Comparison",
@@ -185,7 +186,7 @@ def select(store: Any, sel: "str | Selector") -> list[Label]:
         for p in store.predictions(sel.model_id):  # later rows replace earlier ones
             latest[(p.frame_id, p.roi_id)] = Label(
                 p.frame_id, p.roi_id, np.asarray(p.p0, np.float64), np.asarray(p.nz, np.float64),
-                source=str(sel), provenance=f"model:{sel.model_id}",
+                source=str(sel), provenance=model_provenance(sel.model_id),
             )
         return list(latest.values())
     if sel.kind == "reference":
@@ -453,7 +454,7 @@ def default_against(store: Any) -> Selector:
 def own_suggestions(labels: list[Label], model_id: str) -> list[Label]:
     """The labels a person saved by accepting ``model_id``'s own suggestion unchanged
     (provenance ``suggest:MODEL_ID accepted``): scoring the model against them measures nothing."""
-    mark = f"suggest:{model_id} accepted"
+    mark = suggestion_provenance(model_id, accepted=True)
     return [x for x in labels if x.provenance == mark]
 
 

@@ -22,7 +22,18 @@ from annotator.store.cloud_import import import_clouds
 from annotator.store.paper_export import FRAME_IDS_FILE, export_paper
 from annotator.store.plane_rows import import_planes, read_plane_rows
 from annotator.store.row_export import csv_text, export_rows, label_rows, rows_text, write_rows
-from annotator.store.selection import LabelConflictError, provenance_kind, select_labels
+from annotator.store.provenance import (
+    import_provenance,
+    is_model_made,
+    is_model_provenance,
+    model_provenance,
+    parse_provenance,
+    plane_row_provenance,
+    provenance_kind,
+    serve_provenance,
+    suggestion_provenance,
+)
+from annotator.store.selection import LabelConflictError, select_labels
 
 
 def _ears(shared_data: Path, n: int) -> list[Path]:
@@ -222,6 +233,29 @@ def test_provenance_kinds() -> None:
     assert provenance_kind("annotator serve (vr)") == "annotator serve"
     assert provenance_kind("cli:label") == "cli"
     assert provenance_kind("") == "unrecorded"
+    assert provenance_kind("suggest:m1 accepted") == "suggest accepted"
+    assert provenance_kind("suggest:m1 adjusted") == "suggest adjusted"
+    assert provenance_kind("synthetic") == "synthetic"
+
+
+def test_provenance_builders_write_the_stored_strings_and_parse_back() -> None:
+    """The one home's builders give the strings on disk (docs/store.md) byte for byte, and the
+    parser returns the kind and the model / file they name."""
+    built = {
+        model_provenance("m1"): ("model:m1", "model", "m1", True),
+        model_provenance("run 3", corrected=True): ("model:run 3 corrected", "model corrected", "run 3", False),
+        suggestion_provenance("m1", accepted=True): ("suggest:m1 accepted", "suggest accepted", "m1", True),
+        suggestion_provenance("m1", accepted=False): ("suggest:m1 adjusted", "suggest adjusted", "m1", False),
+        import_provenance("ear_000.ply"): ("import:ear_000.ply", "import", "ear_000.ply", False),
+        plane_row_provenance("x.npy", 3): ("import-planes:x.npy#3", "import-planes", "x.npy#3", False),
+        serve_provenance(): ("annotator serve", "annotator serve", "", False),
+        serve_provenance("vr"): ("annotator serve (vr)", "annotator serve", "vr", False),
+    }
+    for text, (stored, kind, source, model_made) in built.items():
+        assert text == stored
+        assert parse_provenance(text) == (kind, source), text
+        assert is_model_provenance(text) is model_made, text
+    assert is_model_made("model:det corrected") and not is_model_made("suggest:m1 accepted")
 
 
 # ---------------------------------------------------------------- export-labels

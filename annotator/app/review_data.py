@@ -40,6 +40,7 @@ from annotator.compare import (
 from annotator.errors import AnnotatorError
 from annotator.figures import figure_to_rgb, histogram_figure, markdown_table, summary_table
 from annotator.geometry import CuttingPlane
+from annotator.store.provenance import model_provenance
 
 __all__ = [
     "DISC_RADIUS_M", "HOTKEYS", "NO_SPLIT", "ReviewData", "ReviewSample", "ReviewView", "SORTS", "key_text", "sample_sphere",
@@ -187,9 +188,9 @@ class ReviewData:
                 comment=comments.get((a.frame_id, a.roi_id, a.annotator, a.round), ""),
             )
             prior = mine.get(a.key)
-            if prior is not None and prior.provenance == f"model:{self.model_id}":
+            if prior is not None and prior.provenance == model_provenance(self.model_id):
                 s.reviewed, s.reviewed_by = "accepted", self.reviewer
-            elif prior is not None and prior.provenance == f"model:{self.model_id} corrected":
+            elif prior is not None and prior.provenance == model_provenance(self.model_id, corrected=True):
                 s.reviewed, s.reviewed_by = "corrected", self.reviewer
                 s.corrected = (np.asarray(prior.p0, np.float64), np.asarray(prior.nz, np.float64))
             samples.append(s)
@@ -233,17 +234,17 @@ class ReviewData:
     # --- accept / correct --------------------------------------------------------------
 
     def accept(self, index: int, reviewer: str | None = None) -> Any:
-        """Save sample ``index``'s prediction as the reviewer's demonstration ("model:ID").
+        """Save sample ``index``'s prediction as the reviewer's demonstration (``model:ID``).
         ``reviewer``: a browser's own name (its token's), default :attr:`reviewer`."""
         s = self.samples[index]
-        demo = self._save(s, s.predicted.p0, s.predicted.nz, f"model:{self.model_id}", "accepted in review", reviewer)
+        demo = self._save(s, s.predicted.p0, s.predicted.nz, model_provenance(self.model_id), "accepted in review", reviewer)
         s.reviewed, s.reviewed_by, s.corrected = "accepted", demo.annotator, None
         return demo
 
     def correct(self, index: int, p0: Any, nz: Any, reviewer: str | None = None) -> Any:
-        """Save a corrected plane (p0 m, nz, camera frame) for sample ``index`` ("model:ID corrected")."""
+        """Save a corrected plane (p0 m, nz, camera frame) for sample ``index`` (``model:ID corrected``)."""
         s = self.samples[index]
-        demo = self._save(s, p0, nz, f"model:{self.model_id} corrected", "corrected in review", reviewer)
+        demo = self._save(s, p0, nz, model_provenance(self.model_id, corrected=True), "corrected in review", reviewer)
         s.reviewed, s.reviewed_by = "corrected", demo.annotator
         s.corrected = (np.asarray(demo.p0, np.float64), np.asarray(demo.nz, np.float64))
         return demo

@@ -174,7 +174,7 @@ def review(
     Shows the demonstrated plane and the prediction per sample, errors in mm and degrees, a
     sortable/filterable table, best/median/worst, histograms and the summary per split. Accept
     saves the prediction, correct saves the dragged tool, as a new demonstration by --annotator
-    with provenance "model:ID" / "model:ID corrected".
+    with provenance `model:ID` / `model:ID corrected`.
 
     Args:
         store: The label store (.h5).

@@ -14,6 +14,7 @@ import tyro
 
 from annotator.errors import AnnotatorError, StoreError
 from annotator.geometry import DEFAULT_ROB
+from annotator.store.provenance import CLI_LABEL
 
 __all__ = ["COMMANDS", "import_clouds", "import_planes", "label", "info", "merge", "export_labels", "recover"]
 
@@ -149,7 +150,7 @@ def label(
     with _existing_store(store, readonly=False) as s:
         if create_roi and not any(r.roi_id == roi for r in s.rois(frame)):
             s.add_roi(frame, roi, p0)
-        d = s.add_demonstration(frame, roi, p0, nz, annotator, round, status=status, comment=comment, provenance="cli:label")
+        d = s.add_demonstration(frame, roi, p0, nz, annotator, round, status=status, comment=comment, provenance=CLI_LABEL)
     print(f"labelled {frame}/{roi} by {annotator} round {round}: {status} (version {d.uid})")
     return 0
 

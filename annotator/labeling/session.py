@@ -37,6 +37,7 @@ from annotator.labeling.suggestions import Suggestions
 from annotator.labeling.undo import Edit, UndoHistory, Working
 from annotator.labeling.validate import BadMessage, check_annotator, valid_comment
 from annotator.labeling.workspace import LabelingWorkspace
+from annotator.store.provenance import serve_provenance
 
 __all__ = ["CLICK_SPACINGS", "LabelingSession"]
 
@@ -46,7 +47,6 @@ CLICK_SPACINGS = 3.0
 DRAG_NOTE_M = 0.03
 #: Tool poses further than this (m) from the cloud's bounding box are refused as malformed.
 MAX_TOOL_DISTANCE_M = 2.0
-PROVENANCE = "annotator serve"
 
 
 class LabelingSession:
@@ -54,15 +54,15 @@ class LabelingSession:
     selection; the parts it owns: :attr:`history` (undo / redo, an :class:`UndoHistory`) and
     :attr:`suggestions` (the model's). Every public call returns the new :class:`SessionState`.
 
-    ``source`` names the front end in the labels' provenance ("annotator serve" for the
-    desktop, "annotator serve (vr)" ...); ``bound``: the browser's token binds the session to
+    ``source`` names the front end in the labels' provenance (:func:`annotator.store.provenance.serve_provenance`:
+    ``annotator serve`` for the desktop, ``annotator serve (vr)`` ...); ``bound``: the browser's token binds the session to
     ``annotator`` (it may not switch names)."""
 
     def __init__(self, workspace: LabelingWorkspace, annotator: str, *, source: str = "desktop", bound: bool = False) -> None:
         self.ws = workspace
         self.annotator = check_annotator(annotator)
         self.source = source
-        self.provenance = PROVENANCE if source == "desktop" else f"{PROVENANCE} ({source})"
+        self.provenance = serve_provenance(source)
         self.index = -1
         self.frame_id: str | None = None
         self.frame: PreparedFrame | None = None

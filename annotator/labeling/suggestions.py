@@ -9,6 +9,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from annotator.labeling.undo import Working
+from annotator.store.provenance import suggestion_provenance
 
 __all__ = ["Suggestions"]
 
@@ -47,4 +48,4 @@ class Suggestions:
         else adjusted); None for one that did not."""
         if not w.suggested:
             return None
-        return f"suggest:{w.suggested} {'accepted' if accepted else 'adjusted'}"
+        return suggestion_provenance(w.suggested, accepted)

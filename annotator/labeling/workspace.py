@@ -18,6 +18,7 @@ from annotator.errors import AnnotatorError, StoreError
 from annotator.labeling.frames import FrameCache
 from annotator.labeling.state import DECIDED
 from annotator.model.crop import DEFAULT_RADIUS_M
+from annotator.store.provenance import model_provenance
 
 __all__ = ["LabelingWorkspace", "default_normal", "frame_order"]
 
@@ -296,7 +297,7 @@ class LabelingWorkspace:
             p = self.proposal(fid, roi_id)
             if p is None:
                 return False
-            self.store.add_roi(fid, roi_id, center=tuple(float(c) for c in p.center), provenance=f"model:{p.model}")
+            self.store.add_roi(fid, roi_id, center=tuple(float(c) for c in p.center), provenance=model_provenance(p.model))
             del self.proposals[(fid, roi_id)]
             return True
 

@@ -23,6 +23,7 @@ from typing import Iterable
 import numpy as np
 
 from annotator.model.detector import DEFAULT_THRESHOLD, SAME_EAR_M, DetectError, Detection, Detector
+from annotator.store.provenance import model_provenance
 
 __all__ = ["DetectReport", "Proposal", "detect_store", "new_roi_id", "proposals", "skip_notice", "write_detections"]
 
@@ -116,7 +117,7 @@ def write_detections(store, report: DetectReport) -> list[tuple[str, str, np.nda
                 if any(np.linalg.norm(d.center - c) < SAME_EAR_M for c in centers):
                     continue
                 rid = new_roi_id(taken)
-                store.add_roi(fid, rid, center=tuple(float(v) for v in d.center), provenance=f"model:{report.name}")
+                store.add_roi(fid, rid, center=tuple(float(v) for v in d.center), provenance=model_provenance(report.name))
                 taken.add(rid)
                 centers.append(d.center)
                 added.append((fid, rid, d.center))

@@ -56,6 +56,7 @@ import numpy as np
 
 from annotator.errors import AnnotatorError
 from annotator.model.detector import DetectError, organized_grid, pinhole
+from annotator.store.provenance import is_model_made
 
 __all__ = ["ROI_SOURCES", "DetectTrainConfig", "FrameTargets", "select_frames", "train_detector"]
 
@@ -109,10 +110,6 @@ class FrameTargets:
     ear_ids: tuple[str, ...] = ()
 
 
-def _is_model(provenance: str) -> bool:
-    return provenance.startswith("model:")
-
-
 def select_frames(store, rois: str = "labeled", annotator: str | None = None, round: int | None = None,
                   negatives: tuple[str, ...] = ()) -> tuple[list[FrameTargets], list[str]]:
     """(training frames, ids of the unorganized frames skipped); see the module docstring."""
@@ -132,7 +129,7 @@ def select_frames(store, rois: str = "labeled", annotator: str | None = None, ro
     else:
         decided = {(d.frame_id, d.roi_id) for d in store.demonstrations() if d.status in ("ok", "unsure")}
         ok = {(r.frame_id, r.roi_id) for r in store.rois()
-              if not _is_model(r.provenance) or (r.frame_id, r.roi_id) in decided}
+              if not is_model_made(r.provenance) or (r.frame_id, r.roi_id) in decided}
     by_frame: dict[str, list] = {}
     for r in store.rois():
         by_frame.setdefault(r.frame_id, []).append(r)

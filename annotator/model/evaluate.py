@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from annotator.errors import AnnotatorError
+from annotator.store.provenance import SUGGEST_ACCEPTED
 
 
 class EvaluateError(AnnotatorError):
@@ -67,7 +68,7 @@ def _warn_accepted_suggestions(trainset: str | Path) -> None:
     from annotator.model.trainset import read_trainset
 
     counts = json.loads(str(read_trainset(trainset)[1].get("label_counts", "[]")) or "[]")
-    n = sum(int(r.get("samples", 0)) for r in counts if r.get("kind") == "suggest accepted")
+    n = sum(int(r.get("samples", 0)) for r in counts if r.get("kind") == SUGGEST_ACCEPTED)
     if n:
         warnings.warn(
             f"{trainset}: {n} samples are model suggestions accepted unchanged (exported with --include-models); "

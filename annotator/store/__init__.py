@@ -9,8 +9,8 @@ docs/store.md.
 Modules: ``engine`` (durability: journal replay, write transactions, checkpoints) under
 ``label_store`` (the record API, ``LabelStore``), with ``records``, ``state``, ``layout``,
 ``journal``, ``lock``, ``integrity`` and ``migrate`` beneath them; getting labels in and out:
-``cloud_import``, ``plane_rows``, ``selection``, ``row_export``, ``paper_export``; and
-``merge``, ``recover``. The everyday names of each are re-exported here.
+``cloud_import``, ``plane_rows``, ``selection``, ``row_export``, ``paper_export``; ``merge``,
+``recover``; and the vocabulary of where a label came from, ``provenance``. The everyday names of each are re-exported here.
 """
 
 from annotator.store.cloud_import import ImportReport, import_clouds

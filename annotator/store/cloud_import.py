@@ -21,6 +21,7 @@ import numpy as np
 
 from annotator.errors import AnnotatorError, StoreError
 from annotator.store.paper_export import FRAME_IDS_FILE
+from annotator.store.provenance import import_provenance
 
 __all__ = ["ImportReport", "ImportedFile", "import_clouds", "roi_center"]
 
@@ -280,7 +281,7 @@ def import_clouds(
                             s.add_roi(fid, f"roi{k}", center)
                             if planes:
                                 s.add_demonstration(fid, f"roi{k}", plane.p0, plane.nz, annotator, round,
-                                                    provenance=f"import:{path.name}")
+                                                    provenance=import_provenance(path.name))
                         todo.append(fid)
                         n_planes += len(it.planes) if planes else 0
                         del it

@@ -18,6 +18,7 @@ import numpy as np
 
 from annotator.errors import AnnotatorError
 from annotator.store.cloud_import import ImportedFile, ImportReport, _LazyStore
+from annotator.store.provenance import plane_row_provenance
 
 __all__ = ["default_key", "import_planes", "read_plane_rows"]
 
@@ -117,7 +118,7 @@ def import_planes(
                     if annotator is not None:
                         for i, (fid, pl) in enumerate(zip(fids, planes)):
                             s.add_demonstration(fid, roi, pl.p0, pl.nz, annotator, round,
-                                                provenance=f"import-planes:{path.name}#{i}")
+                                                provenance=plane_row_provenance(path.name, i))
                     else:
                         s.add_predictions(model_id, [PredictionIn(fid, roi, pl.p0, pl.nz) for fid, pl in zip(fids, planes)])
                 lazy.wrote = lazy.wrote or bool(fids)

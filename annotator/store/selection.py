@@ -2,47 +2,22 @@
 
 One label per (frame, ROI), refusing to mix annotators or rounds silently
 (:class:`LabelConflictError`, with the table of who labelled what) and leaving a model's
-accepted predictions out by default (:func:`is_model_provenance`, :func:`provenance_kind`).
+accepted predictions out by default (:func:`annotator.store.provenance.is_model_provenance`).
 
 Units: P0 in metres, nz unit normals, in the camera frame of their frame.
 """
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 from typing import Iterable, Optional, Sequence
 
 import numpy as np
 
 from annotator.errors import StoreError
+from annotator.store.provenance import is_model_provenance, provenance_kind
 
-__all__ = ["LabelConflictError", "Selection", "is_model_provenance", "provenance_kind", "select_labels"]
-
-
-def is_model_provenance(provenance: str) -> bool:
-    """True for a model's plane a person accepted as it was: a reviewed prediction
-    (``model:ID``) or a suggestion accepted in the labeling app (``suggest:NAME accepted``). A
-    person's correction (``model:ID corrected``) or an adjusted suggestion
-    (``suggest:NAME adjusted``) is a human demonstration."""
-    if provenance.startswith("suggest:"):
-        return provenance.endswith(" accepted")
-    return provenance.startswith("model:") and not provenance.endswith(" corrected")
-
-
-def provenance_kind(provenance: str) -> str:
-    """The kind of a demonstration's provenance: ``model`` (an accepted prediction, not human),
-    ``model corrected`` (a person's correction of one), ``suggest accepted`` / ``suggest
-    adjusted`` (a model suggestion in the labeling app, taken as it was / moved before saving),
-    else the part before ``:`` or `` (``
-    (``import``, ``import-planes``, ``cli``, ``annotator serve``, ``synthetic``), ``unrecorded``
-    when empty."""
-    if provenance.startswith("model:"):
-        return "model corrected" if provenance.endswith(" corrected") else "model"
-    if provenance.startswith("suggest:"):
-        return "suggest accepted" if provenance.endswith(" accepted") else "suggest adjusted"
-    head = re.split(r":| \(", provenance, maxsplit=1)[0].strip()
-    return head or "unrecorded"
+__all__ = ["LabelConflictError", "Selection", "select_labels"]
 
 
 class LabelConflictError(StoreError):

@@ -3,7 +3,7 @@
 Each animal (scene) gives two frames, one per camera, added with ``group`` = the animal id so
 that splits stay leakage-free. Per visible ear: an ROI at the ear's visible centroid (like a
 detector's output), the anatomical reference plane (``add_reference``), and one demonstration
-per simulated annotator (``add_demonstration`` with provenance "synthetic").
+per simulated annotator (``add_demonstration`` with provenance ``synthetic``).
 
 Presets (see datasets/README.md), each a set of split plans (:func:`preset_plans`), a default
 dataset seed and default simulated annotators (:data:`PRESET_SEED`, :func:`preset_annotators`);
@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from annotator.errors import AnnotatorError
+from annotator.store.provenance import SYNTHETIC
 from annotator.synth.annotators import SimAnnotator
 from annotator.synth.generator import SceneConfig, generate_scene
 
@@ -197,7 +198,7 @@ def write_splits(store_path: str | Path, plans: list[SplitPlan], seed: int, *,
                             for ann, rng in zip(annotators, rngs):
                                 demo = ann.demonstrate(ear.reference, rng)
                                 store.add_demonstration(fid, ear.roi_id, demo.p0, demo.nz, annotator=ann.name,
-                                                        round=ann.round, provenance="synthetic")
+                                                        round=ann.round, provenance=SYNTHETIC)
                                 summary.n_demonstrations += 1
                             counts["rois"] += 1
                             added += 1
