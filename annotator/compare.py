@@ -33,12 +33,12 @@ import numpy as np
 from annotator.errors import AnnotatorError
 from annotator.geometry import ErrorSummary, compare_planes, summarize_errors
 from annotator.store.provenance import model_provenance, suggestion_provenance
+from annotator.store.status import PLANE_STATUSES, Status
 
 __all__ = [
     "Comparison",
     "Label",
     "NO_SPLIT",
-    "PLANE_STATUSES",
     "SORT_KEYS",
     "SPLIT_ORDER",
     "Selector",
@@ -55,9 +55,6 @@ __all__ = [
     "split_name",
     "split_order",
 ]
-
-#: Statuses whose latest demonstration carries a plane that takes part in comparisons.
-PLANE_STATUSES = ("ok", "unsure")
 
 #: Keys to rank pairs by, default first: ``score`` (see :attr:`Comparison.score`), position
 #: error, angle error.
@@ -157,7 +154,7 @@ class Label:
     round: int = 0
     source: str = ""  # e.g. "annotator=alice,round=1", "model=m1", "reference"
     provenance: str = ""
-    status: str = "ok"
+    status: str = Status.OK
 
     @property
     def key(self) -> tuple[str, str]:

@@ -78,6 +78,7 @@ def start_pose(tmp: Path) -> dict:
     from annotator.labeling.session import LabelingSession
     from annotator.labeling.workspace import LabelingWorkspace
     from annotator.store.cloud_import import import_clouds
+    from annotator.store.status import Status
 
     plys = sorted((shared_data() / "real_ears").glob("ear_*.ply"))
     path = tmp / "ears.h5"
@@ -88,12 +89,12 @@ def start_pose(tmp: Path) -> dict:
         s = LabelingSession(w, "alice")
         deg, mm = [], []
         for i, fid in enumerate(w.order):
-            (d,) = [x for x in w.store.demonstrations(frame_id=fid) if x.status == "ok"]
-            w.write(fid, d.roi_id, None, None, "deleted", "", "bench", "expert")  # this ear unlabeled
+            (d,) = [x for x in w.store.demonstrations(frame_id=fid) if x.status == Status.OK]
+            w.write(fid, d.roi_id, None, None, Status.DELETED, "", "bench", "expert")  # this ear unlabeled
             st = s.open(i)
             deg.append(float(np.degrees(np.arccos(np.clip(st.tool_nz @ np.asarray(d.nz), -1.0, 1.0)))))
             mm.append(float(np.linalg.norm(st.tool_p0 - np.asarray(d.p0))) * 1000)
-            w.write(fid, d.roi_id, d.p0, d.nz, "ok", "", "bench", "expert")  # and labeled again
+            w.write(fid, d.roi_id, d.p0, d.nz, Status.OK, "", "bench", "expert")  # and labeled again
         return {"ears": len(deg), "deg_median": round(float(np.median(deg)), 1), "deg_p90": round(float(np.percentile(deg, 90)), 1),
                 "deg_max": round(max(deg), 1), "mm_median": round(float(np.median(mm)), 1), "mm_max": round(max(mm), 1)}
     finally:

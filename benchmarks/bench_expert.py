@@ -58,6 +58,7 @@ def build_store(path: Path, n_targets: int) -> list[tuple[str, np.ndarray, np.nd
     version). Returns (frame id, expert P0, expert nz) of those."""
     from annotator.store import LabelStore
     from annotator.store.cloud_import import import_clouds
+    from annotator.store.status import Status
 
     plys = sorted((shared_data() / "real_ears").glob("ear_*.ply"))
     if len(plys) <= n_targets:
@@ -70,7 +71,7 @@ def build_store(path: Path, n_targets: int) -> list[tuple[str, np.ndarray, np.nd
         for fid in order[:n_targets]:
             (d,) = s.demonstrations(frame_id=fid, annotator="expert")
             targets.append((fid, np.asarray(d.p0, float), np.asarray(d.nz, float)))
-            s.add_demonstration(fid, d.roi_id, None, None, annotator="expert", round=1, status="deleted",
+            s.add_demonstration(fid, d.roi_id, None, None, annotator="expert", round=1, status=Status.DELETED,
                                 comment="withheld for bench_expert", provenance="bench_expert")
     assert rep.n_frames == len(plys)
     return targets
@@ -350,6 +351,7 @@ def main() -> int:
 
     from annotator._viser_client import CHROMIUM, CHROMIUM_ARGS, dismiss_notices, view_box
     from annotator.app.labeling import LabelingApp
+    from annotator.store.status import Status
 
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -387,7 +389,7 @@ def main() -> int:
                     driver(ex, t_p0, t_nz)
                     page.keyboard.press("Enter")
                     roi = next(iter(desk.state.rois)).roi_id
-                    while (d := app.workspace.label(fid, roi, "alice")) is None or d.status != "ok":
+                    while (d := app.workspace.label(fid, roi, "alice")) is None or d.status != Status.OK:
                         time.sleep(0.005)
                     t_saved = time.perf_counter()
                     if args.shots is not None:

@@ -117,11 +117,11 @@ def default_starts(store_path: Path, keys: list[tuple[str, str]]) -> dict:
 
 
 def final_labels(store_path: Path, annotator: str) -> dict:
-    from annotator.store import LabelStore
+    from annotator.store import LabelStore, Status
 
     with LabelStore(store_path, readonly=True) as s:
         return {(d.frame_id, d.roi_id): np.r_[d.p0, d.nz] for d in s.demonstrations(annotator=annotator, round=1)
-                if d.status == "ok"}
+                if d.status == Status.OK}
 
 
 def test_keys(trainset: Path) -> list[tuple[str, str]]:

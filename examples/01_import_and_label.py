@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from annotator.clouds import write_ply
-from annotator.store import LabelStore
+from annotator.store import LabelStore, Status
 from annotator.store import import_clouds, select_labels
 
 REPO = Path(__file__).resolve().parent.parent
@@ -64,7 +64,7 @@ def main(out: Path) -> None:
         d = s.latest(fid, roi.roi_id, "alice", 1)
         print(f"{d.frame_id}/{d.roi_id} by {d.annotator} round {d.round}: P0 {np.round(d.p0, 4).tolist()} m, "
               f"nz {d.nz.tolist()}, status {d.status}")
-        assert np.allclose(d.p0, p0) and d.status == "ok"
+        assert np.allclose(d.p0, p0) and d.status == Status.OK
         sel = select_labels(s, annotator="alice")
         print("alice's labels (samples per annotator, round, provenance kind):")
         print(sel.table())

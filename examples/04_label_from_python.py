@@ -21,7 +21,7 @@ import numpy as np
 
 from annotator.labeling import LabelingSession, LabelingWorkspace, SessionState
 from annotator.labeling.session import CLICK_SPACINGS
-from annotator.store import LabelStore
+from annotator.store import LabelStore, Status
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -83,14 +83,14 @@ def main(out: Path) -> None:
         st = s.save()
         d = ws.label(st.frame_id, st.selected, "alice")
         print(f"save: {said(st)}; the store holds {d.status} by {d.annotator} (provenance {d.provenance!r})")
-        assert d.status == "ok" and np.allclose(d.p0, moved_p0) and not st.dirty
+        assert d.status == Status.OK and np.allclose(d.p0, moved_p0) and not st.dirty
 
         # 5. undo the save: the previous version (none: a "deleted" one) is appended again; the
         #    plane is unsaved again, so a second undo would take back the drag itself
         st = s.undo()
         d = ws.label(st.frame_id, st.selected, "alice")
         print(f"undo: {said(st)}; the store's latest is now {d.status}; the plane is unsaved: {st.dirty}")
-        assert d.status == "deleted" and st.dirty and np.allclose(st.tool_p0, moved_p0)
+        assert d.status == Status.DELETED and st.dirty and np.allclose(st.tool_p0, moved_p0)
         fid, rid = st.frame_id, st.selected
     finally:
         s.close()  # like a closed browser: autosaves what is still unsaved
@@ -99,7 +99,7 @@ def main(out: Path) -> None:
     with LabelStore(store, readonly=True) as check:
         versions = check.history(fid, rid, "alice", 1)
     print(f"alice's versions of {fid}/{rid}: " + ", ".join(f"{v.status} ({v.provenance})" for v in versions))
-    assert [v.status for v in versions] == ["ok", "deleted", "ok"]  # save, undo, autosave on close
+    assert [v.status for v in versions] == [Status.OK, Status.DELETED, Status.OK]  # save, undo, autosave on close
     assert np.allclose(versions[-1].p0, moved_p0)
 
 

@@ -8,21 +8,22 @@ from __future__ import annotations
 from typing import Any
 
 from annotator.app.web.shell import on_event
+from annotator.store.status import Status
 
 __all__ = ["FrameList", "FILTERS", "MARKS", "row_label", "row_color"]
 
 #: filter label -> the ROI statuses a frame must have one of (None: every frame).
 FILTERS: dict[str, tuple[str, ...] | None] = {
     "all": None,
-    "unlabeled": ("unlabeled",),
-    "unsure": ("unsure",),
-    "skip": ("skip",),
-    "ok": ("ok",),
-    "unsure or skip": ("unsure", "skip"),
+    Status.UNLABELED: (Status.UNLABELED,),
+    Status.UNSURE: (Status.UNSURE,),
+    Status.SKIP: (Status.SKIP,),
+    Status.OK: (Status.OK,),
+    "unsure or skip": (Status.UNSURE, Status.SKIP),
 }
 PAGE = 10
 #: status -> the mark a row shows before the ROI's id.
-MARKS = {"ok": "✓", "unsure": "?", "skip": "⤼", "unlabeled": "○"}
+MARKS = {Status.OK: "✓", Status.UNSURE: "?", Status.SKIP: "⤼", Status.UNLABELED: "○"}
 
 
 def row_label(index: int, frame_id: str, statuses: dict[str, str], current: bool) -> str:
@@ -37,9 +38,9 @@ def row_color(statuses: dict[str, str], current: bool) -> str:
     if current:
         return "blue"
     values = set(statuses.values())
-    if not values or "unlabeled" in values:
+    if not values or Status.UNLABELED in values:
         return "gray"
-    return "yellow" if "unsure" in values else "green"
+    return "yellow" if Status.UNSURE in values else "green"
 
 
 class FrameList:
@@ -64,7 +65,7 @@ class FrameList:
 
     def seek_statuses(self) -> tuple[str, ...]:
         """The statuses U looks for: the filter's, or unlabeled for "all"."""
-        return FILTERS.get(str(self.filter.value)) or ("unlabeled",)
+        return FILTERS.get(str(self.filter.value)) or (Status.UNLABELED,)
 
     def matching(self) -> "range | list[int]":
         """Indices (into the session order) of the frames the filter lists (the workspace's

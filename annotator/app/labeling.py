@@ -26,13 +26,14 @@ from annotator.app.editor import PlaneEditor
 from annotator.app.frame_list import FrameList
 from annotator.app.palette import PALETTE
 from annotator.labeling.session import LabelingSession
-from annotator.labeling.state import DECIDED, SessionState
+from annotator.labeling.state import SessionState
 from annotator.labeling.workspace import LabelingWorkspace
 from annotator.app.web.shell import ClientWorker, make_server, on_event
 from annotator.app.wording import desktop_text
 from annotator.errors import AnnotatorError
 from annotator.model.crop import DEFAULT_RADIUS_M
 from annotator.model.detector import SAME_EAR_M
+from annotator.store.status import DECIDED, Status
 
 __all__ = ["HOTKEYS", "LabelingApp", "DesktopClient"]
 
@@ -304,8 +305,8 @@ class DesktopClient:
             self._button("Save and next (Space)", self.act(s.save_and_next), color="green")
             if self.app.workspace.suggestions:
                 self._button("Accept suggestion (P)", self.act(s.accept_suggestion), color="blue")
-            self._button("Skip ROI (K)", lambda: self.mark("skip"))
-            self._button("Unsure (I)", lambda: self.mark("unsure"))
+            self._button("Skip ROI (K)", lambda: self.mark(Status.SKIP))
+            self._button("Unsure (I)", lambda: self.mark(Status.UNSURE))
             self._button("Undo (Z)", self.act(s.undo))
             self._button("Redo (Y)", self.act(s.redo))
         with gui.add_folder("View"):
@@ -339,7 +340,7 @@ class DesktopClient:
         actions: dict[str, Callable[[], Any]] = {
             "Save": self.act(s.save), "Save and next": self.act(s.save_and_next), "Next frame": self.act(s.next_frame),
             "Previous frame": self.act(s.prev_frame), "Next unlabeled": self.next_unlabeled,
-            "Accept suggestion": self.act(s.accept_suggestion), "Skip ROI": lambda: self.mark("skip"), "Unsure": lambda: self.mark("unsure"), "Undo": self.act(s.undo),
+            "Accept suggestion": self.act(s.accept_suggestion), "Skip ROI": lambda: self.mark(Status.SKIP), "Unsure": lambda: self.mark(Status.UNSURE), "Undo": self.act(s.undo),
             "Redo": self.act(s.redo), "Add ROI": self.act(s.arm_add_roi), "Next ROI": self.act(s.next_roi),
             "Delete label": self.act(s.delete_label), "Toggle scissors": self.toggle_scissors,
             "Colour by depth": self.toggle_color, "Sensor view": lambda: self.camera.preset("sensor"),
@@ -429,7 +430,7 @@ class DesktopClient:
         marker = "**● unsaved changes**" if st.dirty else "✓ saved"
         parts = []
         for r in st.rois:
-            status = f"proposed ({r.proposal.score:.2f})" if r.proposal is not None else r.status or "unlabeled"
+            status = f"proposed ({r.proposal.score:.2f})" if r.proposal is not None else r.status or Status.UNLABELED
             text = f"{md_text(r.roi_id)}: {status}{'*' if r.dirty else ''}"
             parts.append(f"**{text}**" if r.roi_id == st.selected else text)
         roi_txt = ", ".join(parts) or "none yet: click an ear to add one"

@@ -41,6 +41,7 @@ from annotator.errors import AnnotatorError
 from annotator.figures import figure_to_rgb, histogram_figure, markdown_table, summary_table
 from annotator.geometry import CuttingPlane
 from annotator.store.provenance import model_provenance
+from annotator.store.status import Status
 
 __all__ = [
     "DISC_RADIUS_M", "HOTKEYS", "NO_SPLIT", "ReviewData", "ReviewSample", "ReviewView", "SORTS", "key_text", "sample_sphere",
@@ -81,7 +82,7 @@ class ReviewSample:
     corrected: tuple[np.ndarray, np.ndarray] | None = None
     #: the demonstration's comment and status in the store ("" / "ok" where none)
     comment: str = ""
-    status: str = "ok"
+    status: str = Status.OK
 
 
 #: (label, hotkey, modifier, description) of every command; listed in the panel and the docs.
@@ -257,7 +258,7 @@ class ReviewData:
         with self.lock:
             return self.store.add_demonstration(
                 s.frame_id, s.roi_id, plane.p0, plane.nz, annotator=reviewer or self.reviewer, round=self.round,
-                status="ok", comment=comment, provenance=provenance,
+                status=Status.OK, comment=comment, provenance=provenance,
             )
 
 
@@ -453,7 +454,7 @@ class ReviewView:
         for name, e in s.extra.items():
             if e is not None:
                 lines.append(f"- {md_text(name)}: {e[0] * 1000:.1f} mm, {e[1]:.2f}°")
-        if s.status != "ok" or s.comment:
+        if s.status != Status.OK or s.comment:
             lines.append(f"\nDemonstration: {md_text(s.status)}" + (f" · comment: {md_text(s.comment)}" if s.comment else ""))
         if not s.split:
             lines.append(f"\n_{md_text(NO_SPLIT)}: this frame has no split in the store (train or held-out is unknown)._")

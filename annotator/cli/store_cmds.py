@@ -1,7 +1,6 @@
 """Subcommands over the label store: import, import-planes, label, info, merge, export-labels.
 
-Each one parses its arguments, calls the Python API (annotator.store: cloud_import, plane_rows,
-row_export, paper_export, merge, recover) and prints what it did.
+Each one parses its arguments, calls the Python API of annotator.store and prints what it did.
 """
 
 from __future__ import annotations
@@ -15,6 +14,7 @@ import tyro
 from annotator.errors import AnnotatorError, StoreError
 from annotator.geometry import DEFAULT_ROB
 from annotator.store.provenance import CLI_LABEL
+from annotator.store.status import Status, StoredStatus
 
 __all__ = ["COMMANDS", "import_clouds", "import_planes", "label", "info", "merge", "export_labels", "recover"]
 
@@ -129,7 +129,7 @@ def label(
     nz: tuple[float, float, float],
     annotator: str,
     round: int = 1,
-    status: Literal["ok", "skip", "unsure", "deleted"] = "ok",
+    status: StoredStatus = Status.OK,
     comment: str = "",
     create_roi: bool = False,
 ) -> int:
@@ -179,8 +179,8 @@ def info(store: tyro.conf.Positional[Path], json: bool = False, checkpoint: bool
     print(f"ROIs: {summ['rois']} ({summ['rois_without_label']} without any label); references: {summ['references']}")
     print(f"demonstrations: {summ['demonstration_versions']} versions")
     for name, e in sorted(summ["labels"].items()):
-        print(f"  {name}: {e['labelled']} labelled ({e['ok']} ok, {e['unsure']} unsure, {e['skip']} skip), "
-              f"{e['unlabelled']} unlabelled, {e['deleted']} deleted")
+        print(f"  {name}: {e['labelled']} labelled ({e[Status.OK]} ok, {e[Status.UNSURE]} unsure, {e[Status.SKIP]} skip), "
+              f"{e['unlabelled']} unlabelled, {e[Status.DELETED]} deleted")
     models = ", ".join(f"{m} ({n})" for m, n in summ["models"].items())
     print(f"models: {models or '-'}")
     if summ["journal_records"]:

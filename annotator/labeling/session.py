@@ -32,12 +32,13 @@ import numpy as np
 from annotator.errors import AnnotatorError
 from annotator.labeling.frames import PreparedFrame
 from annotator.labeling.picking import as_pose, as_ray, pick_point, roi_center_near, under_pointer
-from annotator.labeling.state import DECIDED, Message, RoiView, Say, SessionState
+from annotator.labeling.state import Message, RoiView, Say, SessionState
 from annotator.labeling.suggestions import Suggestions
 from annotator.labeling.undo import Edit, UndoHistory, Working
 from annotator.labeling.validate import BadMessage, check_annotator, valid_comment
 from annotator.labeling.workspace import LabelingWorkspace
 from annotator.store.provenance import serve_provenance
+from annotator.store.status import DECIDED, MARK_STATUSES, Status
 
 __all__ = ["CLICK_SPACINGS", "LabelingSession"]
 
@@ -54,9 +55,8 @@ class LabelingSession:
     selection; the parts it owns: :attr:`history` (undo / redo, an :class:`UndoHistory`) and
     :attr:`suggestions` (the model's). Every public call returns the new :class:`SessionState`.
 
-    ``source`` names the front end in the labels' provenance (:func:`annotator.store.provenance.serve_provenance`:
-    ``annotator serve`` for the desktop, ``annotator serve (vr)`` ...); ``bound``: the browser's token binds the session to
-    ``annotator`` (it may not switch names)."""
+    ``source`` names the front end (``desktop``, ``vr``) in the labels' provenance; ``bound``:
+    the browser's token binds the session to ``annotator`` (it may not switch names)."""
 
     def __init__(self, workspace: LabelingWorkspace, annotator: str, *, source: str = "desktop", bound: bool = False) -> None:
         self.ws = workspace
@@ -129,7 +129,7 @@ class LabelingSession:
     # ---- frames -------------------------------------------------------------------------------
     def first_index(self) -> int:
         """The first frame not fully labeled by this annotator (0 if all are)."""
-        todo = self.ws.matching(self.annotator, ("unlabeled",))
+        todo = self.ws.matching(self.annotator, (Status.UNLABELED,))
         return todo[0] if len(todo) else 0
 
     def open(self, index: int, step: int = 1) -> SessionState:
@@ -158,7 +158,7 @@ class LabelingSession:
     def prev_frame(self) -> SessionState:
         return self.open(max(self.index - 1, 0), step=-1)
 
-    def next_unlabeled(self, statuses: Iterable[str] = ("unlabeled",)) -> SessionState:
+    def next_unlabeled(self, statuses: Iterable[str] = (Status.UNLABELED,)) -> SessionState:
         """The next frame (after this one, wrapping) with an ROI whose status is in
         ``statuses`` ("unlabeled", "unsure", "skip", "ok"); a frame without ROIs counts as
         unlabeled. Autosaves first."""
@@ -176,7 +176,7 @@ class LabelingSession:
         (its plane, or its status on the starting pose), else the model's suggestion, else the
         starting pose."""
         d = self.ws.label(self.frame_id, roi_id, self.annotator)
-        if d is not None and d.status != "deleted":
+        if d is not None and d.status != Status.DELETED:
             if d.has_plane:
                 return Working(np.array(d.p0, dtype=np.float64), np.array(d.nz, dtype=np.float64), True, False, d.status, d.comment)
             return self.start_pose(roi_id, d.status, d.comment)
@@ -320,7 +320,7 @@ class LabelingSession:
         """Save every unsaved edit of the frame as ok; returns the ROIs saved."""
         self.end_move()
         dirty = [r for r, w in self.working.items() if w.dirty and w.placed]
-        return [r for r in dirty if self._write(r, "ok") is not None]
+        return [r for r in dirty if self._write(r, Status.OK) is not None]
 
     def save(self) -> SessionState:
         """Save the frame's unsaved edits (status ok). An ROI nobody placed or moved is never
@@ -361,7 +361,7 @@ class LabelingSession:
         """Save the selected ROI as ``skip`` (needs no plane) or ``unsure`` (needs a plane the
         labeler placed), with ``comment`` (default: the ROI's comment)."""
         self._require_frame()
-        if status not in ("skip", "unsure"):
+        if status not in MARK_STATUSES:
             raise AnnotatorError(f"mark: status must be 'skip' or 'unsure', got {status!r}")
         self.end_move()
         if self.selected is None:
@@ -374,7 +374,7 @@ class LabelingSession:
             except BadMessage as exc:
                 self._say(Say.MARK_REFUSED, "error", status=status, reason=str(exc))
                 return self._publish()
-        if status == "unsure" and not w.placed:
+        if status == Status.UNSURE and not w.placed:
             self._say(Say.UNSURE_NEEDS_PLANE, "warning", roi=self.selected)
             return self._publish()
         if self._write(self.selected, status, planeless=not w.placed) is not None:
@@ -391,8 +391,8 @@ class LabelingSession:
         rid = self.selected
         current = self.ws.label(self.frame_id, rid, self.annotator)
         center = self.ws.rois(self.frame_id)[rid]
-        if current is not None and current.status != "deleted":
-            self._write(rid, "deleted", planeless=True)
+        if current is not None and current.status != Status.DELETED:
+            self._write(rid, Status.DELETED, planeless=True)
             self.working[rid] = self.start_pose(rid)
             self._say(Say.LABEL_DELETED, roi=rid)
         elif self.ws.delete_empty_roi(self.frame_id, rid):
@@ -445,7 +445,7 @@ class LabelingSession:
             self._say(Say.NO_SUGGESTION, "warning")
         elif w.placed:
             self._say(Say.SUGGESTION_MOVED, "warning", roi=self.selected)
-        elif self._write(self.selected, "ok", accepted=True) is not None:  # else refused (outside the crop sphere)
+        elif self._write(self.selected, Status.OK, accepted=True) is not None:  # else refused (outside the crop sphere)
             w.placed = True
             self._say(Say.SUGGESTION_ACCEPTED, model=w.suggested, roi=self.selected)
         return self._publish()

@@ -15,11 +15,9 @@ from typing import Any, Mapping
 import numpy as np
 
 from annotator.labeling.frames import PreparedFrame
+from annotator.store.status import DECIDED
 
-__all__ = ["DECIDED", "Message", "RoiView", "Say", "SessionState"]
-
-#: The statuses that decide an ROI (a label someone meant: a plane, or skip).
-DECIDED = ("ok", "unsure", "skip")
+__all__ = ["Message", "RoiView", "Say", "SessionState"]
 
 
 class Say(str, enum.Enum):

@@ -13,6 +13,8 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from annotator.store.status import Status
+
 __all__ = ["Edit", "EditTarget", "LabelStoreSide", "UndoHistory", "Working"]
 
 
@@ -165,9 +167,9 @@ class UndoHistory:
         t, ws, fid = self._target, self._store, self._target.frame_id
         current = ws.label(fid, roi_id, t.annotator)
         prov = f"{t.provenance}: undo"
-        if previous is None or previous.status == "deleted":
-            if current is not None and current.status != "deleted":
-                ws.write(fid, roi_id, None, None, "deleted", "", prov, t.annotator)
+        if previous is None or previous.status == Status.DELETED:
+            if current is not None and current.status != Status.DELETED:
+                ws.write(fid, roi_id, None, None, Status.DELETED, "", prov, t.annotator)
         else:
             p0 = previous.p0 if previous.has_plane else None
             nz = previous.nz if previous.has_plane else None

@@ -16,9 +16,9 @@ import numpy as np
 
 from annotator.errors import AnnotatorError, StoreError
 from annotator.labeling.frames import FrameCache
-from annotator.labeling.state import DECIDED
 from annotator.model.crop import DEFAULT_RADIUS_M
 from annotator.store.provenance import model_provenance
+from annotator.store.status import DECIDED, PLANE_STATUSES, Status
 
 __all__ = ["LabelingWorkspace", "default_normal", "frame_order"]
 
@@ -192,7 +192,7 @@ class LabelingWorkspace:
                 offsets, normals = [], []
                 for d in labels:
                     center = self._rois.get(d.frame_id, {}).get(d.roi_id)
-                    if d.status in ("ok", "unsure") and d.has_plane and center is not None:
+                    if d.status in PLANE_STATUSES and d.has_plane and center is not None:
                         offsets.append(np.asarray(d.p0, dtype=np.float64) - center)
                         normals.append(np.asarray(d.nz, dtype=np.float64))
                 mean = None
@@ -227,7 +227,7 @@ class LabelingWorkspace:
         out = {}
         for r in self._rois.get(fid, {}):
             d = labels.get(r)
-            out[r] = d.status if d is not None and d.status in DECIDED else "unlabeled"
+            out[r] = d.status if d is not None and d.status in DECIDED else Status.UNLABELED
         return out
 
     def _index(self, annotator: str) -> "_StatusIndex":
@@ -371,11 +371,11 @@ class LabelingWorkspace:
 
 
 def _labeled(st: dict[str, str]) -> bool:
-    return bool(st) and all(s != "unlabeled" for s in st.values())
+    return bool(st) and all(s != Status.UNLABELED for s in st.values())
 
 
 def _matches(st: dict[str, str], want: tuple[str, ...]) -> bool:
-    return (not st and "unlabeled" in want) or any(s in want for s in st.values())
+    return (not st and Status.UNLABELED in want) or any(s in want for s in st.values())
 
 
 class _StatusIndex:

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from annotator.model.detector import DEFAULT_THRESHOLD, SAME_EAR_M, DetectError, Detector
+from annotator.store.status import Status
 
 __all__ = ["evaluate_detector", "match"]
 
@@ -46,7 +47,7 @@ def _label_planes(store, rois: str, planes: str, annotator: str | None, round: i
         return {(r.frame_id, r.roi_id): np.concatenate([r.p0, r.nz]) for r in store.references()}
     out: dict = {}
     for d in sorted(store.demonstrations(annotator=annotator, round=round), key=lambda d: (d.annotator, d.round)):
-        if d.status == "ok" and d.has_plane:
+        if d.status == Status.OK and d.has_plane:
             out.setdefault((d.frame_id, d.roi_id), np.concatenate([d.p0, d.nz]))
     return out
 

@@ -57,6 +57,7 @@ import numpy as np
 from annotator.errors import AnnotatorError
 from annotator.model.detector import DetectError, organized_grid, pinhole
 from annotator.store.provenance import is_model_made
+from annotator.store.status import PLANE_STATUSES
 
 __all__ = ["ROI_SOURCES", "DetectTrainConfig", "FrameTargets", "select_frames", "train_detector"]
 
@@ -123,11 +124,11 @@ def select_frames(store, rois: str = "labeled", annotator: str | None = None, ro
         raise DetectError(f"--negatives: no frame {bad[0]!r} in {store.path}")
     if rois == "labeled":
         ok = {(d.frame_id, d.roi_id) for d in store.demonstrations(annotator=annotator, round=round)
-              if d.status in ("ok", "unsure")}
+              if d.status in PLANE_STATUSES}
     elif rois == "references":
         ok = {(r.frame_id, r.roi_id) for r in store.references()}
     else:
-        decided = {(d.frame_id, d.roi_id) for d in store.demonstrations() if d.status in ("ok", "unsure")}
+        decided = {(d.frame_id, d.roi_id) for d in store.demonstrations() if d.status in PLANE_STATUSES}
         ok = {(r.frame_id, r.roi_id) for r in store.rois()
               if not is_model_made(r.provenance) or (r.frame_id, r.roi_id) in decided}
     by_frame: dict[str, list] = {}

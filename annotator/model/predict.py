@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from annotator.errors import AnnotatorError
+from annotator.store.status import Status
 
 __all__ = ["PredictError", "PoseResult", "box_center_3d", "read_yolo", "predict_store", "make_predictor"]
 
@@ -156,7 +157,7 @@ def _detector_targets(store, detector, stages: dict) -> list[tuple[str, str, np.
 
 def _targets(store, roi_from: str, detections: str | Path | None) -> list[tuple[str, str, np.ndarray | None]]:
     if roi_from in ("demonstrations", "references"):
-        keys = ({(d.frame_id, d.roi_id) for d in store.demonstrations() if d.status == "ok"}
+        keys = ({(d.frame_id, d.roi_id) for d in store.demonstrations() if d.status == Status.OK}
                 if roi_from == "demonstrations" else {(r.frame_id, r.roi_id) for r in store.references()})
         if not keys:
             raise PredictError(f"the store has no {roi_from} to take ROIs from")

@@ -10,7 +10,7 @@ Modules: ``engine`` (durability: journal replay, write transactions, checkpoints
 ``label_store`` (the record API, ``LabelStore``), with ``records``, ``state``, ``layout``,
 ``journal``, ``lock``, ``integrity`` and ``migrate`` beneath them; getting labels in and out:
 ``cloud_import``, ``plane_rows``, ``selection``, ``row_export``, ``paper_export``; ``merge``,
-``recover``; and the vocabulary of where a label came from, ``provenance``. The everyday names of each are re-exported here.
+``recover``; and the vocabularies: ``provenance`` (where a label came from) and ``status``. The everyday names of each are re-exported here.
 """
 
 from annotator.store.cloud_import import ImportReport, import_clouds
@@ -19,10 +19,11 @@ from annotator.store.label_store import LabelStore
 from annotator.store.layout import SCHEMA_VERSION
 from annotator.store.paper_export import export_paper
 from annotator.store.plane_rows import import_planes
-from annotator.store.records import STATUSES, Demonstration, FrameInfo, Prediction, PredictionIn, Reference, Roi
+from annotator.store.records import Demonstration, FrameInfo, Prediction, PredictionIn, Reference, Roi
 from annotator.store.recover import RecoveryReport, recover_store
 from annotator.store.row_export import label_rows, write_rows
 from annotator.store.selection import LabelConflictError, Selection, select_labels
+from annotator.store.status import STATUSES, Status
 
 __all__ = [
     "DEFAULT_CHECKPOINT_EVERY",
@@ -39,6 +40,7 @@ __all__ = [
     "Reference",
     "Roi",
     "Selection",
+    "Status",
     "export_paper",
     "import_clouds",
     "import_planes",

@@ -21,7 +21,6 @@ from annotator.geometry import CuttingPlane
 from annotator.store.engine import StoreEngine
 from annotator.store.layout import SCHEMA_VERSION, frame_digest, read_cloud, write_cloud
 from annotator.store.records import (
-    PLANELESS_STATUSES,
     Demonstration,
     FrameInfo,
     Prediction,
@@ -39,6 +38,7 @@ from annotator.store.records import (
     demo_to_dict,
     pred_to_dict,
 )
+from annotator.store.status import PLANELESS_STATUSES, STATUSES, Status
 from annotator._version import __version__
 
 __all__ = ["LabelStore"]
@@ -199,7 +199,7 @@ class LabelStore(StoreEngine):
         """Remove an ROI. Refused while it has labels that are not deleted (labels are kept)."""
         with self._write():
             self._roi(frame_id, roi_id)
-            live = [d for d in self._latest_iter() if d.frame_id == frame_id and d.roi_id == roi_id and d.status != "deleted"]
+            live = [d for d in self._latest_iter() if d.frame_id == frame_id and d.roi_id == roi_id and d.status != Status.DELETED]
             if live:
                 who = sorted({f"{d.annotator} round {d.round}" for d in live})
                 raise StoreError(f"roi {roi_id!r} on frame {frame_id!r} has labels ({', '.join(who)}); delete them first")
@@ -231,7 +231,7 @@ class LabelStore(StoreEngine):
         nz: object,
         annotator: str,
         round: int,
-        status: str = "ok",
+        status: str = Status.OK,
         comment: str = "",
         provenance: str = "",
     ) -> Demonstration:
@@ -307,7 +307,7 @@ class LabelStore(StoreEngine):
                 and (round is None or d.round == round)
                 and (frame_id is None or d.frame_id == frame_id)
                 and (roi_id is None or d.roi_id == roi_id)
-                and (include_deleted or d.status != "deleted")
+                and (include_deleted or d.status != Status.DELETED)
             ]
 
     def history(self, frame_id: str, roi_id: str, annotator: str, round: int) -> list[Demonstration]:
@@ -384,9 +384,9 @@ class LabelStore(StoreEngine):
             per: dict[str, dict] = {}
             for d in latest:
                 e = per.setdefault(f"{d.annotator} round {d.round}", {"annotator": d.annotator, "round": d.round,
-                                                                     "labelled": 0, "ok": 0, "skip": 0, "unsure": 0, "deleted": 0})
+                                                                     "labelled": 0, **dict.fromkeys(STATUSES, 0)})
                 e[d.status] += 1
-                if d.status != "deleted":
+                if d.status != Status.DELETED:
                     e["labelled"] += 1
             for e in per.values():
                 e["unlabelled"] = n_rois - e["labelled"]
@@ -400,7 +400,7 @@ class LabelStore(StoreEngine):
                 "frames_with_cloud": sum(1 for r in s.frames.values() if r["has_cloud"]),
                 "splits": splits,
                 "rois": n_rois,
-                "rois_without_label": len(set(s.rois) - {(d.frame_id, d.roi_id) for d in latest if d.status != "deleted"}),
+                "rois_without_label": len(set(s.rois) - {(d.frame_id, d.roi_id) for d in latest if d.status != Status.DELETED}),
                 "references": len(s.refs),
                 "demonstration_versions": len(s.demos),
                 "labels": per,

@@ -21,6 +21,7 @@ import numpy as np
 from annotator.errors import SchemaError
 from annotator.store.records import Demonstration, check_plane, cloudless_frame_record
 from annotator.store.state import StoreState
+from annotator.store.status import Status
 
 __all__ = ["read_v0"]
 
@@ -49,6 +50,6 @@ def read_v0(f: h5py.File, name: str | None = None) -> StoreState:
             state.apply({"k": "roi", "frame_id": fid, "roi_id": "roi0", "center": [0.0, 0.0, 0.0]})
         uid = hashlib.sha1(f"v0:{i}:{fid}:{annotator}:".encode() + row.tobytes()).hexdigest()[:32]
         p0, nz = plane.p0, plane.nz
-        state.add_demo(Demonstration(fid, "roi0", annotator, 1, p0, nz, "ok", "", created, "schema-0",
+        state.add_demo(Demonstration(fid, "roi0", annotator, 1, p0, nz, Status.OK, "", created, "schema-0",
                                      "migrated from schema 0", uid))
     return state

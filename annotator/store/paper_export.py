@@ -20,6 +20,7 @@ from typing import Optional, Sequence
 from annotator.errors import StoreError
 from annotator.store.row_export import _umask_mode
 from annotator.store.selection import select_labels
+from annotator.store.status import PLANE_STATUSES
 
 __all__ = ["FRAME_IDS_FILE", "PaperExport", "export_paper", "safe_names"]
 
@@ -106,7 +107,7 @@ def export_paper(store, out: str | os.PathLike, *, annotator: Optional[str] = No
     from annotator.atomic import aside_dir, fsync_path, publish_dir, remove_dir_leftovers
     from annotator.clouds import write_paper_sample
 
-    sel = select_labels(store, annotator=annotator, round=round, include_models=True, statuses=("ok", "unsure"))
+    sel = select_labels(store, annotator=annotator, round=round, include_models=True, statuses=PLANE_STATUSES)
     by_frame: dict[str, dict[str, object]] = {}
     for (fid, rid), ds in sel.sources.items():
         by_frame.setdefault(fid, {})[rid] = ds[0].plane

@@ -16,9 +16,9 @@ import numpy as np
 
 from annotator.errors import StoreError
 from annotator.geometry import CuttingPlane, as_vec3
+from annotator.store.status import STATUSES, Status
 
 __all__ = [
-    "STATUSES",
     "Demonstration",
     "FrameInfo",
     "Prediction",
@@ -26,11 +26,6 @@ __all__ = [
     "Reference",
     "Roi",
 ]
-
-#: Allowed demonstration statuses. ``deleted`` hides the label (the history keeps it).
-STATUSES = ("ok", "skip", "unsure", "deleted")
-#: Statuses that may be recorded without a plane.
-PLANELESS_STATUSES = ("skip", "deleted")
 
 _NAN3 = np.full(3, np.nan)
 _NAN3.setflags(write=False)
@@ -126,7 +121,7 @@ class Demonstration:
     @property
     def plane(self) -> CuttingPlane | None:
         """The plane, or None for a ``deleted`` version or one recorded without a plane."""
-        if self.status == "deleted" or not self.has_plane:
+        if self.status == Status.DELETED or not self.has_plane:
             return None
         return CuttingPlane(self.p0, self.nz)
 

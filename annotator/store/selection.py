@@ -16,6 +16,7 @@ import numpy as np
 
 from annotator.errors import StoreError
 from annotator.store.provenance import is_model_provenance, provenance_kind
+from annotator.store.status import Status
 
 __all__ = ["LabelConflictError", "Selection", "select_labels"]
 
@@ -93,7 +94,7 @@ def select_labels(
     round: Optional[int] = None,
     mean_rounds: bool = False,
     include_models: bool = False,
-    statuses: Sequence[str] = ("ok",),
+    statuses: Sequence[str] = (Status.OK,),
 ) -> Selection:
     """Choose one label per (frame, ROI) from an open LabelStore's latest demonstrations.
 

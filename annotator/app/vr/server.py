@@ -37,6 +37,7 @@ from annotator.app.vr._limits import ConnectionLimits, SlowReader, send_or_drop
 from annotator.errors import AnnotatorError
 from annotator.labeling.session import LabelingSession
 from annotator.labeling.validate import valid_comment
+from annotator.store.status import MARK_STATUSES
 
 __all__ = ["CLOUD_MAGIC", "OPS", "STATIC_DIR", "VRFrontEnd", "decode_cloud", "encode_cloud", "state_message"]
 
@@ -153,7 +154,7 @@ def _str(msg: dict, key: str, optional: bool = False) -> str | None:
 
 def _mark(s: Any, m: dict) -> Any:
     status = _str(m, "status")
-    if status not in ("unsure", "skip"):
+    if status not in MARK_STATUSES:
         raise ValueError(f"field 'status' must be 'unsure' or 'skip', got {status!r}")
     comment = _str(m, "comment", optional=True)
     return s.mark(status, comment=None if comment is None else valid_comment(comment))
