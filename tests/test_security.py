@@ -27,8 +27,8 @@ from websockets.typing import Origin
 
 from annotator.app.web.filter import BLOCKED_MESSAGES
 from annotator.app.web.guard import parse_token_args, secure_server
+from annotator.app.web.hosts import LOOPBACK_NAMES
 from annotator.app.web.security import (
-    LOOPBACK_NAMES,
     RejectLog,
     SecurityConfigError,
     html_text,
@@ -368,6 +368,17 @@ def test_loopback_bind_needs_no_token(servers):
     s = servers()
     assert http_status(f"http://127.0.0.1:{s.port}/")[0] == 200
     assert s.guard.url() == f"http://127.0.0.1:{s.port}/"
+
+
+def test_host_names_have_one_home():
+    """Loopback names, wildcard binds and how a browser here reaches a bind: app/web/hosts.py."""
+    from annotator.app.web.hosts import WILDCARD_HOSTS, is_loopback_address, local_host
+    from annotator.app.web.shell import browser_url
+
+    assert [local_host(h) for h in (*WILDCARD_HOSTS, "[::]", "10.0.0.5")] == ["127.0.0.1", "127.0.0.1", "::1", "::1", "10.0.0.5"]
+    assert browser_url("::", 8080) == "http://[::1]:8080" and browser_url("0.0.0.0", 80) == "http://127.0.0.1:80"
+    assert all(is_loopback_address(h) for h in ("localhost", "LOCALHOST", "127.0.0.2", "::1"))
+    assert not any(is_loopback_address(h) for h in ("0.0.0.0", "10.0.0.5", "example.org", ""))
 
 
 def test_network_bind_needs_the_token_on_http_and_websocket(servers):

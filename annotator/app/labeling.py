@@ -28,6 +28,7 @@ from annotator.app.palette import PALETTE
 from annotator.labeling.session import LabelingSession
 from annotator.labeling.state import SessionState
 from annotator.labeling.workspace import LabelingWorkspace
+from annotator.app.web.hosts import DEFAULT_HOST
 from annotator.app.web.shell import ClientWorker, make_server, on_event
 from annotator.app.wording import desktop_text
 from annotator.errors import AnnotatorError
@@ -79,7 +80,7 @@ class LabelingApp:
         annotator: str,
         round: int = 1,
         *,
-        host: str = "127.0.0.1",
+        host: str = DEFAULT_HOST,
         port: int = 8080,
         seed: int = 0,
         crop_radius_m: float = DEFAULT_RADIUS_M,

@@ -33,6 +33,7 @@ from annotator.app.review_data import (
     DISC_RADIUS_M, HOTKEYS, NO_SPLIT, SORTS, ReviewData, ReviewSample, ReviewView, key_text, sample_sphere,
 )
 from annotator.app.web.guard import parse_token_args, secure_server
+from annotator.app.web.hosts import DEFAULT_HOST
 from annotator.app.web.security import md_text
 from annotator.app.web.server import AppServer, Page, people
 from annotator.app.web.shell import ClientWorker, make_server
@@ -400,7 +401,7 @@ class ReviewApp:
     accepts and corrections under NAME)."""
 
     def __init__(
-        self, data: ReviewData, host: str = "127.0.0.1", port: int = 8080, *, verbose: bool = False,
+        self, data: ReviewData, host: str = DEFAULT_HOST, port: int = 8080, *, verbose: bool = False,
         cache_frames: int = 6, hooks: tuple = (), tokens: tuple[str, ...] = (), allow_origins: tuple[str, ...] = (),
     ) -> None:
         named, bare = parse_token_args(tokens)  # a bad --token is refused before anything opens
@@ -471,7 +472,7 @@ def serve_review(
     *,
     reviewer: str = "reviewer",
     round: int = 1,
-    host: str = "127.0.0.1",
+    host: str = DEFAULT_HOST,
     port: int = 8080,
     tokens: Sequence[str] = (),
     allow_origins: Sequence[str] = (),

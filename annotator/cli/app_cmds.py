@@ -7,6 +7,7 @@ from typing import Annotated, Callable, Literal
 
 import tyro
 
+from annotator.app.web.hosts import DEFAULT_HOST
 from annotator.model.detector import DEFAULT_THRESHOLD
 
 __all__ = ["COMMANDS", "review", "serve"]
@@ -20,7 +21,7 @@ def serve(
     store: tyro.conf.Positional[Path],
     annotator: str,
     round: int = 1,
-    host: str = "127.0.0.1",
+    host: str = DEFAULT_HOST,
     port: int = 8080,
     seed: int = 0,
     crop_radius: float = 0.15,
@@ -164,7 +165,7 @@ def review(
     compare_model: tuple[str, ...] = (),
     annotator: str = "reviewer",
     round: int = 1,
-    host: str = "127.0.0.1",
+    host: str = DEFAULT_HOST,
     port: int = 8080,
     token: _Repeated = (),
     allow_origin: _Repeated = (),

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import asyncio
 import http
-import ipaddress
 import json
 import logging
 import secrets
@@ -31,7 +30,8 @@ from typing import Any, Callable
 import numpy as np
 
 from annotator.app.web.guard import ServerGuard, peer_of
-from annotator.app.web.security import LOOPBACK_NAMES, MAX_COORD, RejectLog
+from annotator.app.web.hosts import DEFAULT_HOST, LOCALHOST, LOOPBACK_NAMES, WILDCARD_HOSTS, is_loopback_address
+from annotator.app.web.security import MAX_COORD, RejectLog
 from annotator.app.vr.wording import vr_text
 from annotator.app.vr._limits import ConnectionLimits, SlowReader, send_or_drop
 from annotator.errors import AnnotatorError
@@ -45,7 +45,6 @@ log = logging.getLogger(__name__)
 
 STATIC_DIR = Path(__file__).resolve().parent / "static"
 CLOUD_MAGIC = b"CLD1"
-_LOOPBACK_NAMES = {"localhost", "127.0.0.1", "::1", "[::1]"}
 
 
 def encode_cloud(points: np.ndarray, colors: np.ndarray, seq: int) -> bytes:
@@ -189,20 +188,11 @@ OPS: dict[str, Callable[[Any, dict], Any]] = {
 
 
 def _host_name(host_header: str) -> str:
-    """The host part of a Host header or an origin's authority ("[::1]:8080" -> "::1")."""
+    """The host part of a Host header or an origin's authority (``[::1]:8080`` -> ``::1``)."""
     h = host_header.strip().lower()
     if h.startswith("["):
         return h[1 : h.find("]")] if "]" in h else h
     return h.rsplit(":", 1)[0] if h.count(":") == 1 else h
-
-
-def _is_loopback_bind(host: str) -> bool:
-    if host.lower() == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        return False
 
 
 class _Client:
@@ -248,7 +238,7 @@ class VRFrontEnd:
         workspace: Any,
         annotator: str,
         *,
-        host: str = "127.0.0.1",
+        host: str = DEFAULT_HOST,
         port: int = 0,
         ssl_context: ssl.SSLContext | None = None,
         guard: ServerGuard | None = None,
@@ -309,14 +299,14 @@ class VRFrontEnd:
         server needs one (the token bound to ``name``, else the unbound one)."""
         if self.guard is None:
             raise AnnotatorError("VR server: no URL before start()")
-        host = {"": "localhost", "0.0.0.0": "localhost", "::": "localhost"}.get(self.host, self.host)
+        host = LOCALHOST if self.host in WILDCARD_HOSTS else self.host
         return self.guard.url(name, host=host, scheme=self.scheme)
 
     def _make_guard(self) -> ServerGuard:
         from annotator.app.web.guard import origin_key
 
         names = set(LOOPBACK_NAMES)
-        if self.host not in ("", "0.0.0.0", "::"):
+        if self.host not in WILDCARD_HOSTS:
             names.add(self.host.lower().strip("[]"))
         origins = {(self.scheme, h, self.port) for h in names}
         for o in self._allow_origins:
@@ -354,8 +344,8 @@ class VRFrontEnd:
     def _host_ok(self, host_header: str | None) -> bool:
         if not host_header:
             return False
-        if _is_loopback_bind(self.host):
-            return _host_name(host_header) in _LOOPBACK_NAMES
+        if is_loopback_address(self.host):
+            return _host_name(host_header) in LOOPBACK_NAMES
         return True
 
     def _serve_file(self, connection: Any, request: Any) -> Any:

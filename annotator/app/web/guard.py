@@ -19,7 +19,8 @@ from urllib.parse import parse_qs, urlsplit
 
 
 from annotator.app.web.filter import MessageFilter, _websockets_server_of, filter_messages
-from annotator.app.web.security import LOOPBACK_NAMES, RejectLog, SecurityConfigError, _plain
+from annotator.app.web.hosts import LOOPBACK_NAMES, WILDCARD_HOSTS, local_host
+from annotator.app.web.security import RejectLog, SecurityConfigError, _plain
 from annotator.labeling.validate import BadMessage, valid_name
 
 __all__ = ["ServerGuard", "origin_key", "parse_token_args", "peer_of", "secure_server"]
@@ -30,7 +31,6 @@ __all__ = ["ServerGuard", "origin_key", "parse_token_args", "peer_of", "secure_s
 # ---------------------------------------------------------------------------------------------
 
 _TOKEN_RE = re.compile(r"^[A-Za-z0-9._~-]{16,256}$")
-_WILDCARD_HOSTS = ("", "0.0.0.0", "::")
 
 
 def _check_secret(secret: str, option: str) -> str:
@@ -213,7 +213,7 @@ class ServerGuard:
         """The URL to open: ``SCHEME://HOST:PORT/`` plus ``?token=`` (the token bound to ``name``,
         else the unbound one) where a token is needed. ``host`` defaults to the bound host, a
         wildcard bind shown as 127.0.0.1."""
-        h = host or ({"": "127.0.0.1", "0.0.0.0": "127.0.0.1", "::": "::1"}.get(self.host, self.host))
+        h = host or local_host(self.host)
         base = f"{scheme}://[{h}]:{self.port}/" if ":" in h else f"{scheme}://{h}:{self.port}/"
         if not self.token_required:
             return base
@@ -343,8 +343,8 @@ def secure_server(
         if token in secret_to_name:
             raise SecurityConfigError("--token: the unbound token equals a named one")
         secret_to_name[token] = None
-    names = {"127.0.0.1", "localhost", "::1"}
-    if host not in _WILDCARD_HOSTS:
+    names = set(LOOPBACK_NAMES)
+    if host not in WILDCARD_HOSTS:
         names.add(host.lower().strip("[]"))
     origins = {(scheme, h, port) for scheme in ("http", "https") for h in names}
     extra = list(allow_origins)

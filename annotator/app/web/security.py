@@ -44,7 +44,6 @@ from annotator.errors import AnnotatorError
 from annotator.labeling.validate import BIDI_CONTROLS, BadMessage
 
 __all__ = [
-    "LOOPBACK_NAMES",
     "MAX_COORD",
     "SecurityConfigError",
     "md_text",
@@ -55,10 +54,6 @@ __all__ = [
     "valid_point_near",
     "RejectLog",
 ]
-
-#: Host names that mean "this machine only". A bind to anything else (0.0.0.0, a LAN address,
-#: and also 127.0.0.2: it is not one of these names) counts as network use and needs a token.
-LOOPBACK_NAMES = ("127.0.0.1", "localhost", "::1")
 
 #: No coordinate a client sends may exceed this (metres); clouds are a few metres across.
 MAX_COORD = 1.0e3

@@ -26,8 +26,7 @@ from contextlib import ExitStack
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence, TypeVar
 
-from annotator.app.web.guard import _WILDCARD_HOSTS
-from annotator.app.web.security import LOOPBACK_NAMES
+from annotator.app.web.hosts import LOOPBACK_NAMES, WILDCARD_HOSTS
 
 __all__ = ["AppServer", "Page", "certificate_hosts", "people", "serve_until_stopped", "tls_context", "warn_if_exposed"]
 
@@ -53,7 +52,7 @@ def certificate_hosts(host: str) -> list[str]:
 
     if host in LOOPBACK_NAMES:
         return []
-    if host not in _WILDCARD_HOSTS:
+    if host not in WILDCARD_HOSTS:
         return [host]
     names = [socket.gethostname()]
     try:

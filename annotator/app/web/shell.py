@@ -19,6 +19,7 @@ from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Callable, Protocol, Sequence
 
+from annotator.app.web.hosts import local_host
 from annotator.errors import AnnotatorError
 
 __all__ = [
@@ -37,8 +38,7 @@ PAGE_SCRIPT = "/annotator/page.js"
 def browser_url(host: str, port: int) -> str:
     """The URL a browser on this machine opens for a server bound to ``host:port``: a wildcard
     bind (0.0.0.0, ::) is reached through loopback, and IPv6 literals get brackets."""
-    host = {"0.0.0.0": "127.0.0.1", "": "127.0.0.1", "::": "::1", "[::]": "::1"}.get(host, host)
-    host = host.strip("[]")
+    host = local_host(host).strip("[]")
     return f"http://[{host}]:{port}" if ":" in host else f"http://{host}:{port}"
 
 

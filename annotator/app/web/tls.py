@@ -17,13 +17,14 @@ import os
 import ssl
 from pathlib import Path
 
+from annotator.app.web.hosts import LOCALHOST, LOOPBACK_V4, LOOPBACK_V6
 from annotator.errors import AnnotatorError
 
 __all__ = ["CERT_NAME", "KEY_NAME", "default_cert_dir", "self_signed_certificate", "server_ssl_context"]
 
 CERT_NAME = "annotator-cert.pem"
 KEY_NAME = "annotator-key.pem"
-DEFAULT_HOSTS = ("localhost", "127.0.0.1", "::1")
+DEFAULT_HOSTS = (LOCALHOST, LOOPBACK_V4, LOOPBACK_V6)  # the first is the certificate's common name
 
 
 def default_cert_dir() -> Path:
