@@ -2,7 +2,8 @@
 only, the store and clouds never import upward, the apps never import each other, the CLI uses
 public APIs only, private modules stay in their package, the lower rooms import without viser,
 the labeling rules without any UI or ML library, no package's modules import each other in a
-cycle, and modules keep to their size limits.
+cycle, modules keep to their size limits, and the provenance, status and host-name literals are
+written only in their homes.
 
 Imports are read with ``ast`` from every ``annotator/**/*.py``, function-local ones included (a
 lazy import is still a dependency); the cycle rule reads module-level imports only (what runs at
@@ -14,6 +15,7 @@ from __future__ import annotations
 
 import ast
 import json
+import re
 import subprocess
 import sys
 from dataclasses import dataclass
@@ -406,3 +408,72 @@ def test_only_figures_draws_with_matplotlib() -> None:
             if mod != "annotator.figures" and any(n.split(".")[0] == "matplotlib" for n in names):
                 bad.append(f"{path.relative_to(REPO)}:{node.lineno}")
     assert not bad, "draw in annotator/figures.py: " + ", ".join(bad)
+
+
+#: Where each vocabulary lives (docs/architecture.md, "Vocabularies"); the checks below find its
+#: literals nowhere else in annotator/.
+VOCABULARY_HOMES = {
+    "provenance": "annotator/store/provenance.py",
+    "status": "annotator/store/status.py",
+    "host": "annotator/app/web/hosts.py",
+}
+#: Literals outside their home with the reason (a module that may import nothing of annotator).
+VOCABULARY_EXEMPT = {
+    ("annotator/_viser_client.py", "host"): "the test client is support: it imports nothing of annotator",
+}
+#: A provenance prefix or suffix inside a quoted string (f-strings included), as a grep sees it.
+PROVENANCE_LITERAL = re.compile(r"""["'](model|suggest|import|import-planes):|\s(corrected|accepted|adjusted)["']""")
+#: A quoted loopback or wildcard host name (not a host inside a sentence, e.g. a help text's URL).
+HOST_LITERAL = re.compile(r"""["'](localhost|127\.0\.0\.1|::1|\[::1\]|0\.0\.0\.0|::|\[::\])["']""")
+STATUS_WORDS = frozenset({"ok", "unsure", "skip", "deleted", "unlabeled"})
+
+
+def vocabulary_literals(rel: str, text: str) -> list[str]:
+    """The vocabulary literals of one module (``rel``: its path under the repo) outside their
+    homes, one ``file:line: ...`` each. Provenance and hosts by a grep of quoted literals (any
+    line: a docstring writes them as ``model:ID``, unquoted); a status by ``ast``: a string
+    constant that is exactly a status word, outside docstrings, for the words are also prose."""
+    found = []
+    for kind, pattern in (("provenance", PROVENANCE_LITERAL), ("host", HOST_LITERAL)):
+        if rel == VOCABULARY_HOMES[kind] or (rel, kind) in VOCABULARY_EXEMPT:
+            continue
+        for n, line in enumerate(text.splitlines(), 1):
+            m = pattern.search(line)
+            if m and not line.lstrip().startswith("#"):
+                found.append(f"{rel}:{n}: {kind} literal {m.group()} (use {VOCABULARY_HOMES[kind]})")
+    if rel != VOCABULARY_HOMES["status"]:
+        tree = ast.parse(text)
+        docs = {id(node.body[0].value) for node in ast.walk(tree)
+                if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef))
+                and node.body and isinstance(node.body[0], ast.Expr) and isinstance(node.body[0].value, ast.Constant)}
+        lines = sorted({node.lineno for node in ast.walk(tree) if isinstance(node, ast.Constant)
+                        and node.value in STATUS_WORDS and id(node) not in docs})
+        found += [f"{rel}:{n}: status literal (use {VOCABULARY_HOMES['status']})" for n in lines]
+    return found
+
+
+def test_vocabularies_have_one_home() -> None:
+    """Issue 22: provenance strings, statuses and loopback / wildcard host names are written only
+    in their homes (store/provenance.py, store/status.py, app/web/hosts.py); everything else
+    builds, parses and compares through them. All places listed at once."""
+    bad = []
+    for path in MODULES.values():
+        bad += vocabulary_literals(path.relative_to(REPO).as_posix(), path.read_text(encoding="utf-8"))
+    assert not bad, "\n".join(bad)
+
+
+def test_the_vocabulary_check_bites() -> None:
+    """Each kind of literal is found where it steers behaviour; prose, docstrings and the homes
+    pass."""
+    code = ('"""A docstring may say ok, or ``model:ID``."""\n'
+            'def f(d, m, host="127.0.0.1"):\n'
+            '    """Skip it if "deleted"."""\n'
+            '    if d.status in ("ok", "unsure"):\n'
+            '        return f"model:{m} corrected"\n'
+            '    print("the status is ok; see http://localhost:8080")\n'
+            '    return d.provenance == f"suggest:{m} accepted"\n')
+    got = vocabulary_literals("annotator/x.py", code)
+    want = ['annotator/x.py:5: provenance literal "model:', 'annotator/x.py:7: provenance literal "suggest:',
+            'annotator/x.py:2: host literal "127.0.0.1"', "annotator/x.py:4: status literal"]
+    assert len(got) == len(want) and all(g.startswith(w) for g, w in zip(got, want)), got
+    assert vocabulary_literals(VOCABULARY_HOMES["status"], 'OK = "ok"\n') == []
