@@ -113,11 +113,17 @@ class ViserTestClient:
     """A websocket client of a running viser server at ``ws://host:port``."""
 
     def __init__(
-        self, port: int, host: str = "127.0.0.1", *, keep_binary: bool = True, record: bool = True, token: str | None = None
+        self, port: int, host: str = "127.0.0.1", *, keep_binary: bool = True, record: bool = True, token: str | None = None,
+        compression: str | None = "deflate",
     ) -> None:
         """``keep_binary=False`` drops node props from ``received``; ``record=False`` keeps no
         message history at all (only the tracked GUI/scene state), for long benchmarks;
-        ``token``: sent as ``?token=`` (a server on a network bind asks for one)."""
+        ``token``: sent as ``?token=`` (a server on a network bind asks for one);
+        ``compression``: "deflate" offers permessage-deflate as browsers do, None offers nothing.
+
+        ``bytes_received`` counts the messages' bytes (decompressed); ``wire_bytes`` the bytes
+        read from the TCP socket (frame headers and compressed payloads: what crossed the wire).
+        ``deflate`` says whether the server accepted permessage-deflate."""
         self.url = f"ws://{host}:{port}" + (f"/?token={token}" if token else "")
         self.keep_binary = keep_binary
         self.record = record
@@ -129,7 +135,17 @@ class ViserTestClient:
         self.bytes_received = 0
         self.type_counts: collections.Counter[str] = collections.Counter()
         self._cond = threading.Condition()
-        self._ws = connect(self.url, subprotocols=[f"viser-v{viser.__version__}"], max_size=None, open_timeout=10)
+        self._ws = connect(self.url, subprotocols=[f"viser-v{viser.__version__}"], max_size=None, open_timeout=10,
+                           compression=compression)
+        self.deflate = any(e.name == "permessage-deflate" for e in self._ws.protocol.extensions)
+        self.wire_bytes = 0
+        feed = self._ws.protocol.receive_data
+
+        def counted(data: bytes) -> None:  # every read off the socket goes through here
+            self.wire_bytes += len(data)
+            feed(data)
+
+        self._ws.protocol.receive_data = counted  # type: ignore[method-assign]
         self._closed = False
         self._thread = threading.Thread(target=self._reader, daemon=True)
         self._thread.start()

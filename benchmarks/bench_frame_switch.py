@@ -8,16 +8,23 @@ case), starts the real app on a free port, connects a websocket client that spea
 protocol, and presses "Next frame" 300 times, cycling through more frames than the app caches
 so every switch reads its frame from the store (unless --prefetch). Per switch it records the
 server-side time (read frame + prepare + queue every scene/GUI message, measured inside the
-app), the time until the client has received the new cloud, and the bytes the client received.
+app), the time until the client has received the new cloud, and the bytes: on the wire (read
+from the client's TCP socket: websocket frame headers and the permessage-deflate payloads, as
+the server compresses for a browser that offers it; annotator.app.web.shell.make_server) and
+the messages' size once inflated (what viser sends). The deflate runs on viser's event loop
+after the switch has queued its messages: its CPU time per switch is taken around every
+outgoing frame's compression and reported on its own (it is in "until the client has the
+cloud", not in the server-side switch).
 Then it clicks the cloud 100 times and records the server-side time from the click message to
 the queued tool-pose update. A second, idle client stays connected throughout. RSS (of this
 process: server and clients) is taken after a warm-up and after the switches.
 
-    .venv/bin/python benchmarks/bench_frame_switch.py [--switches 300] [--prefetch --think-ms 300] [--json]
+    .venv/bin/python benchmarks/bench_frame_switch.py [--switches 300] [--prefetch --think-ms 300] [--no-compress] [--json]
     .venv/bin/python benchmarks/bench_frame_switch.py --what-to-drop   # what "fewer points" could leave out
 
-Exits 1 if the p90 server-side switch or click exceeds 50 ms, RSS grows by more than
-max(32 MiB, 10 %), or the positions' error within 2 m of the centre exceeds 1 mm.
+Exits 1 if the p90 server-side switch or click exceeds 50 ms, the median switch puts more than
+1.8 MB on the wire, RSS grows by more than max(32 MiB, 10 %), or the positions' error within
+2 m of the centre exceeds 1 mm.
 """
 
 from __future__ import annotations
@@ -36,6 +43,7 @@ import numpy as np
 from _common import rss_mib, with_machine  # benchmarks/ is the script's folder, first on sys.path
 
 TARGET_MS = 50.0
+WIRE_TARGET_BYTES = 1.8e6  # per switch of a 512x424 RGB frame, on the wire
 QUANT_TARGET_MM = 1.0  # the positions' error within 2 m of the cloud's centre
 
 
@@ -140,6 +148,37 @@ def what_to_drop(frames: list) -> list[dict]:
     return rows
 
 
+class DeflateClock:
+    """The server's permessage-deflate work, timed around ``PerMessageDeflate.encode`` (every
+    outgoing data frame of every connection of this process): calls, bytes in and out, wall
+    and thread-CPU seconds."""
+
+    def __init__(self) -> None:
+        from websockets.extensions.permessage_deflate import PerMessageDeflate
+
+        self.cls, self.original = PerMessageDeflate, PerMessageDeflate.encode
+        self.reset()
+        clock = self
+
+        def encode(ext, frame):
+            t0, c0 = time.perf_counter(), time.thread_time()
+            out = clock.original(ext, frame)
+            clock.wall += time.perf_counter() - t0
+            clock.cpu += time.thread_time() - c0
+            clock.calls += 1
+            clock.bytes_in += len(frame.data)
+            clock.bytes_out += len(out.data)
+            return out
+
+        PerMessageDeflate.encode = encode
+
+    def reset(self) -> None:
+        self.calls, self.bytes_in, self.bytes_out, self.wall, self.cpu = 0, 0, 0, 0.0, 0.0
+
+    def close(self) -> None:
+        self.cls.encode = self.original
+
+
 def idle_browser(port: int, seconds: float) -> None:
     """A second browser: connected, receiving, doing nothing."""
     from annotator._viser_client import ViserTestClient
@@ -158,8 +197,8 @@ def drive_browser(port: int, n_frames: int, switches: int, clicks: int, think_ms
     c.wait_for(lambda: c.node("/cloud") and c.command_by_label("Next frame"), timeout=60, what="first frame")
     state = {"index": 0}
 
-    def step() -> tuple[float, int]:
-        before, b0 = c.count("PointCloudMessage"), c.bytes_received
+    def step() -> tuple[float, int, int]:
+        before, b0, w0 = c.count("PointCloudMessage"), c.bytes_received, c.wire_bytes
         t0 = time.perf_counter()
         if state["index"] + 1 < n_frames:
             c.hotkey("Next frame")
@@ -172,13 +211,13 @@ def drive_browser(port: int, n_frames: int, switches: int, clicks: int, think_ms
         time.sleep(0.05)  # the switch's last messages
         if think_ms > 0:
             time.sleep(think_ms / 1000.0)
-        return dt, c.bytes_received - b0
+        return dt, c.bytes_received - b0, c.wire_bytes - w0
 
     for _ in range(20):
         step()
     results.put("warm")
     go.get(timeout=600)  # the parent has reset its counters
-    e2e, sent = zip(*[step() for _ in range(switches)])
+    e2e, sent, wire = zip(*[step() for _ in range(switches)])
     pts = c.cloud_points("/cloud")  # float16 relative to the node, plus its position
     rng = np.random.default_rng(0)
     for i in rng.choice(len(pts), size=min(clicks, len(pts)), replace=False):
@@ -186,7 +225,7 @@ def drive_browser(port: int, n_frames: int, switches: int, clicks: int, think_ms
         c.click_scene((0.0, 0.0, 0.0), tuple(float(v) for v in pts[i]))
         c.wait_for(lambda: c.bytes_received > before, timeout=30, what="the click's answer")
         time.sleep(0.03)
-    results.put({"e2e": list(e2e), "bytes": list(sent)})
+    results.put({"e2e": list(e2e), "bytes": list(sent), "wire": list(wire), "deflate": c.deflate})
     c.close()
 
 
@@ -199,6 +238,7 @@ def main() -> int:
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
     ap.add_argument("--prefetch", action="store_true", help="let the app prefetch the next frame (as `serve` does); off by default so every switch reads from the store")
     ap.add_argument("--think-ms", type=float, default=0.0, help="pause between switches, as a labeler would (lets a prefetch finish)")
+    ap.add_argument("--no-compress", action="store_true", help="serve without permessage-deflate (viser's own uncompressed websocket)")
     ap.add_argument("--what-to-drop", action="store_true", help="only count the points a switch could leave out, by kind, on these and the real frames (no server)")
     args = ap.parse_args()
     if args.what_to_drop:
@@ -233,7 +273,9 @@ def main() -> int:
 
                 sug = {(fid, roi): Suggestion(np.array([x, -0.05, 1.15]), np.array([0.0, 0.0, -1.0]), 0.004, 3.0, "bench")
                        for fid in ids for roi, x in (("ear_left", -0.1), ("ear_right", 0.1))}
-            app = LabelingApp(path, "bench", 1, port=0, cache_frames=2, prefetch=args.prefetch, suggestions=sug)
+            app = LabelingApp(path, "bench", 1, port=0, cache_frames=2, prefetch=args.prefetch, suggestions=sug,
+                              compress=not args.no_compress)
+        deflate = DeflateClock()
         # The "browsers" run in their own processes, as real ones do: a client decoding 3 MB
         # clouds in this process would hold the GIL the server needs, and time itself in.
         ctx = mp.get_context("spawn")
@@ -254,13 +296,16 @@ def main() -> int:
             rss_before = rss_mib()
             desk.switch_ms.clear()
             desk.click_ms.clear()
+            deflate.reset()
             go.put(True)
             out = results.get(timeout=1800)
+            deflated = (deflate.calls, deflate.bytes_in, deflate.bytes_out, deflate.wall, deflate.cpu)
             rss_after = rss_mib()
             server = np.asarray(desk.switch_ms[-args.switches:])
             clicks = np.asarray(desk.click_ms)
-            e2e, sent = out["e2e"], out["bytes"]
+            e2e, sent, wire = out["e2e"], out["bytes"], out["wire"]
         finally:
+            deflate.close()
             driver.join(timeout=30)
             idle.terminate()
             with contextlib.redirect_stdout(sys.stderr):
@@ -277,7 +322,15 @@ def main() -> int:
         "server_median_ms": float(np.median(server)),
         "server_p90_ms": float(np.percentile(server, 90)),
         "server_max_ms": float(server.max()),
+        "compression": "permessage-deflate, zlib level 1" if out["deflate"] else "none",
+        "wire_bytes_per_switch_median": int(np.median(wire)),
+        "wire_bytes_per_switch_max": int(np.max(wire)),
         "bytes_per_switch_median": int(np.median(sent)),
+        # over the switches and the clicks after them, both browsers (the idle one gets little)
+        "deflate_calls": deflated[0],
+        "deflate_ms_per_switch": deflated[3] * 1000 / max(len(server), 1),
+        "deflate_cpu_ms_per_switch": deflated[4] * 1000 / max(len(server), 1),
+        "deflate_mb_per_s": deflated[1] / 1e6 / deflated[3] if deflated[3] else None,
         "positions": "float16, relative to the cloud's box centre",
         "quantisation_frames_max_mm": round(quant["frames_max_mm"], 3),
         "quantisation_within_2m_max_mm": round(quant["within_2m_max_mm"], 3),
@@ -293,7 +346,7 @@ def main() -> int:
         "target_ms": TARGET_MS,
     }
     growth_limit = max(32.0, 0.10 * rss_before)
-    res["ok"] = bool(res["server_p90_ms"] <= TARGET_MS and res["click_to_pose_p90_ms"] <= TARGET_MS and res["rss_growth_mib"] < growth_limit
+    res["ok"] = bool(res["server_p90_ms"] <= TARGET_MS and res["wire_bytes_per_switch_median"] <= WIRE_TARGET_BYTES and res["click_to_pose_p90_ms"] <= TARGET_MS and res["rss_growth_mib"] < growth_limit
                      and res["quantisation_within_2m_max_mm"] <= QUANT_TARGET_MM)
     if args.json:
         print(json.dumps(res, indent=2))
@@ -302,7 +355,12 @@ def main() -> int:
               f"{', a model suggestion on every ROI' if args.suggestions else ''}")
         print(f"  server-side (read + prepare + queue): median {res['server_median_ms']:.1f} ms, p90 {res['server_p90_ms']:.1f} ms, max {res['server_max_ms']:.1f} ms (target < {TARGET_MS:.0f} ms)")
         print(f"  until the client has the new cloud:   median {res['client_received_median_ms']:.1f} ms, p90 {res['client_received_p90_ms']:.1f} ms")
-        print(f"  bytes to the browser per switch:      median {res['bytes_per_switch_median'] / 1e6:.2f} MB (positions {res['positions']})")
+        print(f"  bytes on the wire per switch:         median {res['wire_bytes_per_switch_median'] / 1e6:.3f} MB, max {res['wire_bytes_per_switch_max'] / 1e6:.3f} MB"
+              f" (compression: {res['compression']}; target <= {WIRE_TARGET_BYTES / 1e6:.1f} MB)")
+        print(f"  the messages, inflated:               median {res['bytes_per_switch_median'] / 1e6:.3f} MB (positions {res['positions']})")
+        if res["deflate_calls"]:
+            print(f"  server deflate (viser's event loop):  {res['deflate_ms_per_switch']:.1f} ms wall, {res['deflate_cpu_ms_per_switch']:.1f} ms CPU per switch"
+                  f" ({res['deflate_mb_per_s']:.0f} MB/s; both browsers, clicks included)")
         print(f"  positions' quantisation error:        max {res['quantisation_frames_max_mm']:.3f} mm on these frames, "
               f"{res['quantisation_within_2m_max_mm']:.3f} mm within 2 m of the centre, {res['quantisation_beyond_2m_max_mm']:.3f} mm beyond")
         print(f"  click -> tool pose (server-side):     median {res['click_to_pose_median_ms']:.1f} ms, p90 {res['click_to_pose_p90_ms']:.1f} ms over {res['clicks']} clicks (target <= {TARGET_MS:.0f} ms)")

@@ -465,6 +465,50 @@ def test_colour_mode_and_point_size_reach_the_browser(store, app_factory):
     c.wait_for(lambda: abs(c.node("/cloud")["props"]["point_size"] - 0.006) < 1e-9, what="point size")
 
 
+def test_websocket_deflates_for_clients_that_offer_it_and_not_for_others(store, app_factory, tmp_path):
+    """viser turns permessage-deflate off; annotator.app.web.shell.make_server turns it on (zlib
+    level 1, a 4 KiB window): a client that offers it, as browsers do, gets compressed frames (a
+    switch puts fewer bytes on the wire than its messages hold); one that does not, and any
+    client of a ``compress=False`` server, gets viser's plain frames, and both draw the same."""
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    frame = bump_frame(1)
+
+    def switch(c: ViserTestClient) -> tuple[int, int]:
+        sess = app.clients[max(app.clients)]
+        sess.wait_idle()
+        time.sleep(0.2)  # the first frame's last messages
+        w0, b0, n0 = c.wire_bytes, c.bytes_received, c.count("PointCloudMessage")
+        c.hotkey("Next frame")
+        c.wait_for(lambda: c.count("PointCloudMessage") > n0 and np.abs(c.cloud_points("/cloud") - frame.points[frame.valid]).max() < 0.0005,
+                   what="frame 2's cloud")
+        sess.wait_idle()
+        time.sleep(0.2)
+        return c.wire_bytes - w0, c.bytes_received - b0
+
+    c = connect(app)
+    assert c.deflate
+    assert "server_max_window_bits=12" in c._ws.response.headers["Sec-WebSocket-Extensions"]
+    wire, inflated = switch(c)
+    assert inflated > frame.valid.sum() * 9 and wire < 0.95 * inflated, (wire, inflated)
+    c.close()
+    plain = ViserTestClient(app.port, compression=None)
+    assert not plain.deflate and "Sec-WebSocket-Extensions" not in plain._ws.response.headers
+    plain.wait_for(lambda: plain.node("/cloud") and plain.command_by_label("Next frame"), what="the plain client's first frame")
+    wire, inflated = switch(plain)
+    assert wire > inflated > frame.valid.sum() * 9, (wire, inflated)  # frame headers on top
+    plain.close()
+    make_store(tmp_path / "other.h5", n_frames=1)
+    off = start(tmp_path / "other.h5", "bob", 1, compress=False)
+    c = ViserTestClient(off.port)
+    try:
+        assert not c.deflate
+        c.wait_for(lambda: c.node("/cloud"), what="the uncompressed server's first frame")
+    finally:
+        c.close()
+
+
 def test_browser_url_reaches_wildcard_and_ipv6_binds():
     from annotator.app.web.shell import browser_url
 

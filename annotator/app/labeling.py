@@ -72,6 +72,7 @@ class LabelingApp:
 
     ``app.port`` is the bound port; ``app.clients`` maps viser client ids to their
     :class:`DesktopClient`; ``app.stop()`` autosaves every browser's edits and closes the store.
+    ``compress=False``: a websocket without permessage-deflate (:mod:`annotator.app.web.shell`).
     """
 
     def __init__(
@@ -93,6 +94,7 @@ class LabelingApp:
         suggestions: dict | None = None,
         order: str = "store",
         proposals: dict | None = None,
+        compress: bool = True,
     ) -> None:
         from annotator.app.web.guard import parse_token_args, secure_server
 
@@ -107,7 +109,7 @@ class LabelingApp:
         self.clients: dict[int, DesktopClient] = {}
         try:
             LabelingSession(self.workspace, self.annotator)  # checks the name before serving
-            self.server = make_server(host, port, verbose=verbose, hooks=hooks)
+            self.server = make_server(host, port, verbose=verbose, hooks=hooks, compress=compress)
             #: The Origin / token gate (docs/security.md): foreign pages get no websocket, a
             #: network bind needs a token, a token bound to a name writes only under it.
             self.guard = secure_server(self.server, host=host, allow_origins=allow_origins, tokens=named, token=bare)

@@ -403,6 +403,7 @@ class ReviewApp:
     def __init__(
         self, data: ReviewData, host: str = DEFAULT_HOST, port: int = 8080, *, verbose: bool = False,
         cache_frames: int = 6, hooks: tuple = (), tokens: tuple[str, ...] = (), allow_origins: tuple[str, ...] = (),
+        compress: bool = True,
     ) -> None:
         named, bare = parse_token_args(tokens)  # a bad --token is refused before anything opens
         self.data = data
@@ -414,7 +415,7 @@ class ReviewApp:
         self.frames = FrameCache(self._read_frame, cache_frames, thread_name="review-prefetch")
         self.server = None
         try:
-            self.server = make_server(host, port, verbose=verbose, hooks=hooks)
+            self.server = make_server(host, port, verbose=verbose, hooks=hooks, compress=compress)
             self.guard = secure_server(self.server, host=host, allow_origins=allow_origins, tokens=named, token=bare)
             self.guard.check_default(data.reviewer)
         except BaseException:

@@ -7,6 +7,14 @@ no hook into that server's ``process_request``. :func:`make_server` wraps it whi
 so the apps can answer some requests themselves before viser does: a small script in the page
 (:data:`PAGE_SCRIPT`: Escape leaves a text box, and the click that leaves it does not reach the
 scene), and the checks and endpoints other modules register (:class:`HttpHook`).
+
+Compression. viser turns the websocket's permessage-deflate off ("too slow for our use
+cases") and sends a point cloud's positions and colours as raw bytes. :func:`make_server` turns
+it back on, tuned for speed (:func:`deflate_extension`: zlib level 1), for browsers that offer
+it (Chromium and Firefox do); a client that does not offer it gets uncompressed frames as
+before. ``make_server(..., compress=False)`` (``LabelingApp`` / ``ReviewApp``
+``compress=False``) serves viser's uncompressed websocket. Measured in docs/annotator.md
+("Performance"): about 12 % fewer bytes per 512x424 frame switch, for the deflate's CPU time.
 """
 
 from __future__ import annotations
@@ -26,6 +34,7 @@ __all__ = [
     "ClientWorker",
     "HttpHook",
     "browser_url",
+    "deflate_extension",
     "make_server",
     "on_event",
 ]
@@ -75,10 +84,25 @@ def _page_hook(connection: Any, request: Any) -> Any:
 
 _SERVE_LOCK = threading.Lock()
 
+#: The server's deflate: zlib level 1 (the fastest that still finds repeats: the float16
+#: positions' high bytes are what compresses) with a 4 KiB window (2**12), which on a 512x424
+#: frame deflated as small as the 32 KiB default, in about 20 % less CPU time; 144 KiB of zlib
+#: state per browser. Measured in docs/annotator.md ("Performance").
+DEFLATE_LEVEL, DEFLATE_WINDOW_BITS, DEFLATE_MEM_LEVEL = 1, 12, 8
 
-def make_server(host: str, port: int, *, verbose: bool = False, hooks: Sequence[HttpHook] = ()) -> Any:
+
+def deflate_extension() -> Any:
+    """The permessage-deflate (RFC 7692) the server accepts from a browser that offers it."""
+    from websockets.extensions.permessage_deflate import ServerPerMessageDeflateFactory
+
+    return ServerPerMessageDeflateFactory(server_max_window_bits=DEFLATE_WINDOW_BITS,
+                                          compress_settings={"level": DEFLATE_LEVEL, "memLevel": DEFLATE_MEM_LEVEL})
+
+
+def make_server(host: str, port: int, *, verbose: bool = False, hooks: Sequence[HttpHook] = (), compress: bool = True) -> Any:
     """A started ``viser.ViserServer`` on ``host:port`` (0 = a free port) whose HTTP requests
-    pass through ``hooks``, then the page hook, before viser answers them."""
+    pass through ``hooks``, then the page hook, before viser answers them. ``compress``: the
+    websocket offers permessage-deflate (:func:`deflate_extension`; viser itself turns it off)."""
     import viser
     import websockets.asyncio.server as ws_server
 
@@ -98,6 +122,8 @@ def make_server(host: str, port: int, *, verbose: bool = False, hooks: Sequence[
             response = process_request(connection, request)
             return await response if inspect.isawaitable(response) else response
 
+        if compress:
+            kw["extensions"] = [*(kw.get("extensions") or ()), deflate_extension()]
         return original(handler, *args, process_request=hooked, **kw)
 
     with _SERVE_LOCK:  # the patch lives only while viser's thread starts its server
