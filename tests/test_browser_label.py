@@ -68,7 +68,13 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
 
     path = tmp_path / "browser.h5"
     ids = _store(path)
-    app = LabelingApp(path, "browser-user", 1, port=0)
+    sockets: list = []  # the server side of each websocket the page opens
+
+    def record(connection, request):
+        if request.headers.get("Upgrade") == "websocket":
+            sockets.append(connection)
+
+    app = LabelingApp(path, "browser-user", 1, port=0, hooks=(record,))
     try:
         with sync_api.sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS)
@@ -76,6 +82,9 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
             page.goto(app.url())
             page.get_by_text("Connected").first.wait_for(timeout=30_000)
             page.get_by_text("Frame 1 / 2").first.wait_for(timeout=30_000)
+            # Chromium's websocket took the server's permessage-deflate (annotator.app.web.shell
+            # .make_server): everything below, clouds included, reaches the page deflated.
+            assert sockets and all([e.name for e in ws.protocol.extensions] == ["permessage-deflate"] for ws in sockets), sockets
             sess = wait(lambda: next(iter(app.clients.values()), None), what="browser")
             sess.wait_idle()
             box = view_box(page)  # the 3D view's canvas, once laid out
