@@ -13,8 +13,9 @@ cases") and sends a point cloud's positions and colours as raw bytes. :func:`mak
 it back on, tuned for speed (:func:`deflate_extension`: zlib level 1), for browsers that offer
 it (Chromium and Firefox do); a client that does not offer it gets uncompressed frames as
 before. ``make_server(..., compress=False)`` (``LabelingApp`` / ``ReviewApp``
-``compress=False``) serves viser's uncompressed websocket. Measured in docs/annotator.md
-("Performance"): about 12 % fewer bytes per 512x424 frame switch, for the deflate's CPU time.
+``compress=False``, ``serve --no-compress``) serves viser's uncompressed websocket. Measured in
+docs/annotator.md ("Performance"): 12 % fewer bytes a switch on the bench's 512x424 frame of
+random colours, half on real Kinect frames, for ~30-45 ms of CPU a switch on the event loop.
 """
 
 from __future__ import annotations
