@@ -10,7 +10,8 @@ so every switch reads its frame from the store (unless --prefetch). Per switch i
 server-side time (read frame + prepare + queue every scene/GUI message, measured inside the
 app), the time until the client has received the new cloud, and the bytes: on the wire (read
 from the client's TCP socket: websocket frame headers and the permessage-deflate payloads, as
-the server compresses for a browser that offers it; annotator.app.web.shell.make_server) and
+the server compresses for a browser that offers it, with --compress always by default: what a
+browser on another machine gets; annotator.app.web.shell.make_server) and
 the messages' size once inflated (what viser sends). The deflate runs on viser's event loop
 after the switch has queued its messages: its CPU time per switch is taken around every
 outgoing frame's compression and reported on its own (it is in "until the client has the
@@ -19,7 +20,7 @@ Then it clicks the cloud 100 times and records the server-side time from the cli
 the queued tool-pose update. A second, idle client stays connected throughout. RSS (of this
 process: server and clients) is taken after a warm-up and after the switches.
 
-    .venv/bin/python benchmarks/bench_frame_switch.py [--switches 300] [--prefetch --think-ms 300] [--no-compress] [--json]
+    .venv/bin/python benchmarks/bench_frame_switch.py [--switches 300] [--prefetch --think-ms 300] [--compress always|remote|never] [--json]
     .venv/bin/python benchmarks/bench_frame_switch.py --what-to-drop   # what "fewer points" could leave out
 
 Exits 1 if the p90 server-side switch or click exceeds 50 ms, the median switch puts more than
@@ -238,7 +239,10 @@ def main() -> int:
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
     ap.add_argument("--prefetch", action="store_true", help="let the app prefetch the next frame (as `serve` does); off by default so every switch reads from the store")
     ap.add_argument("--think-ms", type=float, default=0.0, help="pause between switches, as a labeler would (lets a prefetch finish)")
-    ap.add_argument("--no-compress", action="store_true", help="serve without permessage-deflate (viser's own uncompressed websocket)")
+    ap.add_argument("--compress", choices=("always", "remote", "never"), default="always",
+                    help="which browsers the server deflates for (serve --compress). The bench's browsers are on this "
+                         "machine: `always` (default) measures what a browser on another machine gets on the wire, "
+                         "`remote` what one here gets (no deflate), `never` viser's own websocket")
     ap.add_argument("--what-to-drop", action="store_true", help="only count the points a switch could leave out, by kind, on these and the real frames (no server)")
     args = ap.parse_args()
     if args.what_to_drop:
@@ -274,7 +278,7 @@ def main() -> int:
                 sug = {(fid, roi): Suggestion(np.array([x, -0.05, 1.15]), np.array([0.0, 0.0, -1.0]), 0.004, 3.0, "bench")
                        for fid in ids for roi, x in (("ear_left", -0.1), ("ear_right", 0.1))}
             app = LabelingApp(path, "bench", 1, port=0, cache_frames=2, prefetch=args.prefetch, suggestions=sug,
-                              compress=not args.no_compress)
+                              compress=args.compress)
         deflate = DeflateClock()
         # The "browsers" run in their own processes, as real ones do: a client decoding 3 MB
         # clouds in this process would hold the GIL the server needs, and time itself in.

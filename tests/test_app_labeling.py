@@ -468,11 +468,13 @@ def test_colour_mode_and_point_size_reach_the_browser(store, app_factory):
 def test_websocket_deflates_for_clients_that_offer_it_and_not_for_others(store, app_factory, tmp_path):
     """viser turns permessage-deflate off; annotator.app.web.shell.make_server turns it on (zlib
     level 1, a 4 KiB window): a client that offers it, as browsers do, gets compressed frames (a
-    switch puts fewer bytes on the wire than its messages hold); one that does not, and any
-    client of a ``compress=False`` server, gets viser's plain frames, and both draw the same."""
+    switch puts fewer bytes on the wire than its messages hold); one that does not gets viser's
+    plain frames, and both draw the same. By default (``compress="remote"``) a browser on this
+    machine is not offered it (the deflate would only delay its cloud), nor any browser of a
+    ``compress="never"`` server."""
     path, ids = store
     start, connect = app_factory
-    app = start(path, "alice", 1)
+    app = start(path, "alice", 1, compress="always")
     frame = bump_frame(1)
 
     def switch(c: ViserTestClient) -> tuple[int, int]:
@@ -499,14 +501,28 @@ def test_websocket_deflates_for_clients_that_offer_it_and_not_for_others(store, 
     wire, inflated = switch(plain)
     assert wire > inflated > frame.valid.sum() * 9, (wire, inflated)  # frame headers on top
     plain.close()
-    make_store(tmp_path / "other.h5", n_frames=1)
-    off = start(tmp_path / "other.h5", "bob", 1, compress=False)
-    c = ViserTestClient(off.port)
-    try:
-        assert not c.deflate
-        c.wait_for(lambda: c.node("/cloud"), what="the uncompressed server's first frame")
-    finally:
-        c.close()
+    for k, mode in enumerate((None, "never")):
+        make_store(tmp_path / f"other{k}.h5", n_frames=1)
+        off = start(tmp_path / f"other{k}.h5", "bob", 1, **({} if mode is None else {"compress": mode}))
+        c = ViserTestClient(off.port)
+        try:
+            assert not c.deflate, mode
+            c.wait_for(lambda: c.node("/cloud"), what=f"the first frame of a compress={mode} server")
+        finally:
+            c.close()
+
+
+def test_only_browsers_on_other_machines_count_as_remote():
+    from annotator.app.web.shell import _peer_is_local
+
+    class Conn:
+        def __init__(self, addr):
+            self.remote_address = addr
+
+    for addr in [("127.0.0.1", 5), ("127.3.2.1", 5), ("::1", 5, 0, 0), ("::ffff:127.0.0.1", 5, 0, 0)]:
+        assert _peer_is_local(Conn(addr)), addr
+    for addr in [("10.1.2.3", 5), ("192.168.0.7", 5), ("fe80::1%eth0", 5, 0, 2), ("::ffff:10.0.0.1", 5, 0, 0), None]:
+        assert not _peer_is_local(Conn(addr)), addr
 
 
 def test_browser_url_reaches_wildcard_and_ipv6_binds():

@@ -74,7 +74,9 @@ def test_label_in_chromium(tmp_path: Path, artifacts_dir: Path):
         if request.headers.get("Upgrade") == "websocket":
             sockets.append(connection)
 
-    app = LabelingApp(path, "browser-user", 1, port=0, hooks=(record,))
+    # compress="always": a browser on another machine's deflated websocket (the default,
+    # "remote", leaves this one on loopback uncompressed).
+    app = LabelingApp(path, "browser-user", 1, port=0, hooks=(record,), compress="always")
     try:
         with sync_api.sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS)

@@ -72,7 +72,7 @@ class LabelingApp:
 
     ``app.port`` is the bound port; ``app.clients`` maps viser client ids to their
     :class:`DesktopClient`; ``app.stop()`` autosaves every browser's edits and closes the store.
-    ``compress=False``: a websocket without permessage-deflate (:mod:`annotator.app.web.shell`).
+    ``compress``: which browsers get a deflated websocket ("remote", "always", "never"; :mod:`annotator.app.web.shell`).
     """
 
     def __init__(
@@ -94,7 +94,7 @@ class LabelingApp:
         suggestions: dict | None = None,
         order: str = "store",
         proposals: dict | None = None,
-        compress: bool = True,
+        compress: str = "remote",
     ) -> None:
         from annotator.app.web.guard import parse_token_args, secure_server
 

@@ -403,7 +403,7 @@ class ReviewApp:
     def __init__(
         self, data: ReviewData, host: str = DEFAULT_HOST, port: int = 8080, *, verbose: bool = False,
         cache_frames: int = 6, hooks: tuple = (), tokens: tuple[str, ...] = (), allow_origins: tuple[str, ...] = (),
-        compress: bool = True,
+        compress: str = "remote",
     ) -> None:
         named, bare = parse_token_args(tokens)  # a bad --token is refused before anything opens
         self.data = data

@@ -10,10 +10,11 @@ scene), and the checks and endpoints other modules register (:class:`HttpHook`).
 
 Compression. viser turns the websocket's permessage-deflate off ("too slow for our use
 cases") and sends a point cloud's positions and colours as raw bytes. :func:`make_server` turns
-it back on, tuned for speed (:func:`deflate_extension`: zlib level 1), for browsers that offer
-it (Chromium and Firefox do); a client that does not offer it gets uncompressed frames as
-before. ``make_server(..., compress=False)`` (``LabelingApp`` / ``ReviewApp``
-``compress=False``, ``serve --no-compress``) serves viser's uncompressed websocket. Measured in
+it back on, tuned for speed (:func:`deflate_extension`: zlib level 1), for the browsers that
+gain from it: ``compress="remote"`` (the default) deflates for a browser on another machine
+that offers it (Chromium and Firefox do) and not for one on this machine, where the bytes cost
+nothing and the deflate only delays the cloud; ``"always"`` deflates for every browser that
+offers it, ``"never"`` serves viser's uncompressed websocket (``serve --compress``). Measured in
 docs/annotator.md ("Performance"): 12 % fewer bytes a switch on the bench's 512x424 frame of
 random colours, half on real Kinect frames, for ~30-45 ms of CPU a switch on the event loop.
 """
@@ -23,6 +24,7 @@ from __future__ import annotations
 import asyncio
 import http
 import inspect
+import ipaddress
 import threading
 from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
@@ -100,18 +102,39 @@ def deflate_extension() -> Any:
                                           compress_settings={"level": DEFLATE_LEVEL, "memLevel": DEFLATE_MEM_LEVEL})
 
 
-def make_server(host: str, port: int, *, verbose: bool = False, hooks: Sequence[HttpHook] = (), compress: bool = True) -> Any:
+#: Who gets a deflated websocket: "remote" (browsers on other machines), "always", "never".
+COMPRESS_MODES = ("remote", "always", "never")
+
+
+def _peer_is_local(connection: Any) -> bool:
+    """Whether the websocket's other end is on this machine (a loopback address, IPv4-mapped too)."""
+    try:
+        ip = ipaddress.ip_address(str(connection.remote_address[0]).split("%")[0])
+    except (TypeError, ValueError, IndexError, AttributeError):
+        return False
+    mapped = getattr(ip, "ipv4_mapped", None)
+    return (mapped or ip).is_loopback
+
+
+def make_server(host: str, port: int, *, verbose: bool = False, hooks: Sequence[HttpHook] = (),
+                compress: str = "remote") -> Any:
     """A started ``viser.ViserServer`` on ``host:port`` (0 = a free port) whose HTTP requests
-    pass through ``hooks``, then the page hook, before viser answers them. ``compress``: the
-    websocket offers permessage-deflate (:func:`deflate_extension`; viser itself turns it off)."""
+    pass through ``hooks``, then the page hook, before viser answers them. ``compress`` (one of
+    :data:`COMPRESS_MODES`): which browsers that offer permessage-deflate get it
+    (:func:`deflate_extension`; viser itself turns it off)."""
     import viser
     import websockets.asyncio.server as ws_server
+
+    if compress not in COMPRESS_MODES:
+        raise AnnotatorError(f"compress: {compress!r} is not one of {', '.join(COMPRESS_MODES)}")
 
     chain = [*hooks, _page_hook]
     original = ws_server.serve
 
     def serve(handler: Any, *args: Any, process_request: Any = None, **kw: Any) -> Any:
         async def hooked(connection: Any, request: Any) -> Any:
+            if compress == "remote" and "Sec-WebSocket-Extensions" in request.headers and _peer_is_local(connection):
+                del request.headers["Sec-WebSocket-Extensions"]  # the handshake then accepts no deflate
             for hook in chain:
                 response = hook(connection, request)
                 if inspect.isawaitable(response):
@@ -123,7 +146,7 @@ def make_server(host: str, port: int, *, verbose: bool = False, hooks: Sequence[
             response = process_request(connection, request)
             return await response if inspect.isawaitable(response) else response
 
-        if compress:
+        if compress != "never":
             kw["extensions"] = [*(kw.get("extensions") or ()), deflate_extension()]
         return original(handler, *args, process_request=hooked, **kw)
 
