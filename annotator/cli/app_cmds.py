@@ -60,7 +60,7 @@ def serve(
         regenerate_cert: With --https: make a new self-signed certificate and key even if the kept pair is good (a damaged or mismatched pair is remade anyway).
         detect: A detector run (`annotator train-detector`): frames without ROIs open with its proposed ROIs (orange); one becomes an ROI of the store when you accept it (P), place the tool on it or save it; Delete dismisses it. With --suggest, a proposed ear also starts at the model's plane. Allowed in blind rounds (a proposal carries no plane).
         detect_threshold: The score (0-1) a detection needs to be proposed.
-        compress: Which browsers get a deflated websocket: `remote` (those on other machines: about half the bytes of a real Kinect frame, for ~30-45 ms of server CPU per switch), `always`, or `never`. A browser on this machine never gains from it.
+        compress: Which browsers get a deflated websocket: `remote` (those on other machines: about half the bytes of a real Kinect frame, for ~30-45 ms of server CPU per switch), `always` (also for a browser behind an SSH tunnel, which looks local), or `never`.
         https: Serve the VR page over https with a self-signed certificate (made once) so a headset on the network has the secure context WebXR needs; a Quest on USB can use `adb reverse` and plain http://localhost instead (docs/vr.md).
     """
     from annotator.app.labeling import LabelingApp
