@@ -1,6 +1,6 @@
 """Scale: the time and peak memory of every command that walks a store, on stores of growing
 size, and how they grow (targets: time exponent <= 1.1, memory exponent ~0; the labeling app's
-actions p90 <= 50 ms server-side at every size).
+actions p90 <= 50 ms server-side at every size, judged on CPU time).
 
     python benchmarks/bench_scale.py                          # make bench: 30 and 120 frames (a few minutes)
     python benchmarks/bench_scale.py --sizes 250 1000 4000    # by hand (an hour on a shared 2-core machine)
@@ -23,6 +23,16 @@ and for ``--workers`` runs the largest worker's too. Commands that write get a w
 copy whose label file was damaged (one byte flipped). The growth exponent between two sizes
 is log(t2/t1) / log(n2/n1) (1 = linear); ``app`` starts the labeling app (prefetch on, as
 ``serve``) with a websocket client in its own process and records server-side times.
+
+Every figure is judged on CPU time (user + system), the wall time is reported beside it: on a
+machine whose two cores are shared with other jobs, wall time measures the wait for a core as
+much as the command (a 600-frame export got 60 % of a core). For the app that is the CPU time
+of the thread that runs each action (``time.thread_time`` of the app's worker, p90 of each
+action); its wall p90 adds the wait for a core and, for a jump, for a neighbour frame the
+prefetch thread is reading. A time exponent is judged only where the smaller size ran
+>= 0.5 s CPU (fixed costs dominate below). ``--join`` reports on saved runs (``--save``, or
+the ``.partial.json`` it writes after each command) together, e.g. the sizes run at
+different times; every result keeps its UTC time and the load averages before and after it.
 """
 
 from __future__ import annotations
@@ -45,7 +55,11 @@ from _common import machine, rss_mib  # benchmarks/ is the script's folder, firs
 
 REPO = Path(__file__).resolve().parent.parent
 TIME_EXPONENT_MAX = 1.1
-RSS_EXPONENT_MAX = 0.25  # "~0": peak RSS may grow by at most n^0.25 (the label state itself grows)
+# "~0": the peak beyond the label states a command must hold (see label_state_mib) may grow by
+# at most n^0.1 (15 % over a 4x larger store); without `info` to size the state, the raw peak
+# by at most n^0.25 (the state itself grows)
+RSS_EXPONENT_MAX = 0.1
+RAW_RSS_EXPONENT_MAX = 0.25
 APP_P90_MS = 50.0
 MIN_JUDGED_CPU_S = 0.5  # a time exponent is judged only where the smaller size took this long
 ANNOTATOR, MODEL = "sim-expert", "bench"
@@ -335,10 +349,12 @@ def run_child(name: str, call: dict) -> dict:
             "kw": {k: ([str(x) for x in v] if isinstance(v, list) else str(v) if isinstance(v, Path) else v)
                    for k, v in call["kw"].items()}}
     env = {**os.environ, "PYTHONPATH": str(Path(__file__).parent) + os.pathsep + os.environ.get("PYTHONPATH", "")}
+    load = os.getloadavg()
     r = subprocess.run([sys.executable, __file__, "--child", json.dumps(spec)], capture_output=True, text=True, env=env)
     if r.returncode != 0:
         raise SystemExit(f"{name} failed:\n{r.stderr[-3000:]}")
-    return json.loads(r.stdout.strip().splitlines()[-1])
+    return {**json.loads(r.stdout.strip().splitlines()[-1]), "load_before": load, "load_after": os.getloadavg(),
+            "at_utc": time.strftime("%Y-%m-%d %H:%M:%S", time.gmtime())}
 
 
 # ---------------------------------------------------------------- the parent
@@ -358,7 +374,11 @@ def main() -> int:
     ap.add_argument("--base-animals", type=int, default=10, help="distinct synthetic animals the stores repeat")
     ap.add_argument("--json", action="store_true", help="print the results as JSON")
     ap.add_argument("--save", type=Path, help="also write the JSON results to this file")
+    ap.add_argument("--join", type=Path, nargs="+", metavar="JSON",
+                    help="run nothing: join these runs' --save files (or their .partial.json) and report on them")
     args = ap.parse_args()
+    if args.join:
+        return report_on(joined(args.join, args.only, args.skip), args)
     names = [n for n in (args.only or list(COMMANDS)) if n not in args.skip]
     sizes = sorted(set(args.sizes))
     args.cache.mkdir(parents=True, exist_ok=True)
@@ -379,7 +399,32 @@ def main() -> int:
             if args.save:  # what has run so far, should a long run be stopped
                 args.save.with_suffix(".partial.json").write_text(json.dumps(results, indent=1))
         shutil.rmtree(work, ignore_errors=True)
+    return report_on(results, args)
+
+
+def joined(files: list[Path], only: list[str] | None, skip: list[str]) -> dict[str, dict[int, dict]]:
+    """The per-command results of several runs (a later file's figure for a command and size
+    replaces an earlier one's)."""
+    results: dict[str, dict[int, dict]] = {}
+    for f in files:
+        data = json.loads(f.read_text())
+        if "rows" in data:
+            if "results" not in data:
+                raise SystemExit(f"{f}: a report without its results (join its .partial.json)")
+            data = data["results"]
+        for name, by_size in data.items():
+            if name in COMMANDS and (not only or name in only) and name not in skip:
+                results.setdefault(name, {}).update({int(n): r for n, r in by_size.items()})
+    return results
+
+
+def report_on(results: dict[str, dict[int, dict]], args: argparse.Namespace) -> int:
+    sizes = sorted({n for by_size in results.values() for n in by_size})
+    missing = [f"{name} on {n}" for name, by_size in results.items() for n in sizes if n not in by_size]
+    if missing:
+        raise SystemExit("no figures for " + ", ".join(missing) + " (leave those commands out with --skip)")
     report = summarize(results, sizes, args.workers)
+    report["results"] = results
     report["machine"] = machine()
     report["load_average"] = os.getloadavg()
     if args.save:
@@ -389,6 +434,20 @@ def main() -> int:
     else:
         print_report(report)
     return 0 if report["ok"] else 1
+
+
+def label_state_mib(results: dict, n: int) -> float | None:
+    """What holding an open store of ``n`` frames costs: ``info``'s peak above its RSS before
+    the call (``info`` opens the store and counts; ~16 KiB a frame of two ROIs, two references,
+    four labels). None where info did not run."""
+    r = results.get("info", {}).get(n)
+    return None if r is None else max(0.0, r["main_peak_rss_mib"] - r["rss_before_mib"])
+
+
+def states_held(name: str, workers: int) -> int:
+    """The label states a command must hold: every process that opens the store holds its
+    own (the ``--workers`` processes too); merge holds the merged store's beside its input's."""
+    return 1 + (name == "merge") + (workers if workers > 1 else 0)
 
 
 def summarize(results: dict, sizes: list[int], workers: int) -> dict:
@@ -404,51 +463,79 @@ def summarize(results: dict, sizes: list[int], workers: int) -> dict:
         pairs = range(len(sizes) - 1)
         row["time_exponent"] = [exponent(row["cpu_seconds"][i], row["cpu_seconds"][i + 1], sizes[i], sizes[i + 1]) for i in pairs]
         row["wall_exponent"] = [exponent(row["seconds"][i], row["seconds"][i + 1], sizes[i], sizes[i + 1]) for i in pairs]
-        row["rss_exponent"] = [exponent(row["peak_rss_mib"][i], row["peak_rss_mib"][i + 1], sizes[i], sizes[i + 1])
-                               for i in pairs]
+        row["raw_rss_exponent"] = [exponent(row["peak_rss_mib"][i], row["peak_rss_mib"][i + 1], sizes[i], sizes[i + 1])
+                                   for i in pairs]
+        states = [label_state_mib(results, n) for n in sizes]
+        row["states_held"] = [states_held(name, row["workers"])] * len(sizes)
+        row["label_state_mib"] = states
+        if all(st is not None for st in states):
+            row["beyond_states_mib"] = [p - k * st for p, k, st in zip(row["peak_rss_mib"], row["states_held"], states)]
+            row["rss_exponent"] = [exponent(row["beyond_states_mib"][i], row["beyond_states_mib"][i + 1], sizes[i],
+                                            sizes[i + 1]) for i in pairs]
+            rss_max = RSS_EXPONENT_MAX
+        else:
+            row["beyond_states_mib"] = None
+            row["rss_exponent"] = row["raw_rss_exponent"]
+            rss_max = RAW_RSS_EXPONENT_MAX
+        row["rss_exponent_max"] = rss_max
         row["cpu_ms_per_frame"] = [1000 * t / n for t, n in zip(row["cpu_seconds"], sizes)]
         row["judged"] = [row["cpu_seconds"][i] >= MIN_JUDGED_CPU_S for i in pairs]
         row["ok"] = all(e <= TIME_EXPONENT_MAX for e, j in zip(row["time_exponent"], row["judged"]) if j) and all(
-            e <= RSS_EXPONENT_MAX for e in row["rss_exponent"])
+            e <= rss_max for e in row["rss_exponent"])
         if name == "app":
             row["app"] = {n: {k: v for k, v in by_size[n].items() if k.endswith(("_ms", "_s")) and k != "seconds"}
                           for n in sizes}
             p90s = [v for n in sizes for k, v in by_size[n].items() if k.endswith("_cpu_p90_ms")]
             row["ok"] = bool(p90s) and all(p <= APP_P90_MS for p in p90s) and all(
-                e <= RSS_EXPONENT_MAX for e in row["rss_exponent"])  # the app's time is its actions', not a walk
+                e <= rss_max for e in row["rss_exponent"])  # the app's time is its actions', not a walk
         if len(sizes) > 1:
             big = sizes[-1]
             row["extrapolated_10000"] = {
                 "cpu_seconds": row["cpu_seconds"][-1] * (10000 / big) ** max(1.0, row["time_exponent"][-1]),
                 "seconds": row["seconds"][-1] * (10000 / big) ** max(1.0, row["wall_exponent"][-1]),
-                "peak_rss_mib": row["peak_rss_mib"][-1] * (10000 / big) ** max(0.0, row["rss_exponent"][-1]),
-                "how": f"from {sizes[-2]} and {big} frames with their exponent (at least 1 in time, 0 in memory)",
+                "peak_rss_mib": extrapolated_peak(row, big),
+                "how": f"from {sizes[-2]} and {big} frames with their exponent (at least 1 in time, 0 in memory "
+                       "beyond the label states, which grow in proportion)",
             }
             row["cpu_per_frame_ratio"] = row["cpu_ms_per_frame"][-1] / row["cpu_ms_per_frame"][0]
             row["wall_per_frame_ratio"] = (row["seconds"][-1] / big) / (row["seconds"][0] / sizes[0])
         ok = ok and row["ok"]
         rows.append(row)
-    return {"rows": rows, "ok": ok, "targets": {"time_exponent_max": TIME_EXPONENT_MAX,
-                                                "rss_exponent_max": RSS_EXPONENT_MAX, "app_p90_ms": APP_P90_MS}}
+    return {"rows": rows, "ok": ok, "targets": {"time_exponent_max": TIME_EXPONENT_MAX, "rss_exponent_max": RSS_EXPONENT_MAX,
+                                                "raw_rss_exponent_max": RAW_RSS_EXPONENT_MAX, "app_p90_ms": APP_P90_MS}}
+
+
+def extrapolated_peak(row: dict, big: int) -> float:
+    grow = (10000 / big) ** max(0.0, row["rss_exponent"][-1])
+    if row["beyond_states_mib"] is None:
+        return row["peak_rss_mib"][-1] * grow
+    held = row["states_held"][-1] * row["label_state_mib"][-1]
+    return row["beyond_states_mib"][-1] * grow + held * 10000 / big
 
 
 def print_report(report: dict) -> None:
     print(f"bench_scale on {report['machine']} (load average {', '.join(f'{x:.1f}' for x in report['load_average'])})")
     sizes = report["rows"][0]["sizes"]
     head = " | ".join(f"{n} frames: wall s / CPU s / peak MiB" for n in sizes)
-    print(f"| command | {head} | exponent: CPU time (wall) | peak RSS | 10,000 frames (extrapolated) | ok |")
-    print("|---" * (len(sizes) + 5) + "|")
+    print(f"| command | {head} | exponent: CPU time (wall) | label states held: peak beyond them, MiB | "
+          "exponent: peak beyond the states (raw peak) | 10,000 frames (extrapolated) | ok |")
+    print("|---" * (len(sizes) + 6) + "|")
     for r in report["rows"]:
         cells = " | ".join(f"{t:.2f} / {c:.2f} / {m:.0f}" + (f" ({w:.0f} the largest worker)" if w else "")
                            for t, c, m, w in zip(r["seconds"], r["cpu_seconds"], r["peak_rss_mib"], r["worker_peak_rss_mib"]))
         te = ", ".join(f"{e:.2f} ({w:.2f})" + ("" if j else "*")
                        for e, w, j in zip(r["time_exponent"], r["wall_exponent"], r["judged"]))
-        me = ", ".join(f"{e:.2f}" for e in r["rss_exponent"])
+        beyond = r["beyond_states_mib"]
+        held = f"{r['states_held'][-1]}: " + " / ".join(f"{b:.0f}" for b in beyond) if beyond else "-"
+        me = ", ".join(f"{e:.2f} ({w:.2f})" if beyond else f"- ({w:.2f})"
+                       for e, w in zip(r["rss_exponent"], r["raw_rss_exponent"]))
         ex = r.get("extrapolated_10000")
         ext = f"{ex['seconds']:.0f} s wall, {ex['cpu_seconds']:.0f} s CPU, {ex['peak_rss_mib']:.0f} MiB" if ex else "-"
         name = r["command"] + (f" ({r['workers']} workers)" if r["workers"] > 1 else "")
-        print(f"| {name} | {cells} | {te} | {me} | {ext} | {'yes' if r['ok'] else 'NO'} |")
-    print(f"* too short to judge (under {MIN_JUDGED_CPU_S} s CPU at the smaller size)")
+        print(f"| {name} | {cells} | {te} | {held} | {me} | {ext} | {'yes' if r['ok'] else 'NO'} |")
+    print(f"* too short to judge (under {MIN_JUDGED_CPU_S} s CPU at the smaller size). The label state: "
+          + ", ".join(f"{st:.1f} MiB on {n} frames" for st, n in zip(report["rows"][0]["label_state_mib"], sizes)
+                      if st is not None) + " (info's peak above its RSS before the call)")
     for r in report["rows"]:
         if "app" in r:
             acts = ("switch", "jump", "page", "filter", "seek")
