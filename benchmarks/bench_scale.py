@@ -70,8 +70,8 @@ COMMANDS: dict[str, tuple[str, tuple[str, ...]]] = {
     "export": ("cli", ("annotator.cli.model_cmds", "annotator.model.export", "h5py", "multiprocessing.pool")),
     "export-w": ("cli", ("annotator.cli.model_cmds", "annotator.model.export", "h5py", "multiprocessing.pool")),
     "export-labels": ("cli", ("annotator.cli.store_cmds", "annotator.store.row_export")),
-    "predict": ("cli", ("annotator.cli.model_cmds", "annotator.model.predict", "annotator.model.train", "torch", "tqdm")),
-    "predict-w": ("cli", ("annotator.cli.model_cmds", "annotator.model.predict", "annotator.model.train", "torch", "tqdm")),
+    "predict": ("cli", ("annotator.cli.detect_cmds", "annotator.model.predict", "annotator.model.train", "torch", "tqdm")),
+    "predict-w": ("cli", ("annotator.cli.detect_cmds", "annotator.model.predict", "annotator.model.train", "torch", "tqdm")),
     "suggest": ("api", ("annotator.model.suggest", "annotator.model.train", "torch")),
     "agreement": ("cli", ("annotator.cli.report_cmds", "annotator.compare", "annotator.figures")),
     "report": ("cli", ("annotator.cli.report_cmds", "annotator.report", "annotator.figures", "matplotlib.pyplot")),
@@ -209,7 +209,7 @@ def prepare(name: str, store: Path, work: Path, run: Path, base: Path, workers: 
         return {"fn": "annotator.cli.store_cmds:export_labels", "kw": {"store": store, "out": out / "labels.json"}}
     if name in ("predict", "predict-w"):
         copy = work_copy(store, work / "copy")
-        return {"fn": "annotator.cli.model_cmds:predict", "kw": {"run": run, "store": copy, "model_id": MODEL,
+        return {"fn": "annotator.cli.detect_cmds:predict", "kw": {"run": run, "store": copy, "model_id": MODEL,
                                                                "workers": workers if name == "predict-w" else 1}}
     if name == "suggest":
         return {"fn": "annotator.model.suggest:suggest", "kw": {"run_dir": run, "store": store}}
