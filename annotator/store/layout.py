@@ -313,7 +313,8 @@ def checkpoint_bytes(paths: StorePaths, state: StoreState, journal_gen: str, jou
         _write_table(f, "predictions", PRED_COLUMNS, [
             pred_to_dict(p) for by_roi in state.preds.values() for p in by_roi.values()
         ])
-        return frame_image(_image(f))
+        image = _image(f)
+    return frame_image(image)  # after the in-memory file is closed: two copies of the image at once, not three
 
 
 def write_checkpoint(paths: StorePaths, state: StoreState, journal_gen: str, journal_offset: int, next_gen: str,
