@@ -486,6 +486,8 @@ def summarize(results: dict, sizes: list[int], workers: int) -> dict:
             row["app"] = {n: {k: v for k, v in by_size[n].items() if k.endswith(("_ms", "_s")) and k != "seconds"}
                           for n in sizes}
             p90s = [v for n in sizes for k, v in by_size[n].items() if k.endswith("_cpu_p90_ms")]
+            row["app_over"] = [f"{k[:-len('_cpu_p90_ms')]} {v:.1f} ms on {n} frames" for n in sizes
+                               for k, v in by_size[n].items() if k.endswith("_cpu_p90_ms") and v > APP_P90_MS]
             row["ok"] = bool(p90s) and all(p <= APP_P90_MS for p in p90s) and all(
                 e <= rss_max for e in row["rss_exponent"])  # the app's time is its actions', not a walk
         if len(sizes) > 1:
@@ -546,6 +548,8 @@ def print_report(report: dict) -> None:
                                    f"({v.get(a + '_cpu_median_ms', math.nan):.1f} / {v.get(a + '_cpu_p90_ms', math.nan):.1f})"
                                    for a in acts)
                 print(f"| {n} frames | {cells} | {v.get('startup_s', math.nan):.2f} | {v.get('first_frame_ms', math.nan):.0f} |")
+            if r["app_over"]:
+                print(f"CPU p90 over {APP_P90_MS:.0f} ms: " + ", ".join(r["app_over"]))
 
 
 if __name__ == "__main__":

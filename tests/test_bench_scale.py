@@ -65,7 +65,8 @@ def test_the_app_is_judged_on_its_actions_cpu_p90_not_wall():
         return {n: fig(5, 90.0 + st, startup_s=0.3, **acts) for n, st in ((1000, 20.0), (4000, 80.0))}
 
     assert row(bs.summarize({"info": info(), "app": app(42.0)}, SIZES, workers=1), "app")["ok"]
-    assert not row(bs.summarize({"info": info(), "app": app(51.0)}, SIZES, workers=1), "app")["ok"]
+    over = row(bs.summarize({"info": info(), "app": app(51.0)}, SIZES, workers=1), "app")
+    assert not over["ok"] and over["app_over"][0] == "switch 51.0 ms on 1000 frames"
 
 
 def test_join_takes_the_later_run_of_a_command_and_size(tmp_path):
