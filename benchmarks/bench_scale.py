@@ -3,7 +3,9 @@ size, and how they grow (targets: time exponent <= 1.1, memory exponent ~0; the 
 actions p90 <= 50 ms server-side at every size, judged on CPU time).
 
     python benchmarks/bench_scale.py                          # make bench: 30 and 120 frames (a few minutes)
-    python benchmarks/bench_scale.py --sizes 250 1000 4000    # by hand (an hour on a shared 2-core machine)
+    python benchmarks/bench_scale.py --sizes 250 1000 4000 --cache DIR --skip predict   # by hand: ~40 min
+                                                   # on a shared 2-core machine, the 1 GB of stores made first
+    python benchmarks/bench_scale.py --join A.json B.json     # runs saved with --save, reported together
     python benchmarks/bench_scale.py --sizes 60 600 --only export export-w   # the export target
 
 Stores (generated once into ``--cache``, default ``runs/bench_scale``, git-ignored, and reused):
@@ -535,7 +537,7 @@ def print_report(report: dict) -> None:
         ext = f"{ex['seconds']:.0f} s wall, {ex['cpu_seconds']:.0f} s CPU, {ex['peak_rss_mib']:.0f} MiB" if ex else "-"
         name = r["command"] + (f" ({r['workers']} workers)" if r["workers"] > 1 else "")
         print(f"| {name} | {cells} | {te} | {held} | {me} | {ext} | {'yes' if r['ok'] else 'NO'} |")
-    print(f"* too short to judge (under {MIN_JUDGED_CPU_S} s CPU at the smaller size). The label state: "
+    print(f"\n* too short to judge (under {MIN_JUDGED_CPU_S} s CPU at the smaller size). The label state: "
           + ", ".join(f"{st:.1f} MiB on {n} frames" for st, n in zip(report["rows"][0]["label_state_mib"], sizes)
                       if st is not None) + " (info's peak above its RSS before the call)")
     for r in report["rows"]:
@@ -549,7 +551,7 @@ def print_report(report: dict) -> None:
                                    for a in acts)
                 print(f"| {n} frames | {cells} | {v.get('startup_s', math.nan):.2f} | {v.get('first_frame_ms', math.nan):.0f} |")
             if r["app_over"]:
-                print(f"CPU p90 over {APP_P90_MS:.0f} ms: " + ", ".join(r["app_over"]))
+                print(f"\nCPU p90 over {APP_P90_MS:.0f} ms: " + ", ".join(r["app_over"]))
 
 
 if __name__ == "__main__":
