@@ -14,7 +14,7 @@ PORT ?= 8080
 TEST_JOBS ?= 2
 ANNOTATOR ?= demo
 
-.PHONY: install demo test bench chromium sample detector clean vr
+.PHONY: install demo test bench chromium sample detector detector-negatives clean vr
 
 $(STAMP): pyproject.toml Makefile
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -78,6 +78,18 @@ detector: $(STAMP)
 	$(BIN)/annotator synth --preset none --n-animals 40 --partial-ears 20 --out runs/detector-data/train40.h5 --overwrite
 	$(BIN)/annotator train-detector runs/detector-data/train40.h5 --out $(DETECTOR) --rois references --seed 2 --overwrite
 	rm -f $(DETECTOR)/loss.png
+
+# Real organized frames without ears (datasets/detector-negatives.txt): "train" ones for the
+# detector's --negatives, "val" ones to choose a recipe on (benchmarks/detect_val.py --empty).
+# By hand, never in CI (it reaches github.com, and the tests never need the frames): into
+# $(NEG_DIR)/train and $(NEG_DIR)/val, checked against their sha256.
+NEG_DIR := runs/detector-data/negatives
+NEG_LIST := datasets/detector-negatives.txt
+detector-negatives:
+	mkdir -p $(NEG_DIR)/train $(NEG_DIR)/val
+	@awk '!/^#/' $(NEG_LIST) | while read -r sum set name url; do \
+	  test -f $(NEG_DIR)/$$set/$$name || curl -fsSL -o $(NEG_DIR)/$$set/$$name "$$url" || exit 1; \
+	  echo "$$sum  $(NEG_DIR)/$$set/$$name"; done | sha256sum -c --quiet --strict
 
 clean:
 	rm -rf $(VENV) .pytest_cache build *.egg-info
