@@ -79,8 +79,9 @@ detector: $(STAMP)
 	$(BIN)/annotator train-detector runs/detector-data/train40.h5 --out $(DETECTOR) --rois references --seed 2 --overwrite
 	rm -f $(DETECTOR)/loss.png
 
-# Real organized frames without ears (datasets/detector-negatives.txt): "train" ones for the
-# detector's --negatives, "val" ones to choose a recipe on (benchmarks/detect_val.py --empty).
+# Real organized frames without ears (datasets/detector-negatives.txt): "train" ones for
+# train-detector --negatives, "val" ones to choose a recipe on (benchmarks/detect_val.py --empty);
+# tried and not kept (docs/detector.md, "Real frames without ears").
 # By hand, never in CI (it reaches github.com, and the tests never need the frames): into
 # $(NEG_DIR)/train and $(NEG_DIR)/val, checked against their sha256.
 NEG_DIR := runs/detector-data/negatives
