@@ -36,11 +36,12 @@ def local_host(host: str) -> str:
 
 
 def is_loopback_address(host: str) -> bool:
-    """True for ``localhost`` and any loopback IP address (127.0.0.0/8, ::1): a bind that no other
-    machine can reach, whatever its name."""
+    """True for ``localhost`` and any loopback IP address (127.0.0.0/8, ::1, IPv4-mapped too): a
+    bind that no other machine can reach, or a peer on this machine, whatever its name."""
     if host.lower() == LOCALHOST:
         return True
     try:
-        return ipaddress.ip_address(host).is_loopback
+        ip = ipaddress.ip_address(host.split("%")[0])
     except ValueError:
         return False
+    return (getattr(ip, "ipv4_mapped", None) or ip).is_loopback

@@ -24,13 +24,12 @@ from __future__ import annotations
 import asyncio
 import http
 import inspect
-import ipaddress
 import threading
 from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Callable, Protocol, Sequence
 
-from annotator.app.web.hosts import local_host
+from annotator.app.web.hosts import is_loopback_address, local_host
 from annotator.errors import AnnotatorError
 
 __all__ = [
@@ -107,13 +106,11 @@ COMPRESS_MODES = ("remote", "always", "never")
 
 
 def _peer_is_local(connection: Any) -> bool:
-    """Whether the websocket's other end is on this machine (a loopback address, IPv4-mapped too)."""
+    """Whether the websocket's other end is on this machine (a loopback address)."""
     try:
-        ip = ipaddress.ip_address(str(connection.remote_address[0]).split("%")[0])
-    except (TypeError, ValueError, IndexError, AttributeError):
+        return is_loopback_address(str(connection.remote_address[0]))
+    except (TypeError, IndexError, AttributeError):
         return False
-    mapped = getattr(ip, "ipv4_mapped", None)
-    return (mapped or ip).is_loopback
 
 
 def make_server(host: str, port: int, *, verbose: bool = False, hooks: Sequence[HttpHook] = (),
