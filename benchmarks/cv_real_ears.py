@@ -1,11 +1,11 @@
 """5-fold cross-validation on the 70 real ears, all through the CLI, with the default recipe.
 
     python benchmarks/cv_real_ears.py [--work runs/cv_real_ears] [--folds 5] [--seeds 0 1] [--jobs 2]
-                                      [--json] [-- EXTRA TRAIN ARGS]
+                                      [--split-seed 0] [--json] [-- EXTRA TRAIN ARGS]
 
 Steps (each an ``annotator`` command, run with ``nice``):
   annotator import ../shared/data/real_ears --store WORK/real_ears.h5 --annotator expert
-  annotator export WORK/real_ears.h5 --out WORK/foldK.h5 --folds 5 --fold K      (K = 0..4)
+  annotator export WORK/real_ears.h5 --out WORK/foldK.h5 --folds 5 --fold K --seed A   (K = 0..4)
   annotator train WORK/foldK.h5 --out WORK/seedS/foldK --seed S                   (timed; --jobs at a time)
   annotator evaluate WORK/seedS/foldK WORK/foldK.h5 --json --split test --per-sample WORK/seedS/foldK/test.csv
 Prints one row per fold and seed, each seed's pooled test error over all 70 ears (n-weighted
@@ -13,6 +13,8 @@ means; the pooled std from the folds' means and stds), the spread over folds and
 the position error consists of (along nz: the distance of the predicted P0 from the labelled
 plane; in the plane), the hardest ears, and the mean-plane baseline. Exits 1 when a seed's
 pooled error misses 0.0065 m / 4.5 degrees or a fold's training took more than 10 minutes.
+``--split-seed A`` is the fold assignment (export's ``--seed``: which ears go to which fold, and
+the points sampled per crop); repeated CV runs several assignments, each in its own ``--work``.
 """
 
 from __future__ import annotations
@@ -82,6 +84,7 @@ def main() -> int:
     ap.add_argument("--only", type=int, nargs="*", default=None, help="run only these folds")
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1], help="training seeds (default 0 1)")
     ap.add_argument("--jobs", type=int, default=2, help="trainings at a time (each one thread)")
+    ap.add_argument("--split-seed", type=int, default=0, help="the fold assignment (export --seed); one --work each")
     ap.add_argument("--worst", type=int, default=8, help="list this many hardest ears")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("train_args", nargs="*", help="extra `annotator train` arguments (after --)")
@@ -94,7 +97,8 @@ def main() -> int:
     trainsets = {}
     for k in folds:
         trainsets[k] = a.work / f"fold{k}.h5"
-        run(["export", str(store), "--out", str(trainsets[k]), "--folds", str(a.folds), "--fold", str(k)])
+        run(["export", str(store), "--out", str(trainsets[k]), "--folds", str(a.folds), "--fold", str(k),
+             "--seed", str(a.split_seed)])
 
     def job(seed_fold: tuple[int, int]) -> dict:
         seed, k = seed_fold
@@ -137,7 +141,7 @@ def main() -> int:
     for r in rows:
         del r["samples"]
     result = {"folds": rows, "seeds": seeds, "over_seeds": over, "hardest_ears": worst, "mean_plane_baseline": base,
-              "train_args": a.train_args, "target": TARGET, "pass": ok}
+              "train_args": a.train_args, "split_seed": a.split_seed, "target": TARGET, "pass": ok}
     if a.json:
         print(json.dumps(result, indent=2))
         return 0 if ok else 1
