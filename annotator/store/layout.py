@@ -224,18 +224,28 @@ def _open_image(image: bytes) -> h5py.File:
     return h5py.File(h5py.h5f.open_file_image(image), "r")
 
 
+def _copy_replace(src: Path, dst: Path) -> None:
+    """Make ``dst`` a copy of ``src`` (own inode and blocks), atomically: copied in pieces to a
+    ``.tmp`` sibling (no second copy of a label file in memory), fsynced, renamed over ``dst``."""
+    tmp = dst.with_name(dst.name + ".tmp")
+    try:
+        shutil.copyfile(src, tmp)
+        fsync_path(tmp)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    os.replace(tmp, dst)
+
+
 def _link_replace(src: Path, dst: Path) -> None:
     """Make ``dst`` a hard link to ``src`` (a copy where links are not supported), atomically."""
     tmp = dst.with_name(dst.name + ".tmp")
-    try:
-        tmp.unlink()
-    except FileNotFoundError:
-        pass
+    tmp.unlink(missing_ok=True)
     try:
         os.link(src, tmp)
     except OSError:
-        shutil.copyfile(src, tmp)
-        fsync_path(tmp)
+        _copy_replace(src, dst)
+        return
     os.replace(tmp, dst)
 
 
@@ -266,16 +276,8 @@ def keep_copies(paths: StorePaths) -> None:
     ``S.h5.prev`` (a copied store), so that no label file is ever the only one."""
     read_verified(paths.label, "label file")
     for src, dst in ((paths.label, paths.prev), (paths.journal, paths.journal_prev)):
-        if not src.exists():
-            continue
-        tmp = dst.with_name(dst.name + ".tmp")
-        try:
-            shutil.copyfile(src, tmp)  # in pieces: not a second copy of the label file in memory
-            fsync_path(tmp)
-        except BaseException:
-            tmp.unlink(missing_ok=True)
-            raise
-        os.replace(tmp, dst)
+        if src.exists():
+            _copy_replace(src, dst)
     fsync_path(paths.label.parent)
 
 
