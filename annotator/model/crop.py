@@ -125,8 +125,9 @@ class Crop:
 def bbox_center(points: np.ndarray) -> np.ndarray:
     """Centre (3,) float64 of the axis-aligned bounding box of (N,3) finite points."""
     p = np.asarray(points)
-    lo = p.min(axis=0).astype(np.float64)
-    hi = p.max(axis=0).astype(np.float64)
+    # column by column: numpy's axis-0 reduction of an (N, 3) array is ~10x slower
+    lo = np.array([p[:, k].min() for k in range(3)], dtype=np.float64)
+    hi = np.array([p[:, k].max() for k in range(3)], dtype=np.float64)
     return 0.5 * (lo + hi)
 
 
@@ -168,9 +169,9 @@ def sphere_points(points: np.ndarray, center: np.ndarray, radius: float) -> np.n
     p = np.asarray(points, dtype=np.float32).reshape(-1, 3)
     c = np.asarray(center, dtype=np.float32).reshape(3)
     d = p - c
-    d2 = np.einsum("ij,ij->i", d, d)
+    d2 = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2]
     keep = d2 <= np.float32(radius * radius)  # NaN compares False: invalid points drop out
-    return p[keep]
+    return np.compress(keep, p, axis=0)
 
 
 def farthest_point_sample(points: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarray:
