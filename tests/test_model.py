@@ -24,18 +24,19 @@ TINY = dict(mlp=(16, 16, 32), fc=(32, 16), dropout=0.0)
 pytestmark = pytest.mark.numerics
 
 
-def _trained_like(arch: str, seed: int = 0, p0_head: str = "fc", mirror_mean: bool = False):
+def _trained_like(arch: str, seed: int = 0, p0_head: str = "fc", mirror_mean: bool = False, members: int = 1):
     """A tiny net with non-trivial batch-norm statistics (a few train-mode passes) and, for the
     vote head, non-zero vote weights (it starts at the centroid)."""
     torch.manual_seed(seed)
-    net = build_network(NetConfig(arch=arch, p0_head=p0_head, mirror_mean=mirror_mean, **TINY))
+    net = build_network(NetConfig(arch=arch, p0_head=p0_head, mirror_mean=mirror_mean, members=members, **TINY))
     net.train()
     with torch.no_grad():
         for _ in range(3):
             net(torch.randn(8, 64, 3) * 0.05 + 0.01)
         if p0_head == "vote":
-            net.vote_p.out.weight.normal_(0.0, 0.3)
-            net.vote_p.out.bias.normal_(0.0, 0.3)
+            for part in (net.parts if members > 1 else [net]):
+                part.vote_p.out.weight.normal_(0.0, 0.3)
+                part.vote_p.out.bias.normal_(0.0, 0.3)
     return net.eval()
 
 
@@ -204,6 +205,43 @@ def test_mirror_mean_makes_the_network_mirror_equivariant(p0_head):
         plain, plain_m = net(x), net(x * m)
     np.testing.assert_allclose(out.numpy(), (0.5 * (plain + plain_m * m.repeat(2))).numpy(), atol=1e-6)
     assert not np.allclose(plain.numpy(), out.numpy(), atol=1e-3)  # the plain network is not equivariant
+
+
+@pytest.mark.parametrize("mirror_mean", [False, True])
+def test_members_each_see_their_own_share_of_the_points_and_are_averaged(mirror_mean):
+    """members=2: member k on points k, k + 2, ...; in eval mode the mean of the two, the second
+    on its share mirrored (and mirrored back) with mirror_mean; in train mode each member's own
+    rows (their losses are their own). Fused inference and ONNX Runtime give the same numbers."""
+    net = _trained_like("full", seed=6, p0_head="vote", mirror_mean=mirror_mean, members=2)
+    a, b = net.parts
+    assert a.config.members == b.config.members == 1 and not a.config.mirror_mean
+    assert not torch.equal(a.fc_n[0].weight, b.fc_n[0].weight)  # each member its own initial weights
+    x = torch.randn(2, 129, 3) * 0.05  # an odd count: shares of 65 and 64 points
+    m = torch.tensor([-1.0, 1.0, 1.0])
+    with torch.no_grad():
+        ref_b = b(x[:, 1::2] * m) * m.repeat(2) if mirror_mean else b(x[:, 1::2])
+        np.testing.assert_allclose(net(x).numpy(), (0.5 * (a(x[:, 0::2]) + ref_b)).numpy(), atol=1e-6)
+        net.train()
+        rows = net(x)
+        net.eval()
+    assert rows.shape == (4, 6)
+    with torch.no_grad():
+        a.train(), b.train()
+        np.testing.assert_allclose(rows[:2].numpy(), a(x[:, 0::2]).numpy(), atol=1e-6)
+        np.testing.assert_allclose(rows[2:].numpy(), b(x[:, 1::2]).numpy(), atol=1e-6)
+    fused = FusedPlaneNet(net, 129)
+    pts = x[0].numpy()
+    np.testing.assert_allclose(fused.predict(pts), net.predict(x[:1])[0].numpy(), atol=2e-5)
+
+
+def test_members_export_to_onnx(tmp_path):
+    net = _trained_like("full", seed=7, p0_head="vote", mirror_mean=True, members=2)
+    ort = OrtPlaneNet(export_onnx(net, tmp_path / "m.onnx", 128))
+    fused = FusedPlaneNet(net, 128)
+    x = np.random.default_rng(1).normal(scale=0.05, size=(128, 3)).astype(np.float32)
+    np.testing.assert_allclose(ort.predict(x), fused.predict(x), atol=2e-5)
+    with pytest.raises(ValueError, match="members 0 is not a positive number"):
+        NetConfig(members=0)
 
 
 def test_window_crop_equals_a_full_scan():

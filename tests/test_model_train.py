@@ -148,6 +148,24 @@ def test_p0_jitter_trains_each_branch_as_a_run_with_that_jitter(tmp_path):
     assert net.config.arch == "full"
 
 
+def test_a_run_of_two_members_trains_both_on_their_own_shares(tmp_path):
+    """members=2: both members learn (each moves from its initial weights), the run is seeded,
+    and the checkpoint loads back as the same ensemble."""
+    ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
+    cfg = TrainConfig(net=tiny(p0_head="vote", members=2), epochs=2, batch_size=4)
+    a = train(ts_path, tmp_path / "a", cfg, progress=False)
+    assert train(ts_path, tmp_path / "b", cfg, progress=False)["param_checksum"] == a["param_checksum"]
+    torch.manual_seed(cfg.seed)
+    init = build_network(cfg.net_dict(0.15))
+    net, _ = load_model(tmp_path / "a", "last")
+    assert net.config.members == 2 and net.config.mirror_mean
+    for k in range(2):
+        assert not torch.equal(net.parts[k].fc_n[0].weight, init.parts[k].fc_n[0].weight), k
+        assert not torch.equal(net.parts[k].feat_p.mlp[0].weight, init.parts[k].feat_p.mlp[0].weight), k
+    x = torch.randn(1, 64, 3) * 0.05
+    assert torch.isfinite(net.predict(x)).all()
+
+
 def test_init_from_and_resume_refuse_another_network(tmp_path):
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
     train(ts_path, tmp_path / "a", TrainConfig(net=tiny(p0_head="vote"), epochs=2, batch_size=4), progress=False)
@@ -160,6 +178,9 @@ def test_init_from_and_resume_refuse_another_network(tmp_path):
         assert torch.equal(pa, pb), name
     with pytest.raises(TrainError, match=r"different network \(p0_head vote there, fc here\)"):
         train(ts_path, tmp_path / "c", TrainConfig(net=tiny(p0_head="fc"), epochs=1, batch_size=4,
+                                                   init_from=str(tmp_path / "a")), progress=False)
+    with pytest.raises(TrainError, match=r"different network \(members 1 there, 2 here\)"):
+        train(ts_path, tmp_path / "m", TrainConfig(net=tiny(p0_head="vote", members=2), epochs=1, batch_size=4,
                                                    init_from=str(tmp_path / "a")), progress=False)
     # resuming a run with another head (e.g. an old FC run under the new default) says so too
     before = (tmp_path / "a" / "last.pt").read_bytes()

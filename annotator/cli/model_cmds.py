@@ -92,6 +92,7 @@ def train(
     fc: tuple[int, ...] = _RECIPE.net.fc,
     p0_head: Literal["vote", "fc"] = _RECIPE.net.p0_head,
     dropout: float = _RECIPE.net.dropout,
+    members: int = _RECIPE.net.members,
     seed: int = _RECIPE.seed,
     device: str = _RECIPE.device,
     threads: int = _RECIPE.threads,
@@ -126,6 +127,9 @@ def train(
         p0_head: How P0 comes out: vote (a softmax-weighted mean of per-point votes; 21-43 %
             lower position error here, see docs/model.md) or fc (the paper's linear output).
         dropout: Dropout after the last FC layer of each branch (0 to 1).
+        members: Networks in the run, each on its own share of the crop's points (1 / members
+            of them), averaged at inference, odd ones on the mirrored share: an ensemble at the
+            cost of one network on the whole crop.
         seed: Seed of initialisation, order and augmentation.
         device: cpu, cuda or cuda:N.
         threads: torch threads (0: one, best on a shared 2-core machine).
@@ -139,7 +143,7 @@ def train(
 
     try:
         net = NetConfig.recipe(arch=arch, fc=fc, dropout=dropout, p0_head=p0_head,
-                               mirror_mean=not no_mirror_mean).with_width(width)
+                               mirror_mean=not no_mirror_mean, members=members).with_width(width)
     except ValueError as exc:  # a bad width, head or dropout
         raise TrainError(f"network settings: {exc}") from exc
     cfg = TrainConfig(net=net, epochs=epochs, batch_size=batch_size, lr=lr, warmup_epochs=warmup_epochs,

@@ -69,6 +69,17 @@ class FusedPlaneNet:
         set_threads(threads)
         cfg = model.config
         self.arch, self.n_points, self.scale = cfg.arch, n_points, float(cfg.scale)
+        self.parts = None
+        if cfg.members > 1:
+            # an ensemble: member k on points k, k + K, ... (odd ones mirrored with mirror_mean)
+            k_all = cfg.members
+            self.parts = [FusedPlaneNet(part, len(range(k, n_points, k_all)), threads)
+                          for k, part in enumerate(model.parts)]
+            self.flips = [bool(cfg.mirror_mean) and k % 2 == 1 for k in range(k_all)]
+            from annotator.model.data import MIRROR
+
+            self._mirror_np = np.asarray(MIRROR, dtype=np.float32)
+            return
 
         def feat(f):
             layers = [fuse_affine(c, b) for c, b in _seq_pairs(f.mlp)]
@@ -131,6 +142,8 @@ class FusedPlaneNet:
         """(n_points, 3) float32 metres, crop frame -> (6,) ``[P0 m, nz (unnormalised)]``."""
         import torch
 
+        if self.parts is not None:
+            return self._members_raw(points)
         n, c = self.n_points, self.copies
         with torch.inference_mode():
             self._x[:n].copy_(torch.from_numpy(np.asarray(points, dtype=np.float32)))
@@ -164,6 +177,18 @@ class FusedPlaneNet:
             r[1, [0, 3]] *= -1
             return (0.5 * (r[0] + r[1])).astype(np.float32)
 
+    def _members_raw(self, points: np.ndarray) -> np.ndarray:
+        pts = np.asarray(points, dtype=np.float32)
+        k_all = len(self.parts)
+        acc = np.zeros(6)
+        for k, (part, flip) in enumerate(zip(self.parts, self.flips)):
+            x = pts[k::k_all] * self._mirror_np if flip else pts[k::k_all]
+            r = part.forward_raw(x).astype(np.float64)
+            if flip:
+                r[[0, 3]] *= -1
+            acc += r
+        return (acc / k_all).astype(np.float32)
+
     def _p0_into(self, h, local) -> None:
         """P0 (metres) from the P0 branch's FC output ``h`` (c, F) and point features ``local``."""
         import torch
@@ -194,6 +219,23 @@ class FusedPlaneNet:
         from torch import nn
 
         fused = self
+        if self.parts is not None:
+            subs, flips = [p.as_module() for p in self.parts], list(self.flips)
+
+            class _E(nn.Module):
+                def __init__(self) -> None:
+                    super().__init__()
+                    self.subs = nn.ModuleList(subs)
+
+                def forward(self, x):
+                    m = torch.tensor(fused._mirror_np.tolist() * 2)
+                    k_all, outs = len(self.subs), []
+                    for k, (sub, flip) in enumerate(zip(self.subs, flips)):
+                        xk = x[:, k::k_all]
+                        outs.append(sub(xk * m[:3]) * m if flip else sub(xk))
+                    return torch.stack(outs).mean(dim=0)
+
+            return _E().eval()
 
         class _M(nn.Module):
             def __init__(self) -> None:

@@ -22,7 +22,9 @@ P0_HEADS = ("fc", "vote")
 @dataclass
 class NetConfig:
     """Network shape. ``mlp``: per-point layer widths; ``fc``: fully connected widths;
-    ``scale``: the input scale in metres (a run sets it to its training set's crop radius)."""
+    ``scale``: the input scale in metres (a run sets it to its training set's crop radius);
+    ``members``: networks of this shape, each on its own share of the crop's points, averaged
+    (:class:`annotator.model.network.PlaneNet`)."""
 
     arch: str = "full"
     mlp: tuple[int, ...] = (64, 64, 64, 128, 1024)
@@ -31,6 +33,7 @@ class NetConfig:
     scale: float = DEFAULT_RADIUS_M
     p0_head: str = "fc"
     mirror_mean: bool = False
+    members: int = 1
 
     def __post_init__(self) -> None:
         if self.arch not in ARCHS:
@@ -39,6 +42,9 @@ class NetConfig:
             raise ValueError(f"unknown p0_head {self.p0_head!r}; choose one of {', '.join(P0_HEADS)}")
         if not 0.0 <= self.dropout < 1.0:
             raise ValueError(f"dropout {self.dropout} is not in [0, 1)")
+        if int(self.members) < 1:
+            raise ValueError(f"members {self.members} is not a positive number of networks")
+        self.members = int(self.members)
         self.mlp = tuple(int(w) for w in self.mlp)
         self.fc = tuple(int(w) for w in self.fc)
         if not self.mlp or not self.fc or min(self.mlp + self.fc) < 1:

@@ -246,7 +246,7 @@ def crop_spec_of(path: str | Path):
 
 def _check_same_network(theirs, ours, what: str) -> None:
     """TrainError naming the differences when two NetConfigs do not share one weight layout."""
-    keys = ("arch", "mlp", "fc", "p0_head")
+    keys = ("arch", "mlp", "fc", "p0_head", "members")
     a, b = theirs.as_dict(), ours.as_dict()
     diff = [f"{k} {a[k]} there, {b[k]} here" for k in keys if a[k] != b[k]]
     if diff:
@@ -411,6 +411,8 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
                 pts_p, lab_p = ts.batch(mine, rng_p, aug_p)
                 raw = ddp(torch.from_numpy(pts).to(device), p0_points=torch.from_numpy(pts_p).to(device))
                 lab = np.concatenate([lab_p[:, :3], lab[:, 3:]], axis=1)
+            if model.config.members > 1:  # each member's rows, each on its own loss
+                lab = np.tile(lab, (model.config.members, 1))
             loss = plane_loss(raw, torch.from_numpy(lab).to(device), scale, cfg.nz_weight, cfg.p0_loss, cfg.nz_loss)
             opt.zero_grad(set_to_none=True)
             loss.backward()
