@@ -40,6 +40,8 @@ def main() -> int:
     ap.add_argument("--no-mirror-mean", action="store_true", help="time a single pass (no mean with the mirror)")
     ap.add_argument("--width", type=int, default=None, help="untrained net with this last point-layer width (1024 = the paper)")
     ap.add_argument("--fc", type=int, nargs="+", default=None, help="with --width: FC widths (paper: 512 256)")
+    ap.add_argument("--precision", choices=["auto", "float32", "bfloat16"], default="auto",
+                    help="the fused network's per-point layers (auto: bfloat16 where the CPU has it, as predict)")
     ap.add_argument("--members", type=int, default=None, help="untrained net of this many members (NetConfig.members)")
     ap.add_argument("--peer", type=Path, default=None, metavar="GIT_DIR",
                     help="also time the paper authors' forward (../shared/tools/peer_forward.py GIT_DIR: a fetched"
@@ -80,7 +82,7 @@ def main() -> int:
         model.config.mirror_mean = False
     n = spec.n_points
     if a.backend == "torch":
-        net = FusedPlaneNet(model, n, a.threads)
+        net = FusedPlaneNet(model, n, a.threads, a.precision)
     elif a.backend == "onnx":
         path = Path(tempfile.mkdtemp()) / "model.onnx"
         export_onnx(model, path, n)
@@ -121,7 +123,7 @@ def main() -> int:
     res = {"median_ms": float(np.median(times)), "p90_ms": float(np.percentile(times, 90)), "points": n,
            "arch": f"{cfg.arch} mlp={list(cfg.mlp)} fc={list(cfg.fc)} p0_head={cfg.p0_head} mirror_mean={cfg.mirror_mean}"
                    f" members={cfg.members}",
-           "backend": a.backend,
+           "backend": a.backend, "precision": getattr(net, "precision", "float32"),
            "threads": torch.get_num_threads(), "frame": "512x424", "model": source}
     if peer:
         res.update(peer_forward_ms=peer, peer_median_ms=float(np.median(peer)),
@@ -129,7 +131,7 @@ def main() -> int:
     if a.json:
         print(json.dumps(res))
     else:
-        print(f"crop + sample + forward, one ear, batch 1 ({a.backend}, {res['threads']} threads, {res['arch']}):"
+        print(f"crop + sample + forward, one ear, batch 1 ({a.backend} {res['precision']}, {res['threads']} threads, {res['arch']}):"
               f" median {res['median_ms']:.2f} ms, p90 {res['p90_ms']:.2f} ms  [{source}]")
         if peer:
             print(f"the paper authors' forward alone (peer_forward.py, {len(peer)} runs: "

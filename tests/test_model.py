@@ -208,30 +208,38 @@ def test_mirror_mean_makes_the_network_mirror_equivariant(p0_head):
 
 
 @pytest.mark.parametrize("mirror_mean", [False, True])
-def test_members_each_see_their_own_share_of_the_points_and_are_averaged(mirror_mean):
-    """members=2: member k on points k, k + 2, ...; in eval mode the mean of the two, the second
-    on its share mirrored (and mirrored back) with mirror_mean; in train mode each member's own
-    rows (their losses are their own). Fused inference and ONNX Runtime give the same numbers."""
+def test_members_predict_the_mean_of_their_predictions(mirror_mean):
+    """members=2: the raw output is the mean of the two networks' (each with its own mirror mean
+    where mirror_mean); fused inference gives the same numbers."""
     net = _trained_like("full", seed=6, p0_head="vote", mirror_mean=mirror_mean, members=2)
     a, b = net.parts
-    assert a.config.members == b.config.members == 1 and not a.config.mirror_mean
+    assert a.config.members == b.config.members == 1 and a.config.mirror_mean == mirror_mean
     assert not torch.equal(a.fc_n[0].weight, b.fc_n[0].weight)  # each member its own initial weights
-    x = torch.randn(2, 129, 3) * 0.05  # an odd count: shares of 65 and 64 points
-    m = torch.tensor([-1.0, 1.0, 1.0])
+    x = torch.randn(2, 128, 3) * 0.05
     with torch.no_grad():
-        ref_b = b(x[:, 1::2] * m) * m.repeat(2) if mirror_mean else b(x[:, 1::2])
-        np.testing.assert_allclose(net(x).numpy(), (0.5 * (a(x[:, 0::2]) + ref_b)).numpy(), atol=1e-6)
-        net.train()
-        rows = net(x)
-        net.eval()
-    assert rows.shape == (4, 6)
-    with torch.no_grad():
-        a.train(), b.train()
-        np.testing.assert_allclose(rows[:2].numpy(), a(x[:, 0::2]).numpy(), atol=1e-6)
-        np.testing.assert_allclose(rows[2:].numpy(), b(x[:, 1::2]).numpy(), atol=1e-6)
-    fused = FusedPlaneNet(net, 129)
-    pts = x[0].numpy()
-    np.testing.assert_allclose(fused.predict(pts), net.predict(x[:1])[0].numpy(), atol=2e-5)
+        np.testing.assert_allclose(net(x).numpy(), (0.5 * (a(x) + b(x))).numpy(), atol=1e-6)
+    assert not np.allclose(a(x).detach().numpy(), b(x).detach().numpy(), atol=1e-3)
+    fused = FusedPlaneNet(net, 128)
+    np.testing.assert_allclose(fused.predict(x[0].numpy()), net.predict(x[:1])[0].numpy(), atol=2e-5)
+
+
+def test_bfloat16_inference_stays_near_float32():
+    """precision="bfloat16" (the per-point layers; what `predict --precision auto` runs where the
+    CPU has bfloat16 in hardware): the same plane within bfloat16's rounding, on any CPU."""
+    from annotator.model.infer import InferenceError, resolve_precision
+
+    net = _trained_like("full", seed=8, p0_head="vote", mirror_mean=True)
+    x = np.random.default_rng(2).normal(scale=0.05, size=(128, 3)).astype(np.float32)
+    a = FusedPlaneNet(net, 128).predict(x)
+    fused = FusedPlaneNet(net, 128, precision="bfloat16")
+    assert fused.precision == "bfloat16"
+    b = fused.predict(x)
+    assert np.linalg.norm(a[:3] - b[:3]) < 1e-3  # m
+    assert compare_planes(a[None], b[None])[1][0] < 1.0  # degrees
+    assert not np.array_equal(a, b)  # it did run in bfloat16
+    assert resolve_precision("auto") in ("float32", "bfloat16")
+    with pytest.raises(InferenceError, match="unknown precision 'half'"):
+        FusedPlaneNet(net, 128, precision="half")
 
 
 def test_members_export_to_onnx(tmp_path):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import socket
@@ -20,7 +21,7 @@ from annotator.model.network import build_network
 from annotator.model.crop import CropSpec
 from annotator.model.export import SampleSource, build_trainset, export_store
 from toy_frames import toy_frame
-from annotator.model.train import TrainConfig, TrainError, load_model, train
+from annotator.model.train import TrainConfig, TrainError, crop_spec_of, load_model, train
 from annotator.store import LabelStore
 
 from toy_frames import make_store
@@ -148,22 +149,32 @@ def test_p0_jitter_trains_each_branch_as_a_run_with_that_jitter(tmp_path):
     assert net.config.arch == "full"
 
 
-def test_a_run_of_two_members_trains_both_on_their_own_shares(tmp_path):
-    """members=2: both members learn (each moves from its initial weights), the run is seeded,
-    and the checkpoint loads back as the same ensemble."""
+def test_a_run_of_two_members_is_the_two_runs_of_their_seeds(tmp_path):
+    """members=2, seed 0: member k is bit for bit the run of seed k; the run's best.pt is their
+    ensemble (the mean of their predictions); --init-from is refused for an ensemble."""
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
     cfg = TrainConfig(net=tiny(p0_head="vote", members=2), epochs=2, batch_size=4)
-    a = train(ts_path, tmp_path / "a", cfg, progress=False)
-    assert train(ts_path, tmp_path / "b", cfg, progress=False)["param_checksum"] == a["param_checksum"]
-    torch.manual_seed(cfg.seed)
-    init = build_network(cfg.net_dict(0.15))
-    net, _ = load_model(tmp_path / "a", "last")
-    assert net.config.members == 2 and net.config.mirror_mean
+    res = train(ts_path, tmp_path / "ens", cfg, progress=False)
+    one = dataclasses.replace(cfg, net=dataclasses.replace(cfg.net, members=1))
+    runs = [train(ts_path, tmp_path / f"s{k}", dataclasses.replace(one, seed=k), progress=False) for k in range(2)]
+    assert res["param_checksum"] == sum(r["param_checksum"] for r in runs)
+    ens, _ = load_model(tmp_path / "ens")
+    assert ens.config.members == 2
+    x = torch.randn(3, 64, 3) * 0.05
     for k in range(2):
-        assert not torch.equal(net.parts[k].fc_n[0].weight, init.parts[k].fc_n[0].weight), k
-        assert not torch.equal(net.parts[k].feat_p.mlp[0].weight, init.parts[k].feat_p.mlp[0].weight), k
-    x = torch.randn(1, 64, 3) * 0.05
-    assert torch.isfinite(net.predict(x)).all()
+        single, _ = load_model(tmp_path / f"s{k}")
+        for (name, pa), pb in zip(ens.parts[k].state_dict().items(), single.state_dict().values()):
+            assert torch.equal(pa, pb), (k, name)
+    singles = [load_model(tmp_path / f"s{k}")[0] for k in range(2)]
+    with torch.no_grad():
+        np.testing.assert_allclose(ens(x).numpy(), (0.5 * (singles[0](x) + singles[1](x))).numpy(), atol=1e-6)
+    rows = (tmp_path / "ens" / "log.csv").read_text().strip().splitlines()
+    assert rows[0].startswith("member,epoch,train_loss") and len(rows) == 5
+    assert crop_spec_of(tmp_path / "ens").n_points == 64
+    with pytest.raises(TrainError, match="already holds a run"):
+        train(ts_path, tmp_path / "ens", cfg, progress=False)
+    with pytest.raises(TrainError, match="--init-from with --members > 1 is not supported"):
+        train(ts_path, tmp_path / "ens2", dataclasses.replace(cfg, init_from=str(tmp_path / "s0")), progress=False)
 
 
 def test_init_from_and_resume_refuse_another_network(tmp_path):
@@ -178,9 +189,6 @@ def test_init_from_and_resume_refuse_another_network(tmp_path):
         assert torch.equal(pa, pb), name
     with pytest.raises(TrainError, match=r"different network \(p0_head vote there, fc here\)"):
         train(ts_path, tmp_path / "c", TrainConfig(net=tiny(p0_head="fc"), epochs=1, batch_size=4,
-                                                   init_from=str(tmp_path / "a")), progress=False)
-    with pytest.raises(TrainError, match=r"different network \(members 1 there, 2 here\)"):
-        train(ts_path, tmp_path / "m", TrainConfig(net=tiny(p0_head="vote", members=2), epochs=1, batch_size=4,
                                                    init_from=str(tmp_path / "a")), progress=False)
     # resuming a run with another head (e.g. an old FC run under the new default) says so too
     before = (tmp_path / "a" / "last.pt").read_bytes()

@@ -183,6 +183,7 @@ def predict(
     detector: Optional[Path] = None,
     rob: tuple[float, float, float] = DEFAULT_ROB,
     backend: Literal["torch", "onnx"] = "torch",
+    precision: Literal["auto", "float32", "bfloat16"] = "auto",
     poses: Optional[Path] = None,
     json: bool = False,
     workers: int = 1,
@@ -204,6 +205,9 @@ def predict(
         detector: A detector run (`annotator train-detector`): detect, crop and plane end to end.
         rob: Robot-cell vector fixing the tool roll (camera frame).
         backend: torch (fused, preallocated) or onnx (ONNX Runtime).
+        precision: The torch backend's per-point layers: auto (bfloat16 where the CPU has it in
+            hardware, ~2x faster, planes within ~0.2 mm / 0.3 deg of float32's), float32 (the
+            same numbers on every machine) or bfloat16.
         poses: Also write the planes and tool poses to this JSON file.
         json: Print the results as JSON.
         workers: Processes that read frames while the network runs (on one thread then); the same crops for any number.
@@ -216,7 +220,7 @@ def predict(
         roi_from = "detector"
     stages: dict = {}
     res = predict_store(run, store, model_id, roi_from, detections, rob, backend, detector=detector, stages=stages,
-                        workers=workers)
+                        workers=workers, precision=precision)
     rows = [r.as_dict() for r in res]
     if poses:
         Path(poses).parent.mkdir(parents=True, exist_ok=True)

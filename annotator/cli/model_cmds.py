@@ -127,9 +127,9 @@ def train(
         p0_head: How P0 comes out: vote (a softmax-weighted mean of per-point votes; 21-43 %
             lower position error here, see docs/model.md) or fc (the paper's linear output).
         dropout: Dropout after the last FC layer of each branch (0 to 1).
-        members: Networks in the run, each on its own share of the crop's points (1 / members
-            of them), averaged at inference, odd ones on the mirrored share: an ensemble at the
-            cost of one network on the whole crop.
+        members: Networks in the run (an ensemble): member k is trained as the run of seed
+            SEED + k would be (in OUT/members/k), the prediction is the mean of theirs; training
+            and inference take members times as long.
         seed: Seed of initialisation, order and augmentation.
         device: cpu, cuda or cuda:N.
         threads: torch threads (0: one, best on a shared 2-core machine).

@@ -21,7 +21,8 @@ import numpy as np
 from annotator.errors import AnnotatorError
 from annotator.model.crop import DEFAULT_N_POINTS
 
-__all__ = ["FusedPlaneNet", "OrtPlaneNet", "EarPredictor", "InferenceError", "export_onnx", "fuse_affine"]
+__all__ = ["PRECISIONS", "FusedPlaneNet", "OrtPlaneNet", "EarPredictor", "InferenceError", "export_onnx", "fuse_affine",
+           "native_bfloat16", "resolve_precision"]
 
 
 class InferenceError(AnnotatorError):
@@ -58,10 +59,34 @@ def _unit_normal(raw: np.ndarray) -> np.ndarray:
     return r
 
 
+PRECISIONS = ("auto", "float32", "bfloat16")
+
+
+def native_bfloat16() -> bool:
+    """Whether this CPU multiplies bfloat16 matrices in hardware (AVX512-BF16 or AMX), where the
+    fused network's per-point layers run ~4x faster in bfloat16 (docs/model.md)."""
+    try:
+        import torch
+
+        return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
+    except (AttributeError, RuntimeError):
+        return False
+
+
+def resolve_precision(precision: str) -> str:
+    """``auto`` -> ``bfloat16`` where :func:`native_bfloat16`, else ``float32``; InferenceError
+    for a name not in :data:`PRECISIONS`."""
+    if precision not in PRECISIONS:
+        raise InferenceError(f"unknown precision {precision!r}; choose one of {', '.join(PRECISIONS)}")
+    if precision == "auto":
+        return "bfloat16" if native_bfloat16() else "float32"
+    return precision
+
+
 class FusedPlaneNet:
     """Inference-only PlaneNet for batch 1 and a fixed point count ``n_points``."""
 
-    def __init__(self, model, n_points: int = DEFAULT_N_POINTS, threads: int = 0) -> None:
+    def __init__(self, model, n_points: int = DEFAULT_N_POINTS, threads: int = 0, precision: str = "float32") -> None:
         import torch
 
         from annotator.model.train import set_threads
@@ -69,16 +94,10 @@ class FusedPlaneNet:
         set_threads(threads)
         cfg = model.config
         self.arch, self.n_points, self.scale = cfg.arch, n_points, float(cfg.scale)
+        self.precision = resolve_precision(precision)
         self.parts = None
-        if cfg.members > 1:
-            # an ensemble: member k on points k, k + K, ... (odd ones mirrored with mirror_mean)
-            k_all = cfg.members
-            self.parts = [FusedPlaneNet(part, len(range(k, n_points, k_all)), threads)
-                          for k, part in enumerate(model.parts)]
-            self.flips = [bool(cfg.mirror_mean) and k % 2 == 1 for k in range(k_all)]
-            from annotator.model.data import MIRROR
-
-            self._mirror_np = np.asarray(MIRROR, dtype=np.float32)
+        if cfg.members > 1:  # an ensemble: the mean of the members' raw outputs
+            self.parts = [FusedPlaneNet(part, n_points, threads, self.precision) for part in model.parts]
             return
 
         def feat(f):
@@ -113,26 +132,33 @@ class FusedPlaneNet:
             p_out = (wp * self.scale, bp * self.scale)
         self.out = [p_out, (wn, bn)]
         T = lambda a: torch.from_numpy(np.ascontiguousarray(a))  # noqa: E731
+        # the per-point layers (nearly all the arithmetic) in ``precision``; the FC layers, the
+        # vote's softmax and weighted sum and the outputs in float32
+        self._dt = dt = getattr(torch, self.precision)
+        P = lambda a: T(a).to(dt)  # noqa: E731
         self._t = []
         for f_layers, fc_layers in self.branches:
             self._t.append((
-                [(T(w), T(b)) for w, b in f_layers] if f_layers is not None else None,
+                [(P(w), P(b)) for w, b in f_layers] if f_layers is not None else None,
                 [(T(w), T(b)) for w, b in fc_layers],
             ))
         self._out_t = [None if o is None else (T(o[0]), T(o[1])) for o in self.out]
         # with mirror_mean the crop and its x mirror go through as one (2 n)-point batch
         self.copies = c = 2 if getattr(cfg, "mirror_mean", False) else 1
         self._x = torch.zeros(c * n_points, 3)
+        self._xp = self._x if dt == torch.float32 else torch.zeros(c * n_points, 3, dtype=dt)
         self._buf = []
         for f_layers, fc_layers in self._t:
             self._buf.append((
-                [torch.empty(c * n_points, w.shape[1]) for w, _ in f_layers] if f_layers is not None else None,
+                [torch.empty(c * n_points, w.shape[1], dtype=dt) for w, _ in f_layers] if f_layers is not None else None,
                 [torch.empty(c, w.shape[1]) for w, _ in fc_layers],
             ))
         if self.vote is not None:
-            self._vote_t = tuple(T(a) for a in self.vote)
+            wl, bl, wc, wo, bo = self.vote
+            self._vote_t = (P(wl), P(bl), T(wc), P(wo), P(bo))
             v = self.vote[0].shape[1]
-            self._vote_buf = (torch.empty(c, v), torch.empty(c * n_points, v), torch.empty(c * n_points, 4))
+            self._vote_buf = (torch.empty(c, v), torch.empty(c * n_points, v, dtype=dt),
+                              torch.empty(c * n_points, 4, dtype=dt))
         self._res = torch.empty(c, 6)
         from annotator.model.data import MIRROR
 
@@ -149,16 +175,18 @@ class FusedPlaneNet:
             self._x[:n].copy_(torch.from_numpy(np.asarray(points, dtype=np.float32)))
             if c == 2:
                 torch.mul(self._x[:n], self._mirror, out=self._x[n:])
+            if self._xp is not self._x:
+                self._xp.copy_(self._x)
             g = local = None
             for k, ((f_layers, fc_layers), (f_buf, fc_buf)) in enumerate(zip(self._t, self._buf)):
                 if f_layers is not None:
-                    h = self._x
+                    h = self._xp
                     for (w, b), o in zip(f_layers, f_buf):
                         torch.addmm(b, h, w, out=o)
                         o.relu_()
                         h = o
                     local = h
-                    g = h.view(c, n, -1).amax(dim=1)
+                    g = h.view(c, n, -1).amax(dim=1).float()
                 h = g
                 for (w, b), o in zip(fc_layers, fc_buf):
                     torch.addmm(b, h, w, out=o)
@@ -178,16 +206,8 @@ class FusedPlaneNet:
             return (0.5 * (r[0] + r[1])).astype(np.float32)
 
     def _members_raw(self, points: np.ndarray) -> np.ndarray:
-        pts = np.asarray(points, dtype=np.float32)
-        k_all = len(self.parts)
-        acc = np.zeros(6)
-        for k, (part, flip) in enumerate(zip(self.parts, self.flips)):
-            x = pts[k::k_all] * self._mirror_np if flip else pts[k::k_all]
-            r = part.forward_raw(x).astype(np.float64)
-            if flip:
-                r[[0, 3]] *= -1
-            acc += r
-        return (acc / k_all).astype(np.float32)
+        r = np.mean([part.forward_raw(points).astype(np.float64) for part in self.parts], axis=0)
+        return r.astype(np.float32)
 
     def _p0_into(self, h, local) -> None:
         """P0 (metres) from the P0 branch's FC output ``h`` (c, F) and point features ``local``."""
@@ -200,10 +220,11 @@ class FusedPlaneNet:
         n, c = self.n_points, self.copies
         wl, bl, wc, wo, bo = self._vote_t
         ctx, hid, o = self._vote_buf
-        torch.addmm(bl[None], h, wc, out=ctx)
+        torch.mm(h, wc, out=ctx)
         torch.mm(local, wl, out=hid)
-        hid.view(c, n, -1).add_(ctx[:, None, :]).relu_()
+        hid.view(c, n, -1).add_((ctx.to(hid.dtype) + bl)[:, None, :]).relu_()
         torch.addmm(bo, hid, wo, out=o)
+        o = o.float() if o.dtype != torch.float32 else o
         o3 = o.view(c, n, 4)
         wgt = torch.softmax(o3[:, :, 0], dim=1)
         o[:, 1:] += self._x
@@ -220,7 +241,7 @@ class FusedPlaneNet:
 
         fused = self
         if self.parts is not None:
-            subs, flips = [p.as_module() for p in self.parts], list(self.flips)
+            subs = [p.as_module() for p in self.parts]
 
             class _E(nn.Module):
                 def __init__(self) -> None:
@@ -228,12 +249,7 @@ class FusedPlaneNet:
                     self.subs = nn.ModuleList(subs)
 
                 def forward(self, x):
-                    m = torch.tensor(fused._mirror_np.tolist() * 2)
-                    k_all, outs = len(self.subs), []
-                    for k, (sub, flip) in enumerate(zip(self.subs, flips)):
-                        xk = x[:, k::k_all]
-                        outs.append(sub(xk * m[:3]) * m if flip else sub(xk))
-                    return torch.stack(outs).mean(dim=0)
+                    return torch.stack([sub(x) for sub in self.subs]).mean(dim=0)
 
             return _E().eval()
 

@@ -23,8 +23,8 @@ P0_HEADS = ("fc", "vote")
 class NetConfig:
     """Network shape. ``mlp``: per-point layer widths; ``fc``: fully connected widths;
     ``scale``: the input scale in metres (a run sets it to its training set's crop radius);
-    ``members``: networks of this shape, each on its own share of the crop's points, averaged
-    (:class:`annotator.model.network.PlaneNet`)."""
+    ``members``: networks of this shape in an ensemble, each trained as a run of its own seed,
+    their predictions averaged (:class:`annotator.model.network.PlaneNet`)."""
 
     arch: str = "full"
     mlp: tuple[int, ...] = (64, 64, 64, 128, 1024)

@@ -25,11 +25,9 @@ prediction exactly mirror-equivariant. Training (train mode) sees one crop at a 
 half of the time by the augmentation. On the real ears this lowers the position error by
 0.26 mm (docs/model.md); it costs a second pass, which inference runs as one batch.
 
-Members (``members`` K > 1): K networks of the shape above, member k on every K-th point of the
-crop (its own random share), each trained on its own loss; in eval mode their mean, and with
-``mirror_mean`` the odd members see their share mirrored. K members on 1/K of the points each
-cost one pass of one network on the whole crop: an ensemble, and a mirror mean, at the price of
-one pass (docs/model.md).
+Members (``members`` K > 1): an ensemble of K networks of the shape above, each trained on
+its own as a run of its own seed (:func:`annotator.model.train.train`); the prediction is the
+mean of theirs (each with its own mirror mean where ``mirror_mean``).
 """
 
 from __future__ import annotations
@@ -105,8 +103,7 @@ class PlaneNet(nn.Module):
         super().__init__()
         self.config = cfg = config or NetConfig()
         if cfg.members > 1:
-            # each member draws its own initial weights; the mirror is the ensemble's (forward)
-            one = replace(cfg, members=1, mirror_mean=False)
+            one = replace(cfg, members=1)
             self.parts = nn.ModuleList([PlaneNet(one) for _ in range(cfg.members)])
             return
         c = cfg.mlp[-1]
@@ -156,25 +153,8 @@ class PlaneNet(nn.Module):
         return 0.5 * (out[:b] + out[b:] * m.repeat(2))
 
     def _ensemble(self, points: torch.Tensor, p0_points: torch.Tensor | None) -> torch.Tensor:
-        """Members: member k sees points k, k + K, k + 2K, ... of the crop (K = ``members``; the
-        sample is in random order, so each share is a random sample of the crop). Train mode:
-        (K B, 6), member k's rows at k B (each member is trained on its own loss); eval: the
-        mean, odd members on their share mirrored (and mirrored back) with ``mirror_mean``."""
-        k_all = self.config.members
-        outs = []
-        for k, part in enumerate(self.parts):
-            x = points[:, k::k_all]
-            xp = None if p0_points is None else p0_points[:, k::k_all]
-            flip = not self.training and self.config.mirror_mean and k % 2 == 1
-            if flip:
-                m = points.new_tensor(MIRROR)
-                o = part._forward(x * m, None if xp is None else xp * m) * m.repeat(2)
-            else:
-                o = part._forward(x, xp)
-            outs.append(o)
-        if self.training:
-            return torch.cat(outs)
-        return torch.stack(outs).mean(dim=0)
+        """The mean of the members' raw outputs (each trains as a network of its own)."""
+        return torch.stack([part(points, p0_points) for part in self.parts]).mean(dim=0)
 
     def _forward(self, points: torch.Tensor, p0_points: torch.Tensor | None = None) -> torch.Tensor:
         x = (points / self.config.scale).transpose(1, 2)

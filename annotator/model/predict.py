@@ -118,8 +118,10 @@ def box_center_3d(frame, box: tuple[float, float, float, float]) -> np.ndarray |
     return None
 
 
-def make_predictor(run: str | Path, backend: str = "torch", threads: int = 0, seed: int = 0):
-    """An EarPredictor for a run: ``torch`` (fused BN, preallocated) or ``onnx`` (ONNX Runtime;
+def make_predictor(run: str | Path, backend: str = "torch", threads: int = 0, seed: int = 0,
+                   precision: str = "float32"):
+    """An EarPredictor for a run: ``torch`` (fused BN, preallocated; ``precision`` of its
+    per-point layers, :data:`annotator.model.infer.PRECISIONS`) or ``onnx`` (ONNX Runtime;
     exports ``<run>/model.onnx`` first if missing)."""
     from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
     from annotator.model.train import checkpoint_crop_spec, load_model
@@ -128,7 +130,7 @@ def make_predictor(run: str | Path, backend: str = "torch", threads: int = 0, se
     spec = checkpoint_crop_spec(ck, run)
     n = spec.n_points
     if backend == "torch":
-        net = FusedPlaneNet(model, n, threads)
+        net = FusedPlaneNet(model, n, threads, precision)
     elif backend == "onnx":
         path = Path(run) / "model.onnx" if Path(run).is_dir() else Path(run).with_suffix(".onnx")
         if not path.is_file():
@@ -219,8 +221,12 @@ def _by_frame(targets: list, spec) -> list[tuple]:
 def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_from: str = "demonstrations",
                   detections: str | Path | None = None, rob=None, backend: str = "torch",
                   progress: bool = True, detector=None, stages: dict | None = None,
-                  workers: int = 1) -> list[PoseResult]:
+                  workers: int = 1, precision: str = "auto") -> list[PoseResult]:
     """Predict every target ROI of the store and write the predictions under ``model_id``.
+
+    ``precision``: of the fused network's per-point layers (``auto``: bfloat16 where the CPU
+    multiplies it in hardware, ~2x faster per ear, planes within ~0.2 mm / 0.3° of float32's;
+    ``float32`` for the same numbers on every machine).
 
     ``detector`` (a run or a Detector, with ``roi_from="detector"``): the ROIs come from it (see
     the module docstring); ``stages`` (a dict) gets the per-stage times in ms: ``detect`` per
@@ -247,7 +253,8 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
     rob = as_vec3(DEFAULT_ROB if rob is None else rob, "--rob")  # GeometryError, an AnnotatorError
     if np.linalg.norm(rob) <= 1e-6:
         raise PredictError(f"--rob must be a non-zero vector, got {rob.tolist()}")
-    pred = make_predictor(run, backend, threads=1 if int(workers) > 1 else 0)  # the workers have the other cores
+    # the workers have the other cores
+    pred = make_predictor(run, backend, threads=1 if int(workers) > 1 else 0, precision=precision)
     results: list[PoseResult] = []
     rows = []
     with LabelStore(str(store_path)) as store:
