@@ -223,6 +223,21 @@ def test_members_predict_the_mean_of_their_predictions(mirror_mean):
     np.testing.assert_allclose(fused.predict(x[0].numpy()), net.predict(x[:1])[0].numpy(), atol=2e-5)
 
 
+def test_fused_inference_without_onednn_gives_the_same_numbers(monkeypatch):
+    """Where oneDNN's fused linear + ReLU is missing, the addmm path computes the same network."""
+    import annotator.model.infer as infer
+
+    net = _trained_like("full", seed=9, p0_head="vote", mirror_mean=True)
+    x = (torch.randn(128, 3) * 0.05).numpy()
+    fast = FusedPlaneNet(net, 128)
+    monkeypatch.setattr(infer, "_LINEAR_RELU", False)
+    plain = FusedPlaneNet(net, 128)
+    assert plain._lin is None
+    ref = net.predict(torch.from_numpy(x)[None])[0].numpy()
+    np.testing.assert_allclose(plain.predict(x), ref, atol=2e-5)
+    np.testing.assert_allclose(fast.predict(x), ref, atol=2e-5)
+
+
 def test_bfloat16_inference_stays_near_float32():
     """precision="bfloat16" (the per-point layers; what `predict --precision auto` runs where the
     CPU has bfloat16 in hardware): the same plane within bfloat16's rounding, on any CPU."""

@@ -83,6 +83,30 @@ def resolve_precision(precision: str) -> str:
     return precision
 
 
+_LINEAR_RELU = None  # probed once: torch.ops.mkldnn._linear_pointwise, or False where it fails
+
+
+def _linear_relu():
+    """oneDNN's fused linear + ReLU (``torch.ops.mkldnn._linear_pointwise``, weight (out, in))
+    where it runs and is right, else None. On the AMD EPYC here it takes half the time of
+    ``addmm`` + ``relu_`` for the per-point layers in float32 (docs/model.md)."""
+    global _LINEAR_RELU
+    if _LINEAR_RELU is None:
+        import torch
+
+        try:
+            op = torch.ops.mkldnn._linear_pointwise
+            x = torch.tensor([[1.0, -2.0, 3.0], [0.5, 0.0, -1.0]])
+            w = torch.tensor([[1.0, 1.0, 1.0], [-1.0, 0.0, 2.0]])
+            b = torch.tensor([0.5, -1.0])
+            ok = all(torch.allclose(op(x.to(dt), w.to(dt), b.to(dt), "relu", [], "").float(),
+                                    torch.relu(x @ w.T + b), atol=1e-2) for dt in (torch.float32, torch.bfloat16))
+            _LINEAR_RELU = op if ok else False
+        except (AttributeError, RuntimeError, TypeError):
+            _LINEAR_RELU = False
+    return _LINEAR_RELU or None
+
+
 class FusedPlaneNet:
     """Inference-only PlaneNet for batch 1 and a fixed point count ``n_points``."""
 
@@ -143,6 +167,10 @@ class FusedPlaneNet:
                 [(T(w), T(b)) for w, b in fc_layers],
             ))
         self._out_t = [None if o is None else (T(o[0]), T(o[1])) for o in self.out]
+        self._lin = _linear_relu()
+        if self._lin is not None:  # its weights (out, in)
+            self._t_lin = [None if f is None else [(w.T.contiguous(), b) for w, b in f] for f, _ in self._t]
+
         # with mirror_mean the crop and its x mirror go through as one (2 n)-point batch
         self.copies = c = 2 if getattr(cfg, "mirror_mean", False) else 1
         self._x = torch.zeros(c * n_points, 3)
@@ -156,6 +184,8 @@ class FusedPlaneNet:
         if self.vote is not None:
             wl, bl, wc, wo, bo = self.vote
             self._vote_t = (P(wl), P(bl), T(wc), P(wo), P(bo))
+            if self._lin is not None:
+                self._vote_lin = (self._vote_t[0].T.contiguous(), self._vote_t[3].T.contiguous())
             v = self.vote[0].shape[1]
             self._vote_buf = (torch.empty(c, v), torch.empty(c * n_points, v, dtype=dt),
                               torch.empty(c * n_points, 4, dtype=dt))
@@ -181,10 +211,14 @@ class FusedPlaneNet:
             for k, ((f_layers, fc_layers), (f_buf, fc_buf)) in enumerate(zip(self._t, self._buf)):
                 if f_layers is not None:
                     h = self._xp
-                    for (w, b), o in zip(f_layers, f_buf):
-                        torch.addmm(b, h, w, out=o)
-                        o.relu_()
-                        h = o
+                    if self._lin is not None:
+                        for w, b in self._t_lin[k]:
+                            h = self._lin(h, w, b, "relu", [], "")
+                    else:
+                        for (w, b), o in zip(f_layers, f_buf):
+                            torch.addmm(b, h, w, out=o)
+                            o.relu_()
+                            h = o
                     local = h
                     g = h.view(c, n, -1).amax(dim=1).float()
                 h = g
@@ -221,9 +255,15 @@ class FusedPlaneNet:
         wl, bl, wc, wo, bo = self._vote_t
         ctx, hid, o = self._vote_buf
         torch.mm(h, wc, out=ctx)
-        torch.mm(local, wl, out=hid)
-        hid.view(c, n, -1).add_((ctx.to(hid.dtype) + bl)[:, None, :]).relu_()
-        torch.addmm(bo, hid, wo, out=o)
+        if self._lin is not None:
+            wl_t, wo_t = self._vote_lin
+            hid = self._lin(local, wl_t, bl, "none", [], "")
+            hid.view(c, n, -1).add_(ctx.to(hid.dtype)[:, None, :]).relu_()
+            o = self._lin(hid, wo_t, bo, "none", [], "")
+        else:
+            torch.mm(local, wl, out=hid)
+            hid.view(c, n, -1).add_((ctx.to(hid.dtype) + bl)[:, None, :]).relu_()
+            torch.addmm(bo, hid, wo, out=o)
         o = o.float() if o.dtype != torch.float32 else o
         o3 = o.view(c, n, 4)
         wgt = torch.softmax(o3[:, :, 0], dim=1)
