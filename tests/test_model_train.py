@@ -17,7 +17,7 @@ from annotator.geometry import compare_planes, summarize_errors, tool_pose
 from annotator.model.data import load_trainset
 from annotator.model.evaluate import evaluate
 from annotator.model.netconfig import NetConfig
-from annotator.model.network import build_network
+from annotator.model.network import PlaneNet, build_network
 from annotator.model.crop import CropSpec
 from annotator.model.export import SampleSource, build_trainset, export_store
 from toy_frames import toy_frame
@@ -175,6 +175,40 @@ def test_a_run_of_two_members_is_the_two_runs_of_their_seeds(tmp_path):
         train(ts_path, tmp_path / "ens", cfg, progress=False)
     with pytest.raises(TrainError, match="--init-from with --members > 1 is not supported"):
         train(ts_path, tmp_path / "ens2", dataclasses.replace(cfg, init_from=str(tmp_path / "s0")), progress=False)
+
+
+def test_mirror_pairs_train_on_the_mirror_mean(tmp_path, monkeypatch):
+    """--mirror-pairs: every step the batch and its mirror go through the network (twice the
+    rows) and the loss is taken on the mean of each pair's predictions (mirrored back)."""
+    import annotator.model.train as train_mod
+
+    ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
+    seen = []
+    real = train_mod.plane_loss
+
+    def spy(raw, target, *args):
+        seen.append((raw.shape[0], target.shape[0]))
+        return real(raw, target, *args)
+
+    monkeypatch.setattr(train_mod, "plane_loss", spy)
+    calls = []
+    orig = PlaneNet.forward
+
+    def fwd(self, points, p0_points=None):
+        if self.training:
+            calls.append(points.detach().clone())
+        return orig(self, points, p0_points)
+
+    monkeypatch.setattr(PlaneNet, "forward", fwd)
+    cfg = TrainConfig(net=tiny(p0_head="vote"), epochs=1, batch_size=4, mirror_pairs=True)
+    a = train(ts_path, tmp_path / "a", cfg, progress=False)
+    assert calls and all(len(c) == 8 for c in calls) and seen and all(r == t == 4 for r, t in seen)
+    for c in calls:  # the batch, then the same crops mirrored in x
+        np.testing.assert_array_equal(c[4:].numpy(), (c[:4] * torch.tensor([-1.0, 1.0, 1.0])).numpy())
+    calls.clear()
+    b = train(ts_path, tmp_path / "b", dataclasses.replace(cfg, mirror_pairs=False), progress=False)
+    assert calls and all(len(c) == 4 for c in calls) and a["param_checksum"] != b["param_checksum"]
+    assert json.loads((tmp_path / "a" / "config.json").read_text())["config"]["mirror_pairs"] is True
 
 
 def test_init_from_and_resume_refuse_another_network(tmp_path):

@@ -88,6 +88,7 @@ def train(
     p0_jitter: float = _RECIPE.p0_jitter_m,
     no_mirror: bool = not _RECIPE.mirror,
     no_mirror_mean: bool = not _RECIPE.net.mirror_mean,
+    mirror_pairs: bool = _RECIPE.mirror_pairs,
     width: int = _RECIPE.net.mlp[-1],
     fc: tuple[int, ...] = _RECIPE.net.fc,
     p0_head: Literal["vote", "fc"] = _RECIPE.net.p0_head,
@@ -122,6 +123,8 @@ def train(
         no_mirror: Switch off mirror augmentation (x axis).
         no_mirror_mean: Predict from the crop alone, not the mean of the crop's and its mirror's
             prediction (about 1.2 ms less per ear; 0.26 mm more position error on the real ears).
+        mirror_pairs: Train on the mirror mean itself: every step the batch and its mirror, the
+            loss on the mean of each crop's and its mirror's prediction (twice the work per sample).
         width: Width of the last point layer (the paper: 1024; 256 is as accurate here and 4x faster).
         fc: Widths of the fully connected layers (the paper: 512 256).
         p0_head: How P0 comes out: vote (a softmax-weighted mean of per-point votes; 21-43 %
@@ -148,7 +151,7 @@ def train(
         raise TrainError(f"network settings: {exc}") from exc
     cfg = TrainConfig(net=net, epochs=epochs, batch_size=batch_size, lr=lr, warmup_epochs=warmup_epochs,
                       nz_weight=nz_weight, p0_loss=p0_loss, nz_loss=nz_loss, jitter_m=jitter, p0_jitter_m=p0_jitter,
-                      mirror=not no_mirror, seed=seed, device=device, threads=threads,
+                      mirror=not no_mirror, mirror_pairs=mirror_pairs, seed=seed, device=device, threads=threads,
                       init_from=str(init_from) if init_from else "")
     res = _train(trainset, out, cfg, resume=resume, overwrite=overwrite)
     if os.environ.get("RANK", "0") != "0":

@@ -62,6 +62,7 @@ class TrainConfig:
     jitter_m: float = 0.02
     p0_jitter_m: float = 0.01
     mirror: bool = True
+    mirror_pairs: bool = False
     resample: bool = True
     seed: int = 0
     device: str = "cpu"
@@ -287,7 +288,7 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     import torch.distributed as dist
     from tqdm import tqdm
 
-    from annotator.model.data import Augment, load_trainset
+    from annotator.model.data import MIRROR, Augment, load_trainset
     from annotator.model.network import build_network
 
     cfg = cfg or TrainConfig()
@@ -407,12 +408,18 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
             if len(mine) < 2:
                 mine = perm[rank: rank + 2] if len(perm) >= rank + 2 else perm[:2]
             pts, lab = ts.batch(mine, rng, aug)
-            if aug_p is None:
-                raw = ddp(torch.from_numpy(pts).to(device))
-            else:
+            x = torch.from_numpy(pts).to(device)
+            xp = None
+            if aug_p is not None:
                 pts_p, lab_p = ts.batch(mine, rng_p, aug_p)
-                raw = ddp(torch.from_numpy(pts).to(device), p0_points=torch.from_numpy(pts_p).to(device))
+                xp = torch.from_numpy(pts_p).to(device)
                 lab = np.concatenate([lab_p[:, :3], lab[:, 3:]], axis=1)
+            if cfg.mirror_pairs:  # the loss on the mean of each crop's and its mirror's prediction
+                m = x.new_tensor(MIRROR)
+                out2 = ddp(torch.cat([x, x * m]), None if xp is None else torch.cat([xp, xp * m]))
+                raw = 0.5 * (out2[:len(mine)] + out2[len(mine):] * m.repeat(2))
+            else:
+                raw = ddp(x) if xp is None else ddp(x, p0_points=xp)
             loss = plane_loss(raw, torch.from_numpy(lab).to(device), scale, cfg.nz_weight, cfg.p0_loss, cfg.nz_loss)
             opt.zero_grad(set_to_none=True)
             loss.backward()
