@@ -221,6 +221,12 @@ def test_members_predict_the_mean_of_their_predictions(mirror_mean):
     assert not np.allclose(a(x).detach().numpy(), b(x).detach().numpy(), atol=1e-3)
     fused = FusedPlaneNet(net, 128)
     np.testing.assert_allclose(fused.predict(x[0].numpy()), net.predict(x[:1])[0].numpy(), atol=2e-5)
+    # the ensemble's switch reaches its members (the suggestions' test-time augmentation turns it off)
+    net.config.mirror_mean = not mirror_mean
+    with torch.no_grad():
+        np.testing.assert_allclose(net(x).numpy(), (0.5 * (a(x) + b(x))).numpy(), atol=1e-6)
+    assert a.config.mirror_mean == (not mirror_mean)
+    assert FusedPlaneNet(net, 128).parts[0].copies == (1 if mirror_mean else 2)
 
 
 def test_fused_inference_without_onednn_gives_the_same_numbers(monkeypatch):

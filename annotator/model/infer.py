@@ -121,6 +121,8 @@ class FusedPlaneNet:
         self.precision = resolve_precision(precision)
         self.parts = None
         if cfg.members > 1:  # an ensemble: the mean of the members' raw outputs
+            for part in model.parts:
+                part.config.mirror_mean = cfg.mirror_mean
             self.parts = [FusedPlaneNet(part, n_points, threads, self.precision) for part in model.parts]
             return
 

@@ -154,6 +154,8 @@ class PlaneNet(nn.Module):
 
     def _ensemble(self, points: torch.Tensor, p0_points: torch.Tensor | None) -> torch.Tensor:
         """The mean of the members' raw outputs (each trains as a network of its own)."""
+        for part in self.parts:  # the ensemble's switch is theirs (suggestions turn it off)
+            part.config.mirror_mean = self.config.mirror_mean
         return torch.stack([part(points, p0_points) for part in self.parts]).mean(dim=0)
 
     def _forward(self, points: torch.Tensor, p0_points: torch.Tensor | None = None) -> torch.Tensor:
