@@ -40,8 +40,8 @@ def main() -> int:
     ap.add_argument("--no-mirror-mean", action="store_true", help="time a single pass (no mean with the mirror)")
     ap.add_argument("--width", type=int, default=None, help="untrained net with this last point-layer width (1024 = the paper)")
     ap.add_argument("--fc", type=int, nargs="+", default=None, help="with --width: FC widths (paper: 512 256)")
-    ap.add_argument("--precision", choices=["auto", "float32", "bfloat16"], default="auto",
-                    help="the fused network's per-point layers (auto: bfloat16 where the CPU has it, as predict)")
+    ap.add_argument("--precision", choices=["auto", "float32", "bfloat16"], default="float32",
+                    help="the fused network's per-point layers (predict --precision; auto: bfloat16 where the CPU has it)")
     ap.add_argument("--members", type=int, default=None, help="untrained net of this many members (NetConfig.members)")
     ap.add_argument("--peer", type=Path, default=None, metavar="GIT_DIR",
                     help="also time the paper authors' forward (../shared/tools/peer_forward.py GIT_DIR: a fetched"

@@ -183,7 +183,7 @@ def predict(
     detector: Optional[Path] = None,
     rob: tuple[float, float, float] = DEFAULT_ROB,
     backend: Literal["torch", "onnx"] = "torch",
-    precision: Literal["auto", "float32", "bfloat16"] = "auto",
+    precision: Literal["auto", "float32", "bfloat16"] = "float32",
     poses: Optional[Path] = None,
     json: bool = False,
     workers: int = 1,
@@ -205,9 +205,10 @@ def predict(
         detector: A detector run (`annotator train-detector`): detect, crop and plane end to end.
         rob: Robot-cell vector fixing the tool roll (camera frame).
         backend: torch (fused, preallocated) or onnx (ONNX Runtime).
-        precision: The torch backend's per-point layers: auto (bfloat16 where the CPU has it in
-            hardware, ~2x faster, planes within ~0.2 mm / 0.3 deg of float32's), float32 (the
-            same numbers on every machine) or bfloat16.
+        precision: The torch backend's per-point layers: float32 (the same numbers on every
+            machine), bfloat16 (planes within ~0.2 mm / 0.3 deg of float32's; ~15 % faster per
+            ear where the CPU has bfloat16 in hardware, slower where not) or auto (bfloat16
+            where the CPU has it, else float32).
         poses: Also write the planes and tool poses to this JSON file.
         json: Print the results as JSON.
         workers: Processes that read frames while the network runs (on one thread then); the same crops for any number.

@@ -221,12 +221,12 @@ def _by_frame(targets: list, spec) -> list[tuple]:
 def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_from: str = "demonstrations",
                   detections: str | Path | None = None, rob=None, backend: str = "torch",
                   progress: bool = True, detector=None, stages: dict | None = None,
-                  workers: int = 1, precision: str = "auto") -> list[PoseResult]:
+                  workers: int = 1, precision: str = "float32") -> list[PoseResult]:
     """Predict every target ROI of the store and write the predictions under ``model_id``.
 
-    ``precision``: of the fused network's per-point layers (``auto``: bfloat16 where the CPU
-    multiplies it in hardware, ~2x faster per ear, planes within ~0.2 mm / 0.3° of float32's;
-    ``float32`` for the same numbers on every machine).
+    ``precision``: of the fused network's per-point layers (``float32``: the same numbers on
+    every machine; ``bfloat16`` / ``auto``: see :func:`annotator.model.infer.resolve_precision`,
+    planes within ~0.2 mm / 0.3° of float32's).
 
     ``detector`` (a run or a Detector, with ``roi_from="detector"``): the ROIs come from it (see
     the module docstring); ``stages`` (a dict) gets the per-stage times in ms: ``detect`` per
