@@ -21,6 +21,7 @@ from annotator.model.network import PlaneNet, build_network
 from annotator.model.crop import CropSpec
 from annotator.model.export import SampleSource, build_trainset, export_store
 from toy_frames import toy_frame
+from annotator.model.members import train_members
 from annotator.model.train import TrainConfig, TrainError, crop_spec_of, load_model, train
 from annotator.store import LabelStore
 
@@ -154,7 +155,9 @@ def test_a_run_of_two_members_is_the_two_runs_of_their_seeds(tmp_path):
     ensemble (the mean of their predictions); --init-from is refused for an ensemble."""
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
     cfg = TrainConfig(net=tiny(p0_head="vote", members=2), epochs=2, batch_size=4)
-    res = train(ts_path, tmp_path / "ens", cfg, progress=False)
+    with pytest.raises(TrainError, match="trained by annotator.model.members.train_members"):
+        train(ts_path, tmp_path / "ens", cfg, progress=False)
+    res = train_members(ts_path, tmp_path / "ens", cfg, progress=False)
     one = dataclasses.replace(cfg, net=dataclasses.replace(cfg.net, members=1))
     runs = [train(ts_path, tmp_path / f"s{k}", dataclasses.replace(one, seed=k), progress=False) for k in range(2)]
     assert res["param_checksum"] == sum(r["param_checksum"] for r in runs)
@@ -172,9 +175,14 @@ def test_a_run_of_two_members_is_the_two_runs_of_their_seeds(tmp_path):
     assert rows[0].startswith("member,epoch,train_loss") and len(rows) == 5
     assert crop_spec_of(tmp_path / "ens").n_points == 64
     with pytest.raises(TrainError, match="already holds a run"):
-        train(ts_path, tmp_path / "ens", cfg, progress=False)
+        train_members(ts_path, tmp_path / "ens", cfg, progress=False)
     with pytest.raises(TrainError, match="--init-from with --members > 1 is not supported"):
-        train(ts_path, tmp_path / "ens2", dataclasses.replace(cfg, init_from=str(tmp_path / "s0")), progress=False)
+        train_members(ts_path, tmp_path / "ens2", dataclasses.replace(cfg, init_from=str(tmp_path / "s0")),
+                      progress=False)
+    # the CLI trains an ensemble with --members
+    assert main(["train", str(ts_path), "--out", str(tmp_path / "cli"), "--members", "2", "--epochs", "1",
+                 "--batch-size", "4"]) == 0
+    assert load_model(tmp_path / "cli")[0].config.members == 2
 
 
 def test_mirror_pairs_train_on_the_mirror_mean(tmp_path, monkeypatch):

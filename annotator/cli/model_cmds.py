@@ -153,6 +153,8 @@ def train(
                       nz_weight=nz_weight, p0_loss=p0_loss, nz_loss=nz_loss, jitter_m=jitter, p0_jitter_m=p0_jitter,
                       mirror=not no_mirror, mirror_pairs=mirror_pairs, seed=seed, device=device, threads=threads,
                       init_from=str(init_from) if init_from else "")
+    if members > 1:
+        from annotator.model.members import train_members as _train
     res = _train(trainset, out, cfg, resume=resume, overwrite=overwrite)
     if os.environ.get("RANK", "0") != "0":
         return 0
