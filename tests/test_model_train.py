@@ -219,6 +219,20 @@ def test_mirror_pairs_train_on_the_mirror_mean(tmp_path, monkeypatch):
     assert json.loads((tmp_path / "a" / "config.json").read_text())["config"]["mirror_pairs"] is True
 
 
+def test_normal_pairs_pair_the_normal_network_only(tmp_path):
+    """--normal-pairs: the P0 network trains bit for bit as without; the normal network does not."""
+    ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
+    cfg = TrainConfig(net=tiny(p0_head="vote"), epochs=2, batch_size=4)
+    train(ts_path, tmp_path / "a", cfg, progress=False)
+    train(ts_path, tmp_path / "b", dataclasses.replace(cfg, normal_pairs=True), progress=False)
+    a, b = (load_model(tmp_path / n, "last")[0].state_dict() for n in ("a", "b"))
+    p0_keys = [k for k in a if k.startswith(("feat_p.", "fc_p.", "vote_p."))]
+    assert p0_keys and all(torch.equal(a[k], b[k]) for k in p0_keys)
+    assert not torch.equal(a["fc_n.0.weight"], b["fc_n.0.weight"])
+    with pytest.raises(TrainError, match="--normal-pairs must be off with --mirror-pairs"):
+        TrainConfig(normal_pairs=True, mirror_pairs=True).validate()
+
+
 def test_init_from_and_resume_refuse_another_network(tmp_path):
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
     train(ts_path, tmp_path / "a", TrainConfig(net=tiny(p0_head="vote"), epochs=2, batch_size=4), progress=False)

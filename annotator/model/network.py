@@ -135,13 +135,25 @@ class PlaneNet(nn.Module):
     def _p0(self, x: torch.Tensor, local: torch.Tensor, h: torch.Tensor) -> torch.Tensor:
         return self.vote_p(x, local, h) if self.config.p0_head == "vote" else self.out_p(h)
 
-    def forward(self, points: torch.Tensor, p0_points: torch.Tensor | None = None) -> torch.Tensor:
+    def forward(self, points: torch.Tensor, p0_points: torch.Tensor | None = None,
+                normal_pairs: bool = False) -> torch.Tensor:
         """(B, n, 3) metres -> (B, 6) ``[P0 / scale, nz]`` (raw, unnormalised).
 
         ``p0_points``: other crops of the same samples for the P0 branch (``full`` only; training
-        gives the two branches differently jittered crops, see :class:`annotator.model.train.TrainConfig`)."""
-        if p0_points is not None and self.config.arch != "full":
+        gives the two branches differently jittered crops, see :class:`annotator.model.train.TrainConfig`).
+        ``normal_pairs`` (``full`` only): the normal network's output is the mean of its outputs
+        for the crops and for their mirrors (mirrored back); the P0 network sees the crops alone."""
+        if (p0_points is not None or normal_pairs) and self.config.arch != "full":
             raise ValueError(f"separate P0 crops need the full arch (two networks), not {self.config.arch!r}")
+        if normal_pairs:
+            m = points.new_tensor(MIRROR)
+            x = (points / self.config.scale).transpose(1, 2)
+            xp = x if p0_points is None else (p0_points / self.config.scale).transpose(1, 2)
+            g, local = self.feat_p(xp, per_point=True)
+            p = self._p0(xp, local, self.fc_p(g))
+            n2 = self.out_n(self.fc_n(self.feat_n(torch.cat([x, x * m[:, None]]))))
+            b = points.shape[0]
+            return torch.cat([p, 0.5 * (n2[:b] + n2[b:] * m)], dim=1)
         if self.config.members > 1:
             return self._ensemble(points, p0_points)
         if self.training or not self.config.mirror_mean:

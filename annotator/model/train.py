@@ -63,6 +63,7 @@ class TrainConfig:
     p0_jitter_m: float = 0.01
     mirror: bool = True
     mirror_pairs: bool = False
+    normal_pairs: bool = False
     resample: bool = True
     seed: int = 0
     device: str = "cpu"
@@ -82,7 +83,9 @@ class TrainConfig:
                    "a non-negative number of metres"),
                   ("threads", self.threads >= 0, "0 (automatic) or more"),
                   ("p0_loss", self.p0_loss in P0_LOSSES, " or ".join(P0_LOSSES)),
-                  ("nz_loss", self.nz_loss in NZ_LOSSES, " or ".join(NZ_LOSSES))]
+                  ("nz_loss", self.nz_loss in NZ_LOSSES, " or ".join(NZ_LOSSES)),
+                  ("normal_pairs", not (self.normal_pairs and (self.mirror_pairs or self.net.arch != "full")),
+                   "off with --mirror-pairs (which pairs both networks) and with an arch other than full")]
         for name, ok, want in checks:
             if not ok:
                 value = getattr(self, f"{name}_m" if name.endswith("jitter") else name)
@@ -419,6 +422,8 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
                 m = x.new_tensor(MIRROR)
                 out2 = ddp(torch.cat([x, x * m]), None if xp is None else torch.cat([xp, xp * m]))
                 raw = 0.5 * (out2[:len(mine)] + out2[len(mine):] * m.repeat(2))
+            elif cfg.normal_pairs:  # the same for the normal network only (full arch)
+                raw = ddp(x, p0_points=xp, normal_pairs=True)
             else:
                 raw = ddp(x) if xp is None else ddp(x, p0_points=xp)
             loss = plane_loss(raw, torch.from_numpy(lab).to(device), scale, cfg.nz_weight, cfg.p0_loss, cfg.nz_loss)
