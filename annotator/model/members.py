@@ -9,6 +9,7 @@ theirs (docs/model.md, "Members").
 from __future__ import annotations
 
 import csv
+import io
 import json
 import os
 from dataclasses import replace
@@ -41,9 +42,8 @@ def train_members(trainset, out, cfg: TrainConfig, resume: bool = False, overwri
     if int(os.environ.get("RANK", "0")) == 0:
         from annotator.atomic import atomic_write
 
-        cks = {}
         for which in ("best", "last"):
-            cks[which] = parts = [load_checkpoint(out / "members" / str(k) / f"{which}.pt") for k in range(k_all)]
+            parts = [load_checkpoint(out / "members" / str(k) / f"{which}.pt") for k in range(k_all)]
             meta = dict(parts[0]["meta"], config=cfg.as_dict(), members=[f"members/{k}" for k in range(k_all)])
             d = {"model": {f"parts.{k}.{name}": t for k, ck in enumerate(parts) for name, t in ck["model"].items()},
                  "net": dict(parts[0]["net"], members=k_all), "epoch": min(ck["epoch"] for ck in parts),
@@ -54,8 +54,6 @@ def train_members(trainset, out, cfg: TrainConfig, resume: bool = False, overwri
             tmp.replace(out / f"{which}.pt")
         with atomic_write(out / "config.json", "w", encoding="utf-8") as fh:
             fh.write(json.dumps(meta, indent=2))
-        import io
-
         buf = io.StringIO()
         w = csv.writer(buf)
         w.writerow(["member", *LOG_FIELDS])

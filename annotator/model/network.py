@@ -26,7 +26,7 @@ half of the time by the augmentation. On the real ears this lowers the position 
 0.26 mm (docs/model.md); it costs a second pass, which inference runs as one batch.
 
 Members (``members`` K > 1): an ensemble of K networks of the shape above, each trained on
-its own as a run of its own seed (:func:`annotator.model.train.train`); the prediction is the
+its own as a run of its own seed (:func:`annotator.model.members.train_members`); the prediction is the
 mean of theirs (each with its own mirror mean where ``mirror_mean``).
 """
 
