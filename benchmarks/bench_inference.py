@@ -43,6 +43,8 @@ def main() -> int:
     ap.add_argument("--precision", choices=["auto", "float32", "bfloat16"], default="float32",
                     help="the fused network's per-point layers (predict --precision; auto: bfloat16 where the CPU has it)")
     ap.add_argument("--members", type=int, default=None, help="untrained net of this many members (NetConfig.members)")
+    ap.add_argument("--p0-draws", type=int, default=0,
+                    help="samples per crop P0 is averaged over (NetConfig.p0_draws; 0: the run's or the recipe's)")
     ap.add_argument("--peer", type=Path, default=None, metavar="GIT_DIR",
                     help="also time the paper authors' forward (../shared/tools/peer_forward.py GIT_DIR: a fetched"
                          " github:markpp/PoseFromPointClouds) in this run, alternating with ours, and report the ratio")
@@ -57,7 +59,8 @@ def main() -> int:
 
     import torch
 
-    from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
+    from annotator.model.infer import EarPredictor, FusedPlaneNet
+    from annotator.model.onnx_net import OrtPlaneNet, export_onnx
     from annotator.model.network import build_network
     from annotator.model.crop import CropSpec
     from annotator.model.train import TrainConfig, checkpoint_crop_spec, load_model, set_threads
@@ -79,7 +82,9 @@ def main() -> int:
         spec = CropSpec()
         source = ("untrained (--width / --members given)" if a.width is not None or a.members is not None else "default architecture, initial weights (no trained run found)")
     if a.no_mirror_mean:
-        model.config.mirror_mean = False
+        model.set_inference(mirror_mean=False)
+    if a.p0_draws:
+        model.set_inference(p0_draws=a.p0_draws)
     n = spec.n_points
     if a.backend == "torch":
         net = FusedPlaneNet(model, n, a.threads, a.precision)
@@ -122,7 +127,7 @@ def main() -> int:
     cfg = model.config
     res = {"median_ms": float(np.median(times)), "p90_ms": float(np.percentile(times, 90)), "points": n,
            "arch": f"{cfg.arch} mlp={list(cfg.mlp)} fc={list(cfg.fc)} p0_head={cfg.p0_head} mirror_mean={cfg.mirror_mean}"
-                   f" members={cfg.members}",
+                   f" members={cfg.members} p0_draws={cfg.p0_draws}",
            "backend": a.backend, "precision": getattr(net, "precision", "float32"),
            "threads": torch.get_num_threads(), "frame": "512x424", "model": source}
     if peer:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -12,7 +13,8 @@ from annotator.geometry import compare_planes
 from annotator.model.crop import CropError, CropSpec, bbox_center, make_crop, sphere_points
 from annotator.model.data import Augment, load_trainset, mirror
 from annotator.model.export import SampleSource, build_trainset
-from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
+from annotator.model.infer import EarPredictor, FusedPlaneNet
+from annotator.model.onnx_net import OrtPlaneNet, export_onnx
 from annotator.model.netconfig import ARCHS, P0_HEADS, NetConfig
 from annotator.model.network import build_network
 from toy_frames import toy_frame
@@ -165,6 +167,30 @@ def test_crop_is_centred_and_flags_resampling():
         make_crop(pts, [5.0, 5.0, 5.0], CropSpec(0.15, 128), rng, what="frame x")
 
 
+def test_crop_draws_are_independent_samples_of_one_sphere_the_first_as_one_draw():
+    """draws=3 (a network's p0_draws): three samples of the same sphere in the same crop frame,
+    the first the sample one draw gives; the predictor samples as many as its network wants."""
+    rng = np.random.default_rng(0)
+    pts = rng.normal(scale=0.03, size=(600, 3)).astype(np.float32) + np.float32([0.1, 0.2, 1.0])
+    one = make_crop(pts, [0.1, 0.2, 1.0], CropSpec(0.15, 128), np.random.default_rng(5))
+    three = make_crop(pts, [0.1, 0.2, 1.0], CropSpec(0.15, 128), np.random.default_rng(5), draws=3)
+    assert three.points.shape == (3, 128, 3) and not three.resampled
+    np.testing.assert_array_equal(three.points[0], one.points)
+    np.testing.assert_array_equal(three.offset, one.offset)
+    assert not np.array_equal(three.points[1], three.points[0]) and not np.array_equal(three.points[2], three.points[1])
+    inside = {tuple(p) for p in pts[np.linalg.norm(pts - [0.1, 0.2, 1.0], axis=1) <= 0.15] - one.offset.astype(np.float32)}
+    assert all(tuple(p) in inside for p in three.points.reshape(-1, 3))
+    net = _trained_like("full", seed=3, p0_head="vote", mirror_mean=True).set_inference(p0_draws=2)
+    pred = EarPredictor(FusedPlaneNet(net, 128), CropSpec(0.15, 128), seed=4)
+    assert pred.draws == 2
+    crop, off, _ = pred.crop(SimpleNamespace(points=pts), [0.1, 0.2, 1.0])
+    assert crop.shape == (2, 128, 3)
+    p0, nz, _ = EarPredictor(FusedPlaneNet(net, 128), CropSpec(0.15, 128), seed=4).predict(SimpleNamespace(points=pts), [0.1, 0.2, 1.0])
+    ref = net.predict(torch.from_numpy(crop)[None])[0].numpy()
+    np.testing.assert_allclose(p0, ref[:3] + off, atol=2e-5)
+    np.testing.assert_allclose(nz, ref[3:], atol=2e-5)
+
+
 @pytest.mark.parametrize("mirror_mean", [False, True])
 @pytest.mark.parametrize("p0_head", P0_HEADS)
 @pytest.mark.parametrize("arch", ARCHS)
@@ -201,7 +227,7 @@ def test_mirror_mean_makes_the_network_mirror_equivariant(p0_head):
     with torch.no_grad():
         out, out_m = net(x), net(x * m)
         np.testing.assert_allclose(out_m.numpy(), (out * m.repeat(2)).numpy(), atol=1e-6)
-        net.config.mirror_mean = False
+        net.set_inference(mirror_mean=False)
         plain, plain_m = net(x), net(x * m)
     np.testing.assert_allclose(out.numpy(), (0.5 * (plain + plain_m * m.repeat(2))).numpy(), atol=1e-6)
     assert not np.allclose(plain.numpy(), out.numpy(), atol=1e-3)  # the plain network is not equivariant
@@ -222,7 +248,7 @@ def test_members_predict_the_mean_of_their_predictions(mirror_mean):
     fused = FusedPlaneNet(net, 128)
     np.testing.assert_allclose(fused.predict(x[0].numpy()), net.predict(x[:1])[0].numpy(), atol=2e-5)
     # the ensemble's switch reaches its members (the suggestions' test-time augmentation turns it off)
-    net.config.mirror_mean = not mirror_mean
+    net.set_inference(mirror_mean=not mirror_mean)
     with torch.no_grad():
         np.testing.assert_allclose(net(x).numpy(), (0.5 * (a(x) + b(x))).numpy(), atol=1e-6)
     assert a.config.mirror_mean == (not mirror_mean)
@@ -271,6 +297,45 @@ def test_members_export_to_onnx(tmp_path):
     np.testing.assert_allclose(ort.predict(x), fused.predict(x), atol=2e-5)
     with pytest.raises(ValueError, match="members 0 is not a positive number"):
         NetConfig(members=0)
+
+
+@pytest.mark.parametrize("arch, p0_head, mirror_mean, members", [
+    ("full", "vote", True, 1), ("full", "fc", False, 1), ("early", "vote", True, 1), ("late", "vote", False, 1),
+    ("full", "vote", True, 2)])
+def test_p0_draws_average_p0_over_the_samples_and_take_nz_from_the_first(tmp_path, arch, p0_head, mirror_mean,
+                                                                         members):
+    """p0_draws D: a crop as D samples (B, D, n, 3); P0 is the mean of the samples' P0 (each with
+    its mirror mean), nz the first sample's. Fused inference (which runs the P0 network alone on
+    the other samples) and ONNX give the same numbers; fewer samples than D are the mean of those."""
+    from annotator.model.infer import InferenceError
+
+    net = _trained_like(arch, seed=11, p0_head=p0_head, mirror_mean=mirror_mean, members=members)
+    net.set_inference(p0_draws=3)
+    assert all(part.config.p0_draws == 3 for part in getattr(net, "parts", [net]))
+    x = torch.randn(2, 3, 128, 3) * 0.05
+    with torch.no_grad():
+        out = net(x)
+        one = [net(x[:, j]) for j in range(3)]
+    assert not np.allclose(one[0][:, :3].numpy(), one[1][:, :3].numpy(), atol=1e-3)  # the samples differ
+    np.testing.assert_allclose(out[:, :3].numpy(), torch.stack([o[:, :3] for o in one]).mean(0).numpy(), atol=1e-6)
+    np.testing.assert_allclose(out[:, 3:].numpy(), one[0][:, 3:].numpy(), atol=1e-6)
+    fused = FusedPlaneNet(net, 128)
+    ref = net.predict(x[:1])[0].numpy()
+    np.testing.assert_allclose(fused.predict(x[0].numpy()), ref, atol=2e-5)
+    np.testing.assert_allclose(fused.predict(x[0, :2].numpy()), net.predict(x[:1, :2])[0].numpy(), atol=2e-5)
+    np.testing.assert_allclose(fused.predict(x[0, 0].numpy()), net.predict(x[:1, 0])[0].numpy(), atol=2e-5)
+    np.testing.assert_allclose(fused.predict(x[0].numpy()), ref, atol=2e-5)  # buffers reused: same answer
+    ort = OrtPlaneNet(export_onnx(net, tmp_path / "m.onnx", 128))
+    assert ort.p0_draws == 3
+    np.testing.assert_allclose(ort.predict(x[0].numpy()), ref, atol=2e-5)
+    with pytest.raises(InferenceError, match=r"shape \(4, 128, 3\)"):
+        fused.predict(np.zeros((4, 128, 3), np.float32))
+    with pytest.raises(ValueError, match=r"for inference \(eval mode\) only"):
+        net.train()(x)
+    with pytest.raises(ValueError, match="p0_draws 0 is not a positive number"):
+        NetConfig(p0_draws=0)
+    assert NetConfig.from_dict({"arch": "full"}).p0_draws == 1  # a run from before draws: one sample
+    assert NetConfig.recipe().p0_draws == 2
 
 
 def test_window_crop_equals_a_full_scan():

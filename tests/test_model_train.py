@@ -282,13 +282,18 @@ def test_cli_export_train_evaluate_predict_round_trip(tmp_path, capsys):
     for sp, r in res.items():
         assert set(r) == {"n", "position_mae_m", "position_std_m", "angle_mae_deg", "angle_std_deg"}
         assert r["n"] == {"train": 6, "val": 2, "test": 2}[sp] and 0 < r["position_mae_m"] < 1 and 0 < r["angle_mae_deg"] <= 180
-    # the same numbers from the API, computed against the exported labels
+    # the same numbers from the API, computed against the exported labels: with one sample per
+    # crop (--p0-draws 1) the fixed samples'; the recipe's two samples move P0, not the normal
     model, _ = load_model(run)
+    assert model.config.p0_draws == 2
     t = load_trainset(ts)
     idx = t.indices("test")
-    pred = model.predict(torch.from_numpy(t.points[idx])).numpy()
+    pred = model.set_inference(p0_draws=1).predict(torch.from_numpy(t.points[idx])).numpy()
     s = summarize_errors(*compare_planes(pred, t.labels(idx)))
-    assert abs(s.position_mae_m - res["test"]["position_mae_m"]) < 1e-6
+    one = evaluate(run, ts, ["test"], p0_draws=1)["test"]
+    assert abs(s.position_mae_m - one["position_mae_m"]) < 1e-6 and abs(s.angle_mae_deg - one["angle_mae_deg"]) < 1e-6
+    assert abs(one["angle_mae_deg"] - res["test"]["angle_mae_deg"]) < 1e-9
+    assert abs(one["position_mae_m"] - res["test"]["position_mae_m"]) > 1e-7
     # predict writes the store, with per-ear timing and the 6-DoF tool pose
     poses = tmp_path / "poses.json"
     assert main(["predict", str(run), str(store), "--model-id", "tiny", "--poses", str(poses)]) == 0
@@ -523,7 +528,7 @@ def test_bad_input_to_the_model_commands_is_a_clear_error(tmp_path, capsys):
         (["train", str(ts), "--out", str(ts)], "cannot create the run directory"),
         (["train", str(store), "--out", str(tmp_path / "r2")], "not an annotator training set"),
         (["evaluate", str(run), str(ts), "--split", "nope"], "no split 'nope'"),
-        (["evaluate", str(run), str(ts), "--tta", "-1"], "--tta must be 0 or more"),
+        (["evaluate", str(run), str(ts), "--tta", "-1"], "--tta and --p0-draws must be 0 or more"),
         (["predict", str(run), str(store), "--model-id", "m", "--rob", "0", "0", "0"], "--rob must be a non-zero vector"),
         (["predict", str(run), str(store), "--model-id", "m", "--rob", "nan", "0", "1"], "--rob must be finite"),
         (["study-size", str(ts), "--out", str(tmp_path / "st"), "--fractions", "0", "--epochs", "1"],

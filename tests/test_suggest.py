@@ -92,7 +92,8 @@ def test_first_augmentation_is_the_predict_commands_crop_and_mirrors_are_mapped_
     tta = TTA(mirror=True, samples=3, jitter_m=0.01)
     aug = augmented_predictions(run, store, tta=tta)
     raw = augmented_predictions(run, store, tta=tta, unit=False)
-    pred = make_predictor(run)  # what `annotator predict` runs (fused network, batch 1)
+    # what `annotator predict` runs (fused network, batch 1), with one sample per crop as each row has
+    pred = make_predictor(run, p0_draws=1)
     assert pred.net.copies == 2  # the recipe's mean with the mirrored pass
     m = np.array([-1.0, 1.0, 1.0])
     mapped, unmapped = [], []

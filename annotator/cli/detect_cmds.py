@@ -184,6 +184,7 @@ def predict(
     rob: tuple[float, float, float] = DEFAULT_ROB,
     backend: Literal["torch", "onnx"] = "torch",
     precision: Literal["auto", "float32", "bfloat16"] = "float32",
+    p0_draws: int = 0,
     poses: Optional[Path] = None,
     json: bool = False,
     workers: int = 1,
@@ -209,6 +210,7 @@ def predict(
             machine), bfloat16 (planes within ~0.2 mm / 0.3 deg of float32's; ~15 % faster per
             ear where the CPU has bfloat16 in hardware, slower where not) or auto (bfloat16
             where the CPU has it, else float32).
+        p0_draws: Samples of each crop P0 is averaged over; 0: the run's own (train --p0-draws).
         poses: Also write the planes and tool poses to this JSON file.
         json: Print the results as JSON.
         workers: Processes that read frames while the network runs (on one thread then); the same crops for any number.
@@ -221,7 +223,7 @@ def predict(
         roi_from = "detector"
     stages: dict = {}
     res = predict_store(run, store, model_id, roi_from, detections, rob, backend, detector=detector, stages=stages,
-                        workers=workers, precision=precision)
+                        workers=workers, precision=precision, p0_draws=p0_draws)
     rows = [r.as_dict() for r in res]
     if poses:
         Path(poses).parent.mkdir(parents=True, exist_ok=True)

@@ -95,6 +95,7 @@ def train(
     p0_head: Literal["vote", "fc"] = _RECIPE.net.p0_head,
     dropout: float = _RECIPE.net.dropout,
     members: int = _RECIPE.net.members,
+    p0_draws: int = _RECIPE.net.p0_draws,
     seed: int = _RECIPE.seed,
     device: str = _RECIPE.device,
     threads: int = _RECIPE.threads,
@@ -136,6 +137,9 @@ def train(
         members: Networks in the run (an ensemble): member k is trained as the run of seed
             SEED + k would be (in OUT/members/k), the prediction is the mean of theirs; training
             and inference take members times as long.
+        p0_draws: Inference only: P0 is the mean over this many random samples of each crop (the
+            normal the first's); 2: 0.15-0.25 mm less position error on the real ears for one
+            more pass of the P0 network, about 1 ms an ear.
         seed: Seed of initialisation, order and augmentation.
         device: cpu, cuda or cuda:N.
         threads: torch threads (0: one, best on a shared 2-core machine).
@@ -149,7 +153,7 @@ def train(
 
     try:
         net = NetConfig.recipe(arch=arch, fc=fc, dropout=dropout, p0_head=p0_head,
-                               mirror_mean=not no_mirror_mean, members=members).with_width(width)
+                               mirror_mean=not no_mirror_mean, members=members, p0_draws=p0_draws).with_width(width)
     except ValueError as exc:  # a bad width, head or dropout
         raise TrainError(f"network settings: {exc}") from exc
     cfg = TrainConfig(net=net, epochs=epochs, batch_size=batch_size, lr=lr, warmup_epochs=warmup_epochs,
@@ -173,6 +177,7 @@ def evaluate(
     split: Optional[list[str]] = None,
     checkpoint: Literal["best", "last"] = "best",
     tta: int = 0,
+    p0_draws: int = 0,
     per_sample: Optional[Path] = None,
 ) -> int:
     """Errors of a trained run per split: position MAE (std) m and angle MAE (std) degrees.
@@ -184,6 +189,8 @@ def evaluate(
         split: Only these splits.
         checkpoint: best (on validation) or last.
         tta: Average over this many extra resampled/mirrored copies of each crop.
+        p0_draws: Samples of each crop P0 is averaged over (the fixed sample and fresh ones);
+            0: the run's own (train --p0-draws).
         per_sample: Also write each sample's errors to this CSV (frame_id, roi, split, position_m,
             along_nz_m, in_plane_m, angle_deg): which ears are hardest, and whether the P0 error
             lies off the labelled plane (along nz) or in it.
@@ -191,7 +198,7 @@ def evaluate(
     from annotator.figures import summary_table
     from annotator.model.evaluate import evaluate as _evaluate, evaluate_samples
 
-    rows = evaluate_samples(run, trainset, split, checkpoint, tta=tta)
+    rows = evaluate_samples(run, trainset, split, checkpoint, tta=tta, p0_draws=p0_draws)
     if per_sample is not None:
         from annotator.store.row_export import write_rows
 
@@ -248,7 +255,8 @@ def export_onnx(run: Pos[Path], out: Optional[Path] = None, check: bool = True) 
     """
     import numpy as np
 
-    from annotator.model.infer import FusedPlaneNet, OrtPlaneNet, export_onnx as _export
+    from annotator.model.infer import FusedPlaneNet
+    from annotator.model.onnx_net import OrtPlaneNet, export_onnx as _export
     from annotator.model.train import checkpoint_crop_spec, load_model
 
     model, ck = load_model(run)
@@ -256,7 +264,7 @@ def export_onnx(run: Pos[Path], out: Optional[Path] = None, check: bool = True) 
     path = _export(model, out or Path(run) / "model.onnx", n)
     msg = f"wrote {path}"
     if check:
-        x = np.random.default_rng(0).normal(scale=0.05, size=(n, 3)).astype(np.float32)
+        x = np.random.default_rng(0).normal(scale=0.05, size=(model.config.p0_draws, n, 3)).astype(np.float32)
         a = FusedPlaneNet(model, n).forward_raw(x)
         b = OrtPlaneNet(path).forward_raw(x)
         msg += f"; max |onnxruntime - torch| = {float(np.max(np.abs(a - b))):.2e}"

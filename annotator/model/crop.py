@@ -109,7 +109,8 @@ class CropSpec:
 class Crop:
     """One centred, sampled crop.
 
-    ``points`` (n,3) float32 in the crop frame (camera frame minus ``offset``); ``offset`` (3,)
+    ``points`` (n,3) float32 in the crop frame (camera frame minus ``offset``), or (D, n, 3) for
+    D > 1 samples of the sphere's points (``draws``, for a network's ``p0_draws``); ``offset`` (3,)
     float64 camera-frame bounding-box centre of the sphere's points; ``center`` (3,) the sphere
     centre used; ``n_in_sphere`` valid points inside the sphere; ``resampled`` True where fewer
     than n points were available and some were drawn twice.
@@ -211,17 +212,19 @@ def sample_indices(m: int, n: int, rng: np.random.Generator, method: str = "rand
 
 def make_crop(points: np.ndarray, center: np.ndarray, spec: CropSpec | None = None,
               rng: np.random.Generator | None = None, what: str = "crop",
-              min_points: int = DEFAULT_MIN_POINTS, out: np.ndarray | None = None) -> Crop:
+              min_points: int = DEFAULT_MIN_POINTS, out: np.ndarray | None = None, draws: int = 1) -> Crop:
     """Crop a sphere of ``spec.radius_m`` around ``center``, centre it on its bounding box, sample
-    ``spec.n_points`` by ``spec.sampling``: :func:`crop_sphere` then :func:`sample_crop`.
+    ``spec.n_points`` by ``spec.sampling`` (``draws`` times, each sample drawn on its own):
+    :func:`crop_sphere` then :func:`sample_crop`.
 
-    ``out``: an optional (n,3) float32 buffer for the points (reused by fast inference).
+    ``out``: an optional (n,3) (or (draws, n, 3)) float32 buffer for the points (reused by fast
+    inference).
     Raises CropError (naming ``what``) for a non-finite centre or fewer than ``min_points``
     valid points inside.
     """
     spec = CropSpec() if spec is None else spec
     c, inside = crop_sphere(points, center, spec, what, min_points)
-    return sample_crop(inside, c, spec, rng, out)
+    return sample_crop(inside, c, spec, rng, out, draws)
 
 
 def crop_sphere(points: np.ndarray, center: np.ndarray, spec: CropSpec | None = None, what: str = "crop",
@@ -244,15 +247,19 @@ def crop_sphere(points: np.ndarray, center: np.ndarray, spec: CropSpec | None = 
 
 
 def sample_crop(inside: np.ndarray, center: np.ndarray, spec: CropSpec | None = None,
-                rng: np.random.Generator | None = None, out: np.ndarray | None = None) -> Crop:
+                rng: np.random.Generator | None = None, out: np.ndarray | None = None, draws: int = 1) -> Crop:
     """The second half of :func:`make_crop`: the sphere's points ``inside`` (from
-    :func:`crop_sphere`) centred on their bounding box and sampled with ``rng``."""
+    :func:`crop_sphere`) centred on their bounding box and sampled with ``rng`` (``draws``
+    samples, the first the one a single draw gives)."""
     spec = CropSpec() if spec is None else spec
     rng = np.random.default_rng() if rng is None else rng
     c = np.asarray(center, dtype=np.float64).reshape(3)
     offset = bbox_center(inside)
-    idx, resampled = sample_indices(len(inside), spec.n_points, rng, spec.sampling, inside)
+    n = spec.n_points
     if out is None:
-        out = np.empty((spec.n_points, 3), dtype=np.float32)
-    np.subtract(inside[idx], offset.astype(np.float32), out=out)
+        out = np.empty((n, 3) if draws == 1 else (draws, n, 3), dtype=np.float32)
+    resampled = False
+    for sample in out.reshape(draws, n, 3):
+        idx, resampled = sample_indices(len(inside), n, rng, spec.sampling, inside)
+        np.subtract(inside[idx], offset.astype(np.float32), out=sample)
     return Crop(out, offset, c, len(inside), resampled)

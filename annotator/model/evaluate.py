@@ -24,6 +24,8 @@ def predict_trainset(model, ts, idx: np.ndarray, device: str = "cpu", tta: int =
                      seed: int = 0) -> np.ndarray:
     """(k, 6) ``[P0 crop frame, unit nz]`` predictions for the fixed samples ``idx``.
 
+    A network with ``p0_draws`` D > 1 sees each crop as its fixed sample and D - 1 fresh samples
+    of the crop's points (drawn with ``seed``), as inference samples a crop D times.
     ``tta`` > 0 averages the predictions of that many extra resampled and mirrored versions of
     each crop (mirrored predictions are mirrored back) with the fixed sample's.
     """
@@ -39,6 +41,10 @@ def predict_trainset(model, ts, idx: np.ndarray, device: str = "cpu", tta: int =
         for s in range(0, len(idx), 64):
             b = idx[s: s + 64]
             pts, _ = ts.batch(b)
+            if model.config.p0_draws > 1:
+                rng = np.random.default_rng((seed, s))
+                same = Augment(jitter_m=0.0, mirror=False, resample=True)
+                pts = np.stack([pts] + [ts.batch(b, rng, same)[0] for _ in range(model.config.p0_draws - 1)], axis=1)
             acc = decode(model(torch.from_numpy(pts).to(device)), scale).cpu().numpy().astype(np.float64)
             if tta:
                 rng = np.random.default_rng(seed)
@@ -78,18 +84,21 @@ def _warn_accepted_suggestions(trainset: str | Path) -> None:
 
 
 def evaluate_samples(run: str | Path, trainset: str | Path, splits: list[str] | None = None, which: str = "best",
-                     device: str = "cpu", tta: int = 0) -> list[dict]:
+                     device: str = "cpu", tta: int = 0, p0_draws: int = 0) -> list[dict]:
     """One row per sample of the chosen splits: ``frame_id, roi, split, position_m, along_nz_m,
     in_plane_m, angle_deg`` (the P0 error split along the labelled normal and in the plane by
-    :func:`annotator.geometry.position_components_m`)."""
+    :func:`annotator.geometry.position_components_m`). ``p0_draws`` > 0: instead of the run's
+    (:attr:`annotator.model.netconfig.NetConfig.p0_draws`)."""
     from annotator.geometry import compare_planes, position_components_m
     from annotator.model.data import load_trainset
     from annotator.model.train import load_model, set_threads
 
-    if tta < 0:
-        raise EvaluateError(f"--tta must be 0 or more, got {tta}")
+    if tta < 0 or p0_draws < 0:
+        raise EvaluateError(f"--tta and --p0-draws must be 0 or more, got {tta} and {p0_draws}")
     set_threads(0)
     model, _ = load_model(run, which, device)
+    if p0_draws:
+        model.set_inference(p0_draws=p0_draws)
     ts = load_trainset(trainset)
     missing = [sp for sp in splits or [] if sp not in ts.splits()]
     if missing:
@@ -109,12 +118,13 @@ def evaluate_samples(run: str | Path, trainset: str | Path, splits: list[str] | 
 
 
 def evaluate(run: str | Path, trainset: str | Path, splits: list[str] | None = None, which: str = "best",
-             device: str = "cpu", tta: int = 0, samples: list[dict] | None = None) -> dict[str, dict]:
+             device: str = "cpu", tta: int = 0, samples: list[dict] | None = None,
+             p0_draws: int = 0) -> dict[str, dict]:
     """Per split: ``n, position_mae_m, position_std_m, angle_mae_deg, angle_std_deg`` (from
     ``samples``, the rows of :func:`evaluate_samples`, where given)."""
     from annotator.geometry import summarize_errors
 
-    rows = samples if samples is not None else evaluate_samples(run, trainset, splits, which, device, tta)
+    rows = samples if samples is not None else evaluate_samples(run, trainset, splits, which, device, tta, p0_draws)
     order = splits or list(dict.fromkeys(r["split"] for r in rows))  # the rows come in the set's split order
     return {sp: summarize_errors([r["position_m"] for r in rows if r["split"] == sp],
                                  [r["angle_deg"] for r in rows if r["split"] == sp]).as_dict() for sp in order}

@@ -3,9 +3,8 @@
 :class:`FusedPlaneNet` computes exactly what ``PlaneNet.predict`` computes in eval mode (up to
 float rounding), with each Conv1d/Linear + BatchNorm pair folded into one affine layer, the
 input scale folded into the first layer and the output scale into the P0 output, dropout
-removed, and every intermediate tensor allocated once for a fixed point count. Its
-:meth:`as_module` gives a plain ``nn.Module`` for ONNX export (:func:`export_onnx`);
-:class:`OrtPlaneNet` runs that file with ONNX Runtime.
+removed, and every intermediate tensor allocated once for a fixed point count.
+:mod:`annotator.model.onnx_net` exports it to ONNX and runs that file with ONNX Runtime.
 
 :class:`EarPredictor` is the whole per-ear path of the robot: sphere crop of an organized frame
 (only the pixel window the sphere can project into is examined), bounding-box centring,
@@ -21,8 +20,8 @@ import numpy as np
 from annotator.errors import AnnotatorError
 from annotator.model.crop import DEFAULT_N_POINTS
 
-__all__ = ["PRECISIONS", "FusedPlaneNet", "OrtPlaneNet", "EarPredictor", "InferenceError", "export_onnx", "fuse_affine",
-           "native_bfloat16", "resolve_precision"]
+__all__ = ["PRECISIONS", "FusedPlaneNet", "EarPredictor", "InferenceError", "fuse_affine", "native_bfloat16",
+           "resolve_precision"]
 
 
 class InferenceError(AnnotatorError):
@@ -121,8 +120,6 @@ class FusedPlaneNet:
         self.precision = resolve_precision(precision)
         self.parts = None
         if cfg.members > 1:  # an ensemble: the mean of the members' raw outputs
-            for part in model.parts:
-                part.config.mirror_mean = cfg.mirror_mean
             self.parts = [FusedPlaneNet(part, n_points, threads, self.precision) for part in model.parts]
             return
 
@@ -173,15 +170,19 @@ class FusedPlaneNet:
         if self._lin is not None:  # its weights (out, in)
             self._t_lin = [None if f is None else [(w.T.contiguous(), b) for w, b in f] for f, _ in self._t]
 
-        # with mirror_mean the crop and its x mirror go through as one (2 n)-point batch
+        # with mirror_mean the crop and its x mirror go through as one (2 n)-point batch; with
+        # p0_draws D the P0 branch takes D such pairs (copy j = draw j // c, mirrored if j odd),
+        # the normal branch the first
         self.copies = c = 2 if getattr(cfg, "mirror_mean", False) else 1
-        self._x = torch.zeros(c * n_points, 3)
-        self._xp = self._x if dt == torch.float32 else torch.zeros(c * n_points, 3, dtype=dt)
+        self.p0_draws = d = int(getattr(cfg, "p0_draws", 1))
+        self._x = torch.zeros(c * d * n_points, 3)
+        self._xp = self._x if dt == torch.float32 else torch.zeros(c * d * n_points, 3, dtype=dt)
         self._buf = []
-        for f_layers, fc_layers in self._t:
+        for k, (f_layers, fc_layers) in enumerate(self._t):
+            m = c * d if k == 0 else c
             self._buf.append((
-                [torch.empty(c * n_points, w.shape[1], dtype=dt) for w, _ in f_layers] if f_layers is not None else None,
-                [torch.empty(c, w.shape[1]) for w, _ in fc_layers],
+                [torch.empty(m * n_points, w.shape[1], dtype=dt) for w, _ in f_layers] if f_layers is not None else None,
+                [torch.empty(c * d, w.shape[1]) for w, _ in fc_layers],
             ))
         if self.vote is not None:
             wl, bl, wc, wo, bo = self.vote
@@ -189,210 +190,103 @@ class FusedPlaneNet:
             if self._lin is not None:
                 self._vote_lin = (self._vote_t[0].T.contiguous(), self._vote_t[3].T.contiguous())
             v = self.vote[0].shape[1]
-            self._vote_buf = (torch.empty(c, v), torch.empty(c * n_points, v, dtype=dt),
-                              torch.empty(c * n_points, 4, dtype=dt))
-        self._res = torch.empty(c, 6)
+            self._vote_buf = (torch.empty(c * d, v), torch.empty(c * d * n_points, v, dtype=dt),
+                              torch.empty(c * d * n_points, 4, dtype=dt))
+        self._res = torch.empty(c * d, 6)
         from annotator.model.data import MIRROR
 
         self._mirror = torch.tensor(MIRROR)
 
     def forward_raw(self, points: np.ndarray) -> np.ndarray:
-        """(n_points, 3) float32 metres, crop frame -> (6,) ``[P0 m, nz (unnormalised)]``."""
+        """(n_points, 3) float32 metres, crop frame, or (D, n_points, 3), D <= ``p0_draws``
+        samples of the crop -> (6,) ``[P0 m, nz (unnormalised)]``: P0 the mean over the samples,
+        nz the first sample's (the P0 network alone sees the others)."""
         import torch
 
         if self.parts is not None:
             return self._members_raw(points)
         n, c = self.n_points, self.copies
+        pts = np.asarray(points, dtype=np.float32)
+        draws = 1 if pts.ndim == 2 else pts.shape[0]
+        if pts.shape[-2:] != (n, 3) or pts.ndim not in (2, 3) or draws > self.p0_draws:
+            raise InferenceError(f"points of shape {pts.shape}: want ({n}, 3) or (D, {n}, 3) with D <= {self.p0_draws}")
+        pts = pts.reshape(draws, n, 3)
         with torch.inference_mode():
-            self._x[:n].copy_(torch.from_numpy(np.asarray(points, dtype=np.float32)))
-            if c == 2:
-                torch.mul(self._x[:n], self._mirror, out=self._x[n:])
+            for j in range(draws):
+                x = self._x[j * c * n: j * c * n + n]
+                x.copy_(torch.from_numpy(pts[j]))
+                if c == 2:
+                    torch.mul(x, self._mirror, out=self._x[j * c * n + n: (j + 1) * c * n])
+            cp = c * draws  # copies through the P0 branch
             if self._xp is not self._x:
-                self._xp.copy_(self._x)
+                self._xp[:cp * n].copy_(self._x[:cp * n])
             g = local = None
             for k, ((f_layers, fc_layers), (f_buf, fc_buf)) in enumerate(zip(self._t, self._buf)):
+                m = cp if k == 0 else c  # copies through this branch
                 if f_layers is not None:
-                    h = self._xp
+                    h = self._xp[:m * n]
                     if self._lin is not None:
                         for w, b in self._t_lin[k]:
                             h = self._lin(h, w, b, "relu", [], "")
                     else:
                         for (w, b), o in zip(f_layers, f_buf):
-                            torch.addmm(b, h, w, out=o)
-                            o.relu_()
-                            h = o
+                            torch.addmm(b, h, w, out=o[:m * n])
+                            h = o[:m * n].relu_()
                     local = h
-                    g = h.view(c, n, -1).amax(dim=1).float()
-                h = g
+                    g = h.view(m, n, -1).amax(dim=1).float()
+                h = g[:m]
                 for (w, b), o in zip(fc_layers, fc_buf):
-                    torch.addmm(b, h, w, out=o)
-                    o.relu_()
-                    h = o
+                    torch.addmm(b, h, w, out=o[:m])
+                    h = o[:m].relu_()
                 if k == 0 or self.arch == "late":
-                    self._p0_into(h, local)
+                    self._p0_into(h, local, m)
                 if k == 1 or self.arch == "late":
                     w, b = self._out_t[1]
-                    torch.addmm(b, h, w, out=self._res[:, 3:])
+                    torch.addmm(b, h[:c], w, out=self._res[:c, 3:])
                 if self.arch == "late":
                     break
-            if c == 1:
+            if cp == 1:
                 return self._res[0].numpy().copy()
-            r = self._res.numpy().astype(np.float64)
-            r[1, [0, 3]] *= -1
-            return (0.5 * (r[0] + r[1])).astype(np.float32)
+            r = self._res[:cp].numpy().astype(np.float64)
+            if c == 2:
+                r[1::2, [0, 3]] *= -1  # the mirrored copies' x, mirrored back
+            return np.concatenate([r[:, :3].mean(axis=0), r[:c, 3:].mean(axis=0)]).astype(np.float32)
 
     def _members_raw(self, points: np.ndarray) -> np.ndarray:
         r = np.mean([part.forward_raw(points).astype(np.float64) for part in self.parts], axis=0)
         return r.astype(np.float32)
 
-    def _p0_into(self, h, local) -> None:
-        """P0 (metres) from the P0 branch's FC output ``h`` (c, F) and point features ``local``."""
+    def _p0_into(self, h, local, m: int) -> None:
+        """P0 (metres) of the first ``m`` copies from the P0 branch's FC output ``h`` (m, F) and
+        point features ``local`` (m n, C)."""
         import torch
 
         if self.vote is None:
             w, b = self._out_t[0]
-            torch.addmm(b, h, w, out=self._res[:, :3])
+            torch.addmm(b, h, w, out=self._res[:m, :3])
             return
-        n, c = self.n_points, self.copies
+        n = self.n_points
         wl, bl, wc, wo, bo = self._vote_t
         ctx, hid, o = self._vote_buf
+        ctx, hid, o = ctx[:m], hid[:m * n], o[:m * n]
         torch.mm(h, wc, out=ctx)
         if self._lin is not None:
             wl_t, wo_t = self._vote_lin
             hid = self._lin(local, wl_t, bl, "none", [], "")
-            hid.view(c, n, -1).add_(ctx.to(hid.dtype)[:, None, :]).relu_()
+            hid.view(m, n, -1).add_(ctx.to(hid.dtype)[:, None, :]).relu_()
             o = self._lin(hid, wo_t, bo, "none", [], "")
         else:
             torch.mm(local, wl, out=hid)
-            hid.view(c, n, -1).add_((ctx.to(hid.dtype) + bl)[:, None, :]).relu_()
+            hid.view(m, n, -1).add_((ctx.to(hid.dtype) + bl)[:, None, :]).relu_()
             torch.addmm(bo, hid, wo, out=o)
         o = o.float() if o.dtype != torch.float32 else o
-        o3 = o.view(c, n, 4)
+        o3 = o.view(m, n, 4)
         wgt = torch.softmax(o3[:, :, 0], dim=1)
-        o[:, 1:] += self._x
-        self._res[:, :3].copy_(torch.bmm(wgt[:, None, :], o3[:, :, 1:])[:, 0])
+        o[:, 1:] += self._x[:m * n]
+        self._res[:m, :3].copy_(torch.bmm(wgt[:, None, :], o3[:, :, 1:])[:, 0])
 
     def predict(self, points: np.ndarray) -> np.ndarray:
-        """(n_points, 3) -> (6,) ``[P0 m, unit nz]`` float64 in the crop frame."""
-        return _unit_normal(self.forward_raw(points))
-
-    def as_module(self):
-        """A plain torch ``nn.Module`` (1, n, 3) -> (1, 6) raw with the fused weights (for ONNX)."""
-        import torch
-        from torch import nn
-
-        fused = self
-        if self.parts is not None:
-            subs = [p.as_module() for p in self.parts]
-
-            class _E(nn.Module):
-                def __init__(self) -> None:
-                    super().__init__()
-                    self.subs = nn.ModuleList(subs)
-
-                def forward(self, x):
-                    return torch.stack([sub(x) for sub in self.subs]).mean(dim=0)
-
-            return _E().eval()
-
-        class _M(nn.Module):
-            def __init__(self) -> None:
-                super().__init__()
-                self.arch = fused.arch
-                self.f = nn.ModuleList()
-                self.fc = nn.ModuleList()
-                for f_layers, fc_layers in fused.branches:
-                    self.f.append(nn.ModuleList([_lin(w, b) for w, b in (f_layers or [])]))
-                    self.fc.append(nn.ModuleList([_lin(w, b) for w, b in fc_layers]))
-                self.vote = fused.vote is not None
-                self.mirror = fused.copies == 2
-                self.o = nn.ModuleList([nn.Identity() if o is None else _lin(*o) for o in fused.out])
-                if self.vote:
-                    wl, bl, wc, wo, bo = fused.vote
-                    self.v_point = _lin(wl, bl)
-                    self.v_ctx = _lin(wc, np.zeros(wc.shape[1], np.float32))
-                    self.v_out = _lin(wo, bo)
-
-            def p0(self, x, h, local):
-                if not self.vote:
-                    return self.o[0](h)
-                o = self.v_out(torch.relu(self.v_point(local) + self.v_ctx(h)))
-                w = torch.softmax(o[:, 0], dim=0)
-                return (w[None, :] @ (x + o[:, 1:]))
-
-            def forward(self, x):
-                x = x[0]
-                if not self.mirror:
-                    return self.one(x)
-                m = torch.tensor(fused._mirror.tolist() * 2)
-                return 0.5 * (self.one(x) + self.one(x * m[:3]) * m)
-
-            def one(self, x):
-                outs, g, local = [], None, None
-                for k in range(2):
-                    if len(self.f[k]):
-                        h = x
-                        for lin in self.f[k]:
-                            h = torch.relu(lin(h))
-                        local = h
-                        g = h.amax(dim=0, keepdim=True)
-                    h = g
-                    for lin in self.fc[k]:
-                        h = torch.relu(lin(h))
-                    if self.arch == "late":
-                        return torch.cat([self.p0(x, h, local), self.o[1](h)], dim=1)
-                    outs.append(self.p0(x, h, local) if k == 0 else self.o[1](h))
-                return torch.cat(outs, dim=1)
-
-        def _lin(w, b):
-            lin = nn.Linear(w.shape[0], w.shape[1])
-            with torch.no_grad():
-                lin.weight.copy_(torch.from_numpy(w.T.copy()))
-                lin.bias.copy_(torch.from_numpy(b))
-            return lin
-
-        return _M().eval()
-
-
-def export_onnx(model, path: str | Path, n_points: int = DEFAULT_N_POINTS) -> Path:
-    """Write the fused network as ONNX: input ``points`` (1, n, 3) f32 metres, output ``plane``
-    (1, 6) ``[P0 m, nz unnormalised]``."""
-    import torch
-
-    path = Path(path)
-    mod = FusedPlaneNet(model, n_points).as_module()
-    x = torch.zeros(1, n_points, 3)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        torch.onnx.export(mod, (x,), str(path), input_names=["points"], output_names=["plane"],
-                          opset_version=17, dynamo=False)
-    except OSError as exc:
-        raise InferenceError(f"{path}: cannot write the ONNX file ({exc})") from exc
-    return path
-
-
-class OrtPlaneNet:
-    """ONNX Runtime session of an :func:`export_onnx` file, same interface as FusedPlaneNet."""
-
-    def __init__(self, path: str | Path, threads: int = 0) -> None:
-        import os
-
-        import onnxruntime as ort
-
-        opts = ort.SessionOptions()
-        opts.intra_op_num_threads = threads if threads > 0 else max(1, min(2, os.cpu_count() or 1))
-        opts.inter_op_num_threads = 1
-        opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
-        self.session = ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
-        shape = self.session.get_inputs()[0].shape
-        self.n_points = int(shape[1])
-        self._x = np.zeros((1, self.n_points, 3), dtype=np.float32)
-
-    def forward_raw(self, points: np.ndarray) -> np.ndarray:
-        self._x[0] = points
-        return self.session.run(None, {"points": self._x})[0][0]
-
-    def predict(self, points: np.ndarray) -> np.ndarray:
+        """(n_points, 3) or (D, n_points, 3) -> (6,) ``[P0 m, unit nz]`` float64 in the crop frame."""
         return _unit_normal(self.forward_raw(points))
 
 
@@ -401,7 +295,8 @@ class EarPredictor:
 
     ``net``: a FusedPlaneNet or OrtPlaneNet. ``spec``: the run's crop spec (what it was trained
     on; :func:`annotator.model.predict.make_predictor` passes it). The crop is
-    :func:`annotator.model.crop.make_crop` on the pixel window the sphere can project into.
+    :func:`annotator.model.crop.make_crop` on the pixel window the sphere can project into, as
+    many samples of it as the network's ``p0_draws`` (one without a network).
     """
 
     def __init__(self, net, spec=None, seed: int = 0) -> None:
@@ -411,7 +306,8 @@ class EarPredictor:
         self.spec = CropSpec() if spec is None else spec
         self.radius, self.n = self.spec.radius_m, self.spec.n_points
         self.rng = np.random.default_rng(seed)
-        self._pts = np.empty((self.n, 3), dtype=np.float32)
+        self.draws = int(getattr(net, "p0_draws", 1))
+        self._pts = np.empty((self.n, 3) if self.draws == 1 else (self.draws, self.n, 3), dtype=np.float32)
 
     def _span(self, f: float, c: float, x: float, z: float, n: int) -> tuple[int, int]:
         """Pixel range [lo, hi) along one image axis (focal ``f``, principal point ``c``, ``n``
@@ -454,7 +350,8 @@ class EarPredictor:
         return self._window(frame, self._center(center))
 
     def crop(self, frame, center, what: str = "crop") -> tuple[np.ndarray, np.ndarray, bool]:
-        """(points (n,3) crop frame, offset (3,) camera frame, resampled); CropError naming
+        """(points (n,3) (or (D, n, 3), D = ``draws``) crop frame, offset (3,) camera frame,
+        resampled); CropError naming
         ``what`` where the sphere holds too few valid points."""
         c = self._center(center)
         return self.crop_window(self._window(frame, c), c, what)
@@ -463,7 +360,7 @@ class EarPredictor:
         """:meth:`crop` from the points :meth:`window` gave (the same crop, the same draws)."""
         from annotator.model.crop import make_crop
 
-        crop = make_crop(window, self._center(center), self.spec, self.rng, what, out=self._pts)
+        crop = make_crop(window, self._center(center), self.spec, self.rng, what, out=self._pts, draws=self.draws)
         return crop.points, crop.offset, crop.resampled
 
     def predict_window(self, window: np.ndarray, center, what: str = "crop") -> tuple[np.ndarray, np.ndarray, bool]:

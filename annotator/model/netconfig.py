@@ -24,7 +24,9 @@ class NetConfig:
     """Network shape. ``mlp``: per-point layer widths; ``fc``: fully connected widths;
     ``scale``: the input scale in metres (a run sets it to its training set's crop radius);
     ``members``: networks of this shape in an ensemble, each trained as a run of its own seed,
-    their predictions averaged (:class:`annotator.model.network.PlaneNet`)."""
+    their predictions averaged (:class:`annotator.model.network.PlaneNet`); ``p0_draws``: at
+    inference, P0 is the mean over this many random samples of the crop (the normal comes from
+    the first; an inference setting, the training does not depend on it)."""
 
     arch: str = "full"
     mlp: tuple[int, ...] = (64, 64, 64, 128, 1024)
@@ -34,6 +36,7 @@ class NetConfig:
     p0_head: str = "fc"
     mirror_mean: bool = False
     members: int = 1
+    p0_draws: int = 1
 
     def __post_init__(self) -> None:
         if self.arch not in ARCHS:
@@ -45,6 +48,9 @@ class NetConfig:
         if int(self.members) < 1:
             raise ValueError(f"members {self.members} is not a positive number of networks")
         self.members = int(self.members)
+        if int(self.p0_draws) < 1:
+            raise ValueError(f"p0_draws {self.p0_draws} is not a positive number of samples")
+        self.p0_draws = int(self.p0_draws)
         self.mlp = tuple(int(w) for w in self.mlp)
         self.fc = tuple(int(w) for w in self.fc)
         if not self.mlp or not self.fc or min(self.mlp + self.fc) < 1:
@@ -54,9 +60,10 @@ class NetConfig:
     def recipe(cls, **changes) -> "NetConfig":
         """The recommended network (docs/model.md), with ``changes`` (field=value) applied: the
         paper's layers but a last point layer of 256 (as accurate as 1024 here, 4x faster) and
-        FC 256-128, the vote P0 head (21-43 % lower position error) and the mirror mean."""
+        FC 256-128, the vote P0 head (21-43 % lower position error), the mirror mean and P0 from
+        two samples of the crop."""
         return cls(**{"mlp": (64, 64, 64, 128, 256), "fc": (256, 128), "p0_head": "vote", "mirror_mean": True,
-                      **changes})
+                      "p0_draws": 2, **changes})
 
     def with_width(self, width: int) -> "NetConfig":
         """This config with a last point layer ``width`` channels wide (``--width``)."""

@@ -25,6 +25,12 @@ prediction exactly mirror-equivariant. Training (train mode) sees one crop at a 
 half of the time by the augmentation. On the real ears this lowers the position error by
 0.26 mm (docs/model.md); it costs a second pass, which inference runs as one batch.
 
+P0 draws (``p0_draws`` D): in eval mode a crop may come as D random samples of its points,
+(B, D, n, 3); P0 is then the mean of the D samples' P0 (each with its mirror mean) and nz is
+the first sample's. The sampling noise of one 1,024-point draw is worth 0.15-0.25 mm of
+position on the real ears (docs/model.md); the normal gains nothing from it, so fast inference
+(:class:`annotator.model.infer.FusedPlaneNet`) runs only the P0 network on the other samples.
+
 Members (``members`` K > 1): an ensemble of K networks of the shape above, each trained on
 its own as a run of its own seed (:func:`annotator.model.members.train_members`); the prediction is the
 mean of theirs (each with its own mirror mean where ``mirror_mean``).
@@ -137,12 +143,19 @@ class PlaneNet(nn.Module):
 
     def forward(self, points: torch.Tensor, p0_points: torch.Tensor | None = None,
                 normal_pairs: bool = False) -> torch.Tensor:
-        """(B, n, 3) metres -> (B, 6) ``[P0 / scale, nz]`` (raw, unnormalised).
+        """(B, n, 3) metres -> (B, 6) ``[P0 / scale, nz]`` (raw, unnormalised); in eval mode also
+        (B, D, n, 3), D samples of each crop (see P0 draws in the module docstring).
 
         ``p0_points``: other crops of the same samples for the P0 branch (``full`` only; training
         gives the two branches differently jittered crops, see :class:`annotator.model.train.TrainConfig`).
         ``normal_pairs`` (``full`` only): the normal network's output is the mean of its outputs
         for the crops and for their mirrors (mirrored back); the P0 network sees the crops alone."""
+        if points.dim() == 4:
+            if self.training or p0_points is not None or normal_pairs:
+                raise ValueError("samples of a crop, (B, D, n, 3), are for inference (eval mode) only")
+            b, d = points.shape[:2]
+            out = self(points.reshape(b * d, *points.shape[2:])).view(b, d, -1)
+            return torch.cat([out[:, :, :3].mean(dim=1), out[:, 0, 3:]], dim=1)
         if (p0_points is not None or normal_pairs) and self.config.arch != "full":
             raise ValueError(f"separate P0 crops need the full arch (two networks), not {self.config.arch!r}")
         if normal_pairs:
@@ -164,10 +177,16 @@ class PlaneNet(nn.Module):
         out = self._forward(torch.cat([points, points * m]), both)
         return 0.5 * (out[:b] + out[b:] * m.repeat(2))
 
+    def set_inference(self, mirror_mean: bool | None = None, p0_draws: int | None = None) -> "PlaneNet":
+        """Change how eval mode predicts (``None``: as it is), in an ensemble's members too."""
+        changes = {k: v for k, v in (("mirror_mean", mirror_mean), ("p0_draws", p0_draws)) if v is not None}
+        self.config = replace(self.config, **changes)
+        for part in getattr(self, "parts", []):
+            part.set_inference(mirror_mean, p0_draws)
+        return self
+
     def _ensemble(self, points: torch.Tensor, p0_points: torch.Tensor | None) -> torch.Tensor:
         """The mean of the members' raw outputs (each trains as a network of its own)."""
-        for part in self.parts:  # the ensemble's switch is theirs (suggestions turn it off)
-            part.config.mirror_mean = self.config.mirror_mean
         return torch.stack([part(points, p0_points) for part in self.parts]).mean(dim=0)
 
     def _forward(self, points: torch.Tensor, p0_points: torch.Tensor | None = None) -> torch.Tensor:
@@ -191,7 +210,7 @@ class PlaneNet(nn.Module):
 
     @torch.inference_mode()
     def predict(self, points: torch.Tensor) -> torch.Tensor:
-        """(B, n, 3) metres -> (B, 6) ``[P0 m, unit nz]`` in the crop frame (eval mode)."""
+        """(B, n, 3) or (B, D, n, 3) metres -> (B, 6) ``[P0 m, unit nz]`` in the crop frame (eval mode)."""
         was = self.training
         self.eval()
         out = self(points)

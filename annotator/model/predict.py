@@ -119,14 +119,18 @@ def box_center_3d(frame, box: tuple[float, float, float, float]) -> np.ndarray |
 
 
 def make_predictor(run: str | Path, backend: str = "torch", threads: int = 0, seed: int = 0,
-                   precision: str = "float32"):
+                   precision: str = "float32", p0_draws: int = 0):
     """An EarPredictor for a run: ``torch`` (fused BN, preallocated; ``precision`` of its
     per-point layers, :data:`annotator.model.infer.PRECISIONS`) or ``onnx`` (ONNX Runtime;
-    exports ``<run>/model.onnx`` first if missing)."""
-    from annotator.model.infer import EarPredictor, FusedPlaneNet, OrtPlaneNet, export_onnx
+    exports ``<run>/model.onnx`` first if missing or made for other ``p0_draws``).
+    ``p0_draws`` > 0: samples per crop for P0 instead of the run's."""
+    from annotator.model.infer import EarPredictor, FusedPlaneNet
+    from annotator.model.onnx_net import OrtPlaneNet, export_onnx
     from annotator.model.train import checkpoint_crop_spec, load_model
 
     model, ck = load_model(run)
+    if p0_draws:
+        model.set_inference(p0_draws=p0_draws)
     spec = checkpoint_crop_spec(ck, run)
     n = spec.n_points
     if backend == "torch":
@@ -136,6 +140,9 @@ def make_predictor(run: str | Path, backend: str = "torch", threads: int = 0, se
         if not path.is_file():
             export_onnx(model, path, n)
         net = OrtPlaneNet(path, threads)
+        if net.p0_draws != model.config.p0_draws:
+            export_onnx(model, path, n)
+            net = OrtPlaneNet(path, threads)
     else:
         raise PredictError(f"unknown backend {backend!r} (torch or onnx)")
     return EarPredictor(net, spec, seed)
@@ -221,7 +228,7 @@ def _by_frame(targets: list, spec) -> list[tuple]:
 def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_from: str = "demonstrations",
                   detections: str | Path | None = None, rob=None, backend: str = "torch",
                   progress: bool = True, detector=None, stages: dict | None = None,
-                  workers: int = 1, precision: str = "float32") -> list[PoseResult]:
+                  workers: int = 1, precision: str = "float32", p0_draws: int = 0) -> list[PoseResult]:
     """Predict every target ROI of the store and write the predictions under ``model_id``.
 
     ``precision``: of the fused network's per-point layers (``float32``: the same numbers on
@@ -248,13 +255,15 @@ def predict_store(run: str | Path, store_path: str | Path, model_id: str, roi_fr
         raise PredictError("--model-id must not be empty")
     if int(workers) < 1:
         raise PredictError(f"--workers must be at least 1, got {workers}")
+    if int(p0_draws) < 0:
+        raise PredictError(f"--p0-draws must be 0 (the run's) or more, got {p0_draws}")
     if not Path(store_path).exists():  # predict writes into an existing store, never a new one
         raise PredictError(f"{store_path}: no such store")
     rob = as_vec3(DEFAULT_ROB if rob is None else rob, "--rob")  # GeometryError, an AnnotatorError
     if np.linalg.norm(rob) <= 1e-6:
         raise PredictError(f"--rob must be a non-zero vector, got {rob.tolist()}")
     # the workers have the other cores
-    pred = make_predictor(run, backend, threads=1 if int(workers) > 1 else 0, precision=precision)
+    pred = make_predictor(run, backend, threads=1 if int(workers) > 1 else 0, precision=precision, p0_draws=p0_draws)
     results: list[PoseResult] = []
     rows = []
     with LabelStore(str(store_path)) as store:

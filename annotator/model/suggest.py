@@ -214,7 +214,7 @@ def augmented_predictions(run_dir: str | Path, store, keys: Iterable[Key] | None
     if tta.mirror:
         # the rows mirror explicitly: one pass each, so that the spread sees how far the crop's
         # and its mirror's predictions disagree (their mean is the network's mirror mean)
-        model.config.mirror_mean = False
+        model.set_inference(mirror_mean=False)
     fused = FusedPlaneNet(model, spec.n_points, threads) if int(batch) == 1 else None
     set_threads(threads)
     st, opened = _open_store(store)
