@@ -32,7 +32,7 @@ TINY = dict(mlp=(32, 64, 128), fc=(64, 32), dropout=0.0)
 
 def tiny(**changes) -> NetConfig:
     """The recipe's network, tiny."""
-    return NetConfig.recipe(**TINY, **changes)
+    return NetConfig.recipe(**{**TINY, **changes})
 
 
 def _toy_trainset(path, n_frames: int, n_points: int = 128, seed: int = 0, radius_m: float = 0.15):
@@ -220,9 +220,11 @@ def test_mirror_pairs_train_on_the_mirror_mean(tmp_path, monkeypatch):
 
 
 def test_normal_pairs_pair_the_normal_network_only(tmp_path):
-    """--normal-pairs: the P0 network trains bit for bit as without; the normal network does not."""
+    """--normal-pairs: the P0 network trains bit for bit as without, its dropout masks too (the
+    pair shares one mask, so the random draws are those of a run without pairs); the normal
+    network does not."""
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
-    cfg = TrainConfig(net=tiny(p0_head="vote"), epochs=2, batch_size=4)
+    cfg = TrainConfig(net=tiny(p0_head="vote", dropout=0.3), epochs=2, batch_size=4)
     train(ts_path, tmp_path / "a", cfg, progress=False)
     train(ts_path, tmp_path / "b", dataclasses.replace(cfg, normal_pairs=True), progress=False)
     a, b = (load_model(tmp_path / n, "last")[0].state_dict() for n in ("a", "b"))

@@ -164,8 +164,15 @@ class PlaneNet(nn.Module):
             xp = x if p0_points is None else (p0_points / self.config.scale).transpose(1, 2)
             g, local = self.feat_p(xp, per_point=True)
             p = self._p0(xp, local, self.fc_p(g))
-            n2 = self.out_n(self.fc_n(self.feat_n(torch.cat([x, x * m[:, None]]))))
+            fc, drop = (self.fc_n[:-1], self.fc_n[-1]) if isinstance(self.fc_n[-1], nn.Dropout) else (self.fc_n, None)
+            h = fc(self.feat_n(torch.cat([x, x * m[:, None]])))
             b = points.shape[0]
+            if drop is not None:
+                # one dropout mask per sample, shared by the crop and its mirror: as many random
+                # draws as without the pairs, so the P0 network's masks (and weights) stay the same
+                mask = drop(h.new_ones(b, h.shape[1]))
+                h = h * torch.cat([mask, mask])
+            n2 = self.out_n(h)
             return torch.cat([p, 0.5 * (n2[:b] + n2[b:] * m)], dim=1)
         if self.config.members > 1:
             return self._ensemble(points, p0_points)
