@@ -138,7 +138,7 @@ def train(
             SEED + k would be (in OUT/members/k), the prediction is the mean of theirs; training
             and inference take members times as long.
         p0_draws: Inference only: P0 is the mean over this many random samples of each crop (the
-            normal the first's); 2: 0.05-0.09 mm less position error on the real ears (in
+            normal the first's); 2: 0.07-0.10 mm less position error on the real ears (in
             expectation) for one more pass of the P0 network, about 1 ms an ear.
         seed: Seed of initialisation, order and augmentation.
         device: cpu, cuda or cuda:N.

@@ -27,8 +27,8 @@ half of the time by the augmentation. On the real ears this lowers the position 
 
 P0 draws (``p0_draws`` D): in eval mode a crop may come as D random samples of its points,
 (B, D, n, 3); P0 is then the mean of the D samples' P0 (each with its mirror mean) and nz is
-the first sample's. Two samples lower the real ears' position error by 0.05-0.09 mm in
-expectation, four by 0.10-0.17 mm (docs/model.md); the normal gains nothing, so fast inference
+the first sample's. Two samples lower the real ears' position error by 0.07-0.10 mm in
+expectation, four by 0.11-0.15 mm (docs/model.md); the normal gains nothing, so fast inference
 (:class:`annotator.model.infer.FusedPlaneNet`) runs only the P0 network on the other samples.
 
 Members (``members`` K > 1): an ensemble of K networks of the shape above, each trained on
