@@ -214,23 +214,29 @@ def test_mirror_pairs_train_on_the_mirror_mean(tmp_path, monkeypatch):
     for c in calls:  # the batch, then the same crops mirrored in x
         np.testing.assert_array_equal(c[4:].numpy(), (c[:4] * torch.tensor([-1.0, 1.0, 1.0])).numpy())
     calls.clear()
-    b = train(ts_path, tmp_path / "b", dataclasses.replace(cfg, mirror_pairs=False), progress=False)
+    b = train(ts_path, tmp_path / "b", dataclasses.replace(cfg, mirror_pairs=False, normal_pairs=False), progress=False)
     assert calls and all(len(c) == 4 for c in calls) and a["param_checksum"] != b["param_checksum"]
     assert json.loads((tmp_path / "a" / "config.json").read_text())["config"]["mirror_pairs"] is True
 
 
 def test_normal_pairs_pair_the_normal_network_only(tmp_path):
     """--normal-pairs: the P0 network trains bit for bit as without, its dropout masks too (the
-    pair shares one mask, so the random draws are those of a run without pairs); the normal
-    network does not."""
+    crops' masks are the draws of a run without pairs, the mirrors' come from a generator of
+    their own); the normal network does not."""
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
-    cfg = TrainConfig(net=tiny(p0_head="vote", dropout=0.3), epochs=2, batch_size=4)
+    cfg = TrainConfig(net=tiny(p0_head="vote", dropout=0.3), epochs=2, batch_size=4, normal_pairs=False)
     train(ts_path, tmp_path / "a", cfg, progress=False)
-    train(ts_path, tmp_path / "b", dataclasses.replace(cfg, normal_pairs=True), progress=False)
+    train(ts_path, tmp_path / "b", dataclasses.replace(cfg, normal_pairs=None), progress=False)  # the recipe's
     a, b = (load_model(tmp_path / n, "last")[0].state_dict() for n in ("a", "b"))
     p0_keys = [k for k in a if k.startswith(("feat_p.", "fc_p.", "vote_p."))]
     assert p0_keys and all(torch.equal(a[k], b[k]) for k in p0_keys)
     assert not torch.equal(a["fc_n.0.weight"], b["fc_n.0.weight"])
+    assert json.loads((tmp_path / "b" / "config.json").read_text())["config"]["normal_pairs"] is True
+    # the recipe pairs the full arch's normal network where the crops are seen mirrored, and
+    # leaves the other archs (shared features), --no-mirror and --mirror-pairs without
+    assert TrainConfig().pairs_normal() and not TrainConfig(mirror=False).pairs_normal()
+    assert not TrainConfig(mirror_pairs=True).pairs_normal() and not TrainConfig(net=tiny(arch="early")).pairs_normal()
+    TrainConfig(net=tiny(arch="early")).validate()
     with pytest.raises(TrainError, match="--normal-pairs must be off with --mirror-pairs"):
         TrainConfig(normal_pairs=True, mirror_pairs=True).validate()
 

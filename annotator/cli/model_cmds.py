@@ -89,7 +89,7 @@ def train(
     no_mirror: bool = not _RECIPE.mirror,
     no_mirror_mean: bool = not _RECIPE.net.mirror_mean,
     mirror_pairs: bool = _RECIPE.mirror_pairs,
-    normal_pairs: bool = _RECIPE.normal_pairs,
+    normal_pairs: bool = True,
     width: int = _RECIPE.net.mlp[-1],
     fc: tuple[int, ...] = _RECIPE.net.fc,
     p0_head: Literal["vote", "fc"] = _RECIPE.net.p0_head,
@@ -128,7 +128,10 @@ def train(
         mirror_pairs: Train on the mirror mean itself: every step the batch and its mirror, the
             loss on the mean of each crop's and its mirror's prediction (twice the work per sample).
         normal_pairs: --mirror-pairs for the normal network only (arch full): its loss on the
-            mean of the crop's and its mirror's normal; the P0 network trains as without.
+            mean of the crop's and its mirror's normal; the P0
+            network trains as without. On where it applies: --arch full with mirror
+            augmentation and without --mirror-pairs
+            (0.07-0.22 deg lower angle error on the real ears, docs/model.md), off otherwise.
         width: Width of the last point layer (the paper: 1024; 256 is as accurate here and 4x faster).
         fc: Widths of the fully connected layers (the paper: 512 256).
         p0_head: How P0 comes out: vote (a softmax-weighted mean of per-point votes; 21-43 %
@@ -158,7 +161,8 @@ def train(
         raise TrainError(f"network settings: {exc}") from exc
     cfg = TrainConfig(net=net, epochs=epochs, batch_size=batch_size, lr=lr, warmup_epochs=warmup_epochs,
                       nz_weight=nz_weight, p0_loss=p0_loss, nz_loss=nz_loss, jitter_m=jitter, p0_jitter_m=p0_jitter,
-                      mirror=not no_mirror, mirror_pairs=mirror_pairs, normal_pairs=normal_pairs, seed=seed, device=device, threads=threads,
+                      mirror=not no_mirror, mirror_pairs=mirror_pairs,
+                      normal_pairs=None if normal_pairs else False, seed=seed, device=device, threads=threads,
                       init_from=str(init_from) if init_from else "")
     if members > 1:
         from annotator.model.members import train_members as _train

@@ -168,10 +168,15 @@ class PlaneNet(nn.Module):
             h = fc(self.feat_n(torch.cat([x, x * m[:, None]])))
             b = points.shape[0]
             if drop is not None:
-                # one dropout mask per sample, shared by the crop and its mirror: as many random
-                # draws as without the pairs, so the P0 network's masks (and weights) stay the same
-                mask = drop(h.new_ones(b, h.shape[1]))
-                h = h * torch.cat([mask, mask])
+                # the crops' masks from the shared generator, as many draws as without the pairs,
+                # so the P0 network's masks (and weights) stay the same; the mirrors' own masks
+                # from a generator seeded by its state, which is then put back
+                ones = h.new_ones(b, h.shape[1])
+                mask = drop(ones)
+                with torch.random.fork_rng(devices=[h.device.index or 0] if h.is_cuda else []):
+                    torch.manual_seed(int(torch.randint(0, 2 ** 62, (1,))))
+                    mask_m = drop(ones)
+                h = h * torch.cat([mask, mask_m])
             n2 = self.out_n(h)
             return torch.cat([p, 0.5 * (n2[:b] + n2[b:] * m)], dim=1)
         if self.config.members > 1:

@@ -63,7 +63,7 @@ class TrainConfig:
     p0_jitter_m: float = 0.01
     mirror: bool = True
     mirror_pairs: bool = False
-    normal_pairs: bool = False
+    normal_pairs: bool | None = None
     resample: bool = True
     seed: int = 0
     device: str = "cpu"
@@ -91,6 +91,14 @@ class TrainConfig:
                 value = getattr(self, f"{name}_m" if name.endswith("jitter") else name)
                 raise TrainError(f"--{name.replace('_', '-')} must be {want}, got {value}")
 
+    def pairs_normal(self) -> bool:
+        """Whether the normal network trains on mirror pairs: ``normal_pairs``, or where it is
+        None (the recipe) for the full arch with mirror augmentation and without ``mirror_pairs``
+        (pairs make the normal mirror-equivariant, which only data seen mirrored supports)."""
+        if self.normal_pairs is None:
+            return self.net.arch == "full" and self.mirror and not self.mirror_pairs
+        return bool(self.normal_pairs)
+
     def net_dict(self, scale: float) -> dict:
         """The network a run builds, as :meth:`NetConfig.as_dict`: ``net`` at input ``scale`` (m)."""
         # the mean with the mirrored pass needs a network trained on mirrored crops
@@ -101,7 +109,9 @@ class TrainConfig:
         scale, which the training set gives) then the training settings."""
         net = self.net.as_dict()
         del net["scale"]
-        return {**net, **{f.name: getattr(self, f.name) for f in fields(self) if f.name != "net"}}
+        out = {**net, **{f.name: getattr(self, f.name) for f in fields(self) if f.name != "net"}}
+        out["normal_pairs"] = self.pairs_normal()  # what the run did
+        return out
 
 
 def set_threads(threads: int = 0, default: int = 2) -> int:
@@ -422,7 +432,7 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
                 m = x.new_tensor(MIRROR)
                 out2 = ddp(torch.cat([x, x * m]), None if xp is None else torch.cat([xp, xp * m]))
                 raw = 0.5 * (out2[:len(mine)] + out2[len(mine):] * m.repeat(2))
-            elif cfg.normal_pairs:  # the same for the normal network only (full arch)
+            elif cfg.pairs_normal():  # the same for the normal network only (full arch)
                 raw = ddp(x, p0_points=xp, normal_pairs=True)
             else:
                 raw = ddp(x) if xp is None else ddp(x, p0_points=xp)
