@@ -259,9 +259,12 @@ def test_review_command_serves_the_store(tmp_path: Path) -> None:
         sock.bind(("127.0.0.1", 0))
         port = sock.getsockname()[1]
     exe = Path(sys.executable).with_name("annotator")
+    # Ctrl+C as a terminal delivers it: a suite started in the background (``nohup make test &``)
+    # runs with SIGINT ignored, which the server would inherit and rightly keep ignoring
     proc = subprocess.Popen([str(exe), "review", str(path), "--model", "m1", "--against", "alice/1", "alice/2",
                              "--annotator", "rita", "--port", str(port)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         line = ""
         deadline = time.monotonic() + 30
