@@ -161,9 +161,7 @@ class PlaneNet(nn.Module):
         if normal_pairs:
             m = points.new_tensor(MIRROR)
             x = (points / self.config.scale).transpose(1, 2)
-            xp = x if p0_points is None else (p0_points / self.config.scale).transpose(1, 2)
-            g, local = self.feat_p(xp, per_point=True)
-            p = self._p0(xp, local, self.fc_p(g))
+            p = self._full_p0(x, p0_points)
             fc, drop = (self.fc_n[:-1], self.fc_n[-1]) if isinstance(self.fc_n[-1], nn.Dropout) else (self.fc_n, None)
             h = fc(self.feat_n(torch.cat([x, x * m[:, None]])))
             b = points.shape[0]
@@ -201,13 +199,17 @@ class PlaneNet(nn.Module):
         """The mean of the members' raw outputs (each trains as a network of its own)."""
         return torch.stack([part(points, p0_points) for part in self.parts]).mean(dim=0)
 
+    def _full_p0(self, x: torch.Tensor, p0_points: torch.Tensor | None) -> torch.Tensor:
+        """The full arch's P0 network on the scaled crops ``x`` (B, 3, n), or on ``p0_points``."""
+        xp = x if p0_points is None else (p0_points / self.config.scale).transpose(1, 2)
+        g, local = self.feat_p(xp, per_point=True)
+        return self._p0(xp, local, self.fc_p(g))
+
     def _forward(self, points: torch.Tensor, p0_points: torch.Tensor | None = None) -> torch.Tensor:
         x = (points / self.config.scale).transpose(1, 2)
         arch = self.config.arch
         if arch == "full":
-            xp = x if p0_points is None else (p0_points / self.config.scale).transpose(1, 2)
-            g, local = self.feat_p(xp, per_point=True)
-            p = self._p0(xp, local, self.fc_p(g))
+            p = self._full_p0(x, p0_points)
             n = self.out_n(self.fc_n(self.feat_n(x)))
         elif arch == "early":
             g, local = self.feat(x, per_point=True)
