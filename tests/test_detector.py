@@ -79,8 +79,8 @@ def test_train_detector_writes_a_run_and_its_batches_do_not_depend_on_the_worker
     for workers in (0, 1):
         out = tmp_path / f"w{workers}"
         code, out_txt, _ = run_cli(["train-detector", tmp_path / "t.h5", "--out", out, "--rois", "references",
-                                    "--epochs", 2, "--width", 4, "--batch-size", 2, "--workers", workers, "--threads", 1],
-                                   capsys)
+                                    "--epochs", 2, "--width", 4, "--batch-size", 2, "--workers", workers, "--threads", 1,
+                                    "--refine-epochs", 1], capsys)
         assert code == 0 and "2 epochs on 2 frames" in out_txt, out_txt
         assert {p.name for p in out.iterdir()} >= {"detector.pt", "config.json", "log.csv", "loss.png"}
         with open(out / "log.csv") as fh:
@@ -88,10 +88,15 @@ def test_train_detector_writes_a_run_and_its_batches_do_not_depend_on_the_worker
         assert [int(r["epoch"]) for r in rows] == [0, 1] and all(np.isfinite(float(r["loss"])) for r in rows)
         meta = json.loads((out / "config.json").read_text())
         assert (meta["rois"], meta["n_frames"], meta["config"]["epochs"]) == ("references", 2, 2)
-        runs[workers] = torch.load(out / "detector.pt", weights_only=False)["model"]
-        Detector(out)  # loads as a detector
+        ck = torch.load(out / "detector.pt", weights_only=False)
+        runs[workers] = {**ck["model"], **{f"refiner.{k}": v for k, v in ck["refiner"]["model"].items()}}
+        assert Detector(out).refiner is not None  # loads as a detector, with its second stage
     assert runs[0].keys() == runs[1].keys()
     assert all(torch.equal(runs[0][k], runs[1][k]) for k in runs[0])  # same process kernels: bit for bit
+    code, _, _ = run_cli(["train-detector", tmp_path / "t.h5", "--out", tmp_path / "plain", "--rois", "references",
+                          "--epochs", 1, "--width", 4, "--batch-size", 2, "--workers", 0, "--no-refine"], capsys)
+    assert code == 0 and "refiner" not in torch.load(tmp_path / "plain" / "detector.pt", weights_only=False)
+    assert Detector(tmp_path / "plain").refiner is None  # decodes the heat-map's centres as they are
 
 
 def test_select_frames_learns_from_decided_labels_and_marked_negatives(tmp_path: Path):

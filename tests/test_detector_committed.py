@@ -39,8 +39,9 @@ def kinect(shared_data: Path) -> dict:
     "office1",
     pytest.param("milk_cartoon", marks=pytest.mark.xfail(
         reason="issue 25 not met here: the committed detector proposes one ear (score 0.56) on a chair's leg and caster "
-               "at (-0.44, -0.61, 1.54) m, an ear-sized blob 30 cm before the floor where the cropped cloud ends; no "
-               "decoding variant or 3D check measured separates it from true ears (docs/detector.md, Results)",
+               "at (-0.42, -0.61, 1.54) m, an ear-sized blob 30 cm before the floor where the cropped cloud ends; no "
+               "decoding variant or 3D check measured separates it from true ears, nor does the second stage (ear "
+               "probability 1.0 there; docs/detector.md, Results)",
         strict=False)),
     "tum"])
 def test_no_proposals_on_real_kinect_frames(detector, kinect, name, margin):
@@ -53,8 +54,8 @@ def test_no_proposals_on_real_kinect_frames(detector, kinect, name, margin):
 
 def test_finds_the_ears_of_the_sample_store(margin):
     r = evaluate_detector(RUN, SAMPLE, rois="references")
-    # measured (native kernels; default and avx2 give the same detections on the real frames):
-    # recall 45 / 47 = 0.957, precision 45 / 46 = 0.978, centre error 7.5 mm [ratios 0.43, 0.22, 0.50]
+    # measured (native kernels; default and avx2 give the same detections, to 1e-9 m):
+    # recall 46 / 47 = 0.979, precision 46 / 46 = 1, centre error 5.8 mm [ratios 0.21, 0, 0.39]
     margin("missed_share", 1 - r["recall"], 0.1)
     margin("false_share", 1 - r["precision"], 0.1)
     margin("center_error_mean_m", r["center_error_mean_m"], 0.015)

@@ -30,6 +30,9 @@ def train_detector(
     width: int = 16,
     no_augment: bool = False,
     center: Literal["median", "front"] = "median",
+    no_refine: bool = False,
+    refine_epochs: int = 20,
+    heat_from: Optional[Path] = None,
     seed: int = 0,
     threads: int = 0,
     workers: int = 1,
@@ -55,6 +58,11 @@ def train_detector(
         center: What the predicted depth offset is measured from: the median point about the
             centre's pixel (median) or the nearest surface there (front; measured worse, see
             docs/detector.md).
+        no_refine: Without the 3D second stage (a small PointNet that moves each peak's centre
+            onto the ear's and drops peaks it finds no ear at; trained after the heat-map).
+        refine_epochs: Passes of the second stage's training over its candidates.
+        heat_from: Keep this detector run's heat-map network as it is and train only the second
+            stage (e.g. to add one to a run trained without it).
         seed: Seed of initialisation, order and augmentation.
         threads: torch threads of the training step (0: one).
         workers: Processes that make the augmented batches ahead of the step (0: in the step's
@@ -65,10 +73,12 @@ def train_detector(
     from annotator.model.detect_train import train_detector as _train
 
     cfg = DetectTrainConfig(epochs=epochs, batch_size=batch_size, lr=lr, widths=(width, 2 * width, 4 * width),
-                            augment=not no_augment, center=center, seed=seed, threads=threads, workers=workers)
+                            augment=not no_augment, center=center, refine=not no_refine,
+                            refine_epochs=refine_epochs, seed=seed, threads=threads, workers=workers)
     res = _train(store, out, cfg, rois=rois, annotator=annotator, round=round, negatives=tuple(negatives),
-                 overwrite=overwrite)
-    print(f"trained detector {res['name']!r}: {res['epochs']} epochs on {res['n_frames']} frames "
+                 overwrite=overwrite, heat_from=heat_from)
+    what = f"{res['epochs']} epochs" if heat_from is None else f"the second stage on {heat_from}'s heat-map network,"
+    print(f"trained detector {res['name']!r}: {what} on {res['n_frames']} frames "
           f"({res['n_ears']} ears, {res['n_negative_frames']} frames without) in {res['seconds']:.0f} s "
           f"({res['cpu_seconds']:.0f} s CPU in the training process) -> {res['out']}")
     return 0

@@ -89,6 +89,8 @@ class DetectTrainConfig:
     workers: int = 1
     average: float = 0.25
     clutter: float = 0.7
+    refine: bool = True
+    refine_epochs: int = 20
     seed: int = 0
     threads: int = 0
     name: str = ""
@@ -157,8 +159,9 @@ class _Frames:
     """The training frames in memory on the detector's input grid, with their ears' pixels."""
 
     def __init__(self, store, targets: list[FrameTargets], sub: int) -> None:
-        self.grids, self.colors, self.items, self.intr = [], [], [], []
+        self.grids, self.colors, self.items, self.intr, self.ignore = [], [], [], [], []
         for t in targets:
+            self.ignore.append(t.ignore.copy())
             frame = store.load_frame(t.frame_id)
             pts, cols = organized_grid(frame, f"frame {t.frame_id}")
             fx, fy, cx, cy = pinhole(frame)
@@ -299,12 +302,16 @@ def _loader(frames: _Frames, cfg: DetectTrainConfig, steps: int):
 
 def train_detector(store_path: str | Path, out: str | Path, cfg: DetectTrainConfig | None = None, *,
                    rois: str = "labeled", annotator: str | None = None, round: int | None = None,
-                   negatives: tuple[str, ...] = (), overwrite: bool = False, progress: bool = True) -> dict:
-    """Train a detector on ``store_path``'s ROIs (see the module docstring) into run ``out``."""
+                   negatives: tuple[str, ...] = (), overwrite: bool = False, progress: bool = True,
+                   heat_from: str | Path | None = None) -> dict:
+    """Train a detector on ``store_path``'s ROIs (see the module docstring) into run ``out``.
+
+    ``heat_from``: a detector run whose heat-map network to keep as it is (its sub-sampling and
+    centre reference too); only the second stage is trained (``cfg.refine``)."""
     import torch
 
     from annotator.atomic import atomic_write
-    from annotator.model.detect_net import CenterNet, DetectorConfig
+    from annotator.model.detect_net import DetectorConfig
     from annotator.model.train import set_threads
     from annotator.store import LabelStore
 
@@ -315,6 +322,14 @@ def train_detector(store_path: str | Path, out: str | Path, cfg: DetectTrainConf
         raise DetectError(f"{out} already holds a detector; pass --overwrite to replace it")
     if not Path(store_path).exists():
         raise DetectError(f"{store_path}: no such store")
+    base = None
+    if heat_from is not None:
+        from annotator.model.detector import load_detector
+
+        if not cfg.refine:
+            raise DetectError("--heat-from keeps a run's heat-map network and trains the second stage: not with --no-refine")
+        base = load_detector(heat_from)
+    net_cfg = base[0].config if base else DetectorConfig(cfg.widths, cfg.sub, cfg.norm, cfg.center)
     with LabelStore(store_path, readonly=True) as store:
         targets, skipped = select_frames(store, rois, annotator, round, negatives)
         if skipped:
@@ -324,7 +339,7 @@ def train_detector(store_path: str | Path, out: str | Path, cfg: DetectTrainConf
             hint = (" (a store without labels: --rois references or --rois all learns from its ROIs as they are)"
                     if rois == "labeled" else "")
             raise DetectError(f"{store_path}: no organized frame with an ROI to learn from (--rois {rois}){hint}")
-        frames = _Frames(store, targets, cfg.sub)
+        frames = _Frames(store, targets, net_cfg.sub)
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -332,21 +347,64 @@ def train_detector(store_path: str | Path, out: str | Path, cfg: DetectTrainConf
     set_threads(cfg.threads, default=1)
     torch.manual_seed(cfg.seed)
     torch.use_deterministic_algorithms(True)
-    net_cfg = DetectorConfig(cfg.widths, cfg.sub, cfg.norm, cfg.center)
-    model = CenterNet(net_cfg)
-    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     n = len(targets)
-    steps = max(1, math.ceil(n / cfg.batch_size))
     name = cfg.name or out.resolve().name
     meta = {"config": {**asdict(cfg), "widths": list(cfg.widths)}, "store": str(store_path), "rois": rois,
             "annotator": annotator, "round": round, "negatives": list(negatives), "n_frames": n,
             "n_ears": int(sum(len(t.ears) for t in targets)), "n_negative_frames": int(sum(len(t.ears) == 0 for t in targets)),
             "skipped_unorganized": skipped}
+    if base is not None:  # what the kept heat-map network was trained on, and how
+        meta["heat_from"] = {"run": str(heat_from), "name": base[1].get("name"), "meta": base[1].get("meta")}
     with atomic_write(out / "config.json", "w", encoding="utf-8") as fh:
         fh.write(json.dumps({**meta, "net": net_cfg.as_dict(), "name": name}, indent=2))
+    t_start, cpu_start = time.perf_counter(), time.process_time()
+    if base is None:
+        model, history = _train_heat(frames, net_cfg, cfg, progress)
+    else:
+        model, history = base[0], list(base[1].get("history", []))
+    model.eval()
+    ck = {"kind": "detector", "net": net_cfg.as_dict(), "model": model.state_dict(), "name": name, "meta": meta,
+          "history": history}
+    if cfg.refine:
+        from annotator.model.detect_refine import RefineConfig
+        from annotator.model.detect_refine_train import train_refiner
+
+        rcfg = RefineConfig(epochs=cfg.refine_epochs, seed=cfg.seed)
+        refiner, info = train_refiner(frames, model, rcfg, cfg.clutter, progress)
+        ck["refiner"] = {"net": {"widths": list(rcfg.widths), "fc": rcfg.fc}, "model": refiner.state_dict(),
+                         "meta": info}
+    seconds, cpu = time.perf_counter() - t_start, time.process_time() - cpu_start
+    tmp = out / "detector.pt.tmp"
+    torch.save(ck, tmp)
+    tmp.replace(out / "detector.pt")
+    with open(out / "log.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(_LOG_FIELDS)
+        for h in history:
+            w.writerow([h[k] for k in _LOG_FIELDS])
+    try:
+        from annotator.figures import detector_loss_figure
+
+        if history:
+            detector_loss_figure(history, out / "loss.png")
+    except ImportError:  # pragma: no cover - matplotlib is a dependency; the run stands without the plot
+        pass
+    return {"out": str(out), "name": name, "epochs": cfg.epochs if base is None else 0, "n_frames": n,
+            "n_ears": meta["n_ears"], "n_negative_frames": meta["n_negative_frames"], "skipped": skipped,
+            "seconds": seconds, "cpu_seconds": cpu}
+
+
+def _train_heat(frames: _Frames, net_cfg, cfg: DetectTrainConfig, progress: bool):
+    """(the trained heat-map network, its per-epoch history)."""
+    import torch
+
+    from annotator.model.detect_net import CenterNet
+
+    model = CenterNet(net_cfg)
+    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    steps = max(1, math.ceil(len(frames.grids) / cfg.batch_size))
     history = []
     lines = progress and not sys.stderr.isatty()
-    t_start, cpu_start = time.perf_counter(), time.process_time()
     model.train()
     warm = cfg.warmup_epochs * steps
     avg_from = cfg.epochs if cfg.norm == "bn" else min(cfg.epochs - 1, int(cfg.epochs * (1 - cfg.average)))
@@ -379,28 +437,8 @@ def train_detector(store_path: str | Path, out: str | Path, cfg: DetectTrainConf
             print(f"train-detector epoch {epoch + 1}/{cfg.epochs}: loss {row['loss']:.4f} "
                   f"(heat {row['heat_loss']:.4f}, offsets {row['offset_loss']:.4f}; {row['seconds']:.1f} s)",
                   file=sys.stderr, flush=True)
-    seconds, cpu = time.perf_counter() - t_start, time.process_time() - cpu_start
     if avg_from < cfg.epochs:
         with torch.no_grad():
             for a, p in zip(avg, model.parameters()):
                 p.copy_(a)
-    model.eval()
-    ck = {"kind": "detector", "net": net_cfg.as_dict(), "model": model.state_dict(), "name": name, "meta": meta,
-          "history": history}
-    tmp = out / "detector.pt.tmp"
-    torch.save(ck, tmp)
-    tmp.replace(out / "detector.pt")
-    with open(out / "log.csv", "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(_LOG_FIELDS)
-        for h in history:
-            w.writerow([h[k] for k in _LOG_FIELDS])
-    try:
-        from annotator.figures import detector_loss_figure
-
-        detector_loss_figure(history, out / "loss.png")
-    except ImportError:  # pragma: no cover - matplotlib is a dependency; the run stands without the plot
-        pass
-    return {"out": str(out), "name": name, "epochs": cfg.epochs, "n_frames": n, "n_ears": meta["n_ears"],
-            "n_negative_frames": meta["n_negative_frames"], "skipped": skipped, "seconds": seconds,
-            "cpu_seconds": cpu}
+    return model.eval(), history

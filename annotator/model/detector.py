@@ -24,13 +24,15 @@ import numpy as np
 
 from annotator.errors import AnnotatorError
 
-__all__ = ["DEFAULT_THRESHOLD", "MAX_DETECTIONS", "SAME_EAR_M", "DetectError", "Detection", "Detector",
-           "center_from_window", "front_cluster", "load_detector", "organized_grid", "pinhole", "run_name"]
+__all__ = ["DEFAULT_THRESHOLD", "MAX_DETECTIONS", "MIN_EAR_PROB", "SAME_EAR_M", "DetectError", "Detection", "Detector",
+           "center_from_window", "decode_peaks", "front_cluster", "load_detector", "organized_grid", "pinhole", "run_name"]
 
 #: Two centres closer than this (m) are the same ear (detections, written ROIs, evaluation).
 SAME_EAR_M = 0.03
 #: The default heat-map score a peak needs to count as a detection.
 DEFAULT_THRESHOLD = 0.5
+#: The ear probability of the 3D second stage a detection needs (runs that have one).
+MIN_EAR_PROB = 0.5
 MAX_DETECTIONS = 16
 _WINDOWS = (2, 4, 8)  # half-widths (grid cells) of the reference window, tried in turn
 _CLUSTER_GAP_M = 0.02  # a depth step that separates two surfaces of a window
@@ -173,6 +175,7 @@ class Detector:
         model, ck = load_detector(run)
         self.model = fuse_bn(model)
         self.config = model.config
+        self.refiner = _load_refiner(ck, run)
         self.threshold = float(threshold)
         self.name = str(ck.get("name") or run_name(run))
         self.run = Path(run)
@@ -200,23 +203,59 @@ class Detector:
 
     def decode(self, out: np.ndarray, grid: np.ndarray, how=None) -> list[Detection]:
         """Detections, strongest first, from the network output ``out`` (:meth:`heatmap`) on the
-        subsampled ``grid``: peaks of at least the threshold, their pixels and 3D centres
-        (:func:`center_from_window` with ``how``, by default the run's reference)."""
-        from annotator.model.detect_net import DZ_SCALE_M, OUT_STRIDE
+        subsampled ``grid``: :func:`decode_peaks` with the run's reference (or ``how``); where the
+        run has the 3D second stage (:mod:`annotator.model.detect_refine`), each centre refined on
+        the grid's points, and those it gives an ear probability below ``MIN_EAR_PROB`` dropped."""
+        found = decode_peaks(out, grid, self.config.sub, how or self.config.center, self.threshold)
+        if self.refiner is None or not found:
+            return found
+        from annotator.model.detect_refine import refine
 
-        s = self.config.sub
-        heat = out[0]
-        found: list[Detection] = []
-        for i, j in _peaks(heat, self.threshold)[:4 * MAX_DETECTIONS]:
-            u = (j + float(out[1, i, j])) * OUT_STRIDE
-            v = (i + float(out[2, i, j])) * OUT_STRIDE
-            c = center_from_window(grid, u, v, float(out[3, i, j]) * DZ_SCALE_M, how or self.config.center)
-            if c is None or any(np.linalg.norm(c - d.center) < SAME_EAR_M for d in found):
+        valid = grid.reshape(-1, 3)
+        valid = valid[np.all(np.isfinite(valid), axis=1)]
+        kept: list[Detection] = []
+        for d, r in zip(found, refine(self.refiner, valid, [d.center for d in found])):
+            if r is None or r[1] < MIN_EAR_PROB or any(np.linalg.norm(r[0] - k.center) < SAME_EAR_M for k in kept):
                 continue
-            found.append(Detection(c, float(heat[i, j]), u * s, v * s))
-            if len(found) >= MAX_DETECTIONS:
-                break
-        return found
+            kept.append(Detection(r[0], d.score, d.u, d.v))
+        return kept
+
+
+def decode_peaks(out: np.ndarray, grid: np.ndarray, sub: int, how, threshold: float) -> list[Detection]:
+    """Detections, strongest first, from a heat-map network's output ``out`` (N_OUT, Ho, Wo) on
+    the grid ``grid`` (H, W, 3) subsampled by ``sub``: peaks of at least ``threshold``, their
+    pixels and 3D centres (:func:`center_from_window` with ``how``); peaks within ``SAME_EAR_M``
+    of a stronger one dropped."""
+    from annotator.model.detect_net import DZ_SCALE_M, OUT_STRIDE
+
+    heat = out[0]
+    found: list[Detection] = []
+    for i, j in _peaks(heat, threshold)[:4 * MAX_DETECTIONS]:
+        u = (j + float(out[1, i, j])) * OUT_STRIDE
+        v = (i + float(out[2, i, j])) * OUT_STRIDE
+        c = center_from_window(grid, u, v, float(out[3, i, j]) * DZ_SCALE_M, how)
+        if c is None or any(np.linalg.norm(c - d.center) < SAME_EAR_M for d in found):
+            continue
+        found.append(Detection(c, float(heat[i, j]), u * sub, v * sub))
+        if len(found) >= MAX_DETECTIONS:
+            break
+    return found
+
+
+def _load_refiner(ck: dict, run):
+    """The run's 3D second stage (eval mode), or None for a run without one (trained before it,
+    or with ``--no-refine``)."""
+    entry = ck.get("refiner")
+    if entry is None:
+        return None
+    from annotator.model.detect_refine import RefineNet
+
+    try:
+        net = RefineNet(tuple(entry["net"]["widths"]), int(entry["net"]["fc"]))
+        net.load_state_dict(entry["model"])
+    except (TypeError, ValueError, KeyError, RuntimeError) as exc:
+        raise DetectError(f"{run}: the detector's second stage does not load ({exc})") from exc
+    return net.eval()
 
 
 def _peaks(heat: np.ndarray, threshold: float) -> list[tuple[int, int]]:
