@@ -46,9 +46,10 @@ def kinect(shared_data: Path) -> dict:
     "tum"])
 def test_no_proposals_on_real_kinect_frames(detector, kinect, name, margin):
     best = max((d.score for d in detector.detect(kinect[name])), default=0.0)
-    # the best peak stays below the default threshold (0.5), the same to 4 digits on the native,
-    # default and avx2 kernels: office1 0.18 [ratio 0.44 of 0.4], tum 0.48 (a chair's back; ratio
-    # 0.96 of the threshold itself: no proposal, but a thin margin); milk_cartoon 0.56, a proposal (xfail)
+    # the best detection stays below the default threshold (0.5), the same to 3 digits on the native,
+    # default and avx2 kernels: office1 0.08 (the heat-map's 0.18 peak there has an ear probability
+    # below 0.5) [ratio 0.21 of 0.4], tum 0.48 (a chair's back; ratio 0.96 of the threshold itself:
+    # no proposal, but a thin margin); milk_cartoon 0.56, a proposal (xfail)
     margin(f"best_score_{name}", best, DEFAULT_THRESHOLD - 0.1 if name == "office1" else DEFAULT_THRESHOLD)
 
 
