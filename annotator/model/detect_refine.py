@@ -10,9 +10,9 @@ it, in units of the radius, ``N_POINTS`` of them) gives
   votes x_i + offset_i), applied ``STEPS`` times, each on the points about the last centre;
 - an ear logit: whether an ear's centre lies within ``POSITIVE_M`` of the candidate.
 
-Training (:func:`annotator.model.detect_refine_train.train_refiner`) runs after the heat-map network's, on the same training frames,
-augmented as that network's samples are (:func:`annotator.model.detect_augment.augment_sample`:
-scale, flip, clutter, noise), with candidates from three sources on each augmented frame: the
+Training (:func:`annotator.model.detect_refine_train.train_refiner`) runs after the heat-map
+network's, on the same training frames, augmented as that network's samples are
+(:func:`annotator.model.detect_augment.augment_sample`: scale, flip, clutter, noise), with candidates from three sources on each augmented frame: the
 heat-map network's own peaks (score >= 0.1: its real errors and its false peaks), each ear's
 centre moved along its viewing ray by up to +-7 cm and across by ~1.5 cm, and random points of
 the frame. A candidate within ``POSITIVE_M`` of an ear is a positive whose target is that ear's
