@@ -97,6 +97,12 @@ def test_train_detector_writes_a_run_and_its_batches_do_not_depend_on_the_worker
                           "--epochs", 1, "--width", 4, "--batch-size", 2, "--workers", 0, "--no-refine"], capsys)
     assert code == 0 and "refiner" not in torch.load(tmp_path / "plain" / "detector.pt", weights_only=False)
     assert Detector(tmp_path / "plain").refiner is None  # decodes the heat-map's centres as they are
+    code, out_txt, _ = run_cli(["train-detector", tmp_path / "t.h5", "--out", tmp_path / "staged", "--rois", "references",
+                                "--heat-from", tmp_path / "plain", "--refine-epochs", 1, "--workers", 0], capsys)
+    assert code == 0 and "the second stage on" in out_txt, out_txt
+    plain, staged = (torch.load(tmp_path / d / "detector.pt", weights_only=False) for d in ("plain", "staged"))
+    assert all(torch.equal(plain["model"][k], staged["model"][k]) for k in plain["model"])  # kept as it was
+    assert "refiner" in staged and staged["meta"]["heat_from"]["name"] == "plain"
 
 
 def test_select_frames_learns_from_decided_labels_and_marked_negatives(tmp_path: Path):
@@ -127,6 +133,12 @@ def test_train_detector_on_a_store_without_labels_says_what_to_do(tmp_path: Path
     shutil.copytree(RUN, tmp_path / "held")
     code, _, err = run_cli(["train-detector", tmp_path / "t.h5", "--out", tmp_path / "held", "--rois", "references"], capsys)
     assert code == 2 and "already holds a detector" in err
+    code, _, err = run_cli(["train-detector", tmp_path / "t.h5", "--out", tmp_path / "r2", "--rois", "references",
+                            "--heat-from", tmp_path / "nothing"], capsys)
+    assert code == 2 and "no detector here" in err and "Traceback" not in err
+    code, _, err = run_cli(["train-detector", tmp_path / "t.h5", "--out", tmp_path / "r3", "--rois", "references",
+                            "--heat-from", RUN, "--no-refine"], capsys)
+    assert code == 2 and "not with --no-refine" in err
 
 
 @pytest.mark.numerics
