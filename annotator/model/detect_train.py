@@ -41,7 +41,11 @@ The weights saved are the mean of the weights at the end of each of the last ``a
 (a quarter) of the epochs (stochastic weight averaging; not with batch norm, whose statistics
 would not match them).
 
-The run holds ``detector.pt``, ``config.json``, ``log.csv`` and ``loss.png``.
+Then the 3D second stage (``refine``, :mod:`annotator.model.detect_refine_train`) is trained on
+the same frames with the trained heat-map network's peaks; ``heat_from`` keeps another run's
+heat-map network and trains only that stage.
+
+The run holds ``detector.pt`` (both networks), ``config.json``, ``log.csv`` and ``loss.png``.
 """
 
 from __future__ import annotations

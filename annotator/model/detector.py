@@ -8,7 +8,10 @@ for each peak, the sub-cell offset gives its pixel (u, v); its 3D centre is the 
 valid cloud points of the 5x5 grid cells around that pixel (the window grows to 9x9 and 17x17
 where those hold none), moved along its viewing ray by the predicted depth offset (an ear's
 centroid lies behind or in front of its curved surface). Peaks whose centres lie within
-``SAME_EAR_M`` (3 cm) of a stronger one are the same ear and are dropped.
+``SAME_EAR_M`` (3 cm) of a stronger one are the same ear and are dropped. A run with the 3D
+second stage (:mod:`annotator.model.detect_refine`; runs trained before it, or with
+``--no-refine``, have none) then moves each centre onto the ear's, from the cloud's points about
+it, and drops those whose ear probability is below ``MIN_EAR_PROB``.
 
 Frames must be organized (a pixel grid, ``Frame.shape``): an unorganized cloud (a PLY crop, a
 bag without a grid) raises :class:`DetectError`. Positions are metres in the frame's camera
