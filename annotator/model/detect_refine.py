@@ -66,7 +66,7 @@ class RefineNet(nn.Module):
 
     def __init__(self, widths: tuple[int, ...] = (32, 64, 128), fc: int = 64) -> None:
         super().__init__()
-        from annotator.model.network import _Vote
+        from annotator.model.network import Vote
 
         layers: list[nn.Module] = []
         c = 3
@@ -76,7 +76,7 @@ class RefineNet(nn.Module):
         self.mlp = nn.Sequential(*layers)
         self.fc = nn.Sequential(nn.Linear(c, fc), nn.ReLU(inplace=True))
         self.cls = nn.Linear(fc, 1)
-        self.vote = _Vote(c, fc)
+        self.vote = Vote(c, fc)
 
     def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         xt = x.transpose(1, 2)

@@ -46,7 +46,7 @@ from torch import nn
 from annotator.model.data import MIRROR
 from annotator.model.netconfig import NetConfig
 
-__all__ = ["VOTE_WIDTH", "PlaneNet", "build_network", "decode"]
+__all__ = ["VOTE_WIDTH", "PlaneNet", "Vote", "build_network", "decode"]
 
 VOTE_WIDTH = 64
 
@@ -83,7 +83,7 @@ class _Feature(nn.Module):
         return (h.amax(dim=2), h) if per_point else h.amax(dim=2)
 
 
-class _Vote(nn.Module):
+class Vote(nn.Module):
     """P0 as a softmax-weighted mean of per-point votes x_i + offset_i (units of ``scale``)."""
 
     def __init__(self, c_point: int, c_context: int) -> None:
@@ -136,7 +136,7 @@ class PlaneNet(nn.Module):
             # out_p was built and is dropped so that every other layer draws the same initial
             # weights under either head (a like-for-like comparison for one seed)
             del self.out_p
-            self.vote_p = _Vote(c, f)
+            self.vote_p = Vote(c, f)
 
     def _p0(self, x: torch.Tensor, local: torch.Tensor, h: torch.Tensor) -> torch.Tensor:
         return self.vote_p(x, local, h) if self.config.p0_head == "vote" else self.out_p(h)
