@@ -6,7 +6,8 @@ Input grid: the frame's pixels subsampled by ``sub`` (every 2nd row and column b
 camera frame) and colours into ``N_FEATURES`` channels that do not depend on where the camera
 stands: valid mask, depth ((z - 1.5 m) / 0.5 m, clipped), depth against the local mean depth
 (about 20x20 cells, in 5 cm units: what sticks out), the unit surface normal facing the camera (3,
-from central differences; 0 across depth steps over 5 cm) and RGB - 0.5 (0 without colour).
+from central differences; 0 across depth steps over 5 cm) and RGB - 0.5 (without colour: as black,
+-0.5, which is how training sees its colourless samples).
 
 Output: ``N_OUT`` = 4 maps at half the input grid (4 frame pixels per cell by default): the ear
 centre heat-map logit, the sub-cell offset (u, v) of the centre, and its depth behind the
@@ -97,8 +98,8 @@ def features(points: torch.Tensor, colors: torch.Tensor | None = None) -> torch.
     n = n * torch.rsqrt((n * n).sum(dim=1, keepdim=True).clamp_min(1e-20))
     facing = ((n * p).sum(dim=1, keepdim=True) > 0).to(n.dtype)
     n = n * (1.0 - 2.0 * facing) * ok
-    if colors is None:
-        rgb = torch.zeros_like(p)
+    if colors is None:  # as black: training feeds its colourless samples as zeros (detect_train._batch)
+        rgb = -0.5 * vm.expand_as(p)
     else:
         rgb = (colors.permute(0, 3, 1, 2) - 0.5) * vm
     return torch.cat([vm, zc, zl, n, rgb], dim=1)
