@@ -70,8 +70,10 @@ sample: $(STAMP)
 # The committed ear detector (docs/detector.md): trained on 40 synthetic animals (dataset seed 0;
 # the sample store's animals and the evaluation's seed-1 animals are others; partly visible
 # ears are ROIs without a reference, left out of the training; seed 2: the best of seeds 0-2 on
-# 10 validation animals of dataset seed 2, docs/detector.md). Training on CPU
-# is deterministic on one machine, not across CPUs.
+# 10 validation animals of dataset seed 2, docs/detector.md), the heat-map network and then its
+# 3D second stage. Training on CPU is deterministic on one machine, not across CPUs: the
+# committed run's heat-map network is the one trained 2026-12-22; its second stage was trained
+# on it with `train-detector ... --heat-from datasets/detector` (docs/detector.md, Results).
 DETECTOR := datasets/detector
 detector: $(STAMP)
 	mkdir -p runs/detector-data
