@@ -44,8 +44,7 @@ def _bank(frames, heat_model, cfg: RefineConfig, clutter: float, progress: bool)
     """The training candidates: (centres (N, 3), targets (N, 3) NaN for negatives, pools of
     points (list of (m, 3) float32 within ``RADIUS_M`` + margin of each centre))."""
     from annotator.model.detect_augment import augment_sample
-    from annotator.model.detect_net import features
-    from annotator.model.detector import decode_peaks
+    from annotator.model.detector import decode_peaks, heat_output
 
     rng = np.random.default_rng([cfg.seed, 11])
     centres, targets, pools = [], [], []
@@ -58,11 +57,8 @@ def _bank(frames, heat_model, cfg: RefineConfig, clutter: float, progress: bool)
             g, col, e, _, _ = augment_sample(frames.grids[i], frames.colors[i], frames.intr[i], ears, ep, ip, rng,
                                                True, None, clutter)
             ign = _ignored_centres(frames.ignore[i], e, ears)
-            with torch.inference_mode():
-                c = torch.from_numpy(np.zeros_like(g) if col is None else col)[None]
-                out = heat_model(features(torch.from_numpy(g)[None], c))[0]
-                out[0].sigmoid_()
-            peaks = [d.center for d in decode_peaks(out.numpy(), g, 1, heat_model.config.center, 0.1)]
+            out = heat_output(heat_model, g, col)
+            peaks = [d.center for d in decode_peaks(out, g, 1, heat_model.config.center, 0.1)]
             valid = g.reshape(-1, 3)
             valid = valid[np.all(np.isfinite(valid), axis=1)]
             for c0, t in _candidates(peaks, e, ign, valid, rng):

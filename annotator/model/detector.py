@@ -28,7 +28,8 @@ import numpy as np
 from annotator.errors import AnnotatorError
 
 __all__ = ["DEFAULT_THRESHOLD", "MAX_DETECTIONS", "MIN_EAR_PROB", "SAME_EAR_M", "DetectError", "Detection", "Detector",
-           "center_from_window", "decode_peaks", "front_cluster", "load_detector", "organized_grid", "pinhole", "run_name"]
+           "center_from_window", "decode_peaks", "front_cluster", "heat_output", "load_detector", "organized_grid",
+           "pinhole", "run_name"]
 
 #: Two centres closer than this (m) are the same ear (detections, written ROIs, evaluation).
 SAME_EAR_M = 0.03
@@ -186,16 +187,7 @@ class Detector:
     def heatmap(self, grid: np.ndarray, colors: np.ndarray | None) -> np.ndarray:
         """(N_OUT, Ho, Wo) float32 network output on the subsampled ``grid`` (H, W, 3) and
         ``colors`` (H, W, 3) uint8 or None; channel 0 already through the sigmoid."""
-        import torch
-
-        from annotator.model.detect_net import features
-
-        with torch.inference_mode():
-            p = torch.from_numpy(np.ascontiguousarray(grid))[None]
-            c = None if colors is None else torch.from_numpy(np.ascontiguousarray(colors))[None].float() / 255.0
-            out = self.model(features(p, c))[0]
-            out[0].sigmoid_()
-            return out.numpy()
+        return heat_output(self.model, grid, None if colors is None else colors.astype(np.float32) / 255.0)
 
     def detect(self, frame, what: str = "frame") -> list[Detection]:
         """The ears of an organized ``frame``, strongest first (DetectError for an unorganized one)."""
@@ -222,6 +214,21 @@ class Detector:
                 continue
             kept.append(Detection(r[0], d.score, d.u, d.v))
         return kept
+
+
+def heat_output(model, grid: np.ndarray, colors: np.ndarray | None) -> np.ndarray:
+    """(N_OUT, Ho, Wo) float32 output of heat-map network ``model`` on ``grid`` (H, W, 3) m and
+    ``colors`` (H, W, 3) float 0..1 or None; channel 0 already through the sigmoid."""
+    import torch
+
+    from annotator.model.detect_net import features
+
+    with torch.inference_mode():
+        p = torch.from_numpy(np.ascontiguousarray(grid))[None]
+        c = None if colors is None else torch.from_numpy(np.ascontiguousarray(colors, dtype=np.float32))[None]
+        out = model(features(p, c))[0]
+        out[0].sigmoid_()
+        return out.numpy()
 
 
 def decode_peaks(out: np.ndarray, grid: np.ndarray, sub: int, how, threshold: float) -> list[Detection]:
