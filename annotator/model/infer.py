@@ -21,7 +21,7 @@ from annotator.errors import AnnotatorError
 from annotator.model.crop import DEFAULT_N_POINTS
 
 __all__ = ["PRECISIONS", "FusedPlaneNet", "EarPredictor", "InferenceError", "fuse_affine", "native_bfloat16",
-           "resolve_precision"]
+           "resolve_precision", "unit_normal_row"]
 
 
 class InferenceError(AnnotatorError):
@@ -51,7 +51,7 @@ def _seq_pairs(seq) -> list[tuple]:
     return pairs
 
 
-def _unit_normal(raw: np.ndarray) -> np.ndarray:
+def unit_normal_row(raw: np.ndarray) -> np.ndarray:
     """(6,) raw ``[P0 m, nz]`` -> float64 ``[P0 m, unit nz]``."""
     r = raw.astype(np.float64)
     r[3:] /= max(np.linalg.norm(r[3:]), 1e-12)
@@ -177,11 +177,12 @@ class FusedPlaneNet:
         self.p0_draws = d = int(getattr(cfg, "p0_draws", 1))
         self._x = torch.zeros(c * d * n_points, 3)
         self._xp = self._x if dt == torch.float32 else torch.zeros(c * d * n_points, 3, dtype=dt)
-        self._buf = []
+        self._buf = []  # outputs of addmm; oneDNN's fused op allocates its own
         for k, (f_layers, fc_layers) in enumerate(self._t):
             m = c * d if k == 0 else c
             self._buf.append((
-                [torch.empty(m * n_points, w.shape[1], dtype=dt) for w, _ in f_layers] if f_layers is not None else None,
+                [torch.empty(m * n_points, w.shape[1], dtype=dt) for w, _ in f_layers]
+                if f_layers is not None and self._lin is None else None,
                 [torch.empty(c * d, w.shape[1]) for w, _ in fc_layers],
             ))
         if self.vote is not None:
@@ -190,8 +191,9 @@ class FusedPlaneNet:
             if self._lin is not None:
                 self._vote_lin = (self._vote_t[0].T.contiguous(), self._vote_t[3].T.contiguous())
             v = self.vote[0].shape[1]
-            self._vote_buf = (torch.empty(c * d, v), torch.empty(c * d * n_points, v, dtype=dt),
-                              torch.empty(c * d * n_points, 4, dtype=dt))
+            self._vote_buf = (torch.empty(c * d, v),) + ((torch.empty(c * d * n_points, v, dtype=dt),
+                                                            torch.empty(c * d * n_points, 4, dtype=dt))
+                                                           if self._lin is None else (None, None))
         self._res = torch.empty(c * d, 6)
         from annotator.model.data import MIRROR
 
@@ -268,7 +270,7 @@ class FusedPlaneNet:
         n = self.n_points
         wl, bl, wc, wo, bo = self._vote_t
         ctx, hid, o = self._vote_buf
-        ctx, hid, o = ctx[:m], hid[:m * n], o[:m * n]
+        ctx = ctx[:m]
         torch.mm(h, wc, out=ctx)
         if self._lin is not None:
             wl_t, wo_t = self._vote_lin
@@ -276,6 +278,7 @@ class FusedPlaneNet:
             hid.view(m, n, -1).add_(ctx.to(hid.dtype)[:, None, :]).relu_()
             o = self._lin(hid, wo_t, bo, "none", [], "")
         else:
+            hid, o = hid[:m * n], o[:m * n]
             torch.mm(local, wl, out=hid)
             hid.view(m, n, -1).add_((ctx.to(hid.dtype) + bl)[:, None, :]).relu_()
             torch.addmm(bo, hid, wo, out=o)
@@ -287,7 +290,7 @@ class FusedPlaneNet:
 
     def predict(self, points: np.ndarray) -> np.ndarray:
         """(n_points, 3) or (D, n_points, 3) -> (6,) ``[P0 m, unit nz]`` float64 in the crop frame."""
-        return _unit_normal(self.forward_raw(points))
+        return unit_normal_row(self.forward_raw(points))
 
 
 class EarPredictor:

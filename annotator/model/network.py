@@ -46,7 +46,7 @@ from torch import nn
 from annotator.model.data import MIRROR
 from annotator.model.netconfig import NetConfig
 
-__all__ = ["VOTE_WIDTH", "PlaneNet", "Vote", "build_network", "decode"]
+__all__ = ["VOTE_WIDTH", "PlaneNet", "Vote", "build_network", "decode", "mirror_pair_mean"]
 
 VOTE_WIDTH = 64
 
@@ -181,11 +181,7 @@ class PlaneNet(nn.Module):
             return self._ensemble(points, p0_points)
         if self.training or not self.config.mirror_mean:
             return self._forward(points, p0_points)
-        b = points.shape[0]
-        m = points.new_tensor(MIRROR)
-        both = None if p0_points is None else torch.cat([p0_points, p0_points * m])
-        out = self._forward(torch.cat([points, points * m]), both)
-        return 0.5 * (out[:b] + out[b:] * m.repeat(2))
+        return mirror_pair_mean(self._forward, points, p0_points)
 
     def set_inference(self, mirror_mean: bool | None = None, p0_draws: int | None = None) -> "PlaneNet":
         """Change how eval mode predicts (``None``: as it is), in an ensemble's members too."""
@@ -230,6 +226,16 @@ class PlaneNet(nn.Module):
         out = self(points)
         self.train(was)
         return decode(out, self.config.scale)
+
+
+def mirror_pair_mean(net, points: torch.Tensor, p0_points: torch.Tensor | None = None) -> torch.Tensor:
+    """The mean of ``net``'s raw outputs (B, 6) on the crops ``points`` (B, n, 3) (and the P0
+    network's ``p0_points``) and on their x mirrors, mirrored back: one batch of 2 B crops."""
+    b = points.shape[0]
+    m = points.new_tensor(MIRROR)
+    both = None if p0_points is None else torch.cat([p0_points, p0_points * m])
+    out = net(torch.cat([points, points * m]), both)
+    return 0.5 * (out[:b] + out[b:] * m.repeat(2))
 
 
 def decode(raw: torch.Tensor, scale: float) -> torch.Tensor:

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from annotator.model.crop import DEFAULT_N_POINTS
-from annotator.model.infer import FusedPlaneNet, InferenceError, _unit_normal
+from annotator.model.infer import FusedPlaneNet, InferenceError, unit_normal_row
 
 __all__ = ["OrtPlaneNet", "export_onnx", "fused_module"]
 
@@ -140,4 +140,4 @@ class OrtPlaneNet:
         return self.session.run(None, {"points": self._x})[0][0]
 
     def predict(self, points: np.ndarray) -> np.ndarray:
-        return _unit_normal(self.forward_raw(points))
+        return unit_normal_row(self.forward_raw(points))

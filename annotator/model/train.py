@@ -301,8 +301,8 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     import torch.distributed as dist
     from tqdm import tqdm
 
-    from annotator.model.data import MIRROR, Augment, load_trainset
-    from annotator.model.network import build_network
+    from annotator.model.data import Augment, load_trainset
+    from annotator.model.network import build_network, mirror_pair_mean
 
     cfg = cfg or TrainConfig()
     cfg.validate()
@@ -429,9 +429,7 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
                 xp = torch.from_numpy(pts_p).to(device)
                 lab = np.concatenate([lab_p[:, :3], lab[:, 3:]], axis=1)
             if cfg.mirror_pairs:  # the loss on the mean of each crop's and its mirror's prediction
-                m = x.new_tensor(MIRROR)
-                out2 = ddp(torch.cat([x, x * m]), None if xp is None else torch.cat([xp, xp * m]))
-                raw = 0.5 * (out2[:len(mine)] + out2[len(mine):] * m.repeat(2))
+                raw = mirror_pair_mean(ddp, x, xp)
             elif cfg.pairs_normal():  # the same for the normal network only (full arch)
                 raw = ddp(x, p0_points=xp, normal_pairs=True)
             else:
