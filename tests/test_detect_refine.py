@@ -65,3 +65,21 @@ def test_the_second_stage_moves_centres_onto_toy_ears_and_rejects_the_wall(tmp_p
     # measured: 50 mm -> 8.8 mm mean, ear probabilities >= 0.85, the wall's <= 0.006
     assert np.mean(after) < 0.5 * np.mean(before), (np.mean(before), np.mean(after))
     assert min(probs) > 0.5 > np.mean(wall) and min(probs) > max(wall), (probs, wall)
+
+
+def test_a_refined_detection_carries_the_pixel_of_its_new_centre():
+    """The second stage moves a centre in 3D; the detection's pixel follows it (the grid pixel
+    whose viewing ray passes nearest), not the heat-map peak's it started from."""
+    from annotator.model.detector import pixel_of
+
+    f, ears = toy_frame(np.random.default_rng(3), n_ears=2, intrinsics=SMALL)
+    h, w = f.shape
+    grid = f.points.reshape(h, w, 3)
+    fx, fy, cx, cy = SMALL.fx, SMALL.fy, SMALL.cx, SMALL.cy
+    for c, _plane in ears:
+        u, v = pixel_of(grid, np.asarray(c, dtype=np.float64), 1)
+        assert abs(u - (fx * c[0] / c[2] + cx)) <= 1.0 and abs(v - (fy * c[1] / c[2] + cy)) <= 1.0
+        # a centre moved along its ray keeps its pixel; on a grid subsampled by 2, pixels scale
+        assert pixel_of(grid, np.asarray(c) * 1.3, 1) == (u, v)
+        u2, v2 = pixel_of(grid[::2, ::2], np.asarray(c, dtype=np.float64), 2)
+        assert abs(u2 - u) <= 2.0 and abs(v2 - v) <= 2.0

@@ -60,3 +60,23 @@ def test_finds_the_ears_of_the_sample_store(margin):
     margin("missed_share", 1 - r["recall"], 0.1)
     margin("false_share", 1 - r["precision"], 0.1)
     margin("center_error_mean_m", r["center_error_mean_m"], 0.015)
+
+
+def test_each_detection_lies_on_its_pixel(detector):
+    """A detection's pixel is where its (refined) centre projects: the sample frames' pinhole
+    puts each centre within half a cell of the detector's grid (every 2nd pixel) of (u, v).
+    Measured: 49 detections, at most 1.1 px off; the heat-map peaks' pixels the second stage
+    starts from are up to 6.5 px off its centres (90th percentile 3.6)."""
+    from annotator.store import LabelStore
+
+    with LabelStore(SAMPLE, readonly=True) as store:
+        frames = [store.load_frame(fid) for fid in store.frame_ids()]
+    tol = 0.5 * detector.config.sub + 0.5
+    n = 0
+    for f in frames:
+        k = f.intrinsics
+        for d in detector.detect(f):
+            x, y, z = d.center
+            assert abs(k.fx * x / z + k.cx - d.u) <= tol and abs(k.fy * y / z + k.cy - d.v) <= tol, (d, k)
+            n += 1
+    assert n >= 40

@@ -11,7 +11,8 @@ centroid lies behind or in front of its curved surface). Peaks whose centres lie
 ``SAME_EAR_M`` (3 cm) of a stronger one are the same ear and are dropped. A run with the 3D
 second stage (:mod:`annotator.model.detect_refine`; runs trained before it, or with
 ``--no-refine``, have none) then moves each centre onto the ear's, from the cloud's points about
-it, and drops those whose ear probability is below ``MIN_EAR_PROB``.
+it (its pixel then the grid pixel whose ray passes nearest the new centre), and drops those
+whose ear probability is below ``MIN_EAR_PROB``.
 
 Frames must be organized (a pixel grid, ``Frame.shape``): an unorganized cloud (a PLY crop, a
 bag without a grid) raises :class:`DetectError`. Positions are metres in the frame's camera
@@ -29,7 +30,7 @@ from annotator.errors import AnnotatorError
 
 __all__ = ["DEFAULT_THRESHOLD", "MAX_DETECTIONS", "MIN_EAR_PROB", "SAME_EAR_M", "DetectError", "Detection", "Detector",
            "center_from_window", "decode_peaks", "front_cluster", "heat_output", "load_detector", "organized_grid",
-           "pinhole", "run_name"]
+           "pinhole", "pixel_of", "run_name"]
 
 #: Two centres closer than this (m) are the same ear (detections, written ROIs, evaluation).
 SAME_EAR_M = 0.03
@@ -212,7 +213,7 @@ class Detector:
         for d, r in zip(found, refine(self.refiner, valid, [d.center for d in found])):
             if r is None or r[1] < MIN_EAR_PROB or any(np.linalg.norm(r[0] - k.center) < SAME_EAR_M for k in kept):
                 continue
-            kept.append(Detection(r[0], d.score, d.u, d.v))
+            kept.append(Detection(r[0], d.score, *pixel_of(grid, r[0], self.config.sub)))
         return kept
 
 
@@ -250,6 +251,18 @@ def decode_peaks(out: np.ndarray, grid: np.ndarray, sub: int, how, threshold: fl
         if len(found) >= MAX_DETECTIONS:
             break
     return found
+
+
+def pixel_of(grid: np.ndarray, center: np.ndarray, sub: int) -> tuple[float, float]:
+    """The full-resolution pixel (u, v) of ``center`` (3,) m: that of the point of ``grid``
+    (H, W, 3), subsampled by ``sub``, whose viewing ray lies nearest the centre's (a refined
+    centre has moved off the heat-map's peak pixel)."""
+    d = grid.reshape(-1, 3).astype(np.float64)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        cos = (d @ center) / (np.linalg.norm(d, axis=1) * max(float(np.linalg.norm(center)), 1e-12))
+    k = int(np.nanargmax(np.where(np.isfinite(cos), cos, np.nan)))
+    i, j = divmod(k, grid.shape[1])
+    return float(j * sub), float(i * sub)
 
 
 def _load_refiner(ck: dict, run):
