@@ -71,8 +71,8 @@ def main(argv: list[str] | None = None) -> int:
             for e in res["empty"]:
                 top = sorted(e["best"].items(), key=lambda kv: -kv[1])[:4]
                 print(f"  {Path(e['store']).stem}: {e['proposals']} proposals >= {a.threshold:g} on "
-                      f"{e['frames_with_proposals']} of "
-                      f"{e['frames']} frames; best peaks " + ", ".join(f"{k} {v:.2f}" for k, v in top))
+                      f"{e['frames_with_proposals']} of {e['frames']} frames; best peaks "
+                      + ", ".join(f"{k} {v:.2f}" for k, v in top))
     if a.json:
         print(json.dumps(out, indent=2))
     return 0
