@@ -970,3 +970,25 @@ def test_serve_also_serves_the_vr_page_on_the_same_store(store):
         killer.cancel()
         if proc.poll() is None:
             proc.kill()
+
+
+def test_a_dropdown_choice_survives_a_redraw_queued_before_it(store, app_factory):
+    """The labeler picks an ROI while the worker is busy with an action whose redraw writes the
+    dropdown back to the session's selection: the pick must still win (it once read the
+    dropdown after that redraw, and the choice was lost)."""
+    path, ids = store
+    start, connect = app_factory
+    app = start(path, "alice", 1)
+    c = connect(app)
+    sess = session_of(app)
+    sess.wait_idle()
+    c.wait_for(lambda: "**ear_left" in status_text(c), what="ear_left selected")
+    gate = threading.Event()
+    sess.submit(gate.wait, 10.0)
+    sess.submit(sess.do, lambda: sess.state)  # a redraw of the state as it is (ear_left selected)
+    c.set_value("Selected ROI", "ear_right")
+    eventually(lambda: sess.roi_dropdown.value == "ear_right", what="the server saw the pick")
+    gate.set()
+    c.wait_for(lambda: "**ear_right" in status_text(c), what="ear_right selected")
+    sess.wait_idle()
+    assert sess.state.selected == "ear_right"

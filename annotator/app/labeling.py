@@ -29,7 +29,7 @@ from annotator.labeling.session import LabelingSession
 from annotator.labeling.state import SessionState
 from annotator.labeling.workspace import LabelingWorkspace
 from annotator.app.web.hosts import DEFAULT_HOST
-from annotator.app.web.shell import ClientWorker, make_server, on_event
+from annotator.app.web.shell import ClientWorker, make_server, on_event, on_value
 from annotator.app.wording import desktop_text
 from annotator.errors import AnnotatorError
 from annotator.model.crop import DEFAULT_RADIUS_M
@@ -298,12 +298,12 @@ class DesktopClient:
         self.frame_list = FrameList(self, gui)
         with gui.add_folder("ROI"):
             self.roi_dropdown = gui.add_dropdown("Selected ROI", options=("(none)",), initial_value="(none)")
-            self.roi_dropdown.on_update(on_event(self.worker, lambda: self.do(s.select_roi, str(self.roi_dropdown.value))))
+            self.roi_dropdown.on_update(on_value(self.worker, lambda v: self.do(s.select_roi, str(v))))
             self._button("Add ROI (R), then click", self.act(s.arm_add_roi))
             self._button("Delete label (Del)", self.act(s.delete_label), color="red")
         with gui.add_folder("Label"):
             self.comment = gui.add_text("Comment", initial_value="", hint="Escape or Enter leaves the box; then K / I")
-            self.comment.on_update(on_event(self.worker, lambda: self.do(s.set_comment, str(self.comment.value))))
+            self.comment.on_update(on_value(self.worker, lambda v: self.do(s.set_comment, str(v))))
             self._button("Save (Enter)", self.act(s.save), color="green")
             self._button("Save and next (Space)", self.act(s.save_and_next), color="green")
             if self.app.workspace.suggestions:
@@ -314,11 +314,11 @@ class DesktopClient:
             self._button("Redo (Y)", self.act(s.redo))
         with gui.add_folder("View"):
             self.color_dropdown = gui.add_dropdown("Colour", options=("RGB", "Depth"), initial_value="RGB")
-            self.color_dropdown.on_update(on_event(self.worker, lambda: self.set_color_mode("depth" if self.color_dropdown.value == "Depth" else "rgb")))
+            self.color_dropdown.on_update(on_value(self.worker, lambda v: self.set_color_mode("depth" if v == "Depth" else "rgb")))
             self.size_slider = gui.add_slider("Point size (mm)", min=0.5, max=20.0, step=0.5, initial_value=2.5)
-            self.size_slider.on_update(on_event(self.worker, lambda: self.set_point_size(float(self.size_slider.value) / 1000.0)))
+            self.size_slider.on_update(on_value(self.worker, lambda v: self.set_point_size(float(v) / 1000.0)))
             self.show_scissors = gui.add_checkbox("Scissor mesh (H)", initial_value=True)
-            self.show_scissors.on_update(on_event(self.worker, lambda: self.editor.show_mesh(bool(self.show_scissors.value))))
+            self.show_scissors.on_update(on_value(self.worker, lambda v: self.editor.show_mesh(bool(v))))
             self._button("Sensor view (1)", lambda: self.camera.preset("sensor"))
             self._button("Left view (2)", lambda: self.camera.preset("left"))
             self._button("Right view (3)", lambda: self.camera.preset("right"))

@@ -36,7 +36,7 @@ from annotator.app.web.guard import parse_token_args, secure_server
 from annotator.app.web.hosts import DEFAULT_HOST
 from annotator.app.web.security import md_text
 from annotator.app.web.server import AppServer, Page, people
-from annotator.app.web.shell import ClientWorker, make_server
+from annotator.app.web.shell import ClientWorker, make_server, on_value
 from annotator.errors import AnnotatorError
 from annotator.geometry import angle_errors_deg, drawing_rotation, matrix_to_quaternion
 
@@ -87,12 +87,7 @@ class ReviewClient:
         return self.worker.submit(fn, *args)
 
     def _event(self, fn: Callable[[Any], Any]) -> Callable[[Any], Any]:
-        """A viser callback queueing ``fn(value)`` with the value the event carried (read on
-        the event loop, in message order); events the server caused are ignored."""
-        async def callback(event: Any) -> None:
-            if getattr(event, "client_id", None) is not None:
-                self.submit(fn, getattr(event.target, "value", None))
-        return callback
+        return on_value(self.worker, fn)
 
     def wait_idle(self, timeout: float = 10.0) -> None:
         """Block until every queued action of this tab has run (tests, benchmarks)."""

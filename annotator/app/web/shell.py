@@ -249,5 +249,17 @@ def on_event(worker: ClientWorker, fn: Callable[..., Any], *args: Any) -> Callab
     return callback
 
 
+def on_value(worker: ClientWorker, fn: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    """Like :func:`on_event` for an input: queues ``fn(value)`` with the value the labeler set,
+    read when the event arrives. Read later on the worker, a redraw queued before the event
+    (one that writes the input back to the session's state) would replace the choice."""
+
+    async def callback(event: Any) -> None:
+        if getattr(event, "client_id", 0) is not None:
+            worker.submit(fn, getattr(event.target, "value", None))
+
+    return callback
+
+
 def run_coroutine(loop: asyncio.AbstractEventLoop, coro: Any) -> Any:  # pragma: no cover - helper for hooks
     return asyncio.run_coroutine_threadsafe(coro, loop).result()
