@@ -88,7 +88,8 @@ def main() -> int:
     ap.add_argument("--points", type=int, default=None, help="export --points: points per crop (default: the crop spec's)")
     ap.add_argument("--worst", type=int, default=8, help="list this many hardest ears")
     ap.add_argument("--json", action="store_true")
-    ap.add_argument("train_args", nargs="*", help="extra `annotator train` arguments (after --)")
+    ap.add_argument("train_args", nargs="*",
+                    help="extra `annotator train` arguments (after --); {fold} in one is the fold's number")
     a = ap.parse_args()
     a.work.mkdir(parents=True, exist_ok=True)
     store = a.work / "real_ears.h5"
@@ -105,7 +106,8 @@ def main() -> int:
         seed, k = seed_fold
         out = a.work / f"seed{seed}" / f"fold{k}"
         t0 = time.perf_counter()
-        run(["train", str(trainsets[k]), "--out", str(out), "--overwrite", "--seed", str(seed), *a.train_args])
+        run(["train", str(trainsets[k]), "--out", str(out), "--overwrite", "--seed", str(seed),
+             *(x.replace("{fold}", str(k)) for x in a.train_args)])
         secs = time.perf_counter() - t0
         per = out / "test.csv"
         res = json.loads(run(["evaluate", str(out), str(trainsets[k]), "--json", "--split", "test",

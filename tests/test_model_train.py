@@ -241,6 +241,52 @@ def test_normal_pairs_pair_the_normal_network_only(tmp_path):
         TrainConfig(normal_pairs=True, mirror_pairs=True).validate()
 
 
+def test_a_teacher_is_a_second_target_for_the_same_crops(tmp_path):
+    """Distillation (--teacher): at weight 0 the run is bit for bit the run without a teacher
+    (the teacher draws no random numbers and sees the student's crops); at weight 1 the student
+    learns the teacher's plane instead of the labels."""
+    ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
+    cfg = TrainConfig(net=tiny(p0_head="vote", dropout=0.3), epochs=2, batch_size=4)
+    train(ts_path, tmp_path / "teacher", cfg, progress=False)
+    train(ts_path, tmp_path / "plain", cfg, progress=False)
+    train(ts_path, tmp_path / "w0", dataclasses.replace(cfg, teacher=str(tmp_path / "teacher"), teacher_weight=0.0),
+          progress=False)
+    plain, w0 = (load_model(tmp_path / n, "last")[0].state_dict() for n in ("plain", "w0"))
+    assert all(torch.equal(plain[k], w0[k]) for k in plain)
+    assert json.loads((tmp_path / "w0" / "config.json").read_text())["config"]["teacher"] == str(tmp_path / "teacher")
+    # A teacher whose plane is the same for every crop: P0 (0, 3, 6) cm, nz +z (mirror symmetric,
+    # so its mirror mean keeps it). Taught by it alone, the student forgets the labels.
+    ck = torch.load(tmp_path / "teacher" / "best.pt", weights_only=True)
+    net = NetConfig.from_dict(ck["net"])
+    const = build_network(dataclasses.replace(net, p0_head="fc"))
+    sd = const.state_dict()
+    sd["out_p.weight"].zero_()
+    sd["out_p.bias"].copy_(torch.tensor([0.0, 0.03, 0.06]) / net.scale)
+    sd["out_n.weight"].zero_()
+    sd["out_n.bias"].copy_(torch.tensor([0.0, 0.0, 1.0]))
+    (tmp_path / "const").mkdir()
+    torch.save({**ck, "net": const.config.as_dict(), "model": sd}, tmp_path / "const" / "best.pt")
+    long = dataclasses.replace(cfg, epochs=60, lr=3e-3, warmup_epochs=0, teacher=str(tmp_path / "const"))
+    train(ts_path, tmp_path / "w1", dataclasses.replace(long, teacher_weight=1.0), progress=False)
+    train(ts_path, tmp_path / "lab", dataclasses.replace(long, teacher=""), progress=False)
+    ts = load_trainset(ts_path)
+    idx = ts.indices("train")
+    x = torch.from_numpy(ts.points[idx])
+    labels = ts.labels(idx)
+    for run, near_teacher in (("w1", True), ("lab", False)):
+        pred = load_model(tmp_path / run)[0].predict(x).numpy()
+        to_teacher = np.linalg.norm(pred[:, :3] - [0.0, 0.03, 0.06], axis=1).mean()
+        to_labels = np.linalg.norm(pred[:, :3] - labels[:, :3], axis=1).mean()
+        assert (to_teacher < to_labels) == near_teacher, (run, to_teacher, to_labels)
+    # a teacher of other crops, or a weight out of range, is refused before anything is written
+    other = _toy_trainset(tmp_path / "other.h5", 4, n_points=64, radius_m=0.04)
+    with pytest.raises(TrainError, match="--teacher .*radius of 0.15 m, the training set's 0.04 m"):
+        train(other, tmp_path / "bad", dataclasses.replace(cfg, teacher=str(tmp_path / "teacher")), progress=False)
+    with pytest.raises(TrainError, match="--teacher-weight must be between 0 and 1, got 1.5"):
+        train(ts_path, tmp_path / "bad2", dataclasses.replace(cfg, teacher_weight=1.5), progress=False)
+    assert not (tmp_path / "bad2").exists()
+
+
 def test_init_from_and_resume_refuse_another_network(tmp_path):
     ts_path = _toy_trainset(tmp_path / "t.h5", 4, n_points=64)
     train(ts_path, tmp_path / "a", TrainConfig(net=tiny(p0_head="vote"), epochs=2, batch_size=4), progress=False)

@@ -100,6 +100,8 @@ def train(
     device: str = _RECIPE.device,
     threads: int = _RECIPE.threads,
     init_from: Optional[Path] = None,
+    teacher: Optional[Path] = None,
+    teacher_weight: float = _RECIPE.teacher_weight,
     resume: bool = False,
     overwrite: bool = False,
 ) -> int:
@@ -147,6 +149,10 @@ def train(
         device: cpu, cuda or cuda:N.
         threads: torch threads (0: one, best on a shared 2-core machine).
         init_from: Start from this run's weights (fine-tuning, e.g. after synthetic pre-training).
+        teacher: Distillation: a trained run (e.g. a wider network) whose plane for each
+            augmented crop is a second target beside the label. Train it on this training
+            split only: a teacher that saw the test ears leaks them into the student.
+        teacher_weight: The teacher's share of the loss (0 to 1; the label has the rest).
         resume: Continue the run in OUT from its last epoch.
         overwrite: Start afresh in an OUT that already holds a run.
     """
@@ -163,7 +169,8 @@ def train(
                       nz_weight=nz_weight, p0_loss=p0_loss, nz_loss=nz_loss, jitter_m=jitter, p0_jitter_m=p0_jitter,
                       mirror=not no_mirror, mirror_pairs=mirror_pairs,
                       normal_pairs=None if normal_pairs else False, seed=seed, device=device, threads=threads,
-                      init_from=str(init_from) if init_from else "")
+                      init_from=str(init_from) if init_from else "",
+                      teacher=str(teacher) if teacher else "", teacher_weight=teacher_weight)
     if members > 1:
         from annotator.model.members import train_members as _train
     res = _train(trainset, out, cfg, resume=resume, overwrite=overwrite)

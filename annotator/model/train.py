@@ -69,6 +69,8 @@ class TrainConfig:
     device: str = "cpu"
     threads: int = 0
     init_from: str = ""
+    teacher: str = ""
+    teacher_weight: float = 0.5
 
     def validate(self) -> None:
         """TrainError naming the first setting out of range (before anything is written)."""
@@ -82,6 +84,8 @@ class TrainConfig:
                   ("p0_jitter", math.isfinite(self.p0_jitter_m) and self.p0_jitter_m >= 0,
                    "a non-negative number of metres"),
                   ("threads", self.threads >= 0, "0 (automatic) or more"),
+                  ("teacher_weight", math.isfinite(self.teacher_weight) and 0 <= self.teacher_weight <= 1,
+                   "between 0 and 1"),
                   ("p0_loss", self.p0_loss in P0_LOSSES, " or ".join(P0_LOSSES)),
                   ("nz_loss", self.nz_loss in NZ_LOSSES, " or ".join(NZ_LOSSES)),
                   ("normal_pairs", not (self.normal_pairs and (self.mirror_pairs or self.net.arch != "full")),
@@ -302,7 +306,7 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
     from tqdm import tqdm
 
     from annotator.model.data import Augment, load_trainset
-    from annotator.model.network import build_network, mirror_pair_mean
+    from annotator.model.network import build_network, decode, mirror_pair_mean
 
     cfg = cfg or TrainConfig()
     cfg.validate()
@@ -355,6 +359,14 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
         init, _ = load_model(cfg.init_from, device=device)
         _check_same_network(init.config, model.config, f"--init-from {cfg.init_from}")
         model.load_state_dict(init.state_dict())
+    teacher = None
+    if cfg.teacher:
+        with torch.random.fork_rng(devices=[]):  # building it draws initial weights: not from the run's stream
+            teacher, _ = load_model(cfg.teacher, device=device)
+        if not math.isclose(teacher.config.scale, scale, rel_tol=1e-6):
+            raise TrainError(f"--teacher {cfg.teacher}: its crops have a radius of {teacher.config.scale} m, "
+                             f"the training set's {scale} m")
+        teacher.requires_grad_(False)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start, history, best_val = 0, [], math.inf
     if resume and last_path.exists():
@@ -435,6 +447,17 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
             else:
                 raw = ddp(x) if xp is None else ddp(x, p0_points=xp)
             loss = plane_loss(raw, torch.from_numpy(lab).to(device), scale, cfg.nz_weight, cfg.p0_loss, cfg.nz_loss)
+            if teacher is not None:  # distillation: the teacher's plane for the same crops as a second target
+                with torch.no_grad():
+                    if xp is None:
+                        t_raw = teacher(x)
+                    elif teacher.config.arch == "full":
+                        t_raw = teacher(x, p0_points=xp)
+                    else:  # one shared network: its P0 from the P0 crops, its normal from the others
+                        t_raw = torch.cat([teacher(xp)[:, :3], teacher(x)[:, 3:]], dim=1)
+                    taught = decode(t_raw, scale)
+                w = cfg.teacher_weight
+                loss = (1 - w) * loss + w * plane_loss(raw, taught, scale, cfg.nz_weight, cfg.p0_loss, cfg.nz_loss)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
