@@ -134,7 +134,8 @@ def train(
             network trains as without. On where it applies: --arch full with mirror
             augmentation and without --mirror-pairs
             (0.07-0.22 deg lower angle error on the real ears, docs/model.md), off otherwise.
-        width: Width of the last point layer (the paper: 1024; 256 is as accurate here and 4x faster).
+        width: Width of the last point layer (the paper: 1024, 0.2 mm / 0.2 deg more accurate on the
+            real ears than 256 but 3.6x slower at inference).
         fc: Widths of the fully connected layers (the paper: 512 256).
         p0_head: How P0 comes out: vote (a softmax-weighted mean of per-point votes; 21-43 %
             lower position error here, see docs/model.md) or fc (the paper's linear output).
