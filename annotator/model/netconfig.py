@@ -59,10 +59,10 @@ class NetConfig:
     @classmethod
     def recipe(cls, **changes) -> "NetConfig":
         """The recommended network (docs/model.md), with ``changes`` (field=value) applied: the
-        paper's layers but a last point layer of 256 (1024 is 0.2 mm / 0.2° more accurate on the
-        real ears, 3.6x slower) and FC 256-128, the vote P0 head (21-43 % lower position error),
+        paper's layers and FC 512-256, but a last point layer of 256 (1024 is 0.2 mm / 0.2° more
+        accurate on the real ears, 3.6x slower), the vote P0 head (21-43 % lower position error),
         the mirror mean and P0 from two samples of the crop."""
-        return cls(**{"mlp": (64, 64, 64, 128, 256), "fc": (256, 128), "p0_head": "vote", "mirror_mean": True,
+        return cls(**{"mlp": (64, 64, 64, 128, 256), "fc": (512, 256), "p0_head": "vote", "mirror_mean": True,
                       "p0_draws": 2, **changes})
 
     def with_width(self, width: int) -> "NetConfig":
