@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from annotator.errors import AnnotatorError
+from annotator.model.loss import NZ_LOSSES, P0_LOSSES, plane_loss
 from annotator.model.netconfig import NetConfig
 
 __all__ = ["TrainConfig", "TrainError", "train", "load_model", "load_checkpoint", "checkpoint_crop_spec",
@@ -128,33 +129,6 @@ def set_threads(threads: int = 0, default: int = 2) -> int:
     n = threads if threads > 0 else max(1, min(default, os.cpu_count() or 1))
     torch.set_num_threads(n)
     return n
-
-
-P0_LOSSES = ("mse", "l1")
-NZ_LOSSES = ("mse", "cos", "angle")
-
-
-def plane_loss(raw, target, scale: float, nz_weight: float = 1.0, p0_loss: str = "mse", nz_loss: str = "mse"):
-    """P0 term plus ``nz_weight`` x normal term; ``target`` in metres.
-
-    P0 (in units of ``scale``): ``mse`` (squared distance per coordinate) or ``l1`` (the mean
-    Euclidean distance, the metric itself). Normal: ``mse`` on the raw vector, ``cos`` = 1 - cos
-    of the angle to the target, ``angle`` = the angle in radians (geodesic)."""
-    import torch
-
-    d = raw[:, :3] - target[:, :3] / scale
-    lp = torch.mean(d ** 2) if p0_loss == "mse" else torch.mean(torch.sqrt((d ** 2).sum(1) + 1e-8))
-    if nz_loss == "mse":
-        ln = torch.mean((raw[:, 3:] - target[:, 3:]) ** 2)
-    else:
-        n = raw[:, 3:] / raw[:, 3:].norm(dim=1, keepdim=True).clamp_min(1e-8)
-        cos = (n * target[:, 3:]).sum(1)
-        if nz_loss == "cos":
-            ln = torch.mean(1 - cos)
-        else:
-            sin = torch.cross(n, target[:, 3:].expand_as(n), dim=1).norm(dim=1)
-            ln = torch.mean(torch.atan2(sin + 1e-8, cos))
-    return lp + nz_weight * ln
 
 
 def _lr_factor(epoch: int, cfg: TrainConfig) -> float:
