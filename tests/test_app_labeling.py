@@ -421,13 +421,18 @@ def _rois(path: Path, fid: str) -> list:
         return s.rois(fid)
 
 
-def test_frame_switches_do_not_accumulate_scene_nodes(store, app_factory):
-    path, ids = store
+def alice_idle(store, app_factory) -> tuple:
+    """(app, client, desktop session) of alice's round 1 on ``store``, its first draw done."""
     start, connect = app_factory
-    app = start(path, "alice", 1)
+    app = start(store[0], "alice", 1)
     c = connect(app)
     sess = session_of(app)
     sess.wait_idle()
+    return app, c, sess
+
+
+def test_frame_switches_do_not_accumulate_scene_nodes(store, app_factory):
+    app, c, sess = alice_idle(store, app_factory)
     c.hotkey("Next frame")
     c.wait_for(lambda: "Frame 2 / 4" in status_text(c), what="frame 2")
     sess.wait_idle()
@@ -976,12 +981,7 @@ def test_a_dropdown_choice_survives_a_redraw_queued_before_it(store, app_factory
     """The labeler picks an ROI while the worker is busy with an action whose redraw writes the
     dropdown back to the session's selection: the pick must still win (it once read the
     dropdown after that redraw, and the choice was lost)."""
-    path, ids = store
-    start, connect = app_factory
-    app = start(path, "alice", 1)
-    c = connect(app)
-    sess = session_of(app)
-    sess.wait_idle()
+    app, c, sess = alice_idle(store, app_factory)
     c.wait_for(lambda: "**ear_left" in status_text(c), what="ear_left selected")
     gate = threading.Event()
     sess.submit(gate.wait, 10.0)
