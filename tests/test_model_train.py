@@ -282,6 +282,7 @@ def test_a_teacher_is_a_second_target_for_the_same_crops(tmp_path):
     other = _toy_trainset(tmp_path / "other.h5", 4, n_points=64, radius_m=0.04)
     with pytest.raises(TrainError, match="--teacher .*radius of 0.15 m, the training set's 0.04 m"):
         train(other, tmp_path / "bad", dataclasses.replace(cfg, teacher=str(tmp_path / "teacher")), progress=False)
+    assert not (tmp_path / "bad").exists()
     with pytest.raises(TrainError, match="--teacher-weight must be between 0 and 1, got 1.5"):
         train(ts_path, tmp_path / "bad2", dataclasses.replace(cfg, teacher_weight=1.5), progress=False)
     assert not (tmp_path / "bad2").exists()

@@ -322,6 +322,14 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
         model = build_network(net).to(device)
     except ValueError as exc:  # a bad width, head or dropout from the command line
         raise TrainError(f"network settings: {exc}") from exc
+    teacher = None
+    if cfg.teacher:
+        with torch.random.fork_rng(devices=[]):  # building it draws initial weights: not from the run's stream
+            teacher, _ = load_model(cfg.teacher, device=device)
+        if not math.isclose(teacher.config.scale, scale, rel_tol=1e-6):
+            raise TrainError(f"--teacher {cfg.teacher}: its crops have a radius of {teacher.config.scale} m, "
+                             f"the training set's {scale} m")
+        teacher.requires_grad_(False)
     if rank == 0:
         if last_path.exists() and not (resume or overwrite):
             raise TrainError(f"{out} already holds a run; pass --resume to continue it or --overwrite")
@@ -333,14 +341,6 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
         init, _ = load_model(cfg.init_from, device=device)
         _check_same_network(init.config, model.config, f"--init-from {cfg.init_from}")
         model.load_state_dict(init.state_dict())
-    teacher = None
-    if cfg.teacher:
-        with torch.random.fork_rng(devices=[]):  # building it draws initial weights: not from the run's stream
-            teacher, _ = load_model(cfg.teacher, device=device)
-        if not math.isclose(teacher.config.scale, scale, rel_tol=1e-6):
-            raise TrainError(f"--teacher {cfg.teacher}: its crops have a radius of {teacher.config.scale} m, "
-                             f"the training set's {scale} m")
-        teacher.requires_grad_(False)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start, history, best_val = 0, [], math.inf
     if resume and last_path.exists():
