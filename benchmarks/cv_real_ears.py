@@ -1,7 +1,7 @@
 """5-fold cross-validation on the 70 real ears, all through the CLI, with the default recipe.
 
     python benchmarks/cv_real_ears.py [--work runs/cv_real_ears] [--folds 5] [--seeds 0 1] [--jobs 2]
-                                      [--split-seed 0] [--points N] [--json] [-- EXTRA TRAIN ARGS]
+                                      [--split-seed 0] [--points N] [--radius M] [--json] [-- EXTRA TRAIN ARGS]
 
 Steps (each an ``annotator`` command, run with ``nice``):
   annotator import ../shared/data/real_ears --store WORK/real_ears.h5 --annotator expert
@@ -86,6 +86,7 @@ def main() -> int:
     ap.add_argument("--jobs", type=int, default=2, help="trainings at a time (each one thread)")
     ap.add_argument("--split-seed", type=int, default=0, help="the fold assignment (export --seed); one --work each")
     ap.add_argument("--points", type=int, default=None, help="export --points: points per crop (default: the crop spec's)")
+    ap.add_argument("--radius", type=float, default=None, help="export --radius: crop radius in m (default: the crop spec's)")
     ap.add_argument("--worst", type=int, default=8, help="list this many hardest ears")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("train_args", nargs="*",
@@ -100,7 +101,8 @@ def main() -> int:
     for k in folds:
         trainsets[k] = a.work / f"fold{k}.h5"
         run(["export", str(store), "--out", str(trainsets[k]), "--folds", str(a.folds), "--fold", str(k),
-             "--seed", str(a.split_seed), *(["--points", str(a.points)] if a.points else [])])
+             "--seed", str(a.split_seed), *(["--points", str(a.points)] if a.points else []),
+             *(["--radius", str(a.radius)] if a.radius else [])])
 
     def job(seed_fold: tuple[int, int]) -> dict:
         seed, k = seed_fold
