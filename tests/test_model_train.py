@@ -301,6 +301,7 @@ def test_init_from_and_resume_refuse_another_network(tmp_path):
     with pytest.raises(TrainError, match=r"different network \(p0_head vote there, fc here\)"):
         train(ts_path, tmp_path / "c", TrainConfig(net=tiny(p0_head="fc"), epochs=1, batch_size=4,
                                                    init_from=str(tmp_path / "a")), progress=False)
+    assert not (tmp_path / "c").exists()  # refused before the run directory is made
     # resuming a run with another head (e.g. an old FC run under the new default) says so too
     before = (tmp_path / "a" / "last.pt").read_bytes()
     with pytest.raises(TrainError, match=r"--resume .*different network \(p0_head vote there, fc here\)"):

@@ -330,6 +330,10 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
             raise TrainError(f"--teacher {cfg.teacher}: its crops have a radius of {teacher.config.scale} m, "
                              f"the training set's {scale} m")
         teacher.requires_grad_(False)
+    if cfg.init_from:
+        init, _ = load_model(cfg.init_from, device=device)
+        _check_same_network(init.config, model.config, f"--init-from {cfg.init_from}")
+        model.load_state_dict(init.state_dict())
     if rank == 0:
         if last_path.exists() and not (resume or overwrite):
             raise TrainError(f"{out} already holds a run; pass --resume to continue it or --overwrite")
@@ -337,10 +341,6 @@ def train(trainset: str | Path, out: str | Path, cfg: TrainConfig | None = None,
             out.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise TrainError(f"{out}: cannot create the run directory ({exc})") from exc
-    if cfg.init_from:
-        init, _ = load_model(cfg.init_from, device=device)
-        _check_same_network(init.config, model.config, f"--init-from {cfg.init_from}")
-        model.load_state_dict(init.state_dict())
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start, history, best_val = 0, [], math.inf
     if resume and last_path.exists():
